@@ -1,0 +1,6 @@
+# The `meso` command: main.cpp holds the table of subcommands, one file per subcommand.
+file(GLOB MESO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(meso_cli ${MESO_APP_SOURCES})
+set_target_properties(meso_cli PROPERTIES OUTPUT_NAME meso RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_compile_options(meso_cli PRIVATE ${MESO_WARNINGS})
+target_link_libraries(meso_cli PRIVATE meso CLI11::CLI11)

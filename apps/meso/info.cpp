@@ -1,0 +1,156 @@
+// meso info FILE: a readable summary of a mesh or an image (--json: one JSON object).
+#include "command.h"
+
+#include <meso/io/image_io.h>
+#include <meso/io/mesh_io.h>
+#include <meso/maps/normal_map_detect.h>
+#include <meso/mesh/uv_stats.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace meso::cli {
+
+namespace {
+
+struct InfoOptions {
+    std::string path;
+    bool json = false;
+};
+
+nlohmann::json describeMesh(const Mesh& mesh) {
+    nlohmann::json j;
+    j["kind"] = "mesh";
+    j["vertices"] = mesh.vertexCount();
+    j["triangles"] = mesh.triangleCount();
+    const Bounds b = computeBounds(mesh);
+    j["bounds"] = {{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}};
+    j["normals"] = mesh.hasNormals();
+    j["tangents"] = mesh.hasTangents();
+    j["uv_sets"] = mesh.uvSets.size();
+    j["zero_area_triangles"] = countZeroAreaTriangles(mesh);
+    nlohmann::json sets = nlohmann::json::array();
+    for (int s = 0; s < int(mesh.uvSets.size()); ++s) {
+        const UvStats stats = computeUvStats(mesh, s);
+        sets.push_back({{"covered", stats.coveredShare},
+                        {"overlapped", stats.overlappedShare},
+                        {"outside_unit_square", stats.outsideShare},
+                        {"zero_uv_area_triangles", stats.zeroUvAreaTriangles}});
+    }
+    j["uv"] = sets;
+    return j;
+}
+
+void printMesh(const std::string& path, const nlohmann::json& j) {
+    std::printf("%s: mesh\n", path.c_str());
+    std::printf("  vertices   %zu\n", j["vertices"].get<size_t>());
+    std::printf("  triangles  %zu (%zu with zero area)\n", j["triangles"].get<size_t>(),
+                j["zero_area_triangles"].get<size_t>());
+    const auto& mn = j["bounds"]["min"];
+    const auto& mx = j["bounds"]["max"];
+    std::printf("  bounds     [%g, %g, %g] .. [%g, %g, %g]\n", mn[0].get<double>(),
+                mn[1].get<double>(), mn[2].get<double>(), mx[0].get<double>(), mx[1].get<double>(),
+                mx[2].get<double>());
+    std::printf("  normals    %s\n", j["normals"].get<bool>() ? "yes" : "no (will be computed)");
+    std::printf("  tangents   %s\n", j["tangents"].get<bool>() ? "yes" : "no");
+    std::printf("  UV sets    %zu\n", j["uv_sets"].get<size_t>());
+    for (size_t s = 0; s < j["uv"].size(); ++s) {
+        const auto& u = j["uv"][s];
+        std::printf("    set %zu: %.1f%% of the UV square covered, %.1f%% overlapped, "
+                    "%.1f%% of UV area outside [0,1], %zu triangles with zero UV area\n",
+                    s, 100 * u["covered"].get<double>(), 100 * u["overlapped"].get<double>(),
+                    100 * u["outside_unit_square"].get<double>(),
+                    u["zero_uv_area_triangles"].get<size_t>());
+    }
+}
+
+nlohmann::json describeImage(const LoadedImage& loaded) {
+    const Image& image = loaded.image;
+    nlohmann::json j;
+    j["kind"] = "image";
+    j["format"] = loaded.info.format;
+    j["width"] = image.width();
+    j["height"] = image.height();
+    j["channels"] = image.channels();
+    j["bits_per_channel"] = loaded.info.bitsPerChannel;
+    j["float"] = loaded.info.isFloat;
+    j["color_space"] = loaded.info.colorSpaceTag.empty() ? "unstated" : loaded.info.colorSpaceTag;
+    nlohmann::json ranges = nlohmann::json::array();
+    for (int c = 0; c < image.channels(); ++c) {
+        float lo = 1e30f, hi = -1e30f;
+        for (size_t i = 0; i < image.pixelCount(); ++i) {
+            const float v = image.data()[i * size_t(image.channels()) + size_t(c)];
+            lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+        ranges.push_back({lo, hi});
+    }
+    j["range"] = ranges;
+    const NormalMapGuess guess = guessNormalMap(image);
+    j["normal_map"] = {{"kind", toString(guess.kind)},
+                       {"unit_share", guess.unitShare},
+                       {"green", toString(guess.green)},
+                       {"green_confidence", guess.greenConfidence}};
+    j["metadata"] = loaded.info.metadata;
+    return j;
+}
+
+void printImage(const std::string& path, const nlohmann::json& j) {
+    std::printf("%s: image (%s)\n", path.c_str(), j["format"].get<std::string>().c_str());
+    std::printf("  size        %d x %d, %d channels\n", j["width"].get<int>(),
+                j["height"].get<int>(), j["channels"].get<int>());
+    std::printf("  bit depth   %d%s\n", j["bits_per_channel"].get<int>(),
+                j["float"].get<bool>() ? " (float)" : "");
+    std::printf("  colour space %s\n", j["color_space"].get<std::string>().c_str());
+    static const char* kNames[] = {"R", "G", "B", "A"};
+    for (size_t c = 0; c < j["range"].size(); ++c)
+        std::printf("  %s range     %.4f .. %.4f\n", kNames[c], j["range"][c][0].get<double>(),
+                    j["range"][c][1].get<double>());
+    const auto& nm = j["normal_map"];
+    std::printf("  looks like  %s (%.1f%% unit vectors)", nm["kind"].get<std::string>().c_str(),
+                100 * nm["unit_share"].get<double>());
+    if (nm["green"] != "unknown")
+        std::printf(", green %s (confidence %.2f)", nm["green"].get<std::string>().c_str(),
+                    nm["green_confidence"].get<double>());
+    std::printf("\n");
+    for (const auto& [key, value] : j["metadata"].items())
+        std::printf("  meso:%s = %s\n", key.c_str(), value.get<std::string>().c_str());
+}
+
+int runInfo(const InfoOptions& options) {
+    if (isReadableMeshExtension(options.path)) {
+        Result<Mesh> mesh = readMesh(options.path);
+        if (!mesh) return reportError(mesh.error());
+        nlohmann::json j = describeMesh(*mesh);
+        j["file"] = options.path;
+        if (options.json)
+            std::printf("%s\n", j.dump().c_str());
+        else
+            printMesh(options.path, j);
+        return 0;
+    }
+    Result<LoadedImage> image = readImage(options.path);
+    if (!image) return reportError(image.error());
+    nlohmann::json j = describeImage(*image);
+    j["file"] = options.path;
+    if (options.json)
+        std::printf("%s\n", j.dump().c_str());
+    else
+        printImage(options.path, j);
+    return 0;
+}
+
+} // namespace
+
+RunCommand addInfoCommand(CLI::App& parent, const GlobalOptions&) {
+    auto options = std::make_shared<InfoOptions>();
+    CLI::App* sub = parent.add_subcommand("info", "summary of a mesh or an image");
+    sub->add_option("file", options->path, "mesh (.obj .ply .fbx .gltf .glb .stl) or image")
+        ->required();
+    sub->add_flag("--json", options->json, "print one JSON object");
+    return [options] { return runInfo(*options); };
+}
+
+} // namespace meso::cli

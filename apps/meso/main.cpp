@@ -1,0 +1,107 @@
+// meso: the command line. Subcommands live one per file; this file holds their table, the
+// global options (--threads, --quiet, --version) and the mapping of errors to exit codes.
+#include "command.h"
+
+#include <meso/core/parallel.h>
+#include <meso/core/progress.h>
+
+#include <cstdio>
+#include <map>
+
+namespace meso::cli {
+
+namespace {
+
+// One row per subcommand, in the order --help lists them.
+constexpr AddCommand kCommands[] = {
+    addInfoCommand,
+};
+
+size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diagonal = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            const size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+bool gQuiet = false;
+
+} // namespace
+
+int reportError(const Error& error) {
+    std::fprintf(stderr, "error: %s\n", error.message().c_str());
+    return int(error.code);
+}
+
+void warn(const std::string& message) {
+    if (!gQuiet) std::fprintf(stderr, "warning: %s\n", message.c_str());
+}
+
+CLI::Option* addChoice(CLI::App& app, const std::string& name, std::string& value,
+                       const std::vector<std::string>& choices, const std::string& description) {
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "" : "|") + c;
+    CLI::Validator validator(
+        [choices, list](std::string& input) -> std::string {
+            std::string best;
+            size_t bestDistance = 1000;
+            for (const std::string& c : choices) {
+                if (c == input) return {};
+                const size_t d = editDistance(c, input);
+                if (d < bestDistance) bestDistance = d, best = c;
+            }
+            std::string message = "'" + input + "' is not one of " + list;
+            if (bestDistance <= 3) message += "; did you mean '" + best + "'?";
+            return message;
+        },
+        "{" + list + "}");
+    return app.add_option(name, value, description)->check(validator)->capture_default_str();
+}
+
+} // namespace meso::cli
+
+int main(int argc, char** argv) {
+    using namespace meso::cli;
+    CLI::App app{"meso: surface mesostructure toolkit — bake, convert, filter and render normal, "
+                 "bump and displacement maps"};
+    app.set_version_flag("--version", std::string("meso ") + MESO_VERSION);
+    app.require_subcommand(1);
+    GlobalOptions global;
+    app.add_option("--threads", global.threads, "worker threads (0: all cores)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_flag("-q,--quiet", global.quiet, "no progress bars or warnings");
+    std::map<CLI::App*, RunCommand> runs;
+    for (AddCommand add : kCommands) {
+        const size_t before = app.get_subcommands([](CLI::App*) { return true; }).size();
+        RunCommand run = add(app, global);
+        const auto subs = app.get_subcommands([](CLI::App*) { return true; });
+        if (subs.size() > before) runs[subs.back()] = std::move(run);
+    }
+    // Subcommands take --threads and --quiet too, after their name.
+    for (auto& [sub, run] : runs) {
+        sub->add_option("--threads", global.threads, "worker threads (0: all cores)")
+            ->check(CLI::NonNegativeNumber);
+        sub->add_flag("-q,--quiet", global.quiet, "no progress bars or warnings");
+    }
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) return app.exit(e);
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return int(meso::ExitCode::kUsage);
+    }
+    meso::Progress::setQuiet(global.quiet);
+    gQuiet = global.quiet;
+    meso::ThreadLimit limit(global.threads);
+    for (auto& [sub, run] : runs)
+        if (sub->parsed()) return run();
+    return int(meso::ExitCode::kUsage);
+}

@@ -1,0 +1,25 @@
+# libmeso: every capability, one static library. Each module is a folder; a new algorithm is
+# a new .cpp in its module (picked up by the glob), its unit tests a *_test.cpp beside it.
+file(GLOB_RECURSE MESO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER MESO_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+file(GLOB_RECURSE MESO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+
+add_library(meso STATIC ${MESO_SOURCES})
+target_include_directories(meso PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(meso SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+target_compile_options(meso PRIVATE ${MESO_WARNINGS})
+target_compile_definitions(meso PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
+target_link_libraries(meso
+  PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
+  PRIVATE OpenImageIO::OpenImageIO assimp::assimp tinyobjloader::tinyobjloader embree
+          PkgConfig::EPOXY PkgConfig::FFTW3F glfw meso_shaders)
+
+if(MESO_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  add_executable(meso_unit_tests ${MESO_TEST_SOURCES})
+  target_compile_options(meso_unit_tests PRIVATE ${MESO_WARNINGS})
+  target_link_libraries(meso_unit_tests PRIVATE meso GTest::gtest_main PkgConfig::EPOXY)
+  include(GoogleTest)
+  gtest_discover_tests(meso_unit_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "MESO_SOURCE_DIR=${PROJECT_SOURCE_DIR};MESO_BINARY_DIR=${PROJECT_BINARY_DIR}")
+endif()

@@ -1,0 +1,42 @@
+// Atomic output: a file is written under a temporary name beside its target and renamed over
+// the target only once it is complete, so a failed or interrupted command never leaves a
+// half-written file, and an existing target stays intact until the new one is whole.
+#pragma once
+
+#include <meso/core/result.h>
+
+#include <filesystem>
+#include <span>
+#include <string>
+
+namespace meso {
+
+class AtomicFile {
+public:
+    // The temporary name keeps the target's extension, so that writers that choose a format
+    // by extension (OpenImageIO) write the right one.
+    explicit AtomicFile(std::filesystem::path target);
+    ~AtomicFile(); // removes the temporary file unless commit() succeeded
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    const std::filesystem::path& temporaryPath() const { return mTemporary; }
+    const std::filesystem::path& target() const { return mTarget; }
+
+    // Renames the temporary file to the target.
+    Status commit();
+
+private:
+    std::filesystem::path mTarget;
+    std::filesystem::path mTemporary;
+    bool mCommitted = false;
+};
+
+// Writes bytes to `target` atomically.
+Status writeFileAtomically(const std::filesystem::path& target, std::span<const char> bytes);
+
+// An output error if any output names the same file as any input (so a command never
+// overwrites one of its own inputs), or if an output's directory does not exist.
+Status checkOutputs(std::span<const std::string> outputs, std::span<const std::string> inputs);
+
+} // namespace meso

@@ -1,0 +1,20 @@
+#include <meso/core/result.h>
+
+namespace meso {
+
+std::string Error::message() const {
+    std::string text = problem;
+    if (!file.empty()) text += " '" + file + "'";
+    if (!place.empty()) text += " (" + place + ")";
+    return text;
+}
+
+Error inputError(std::string file, std::string problem, std::string place) {
+    return Error{std::move(file), std::move(place), std::move(problem), ExitCode::kInput};
+}
+
+Error outputError(std::string file, std::string problem) {
+    return Error{std::move(file), {}, std::move(problem), ExitCode::kOutput};
+}
+
+} // namespace meso

@@ -1,0 +1,50 @@
+// Image files through OpenImageIO: PNG 8/16-bit, TGA, TIFF 8/16/32, OpenEXR half/float, HDR,
+// JPEG in. Pixels arrive as linear float32; colour data (albedo) is read with ColorSpace::kSrgb,
+// which undoes the sRGB curve on the first three channels of integer files. Normal, height and
+// displacement maps are data and are read and written as-is (kLinear).
+#pragma once
+
+#include <meso/core/image.h>
+#include <meso/core/result.h>
+
+#include <map>
+#include <string>
+
+namespace meso {
+
+enum class ColorSpace { kLinear, kSrgb };
+
+// Largest images meso decodes: either side over 32768, or over 4 GiB as float32, is refused.
+inline constexpr int kMaxImageSide = 32768;
+inline constexpr uint64_t kMaxImageBytes = 4ull << 30;
+
+struct ImageFileInfo {
+    std::string format;     // OpenImageIO's format name: "png", "openexr", "tiff", ...
+    int bitsPerChannel = 8; // 8, 16 or 32 (float files report 16 for half, 32 for float)
+    bool isFloat = false;
+    std::string colorSpaceTag;                   // the file's "oiio:ColorSpace" where it states one
+    std::map<std::string, std::string> metadata; // what meso wrote: "meso:*" attributes, unprefixed
+};
+
+struct LoadedImage {
+    Image image;
+    ImageFileInfo info;
+};
+
+Result<LoadedImage> readImage(const std::string& path, ColorSpace space = ColorSpace::kLinear);
+
+struct ImageWriteOptions {
+    int bits = 8; // 8 or 16 (integer formats), 16 (half) or 32 (float)
+    ColorSpace space = ColorSpace::kLinear;
+    std::map<std::string, std::string> metadata; // stored as "meso:<key>" where the format allows
+};
+
+// Writes atomically (temporary file beside the target, then rename). The format follows the
+// extension. Integer formats round to nearest and clamp to [0, 1]; dithering is the caller's
+// business (maps/encoding.h).
+Status writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options);
+
+// True if the extension names a format meso can write.
+bool isWritableImageExtension(const std::string& path);
+
+} // namespace meso

@@ -1,0 +1,55 @@
+// Mesh: meso's indexed triangle mesh. One index buffer addresses every attribute; a vertex is
+// one distinct combination of the file's attribute indices, in order of first use, so the
+// file's triangulation and vertex order are kept.
+//
+// Conventions: right-handed object space in mesh units. UVs have their origin at the image's
+// bottom-left (v up, as OBJ and OpenGL; glTF's v-down UVs are flipped on import and export),
+// so texel (x, y) of an image whose row 0 is the top row has its centre at
+// uv = ((x + 0.5) / W, 1 - (y + 0.5) / H). Tangents are MikkTSpace/glTF style: xyz the tangent,
+// w = ±1 the handedness, bitangent = w · cross(N, T).
+#pragma once
+
+#include <meso/core/result.h>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace meso {
+
+struct Mesh {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;             // empty, or one per vertex
+    std::vector<std::vector<glm::vec2>> uvSets; // each one per vertex
+    std::vector<glm::vec4> tangents;            // empty, or one per vertex
+    std::vector<uint32_t> indices;              // three per triangle, counter-clockwise front
+
+    size_t vertexCount() const { return positions.size(); }
+    size_t triangleCount() const { return indices.size() / 3; }
+    bool hasNormals() const { return !normals.empty(); }
+    bool hasUvs() const { return !uvSets.empty(); }
+    bool hasTangents() const { return !tangents.empty(); }
+
+    // Corner c (0 .. 3·triangles) names vertex indices[c].
+    glm::vec3 cornerPosition(size_t corner) const { return positions[indices[corner]]; }
+};
+
+// Axis-aligned bounds of the positions; min > max for an empty mesh.
+struct Bounds {
+    glm::vec3 min{1e30f};
+    glm::vec3 max{-1e30f};
+    glm::vec3 extent() const { return max - min; }
+};
+Bounds computeBounds(const Mesh& mesh);
+
+// Checks what readers must reject: no triangles, an index count not divisible by 3, indices out
+// of range, attribute arrays of the wrong length, NaN or infinite positions, normals or UVs.
+// `path` names the file in the error.
+Status validateMesh(const Mesh& mesh, const std::string& path);
+
+// Area-weighted vertex normals (for meshes that come without normals).
+std::vector<glm::vec3> computeVertexNormals(const Mesh& mesh);
+
+} // namespace meso

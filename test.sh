@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Runs every test through CTest.
+# Usage: ./test.sh              the suite on build/ (made by ./setup.sh)
+#        ./test.sh --sanitize   the same suite built with AddressSanitizer + UBSan (build-asan/)
+#        extra arguments go to ctest (for example -R Tangent)
+set -euo pipefail
+cd "$(dirname "$0")"
+BUILD=build
+if [[ "${1:-}" == "--sanitize" ]]; then
+  shift
+  BUILD=build-asan
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMESO_SANITIZE=ON -DMESO_BUILD_BENCH=OFF >/dev/null
+  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  export MESO_SANITIZED=1
+fi
+cmake --build "$BUILD" -j "${MESO_JOBS:-$(nproc)}"
+ctest --test-dir "$BUILD" -j "${MESO_JOBS:-$(nproc)}" --output-on-failure --timeout 900 "$@"
