@@ -1,0 +1,161 @@
+#include <meso/tangent/tangent_space.h>
+
+#include <meso/core/check.h>
+#include <meso/core/parallel.h>
+#include <meso/tangent/lecture_tangents.h>
+#include <meso/tangent/mikktspace.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace meso {
+
+const char* toString(TangentMethod method) {
+    return method == TangentMethod::kMikkTSpace ? "mikktspace" : "lecture";
+}
+
+namespace {
+
+template <class Vec>
+size_t firstNonFinite(std::span<const Vec> values) {
+    for (size_t i = 0; i < values.size(); ++i)
+        for (int k = 0; k < Vec::length(); ++k)
+            if (!std::isfinite(values[i][k])) return i;
+    return values.size();
+}
+
+} // namespace
+
+Result<std::vector<glm::vec4>> computeCornerTangents(const TangentMeshView& mesh,
+                                                     TangentMethod method) {
+    MESO_CHECK(mesh.normals.size() == mesh.positions.size(), "one normal per vertex required");
+    MESO_CHECK(mesh.uvs.empty() || mesh.uvs.size() == mesh.positions.size(),
+               "one UV per vertex required");
+    if (mesh.faceSizes.empty()) {
+        MESO_CHECK(mesh.indices.size() % 3 == 0, "index count must be a multiple of 3");
+    } else {
+        size_t sum = 0;
+        for (const uint8_t s : mesh.faceSizes) {
+            MESO_CHECK(s == 3 || s == 4, "faces must have 3 or 4 corners");
+            sum += s;
+        }
+        MESO_CHECK(sum == mesh.indices.size(), "face sizes must sum to the index count");
+    }
+    for (const uint32_t i : mesh.indices)
+        MESO_CHECK(i < mesh.positions.size(), "vertex index out of range");
+
+    if (method == TangentMethod::kMikkTSpace && mesh.uvs.empty())
+        return inputError({}, "mesh has no UVs, which MikkTSpace needs; add UVs or use "
+                              "--method lecture (a fallback frame without UVs)");
+    if (size_t bad = firstNonFinite(mesh.positions); bad < mesh.positions.size())
+        return inputError({}, "NaN or infinite position", "vertex " + std::to_string(bad));
+    if (size_t bad = firstNonFinite(mesh.normals); bad < mesh.normals.size())
+        return inputError({}, "NaN or infinite normal", "vertex " + std::to_string(bad));
+    if (size_t bad = firstNonFinite(mesh.uvs); bad < mesh.uvs.size())
+        return inputError({}, "NaN or infinite UV", "vertex " + std::to_string(bad));
+
+    // Unit normals (MikkTSpace assumes them). Values already of unit length are kept bit for
+    // bit, so corners the input welds stay welded.
+    std::vector<glm::vec3> normals(mesh.normals.begin(), mesh.normals.end());
+    for (size_t v = 0; v < normals.size(); ++v) {
+        const float len2 = glm::dot(normals[v], normals[v]);
+        if (!(len2 > 1e-30f))
+            return inputError({}, "zero-length normal", "vertex " + std::to_string(v));
+        if (std::abs(len2 - 1.0f) > 4e-7f) normals[v] /= std::sqrt(len2);
+    }
+    TangentMeshView view = mesh;
+    view.normals = normals;
+
+    std::vector<glm::vec4> tangents =
+        method == TangentMethod::kMikkTSpace ? mikkTSpaceTangents(view) : lectureTangents(view);
+    // The reference can leave a tangent at zero (∂P/∂s parallel to N in the whole group);
+    // glTF needs a unit tangent, so those corners get the fallback frame and keep their sign.
+    for (size_t i = 0; i < tangents.size(); ++i) {
+        const glm::vec3 t(tangents[i]);
+        if (!(glm::dot(t, t) > 0.0f))
+            tangents[i] =
+                glm::vec4(lectureFallbackTangent(normals[mesh.indices[i]]), tangents[i].w);
+    }
+    return tangents;
+}
+
+Mesh weldTangentCorners(const Mesh& mesh, std::span<const glm::vec4> cornerTangents) {
+    MESO_CHECK(cornerTangents.size() == mesh.indices.size(), "one tangent per corner required");
+    Mesh out;
+    out.uvSets.resize(mesh.uvSets.size());
+    out.indices.resize(mesh.indices.size());
+    std::vector<int32_t> firstOut(mesh.vertexCount(), -1);
+    std::vector<int32_t> nextOut; // per output vertex: the next one made from the same input
+    std::vector<uint32_t> source; // per output vertex: the input vertex
+    for (size_t c = 0; c < mesh.indices.size(); ++c) {
+        const uint32_t v = mesh.indices[c];
+        const glm::vec4& tangent = cornerTangents[c];
+        int32_t o = firstOut[v], last = -1;
+        while (o >= 0 && std::memcmp(&out.tangents[size_t(o)], &tangent, sizeof(glm::vec4)) != 0)
+            last = o, o = nextOut[size_t(o)];
+        if (o < 0) {
+            o = int32_t(out.tangents.size());
+            out.tangents.push_back(tangent);
+            nextOut.push_back(-1);
+            source.push_back(v);
+            if (last >= 0)
+                nextOut[size_t(last)] = o;
+            else
+                firstOut[v] = o;
+        }
+        out.indices[c] = uint32_t(o);
+    }
+    const size_t n = source.size();
+    out.positions.resize(n);
+    if (mesh.hasNormals()) out.normals.resize(n);
+    for (auto& set : out.uvSets) set.resize(n);
+    parallelFor(n, 1 << 14, [&](size_t begin, size_t end) {
+        for (size_t o = begin; o < end; ++o) {
+            const uint32_t v = source[o];
+            out.positions[o] = mesh.positions[v];
+            if (mesh.hasNormals()) out.normals[o] = mesh.normals[v];
+            for (size_t s = 0; s < mesh.uvSets.size(); ++s) out.uvSets[s][o] = mesh.uvSets[s][v];
+        }
+    });
+    return out;
+}
+
+Result<Mesh> withTangents(const Mesh& mesh, TangentMethod method, int uvSet,
+                          const std::string& path) {
+    MESO_TRY(validateMesh(mesh, path));
+    const bool noUvsAtAll = mesh.uvSets.empty();
+    if (uvSet < 0 ||
+        (uvSet >= int(mesh.uvSets.size()) && !(noUvsAtAll && method == TangentMethod::kLecture))) {
+        if (noUvsAtAll && method == TangentMethod::kMikkTSpace)
+            return inputError(path, "mesh has no UVs, which MikkTSpace needs; add UVs or use "
+                                    "--method lecture (a fallback frame without UVs)");
+        return inputError(path, "UV set " + std::to_string(uvSet) +
+                                    " does not exist (the mesh has " +
+                                    std::to_string(mesh.uvSets.size()) + ")");
+    }
+    Mesh base = mesh;
+    // Normals: computed when missing, and zero-length ones replaced by the area-weighted normal.
+    const std::vector<glm::vec3> computed = computeVertexNormals(mesh);
+    if (!base.hasNormals()) {
+        base.normals = computed;
+    } else {
+        for (size_t v = 0; v < base.normals.size(); ++v)
+            if (!(glm::dot(base.normals[v], base.normals[v]) > 1e-30f))
+                base.normals[v] = computed[v];
+    }
+    TangentMeshView view;
+    view.positions = base.positions;
+    view.normals = base.normals;
+    if (!noUvsAtAll) view.uvs = base.uvSets[size_t(uvSet)];
+    view.indices = base.indices;
+    Result<std::vector<glm::vec4>> tangents = computeCornerTangents(view, method);
+    if (!tangents) {
+        Error e = tangents.error();
+        e.file = path;
+        return e;
+    }
+    base.tangents.clear();
+    return weldTangentCorners(base, *tangents);
+}
+
+} // namespace meso
