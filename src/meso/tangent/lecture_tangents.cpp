@@ -4,6 +4,7 @@
 // that share vertices on the mirror line do not cancel each other's tangents.
 #include <meso/tangent/lecture_tangents.h>
 
+#include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 
 #include <cmath>
@@ -32,10 +33,11 @@ struct TriangleFrame {
 
 std::vector<glm::vec4> lectureTangents(const TangentMeshView& mesh) {
     const size_t cornerCount = mesh.indices.size();
-    std::vector<glm::vec4> out(cornerCount);
+    std::vector<glm::vec4> out;
+    assignHugePages(out, cornerCount, glm::vec4(0.0f));
     // Triangles as corner triples: quads fan-split 0-1-2, 0-2-3.
     std::vector<uint32_t> corners;
-    corners.reserve(cornerCount * 3 / 2);
+    reserveHugePages(corners, cornerCount * 3 / 2);
     if (mesh.faceSizes.empty()) {
         corners.resize(cornerCount);
         for (size_t i = 0; i < cornerCount; ++i) corners[i] = uint32_t(i);
@@ -53,7 +55,8 @@ std::vector<glm::vec4> lectureTangents(const TangentMeshView& mesh) {
         return out;
     }
     const size_t triangleCount = corners.size() / 3;
-    std::vector<TriangleFrame> frames(triangleCount);
+    std::vector<TriangleFrame> frames;
+    assignHugePages(frames, triangleCount, TriangleFrame{});
     parallelFor(triangleCount, 1 << 13, [&](size_t begin, size_t end) {
         for (size_t t = begin; t < end; ++t) {
             const uint32_t i0 = mesh.indices[corners[3 * t]], i1 = mesh.indices[corners[3 * t + 1]],
@@ -77,8 +80,9 @@ std::vector<glm::vec4> lectureTangents(const TangentMeshView& mesh) {
     });
     // Sums per (vertex, orientation), scattered in triangle order: deterministic.
     const size_t vertexCount = mesh.positions.size();
-    std::vector<glm::vec3> sumT(2 * vertexCount, glm::vec3(0.0f)),
-        sumB(2 * vertexCount, glm::vec3(0.0f));
+    std::vector<glm::vec3> sumT, sumB;
+    assignHugePages(sumT, 2 * vertexCount, glm::vec3(0.0f));
+    assignHugePages(sumB, 2 * vertexCount, glm::vec3(0.0f));
     for (size_t t = 0; t < triangleCount; ++t) {
         const TriangleFrame& f = frames[t];
         if (!f.valid) continue;
@@ -97,7 +101,8 @@ std::vector<glm::vec4> lectureTangents(const TangentMeshView& mesh) {
     }
     // Which orientation each corner belongs to: its triangle's (a quad's corners take the
     // first triangle that holds them).
-    std::vector<int8_t> cornerMirrored(cornerCount, -1);
+    std::vector<int8_t> cornerMirrored;
+    assignHugePages(cornerMirrored, cornerCount, int8_t(-1));
     for (size_t t = 0; t < triangleCount; ++t)
         for (int k = 0; k < 3; ++k) {
             int8_t& m = cornerMirrored[corners[3 * t + k]];

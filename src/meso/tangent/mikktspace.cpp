@@ -21,6 +21,7 @@
 #include <meso/tangent/mikktspace.h>
 
 #include <meso/core/check.h>
+#include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 
 #include <algorithm>
@@ -52,61 +53,44 @@ inline glm::vec3 normalize3(const glm::vec3& v) { return (1.0f / length3(v)) * v
 inline glm::vec3 normalizeIfNotZero(const glm::vec3& v) { return notZero(v) ? normalize3(v) : v; }
 inline glm::vec3 projectOut(const glm::vec3& v, const glm::vec3& n) { return v - dot3(n, v) * n; }
 
-// A frame as the reference keeps it per corner before output.
-struct CornerSpace {
-    glm::vec3 s{1.0f, 0.0f, 0.0f};
-    float magS = 1.0f;
-    glm::vec3 t{0.0f, 1.0f, 0.0f};
-    float magT = 1.0f;
-    int counter = 0;
-    bool orientPreserving = false;
-};
-
-CornerSpace averageSpaces(const CornerSpace& a, const CornerSpace& b) {
-    CornerSpace r;
-    // Averaging a space with itself must give it back bit for bit (the reference's rule).
-    if (a.magS == b.magS && a.magT == b.magT && a.s == b.s && a.t == b.t) {
-        r.magS = a.magS, r.magT = a.magT, r.s = a.s, r.t = a.t;
-    } else {
-        r.magS = 0.5f * (a.magS + b.magS);
-        r.magT = 0.5f * (a.magT + b.magT);
-        r.s = normalizeIfNotZero(a.s + b.s);
-        r.t = normalizeIfNotZero(a.t + b.t);
-    }
-    return r;
-}
-
+// A triangle of a quad: which of the face's corners it uses (triangle faces need none of this:
+// their corners are 3t, 3t + 1, 3t + 2).
 struct Triangle {
     uint32_t slot[3]; // output corner (index into mesh.indices) of each corner
     uint32_t face;
 };
 
+// The reference's default for corners no group reaches: T = +X, not orientation preserving.
+const glm::vec4 kDefaultTangent(1.0f, 0.0f, 0.0f, -1.0f);
+
 // All per-run state: arrays indexed by triangle (t), triangle corner (3t + k), welded id (w).
 struct Context {
     const TangentMeshView& mesh;
-    std::vector<Triangle> triangles;
+    bool quads = false;
+    size_t triangleCount = 0;
+    std::vector<Triangle> triangles; // only when the view has quads
     std::vector<uint8_t> flags;      // per triangle
     std::vector<int32_t> ids;        // per triangle corner: welded vertex id
     std::vector<glm::vec3> os, ot;   // per triangle: normalized ∂P/∂s, ∂P/∂t (or 0)
-    std::vector<float> magS, magT;   // per triangle
+    std::vector<float> angles;       // per triangle corner: angle in the vertex's tangent plane
     std::vector<int32_t> neighbours; // per triangle edge k (corner k to k+1)
     std::vector<int32_t> assigned;   // per triangle corner: group id (3t + k of its start)
     std::vector<uint32_t> starBegin; // per welded id, into star
     std::vector<uint32_t> star;      // healthy triangle corners 3t + k, grouped by id, t up
-    std::vector<CornerSpace> spaces; // per output corner
+    std::vector<glm::vec4> out;      // per output corner: the result
+    std::vector<uint8_t> writes;     // per output corner, quads only: frames written so far
     int32_t weldedCount = 0;
 
     explicit Context(const TangentMeshView& m) : mesh(m) {}
 
-    glm::vec3 position(size_t corner) const {
-        return mesh.positions[mesh.indices[triangles[corner / 3].slot[corner % 3]]];
+    // Output corner (index into mesh.indices) of triangle corner 3t + k.
+    uint32_t slot(size_t corner) const {
+        return quads ? triangles[corner / 3].slot[corner % 3] : uint32_t(corner);
     }
-    glm::vec2 uv(size_t corner) const {
-        return mesh.uvs[mesh.indices[triangles[corner / 3].slot[corner % 3]]];
-    }
-    glm::vec3 normal(size_t corner) const {
-        return mesh.normals[mesh.indices[triangles[corner / 3].slot[corner % 3]]];
-    }
+    uint32_t face(size_t t) const { return quads ? triangles[t].face : uint32_t(t); }
+    glm::vec3 position(size_t corner) const { return mesh.positions[mesh.indices[slot(corner)]]; }
+    glm::vec2 uv(size_t corner) const { return mesh.uvs[mesh.indices[slot(corner)]]; }
+    glm::vec3 normal(size_t corner) const { return mesh.normals[mesh.indices[slot(corner)]]; }
     bool healthy(size_t t) const { return (flags[t] & kDegenerate) == 0; }
 };
 
@@ -125,7 +109,8 @@ inline uint64_t mix(uint64_t h, uint32_t v) {
 // are numbered in order of first vertex.
 std::vector<int32_t> weldVertices(const TangentMeshView& mesh, int32_t& count) {
     const size_t n = mesh.positions.size();
-    std::vector<uint64_t> hashes(n);
+    std::vector<uint64_t> hashes;
+    assignHugePages(hashes, n, uint64_t(0));
     parallelFor(n, 1 << 14, [&](size_t begin, size_t end) {
         for (size_t v = begin; v < end; ++v) {
             const glm::vec3 p = mesh.positions[v], q = mesh.normals[v];
@@ -138,8 +123,9 @@ std::vector<int32_t> weldVertices(const TangentMeshView& mesh, int32_t& count) {
     size_t capacity = 16;
     while (capacity < 2 * n) capacity *= 2;
     const size_t mask = capacity - 1;
-    std::vector<int32_t> table(capacity, kNone);
-    std::vector<int32_t> ids(n);
+    std::vector<int32_t> table, ids;
+    assignHugePages(table, capacity, kNone);
+    assignHugePages(ids, n, 0);
     count = 0;
     auto same = [&](size_t a, size_t b) {
         return mesh.positions[a] == mesh.positions[b] && mesh.normals[a] == mesh.normals[b] &&
@@ -171,14 +157,10 @@ void buildTriangles(Context& c) {
     const size_t faceCount =
         mesh.faceSizes.empty() ? mesh.indices.size() / 3 : mesh.faceSizes.size();
     if (mesh.faceSizes.empty()) {
-        c.triangles.resize(faceCount);
-        parallelFor(faceCount, 1 << 14, [&](size_t begin, size_t end) {
-            for (size_t f = begin; f < end; ++f)
-                c.triangles[f] = {{uint32_t(3 * f), uint32_t(3 * f + 1), uint32_t(3 * f + 2)},
-                                  uint32_t(f)};
-        });
+        c.triangleCount = faceCount;
         return;
     }
+    c.quads = true;
     c.triangles.reserve(faceCount * 2);
     uint32_t offset = 0;
     for (size_t f = 0; f < faceCount; ++f) {
@@ -213,16 +195,17 @@ void buildTriangles(Context& c) {
         }
         offset += size;
     }
+    c.triangleCount = c.triangles.size();
 }
 
 void markDegenerate(Context& c, const std::vector<int32_t>& weldedIds) {
-    const size_t n = c.triangles.size();
-    c.flags.assign(n, 0);
-    c.ids.resize(3 * n);
+    const size_t n = c.triangleCount;
+    assignHugePages(c.flags, n, uint8_t(0));
+    assignHugePages(c.ids, 3 * n, 0);
     parallelFor(n, 1 << 14, [&](size_t begin, size_t end) {
         for (size_t t = begin; t < end; ++t) {
             for (int k = 0; k < 3; ++k)
-                c.ids[3 * t + k] = weldedIds[c.mesh.indices[c.triangles[t].slot[k]]];
+                c.ids[3 * t + k] = weldedIds[c.mesh.indices[c.slot(3 * t + k)]];
             const glm::vec3 p0 = c.position(3 * t), p1 = c.position(3 * t + 1),
                             p2 = c.position(3 * t + 2);
             if (p0 == p1 || p0 == p2 || p1 == p2) c.flags[t] |= kDegenerate;
@@ -230,7 +213,7 @@ void markDegenerate(Context& c, const std::vector<int32_t>& weldedIds) {
     });
     // Quads with exactly one degenerate triangle are repaired inside the quad (stage 7).
     for (size_t t = 0; t + 1 < n;) {
-        if (c.triangles[t].face == c.triangles[t + 1].face) {
+        if (c.face(t) == c.face(t + 1)) {
             if (c.healthy(t) != c.healthy(t + 1)) {
                 c.flags[t] |= kQuadOneDegenerate;
                 c.flags[t + 1] |= kQuadOneDegenerate;
@@ -251,11 +234,10 @@ float uvAreaTimesTwo(const Context& c, size_t t) {
 }
 
 void computeDerivatives(Context& c) {
-    const size_t n = c.triangles.size();
-    c.os.assign(n, glm::vec3(0.0f));
-    c.ot.assign(n, glm::vec3(0.0f));
-    c.magS.assign(n, 0.0f);
-    c.magT.assign(n, 0.0f);
+    const size_t n = c.triangleCount;
+    assignHugePages(c.os, n, glm::vec3(0.0f));
+    assignHugePages(c.ot, n, glm::vec3(0.0f));
+    assignHugePages(c.angles, 3 * n, 0.0f);
     parallelFor(n, 1 << 13, [&](size_t begin, size_t end) {
         for (size_t t = begin; t < end; ++t) {
             if (!c.healthy(t)) continue;
@@ -277,16 +259,25 @@ void computeDerivatives(Context& c) {
                 const float sign = signedArea > 0 ? 1.0f : -1.0f;
                 if (notZero(lenS)) c.os[t] = (sign / lenS) * vs;
                 if (notZero(lenT)) c.ot[t] = (sign / lenT) * vt;
-                c.magS[t] = lenS / absArea;
-                c.magT[t] = lenT / absArea;
-                if (notZero(c.magS[t]) && notZero(c.magT[t])) c.flags[t] &= ~kGroupWithAny;
+                if (notZero(lenS / absArea) && notZero(lenT / absArea))
+                    c.flags[t] &= ~kGroupWithAny;
+            }
+            // The corner angles that weight the vertex averages, measured in each corner's
+            // tangent plane (the welded vertex's normal is the corner's own).
+            const glm::vec3 p[3] = {v1, v2, v3};
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec3 nk = c.normal(3 * t + k);
+                const glm::vec3 e1 = normalizeIfNotZero(projectOut(p[(k + 2) % 3] - p[k], nk));
+                const glm::vec3 e2 = normalizeIfNotZero(projectOut(p[(k + 1) % 3] - p[k], nk));
+                const float cosine = std::clamp(dot3(e1, e2), -1.0f, 1.0f);
+                c.angles[3 * t + k] = float(std::acos(double(cosine)));
             }
         }
     });
     // A healthy quad whose two triangles disagree on UV orientation takes one orientation: the
     // first triangle's if the second has no usable UVs or the first has at least its UV area.
     for (size_t t = 0; t + 1 < n;) {
-        if (!c.healthy(t) || !c.healthy(t + 1) || c.triangles[t].face != c.triangles[t + 1].face) {
+        if (!c.healthy(t) || !c.healthy(t + 1) || c.face(t) != c.face(t + 1)) {
             ++t;
             continue;
         }
@@ -307,14 +298,16 @@ void computeDerivatives(Context& c) {
 
 // star: for every welded id, the healthy triangle corners at it, in triangle order.
 void buildStars(Context& c) {
-    const size_t n = c.triangles.size();
-    c.starBegin.assign(size_t(c.weldedCount) + 1, 0);
+    const size_t n = c.triangleCount;
+    assignHugePages(c.starBegin, size_t(c.weldedCount) + 1, 0u);
     for (size_t t = 0; t < n; ++t)
         if (c.healthy(t))
             for (int k = 0; k < 3; ++k) ++c.starBegin[size_t(c.ids[3 * t + k]) + 1];
     for (size_t w = 0; w < size_t(c.weldedCount); ++w) c.starBegin[w + 1] += c.starBegin[w];
-    c.star.resize(c.starBegin.back());
-    std::vector<uint32_t> fill(c.starBegin.begin(), c.starBegin.end() - 1);
+    assignHugePages(c.star, c.starBegin.back(), 0u);
+    std::vector<uint32_t> fill;
+    reserveHugePages(fill, c.starBegin.size());
+    fill.assign(c.starBegin.begin(), c.starBegin.end() - 1);
     for (size_t t = 0; t < n; ++t)
         if (c.healthy(t))
             for (int k = 0; k < 3; ++k)
@@ -331,7 +324,7 @@ struct EdgeEntry {
 // has no neighbour yet with the first later edge of the same pair that runs the other way and
 // has none either. Each undirected edge is found here from its smaller id's star.
 void buildNeighbours(Context& c) {
-    c.neighbours.assign(3 * c.triangles.size(), kNone);
+    assignHugePages(c.neighbours, 3 * c.triangleCount, kNone);
     parallelFor(size_t(c.weldedCount), 1 << 12, [&](size_t begin, size_t end) {
         std::vector<EdgeEntry> edges;
         for (size_t w = begin; w < end; ++w) {
@@ -408,8 +401,8 @@ void growGroup(Context& c, uint32_t start, std::vector<uint32_t>& stack) {
 }
 
 void buildGroups(Context& c) {
-    const size_t n = c.triangles.size();
-    c.assigned.assign(3 * n, kNone);
+    const size_t n = c.triangleCount;
+    assignHugePages(c.assigned, 3 * n, kNone);
     // Welded ids whose fan holds a triangle without usable UVs run in the reference's order.
     std::vector<uint8_t> ordered(size_t(c.weldedCount), 0);
     bool anyOrdered = false;
@@ -445,44 +438,30 @@ struct Member {
 
 // The angle-weighted average over `members` (ascending triangle order) of the projected
 // derivatives of the triangles with usable UVs.
-CornerSpace evaluateSpace(const Context& c, const Member* const* members, size_t count) {
-    CornerSpace r;
-    r.s = r.t = glm::vec3(0.0f);
-    r.magS = r.magT = 0.0f;
-    float angleSum = 0.0f;
+// Only the tangent direction is kept: the reference's magnitudes and bitangent average do not
+// reach its per-corner output (tangent xyz and sign).
+glm::vec3 evaluateSpace(const Context& c, const Member* const* members, size_t count) {
+    glm::vec3 sum(0.0f);
     for (size_t i = 0; i < count; ++i) {
         const Member& m = *members[i];
-        const uint32_t t = m.corner / 3, k = m.corner % 3;
-        if ((c.flags[t] & kGroupWithAny) != 0) continue;
-        const glm::vec3 n = c.normal(m.corner);
-        const glm::vec3 p0 = c.position(3 * t + (k + 2) % 3), p1 = c.position(m.corner),
-                        p2 = c.position(3 * t + (k + 1) % 3);
-        const glm::vec3 v1 = normalizeIfNotZero(projectOut(p0 - p1, n));
-        const glm::vec3 v2 = normalizeIfNotZero(projectOut(p2 - p1, n));
-        const float cosine = std::clamp(dot3(v1, v2), -1.0f, 1.0f);
-        const float angle = float(std::acos(double(cosine)));
-        r.s = r.s + angle * m.s;
-        r.t = r.t + angle * m.t;
-        r.magS += angle * c.magS[t];
-        r.magT += angle * c.magT[t];
-        angleSum += angle;
+        if ((c.flags[m.corner / 3] & kGroupWithAny) != 0) continue;
+        sum = sum + c.angles[m.corner] * m.s;
     }
-    r.s = normalizeIfNotZero(r.s);
-    r.t = normalizeIfNotZero(r.t);
-    if (angleSum > 0) {
-        r.magS /= angleSum;
-        r.magT /= angleSum;
-    }
-    return r;
+    return normalizeIfNotZero(sum);
 }
 
-void writeSpace(Context& c, uint32_t corner, const CornerSpace& space, bool orient) {
-    CornerSpace& out = c.spaces[c.triangles[corner / 3].slot[corner % 3]];
-    // A quad's diagonal corner is written by both its triangles: the two frames are averaged.
-    const int counter = out.counter;
-    out = counter == 1 ? averageSpaces(out, space) : space;
-    out.counter = counter + 1;
-    out.orientPreserving = orient;
+void writeSpace(Context& c, uint32_t corner, const glm::vec3& tangent, bool orient) {
+    const uint32_t slot = c.slot(corner);
+    glm::vec4& out = c.out[slot];
+    // A quad's diagonal corner is written by both its triangles: the two frames are averaged
+    // (and a frame averaged with itself stays bit for bit the same, as in the reference).
+    if (c.quads && c.writes[slot]++ == 1) {
+        const glm::vec3 previous(out);
+        out = glm::vec4(previous == tangent ? tangent : normalizeIfNotZero(previous + tangent),
+                        orient ? 1.0f : -1.0f);
+        return;
+    }
+    out = glm::vec4(tangent, orient ? 1.0f : -1.0f);
 }
 
 // The reference splits a group into subgroups of triangles whose projected derivatives lie
@@ -491,14 +470,14 @@ void writeSpace(Context& c, uint32_t corner, const CornerSpace& space, bool orie
 // join.
 void evaluateGroup(Context& c, std::vector<Member>& members, std::vector<const Member*>& list,
                    std::vector<std::vector<const Member*>>& subgroups,
-                   std::vector<CornerSpace>& subgroupSpaces) {
+                   std::vector<glm::vec3>& subgroupSpaces) {
     const float thresholdCos = float(std::cos(double(180.0f * float(M_PI) / 180.0f)));
     const uint32_t t0 = members[0].corner / 3;
     const bool orient = (c.flags[t0] & kOrientPreserving) != 0;
     auto joins = [&](const Member& a, const Member& b) {
         const uint32_t ta = a.corner / 3, tb = b.corner / 3;
         if (((c.flags[ta] | c.flags[tb]) & kGroupWithAny) != 0) return true;
-        if (c.triangles[ta].face == c.triangles[tb].face) return true;
+        if (c.face(ta) == c.face(tb)) return true;
         return dot3(a.s, b.s) > thresholdCos && dot3(a.t, b.t) > thresholdCos;
     };
     // Fast exact test that every pair joins: all directions within ~89.4° of the first
@@ -512,7 +491,7 @@ void evaluateGroup(Context& c, std::vector<Member>& members, std::vector<const M
     if (allJoin) {
         list.clear();
         for (const Member& m : members) list.push_back(&m);
-        const CornerSpace space = evaluateSpace(c, list.data(), list.size());
+        const glm::vec3 space = evaluateSpace(c, list.data(), list.size());
         for (const Member& m : members) writeSpace(c, m.corner, space, orient);
         return;
     }
@@ -538,7 +517,7 @@ void evaluateFrames(Context& c) {
         std::vector<Member> members;
         std::vector<const Member*> list;
         std::vector<std::vector<const Member*>> subgroups;
-        std::vector<CornerSpace> subgroupSpaces;
+        std::vector<glm::vec3> subgroupSpaces;
         for (size_t w = begin; w < end; ++w) {
             const uint32_t first = c.starBegin[w], last = c.starBegin[w + 1];
             if (first == last) continue;
@@ -567,28 +546,28 @@ void evaluateFrames(Context& c) {
 // ---- 7. degenerate triangles --------------------------------------------------------------------
 
 void repairDegenerate(Context& c) {
-    const size_t n = c.triangles.size();
+    const size_t n = c.triangleCount;
     for (size_t t = 0; t < n; ++t) {
         if (c.healthy(t) || (c.flags[t] & kQuadOneDegenerate) != 0) continue;
         for (int k = 0; k < 3; ++k) {
             const size_t w = size_t(c.ids[3 * t + k]);
             if (c.starBegin[w] == c.starBegin[w + 1]) continue; // no healthy corner: default
             const uint32_t source = c.star[c.starBegin[w]];
-            c.spaces[c.triangles[t].slot[k]] = c.spaces[c.triangles[source / 3].slot[source % 3]];
+            c.out[c.slot(3 * t + k)] = c.out[c.slot(source)];
         }
     }
     // A quad with one degenerate triangle: its fourth corner copies the healthy triangle's
     // corner at the same position.
-    uint32_t faceStart = 0, lastFace = 0;
+    if (!c.quads) return;
+    uint32_t faceStart = 0;
     std::vector<uint32_t> starts;
-    if (!c.mesh.faceSizes.empty()) {
+    {
         starts.resize(c.mesh.faceSizes.size());
         for (size_t f = 0; f < starts.size(); ++f) {
             starts[f] = faceStart;
             faceStart += c.mesh.faceSizes[f];
         }
     }
-    (void)lastFace;
     for (size_t t = 0; t < n; ++t) {
         if (!c.healthy(t) || (c.flags[t] & kQuadOneDegenerate) == 0) continue;
         const uint32_t base = starts[c.triangles[t].face];
@@ -602,7 +581,7 @@ void repairDegenerate(Context& c) {
         for (int k = 0; k < 3; ++k) {
             const uint32_t slot = c.triangles[t].slot[k];
             if (c.mesh.positions[c.mesh.indices[slot]] == target) {
-                c.spaces[base + missing] = c.spaces[slot];
+                c.out[base + missing] = c.out[slot];
                 break;
             }
         }
@@ -623,15 +602,11 @@ std::vector<glm::vec4> mikkTSpaceTangents(const TangentMeshView& mesh) {
     buildStars(c);
     buildNeighbours(c);
     buildGroups(c);
-    c.spaces.assign(mesh.indices.size(), CornerSpace{});
+    assignHugePages(c.out, mesh.indices.size(), kDefaultTangent);
+    if (c.quads) assignHugePages(c.writes, mesh.indices.size(), uint8_t(0));
     evaluateFrames(c);
     repairDegenerate(c);
-    std::vector<glm::vec4> tangents(mesh.indices.size());
-    parallelFor(tangents.size(), 1 << 14, [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i)
-            tangents[i] = glm::vec4(c.spaces[i].s, c.spaces[i].orientPreserving ? 1.0f : -1.0f);
-    });
-    return tangents;
+    return std::move(c.out);
 }
 
 } // namespace meso

@@ -1,6 +1,7 @@
 #include <meso/tangent/tangent_space.h>
 
 #include <meso/core/check.h>
+#include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 #include <meso/tangent/lecture_tangents.h>
 #include <meso/tangent/mikktspace.h>
@@ -56,15 +57,24 @@ Result<std::vector<glm::vec4>> computeCornerTangents(const TangentMeshView& mesh
 
     // Unit normals (MikkTSpace assumes them). Values already of unit length are kept bit for
     // bit, so corners the input welds stay welded.
-    std::vector<glm::vec3> normals(mesh.normals.begin(), mesh.normals.end());
-    for (size_t v = 0; v < normals.size(); ++v) {
-        const float len2 = glm::dot(normals[v], normals[v]);
+    bool allUnit = true;
+    for (size_t v = 0; v < mesh.normals.size(); ++v) {
+        const float len2 = glm::dot(mesh.normals[v], mesh.normals[v]);
         if (!(len2 > 1e-30f))
             return inputError({}, "zero-length normal", "vertex " + std::to_string(v));
-        if (std::abs(len2 - 1.0f) > 4e-7f) normals[v] /= std::sqrt(len2);
+        if (std::abs(len2 - 1.0f) > 4e-7f) allUnit = false;
     }
+    std::vector<glm::vec3> normals;
     TangentMeshView view = mesh;
-    view.normals = normals;
+    if (!allUnit) {
+        reserveHugePages(normals, mesh.normals.size());
+        normals.assign(mesh.normals.begin(), mesh.normals.end());
+        for (glm::vec3& n : normals) {
+            const float len2 = glm::dot(n, n);
+            if (std::abs(len2 - 1.0f) > 4e-7f) n /= std::sqrt(len2);
+        }
+        view.normals = normals;
+    }
 
     std::vector<glm::vec4> tangents =
         method == TangentMethod::kMikkTSpace ? mikkTSpaceTangents(view) : lectureTangents(view);
@@ -74,7 +84,7 @@ Result<std::vector<glm::vec4>> computeCornerTangents(const TangentMeshView& mesh
         const glm::vec3 t(tangents[i]);
         if (!(glm::dot(t, t) > 0.0f))
             tangents[i] =
-                glm::vec4(lectureFallbackTangent(normals[mesh.indices[i]]), tangents[i].w);
+                glm::vec4(lectureFallbackTangent(view.normals[mesh.indices[i]]), tangents[i].w);
     }
     return tangents;
 }
@@ -83,8 +93,10 @@ Mesh weldTangentCorners(const Mesh& mesh, std::span<const glm::vec4> cornerTange
     MESO_CHECK(cornerTangents.size() == mesh.indices.size(), "one tangent per corner required");
     Mesh out;
     out.uvSets.resize(mesh.uvSets.size());
-    out.indices.resize(mesh.indices.size());
-    std::vector<int32_t> firstOut(mesh.vertexCount(), -1);
+    assignHugePages(out.indices, mesh.indices.size(), 0u);
+    reserveHugePages(out.tangents, mesh.vertexCount() + mesh.vertexCount() / 4);
+    std::vector<int32_t> firstOut;
+    assignHugePages(firstOut, mesh.vertexCount(), -1);
     std::vector<int32_t> nextOut; // per output vertex: the next one made from the same input
     std::vector<uint32_t> source; // per output vertex: the input vertex
     for (size_t c = 0; c < mesh.indices.size(); ++c) {
@@ -106,9 +118,9 @@ Mesh weldTangentCorners(const Mesh& mesh, std::span<const glm::vec4> cornerTange
         out.indices[c] = uint32_t(o);
     }
     const size_t n = source.size();
-    out.positions.resize(n);
-    if (mesh.hasNormals()) out.normals.resize(n);
-    for (auto& set : out.uvSets) set.resize(n);
+    assignHugePages(out.positions, n, glm::vec3(0.0f));
+    if (mesh.hasNormals()) assignHugePages(out.normals, n, glm::vec3(0.0f));
+    for (auto& set : out.uvSets) assignHugePages(set, n, glm::vec2(0.0f));
     parallelFor(n, 1 << 14, [&](size_t begin, size_t end) {
         for (size_t o = begin; o < end; ++o) {
             const uint32_t v = source[o];
