@@ -134,7 +134,7 @@ Mesh makeNoisyIslandMesh(size_t triangleCount, int islands, uint32_t seed) {
                 const glm::vec3 n = glm::cross(point(a + h, b) - point(a - h, b),
                                                point(a, b + h) - point(a, b - h));
                 mesh.positions.push_back(p);
-                mesh.normals.push_back(glm::normalize(-n));
+                mesh.normals.push_back(glm::normalize(n)); // outward, as the winding
                 float s = float(i) / float(columnsPerIsland);
                 if (island % 2 == 1) s = 1.0f - s;
                 mesh.uvSets[0].emplace_back((float(island) + 0.05f + 0.9f * s) * islandWidth,
