@@ -5,6 +5,7 @@
 #include <meso/io/mesh_io.h>
 #include <meso/maps/normal_map_detect.h>
 #include <meso/mesh/uv_stats.h>
+#include <meso/tangent/tangent_agreement.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -41,6 +42,22 @@ nlohmann::json describeMesh(const Mesh& mesh) {
                         {"zero_uv_area_triangles", stats.zeroUvAreaTriangles}});
     }
     j["uv"] = sets;
+    if (mesh.hasTangents() && mesh.hasNormals() && mesh.hasUvs()) {
+        // Whether the file's tangents are MikkTSpace's for its own normals and first UV set.
+        const Result<TangentAgreement> a = agreementWithMikkTSpace(mesh, 0);
+        if (a) {
+            constexpr double kAgreeRadians = 1e-4;
+            j["tangent_agreement"] = {
+                {"method", "mikktspace"},
+                {"corners", a->compared + a->zeroLength},
+                {"max_angle_rad", a->maxAngleRadians},
+                {"max_angle_deg", a->maxAngleRadians * 180.0 / 3.14159265358979323846},
+                {"sign_mismatches", a->signMismatches},
+                {"zero_length", a->zeroLength},
+                {"agrees", a->maxAngleRadians <= kAgreeRadians && a->signMismatches == 0 &&
+                               a->zeroLength == 0}};
+        }
+    }
     return j;
 }
 
@@ -56,6 +73,14 @@ void printMesh(const std::string& path, const nlohmann::json& j) {
                 mx[2].get<double>());
     std::printf("  normals    %s\n", j["normals"].get<bool>() ? "yes" : "no (will be computed)");
     std::printf("  tangents   %s\n", j["tangents"].get<bool>() ? "yes" : "no");
+    if (j.contains("tangent_agreement")) {
+        const auto& a = j["tangent_agreement"];
+        std::printf("    vs MikkTSpace (UV set 0): %s, max angle %.3g rad (%.3g deg), %zu of %zu "
+                    "corners with the other sign\n",
+                    a["agrees"].get<bool>() ? "agrees" : "differs",
+                    a["max_angle_rad"].get<double>(), a["max_angle_deg"].get<double>(),
+                    a["sign_mismatches"].get<size_t>(), a["corners"].get<size_t>());
+    }
     std::printf("  UV sets    %zu\n", j["uv_sets"].get<size_t>());
     for (size_t s = 0; s < j["uv"].size(); ++s) {
         const auto& u = j["uv"][s];
