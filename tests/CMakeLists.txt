@@ -1,6 +1,8 @@
 # End-to-end tests: C++ tests of the `meso` command and of rendering on EGL (tests/*_test.cpp,
 # one binary), and shell tests of the CLI (tests/cli/*.sh, one CTest each). Each is found by
 # glob, so a new test is a new file.
+find_package(GTest REQUIRED) # imported targets are per directory: src/meso's is not seen here
+include(GoogleTest)
 file(GLOB MESO_E2E_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(MESO_E2E_SOURCES)
   add_executable(meso_e2e_tests ${MESO_E2E_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)

@@ -33,8 +33,11 @@ CommandResult runMeso(const std::string& arguments) {
         std::filesystem::temp_directory_path() /
         ("meso-cmd-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
     const std::string outPath = base.string() + ".out", errPath = base.string() + ".err";
-    const std::string command = "'" + env("MESO_EXE", "meso") + "' " + arguments + " >'" + outPath +
-                                "' 2>'" + errPath + "' </dev/null";
+    // Built with append rather than a chain of operator+: GCC 12 misreports the chain as
+    // -Wrestrict at -O3.
+    std::string command = "'";
+    command.append(env("MESO_EXE", "meso")).append("' ").append(arguments);
+    command.append(" >'").append(outPath).append("' 2>'").append(errPath).append("' </dev/null");
     const int status = std::system(command.c_str());
     CommandResult result;
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -67,7 +70,11 @@ std::string listFiles(const std::filesystem::path& dir) {
         names.push_back(entry.path().filename().string());
     std::sort(names.begin(), names.end());
     std::string joined;
-    for (const std::string& n : names) joined += (joined.empty() ? "" : " ") + n;
+    for (const std::string& n : names) {
+        // (Not `(empty ? "" : " ") + n`: GCC 12 misreports that as -Wrestrict at -O3.)
+        if (!joined.empty()) joined += ' ';
+        joined += n;
+    }
     return joined;
 }
 
