@@ -1,8 +1,9 @@
 // Tangent frames on a generated one-million-triangle mesh with 8 UV islands (half of them
 // mirrored): meso's MikkTSpace and lecture methods at 1 and 2 threads, and the MikkTSpace
 // reference (npm `mikktspace`, WebAssembly, run by node on the same corners) as the baseline,
-// all in one run. Prints one line per case: the fastest of the runs, and the ratio to the baseline.
-// Also checks that the MikkTSpace output is bit-identical at 1 and 2 threads.
+// all in one run. Prints one line per case: wall and CPU time of the fastest run, each with its
+// ratio to the reference's (CPU time is the steadier figure on a shared machine). Also checks that
+// the MikkTSpace output is bit-identical at 1 and 2 threads.
 //
 // Usage: bench_tangents [--triangles N] [--runs R] [--no-reference]
 #include <meso/core/parallel.h>
@@ -12,6 +13,7 @@
 #include <meso/tangent/tangent_space.h>
 
 #include <algorithm>
+#include <sys/resource.h>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -24,21 +26,35 @@ using namespace meso;
 
 namespace {
 
-double medianSeconds(int runs, const std::function<void()>& work) {
-    std::vector<double> times;
-    for (int r = 0; r < runs; ++r) {
-        const auto start = std::chrono::steady_clock::now();
-        work();
-        times.push_back(
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-    std::sort(times.begin(), times.end());
-    return times.front(); // the fastest run: the least disturbed by other work on the machine
+struct Timing {
+    double wall = 0; // seconds, the fastest run: the least disturbed by other work
+    double cpu = 0;  // the process's CPU seconds (user + system, all threads) in that run
+};
+
+double cpuSeconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-void printLine(const char* name, size_t triangles, int threads, double seconds, double baseline) {
-    std::printf("%-34s %9zu tris  %d thr  %9.3f s  %7.2fx of reference time (%.1fx faster)\n", name,
-                triangles, threads, seconds, seconds / baseline, baseline / seconds);
+Timing fastest(int runs, const std::function<void()>& work) {
+    Timing best{1e30, 0};
+    for (int r = 0; r < runs; ++r) {
+        const double cpu0 = cpuSeconds();
+        const auto start = std::chrono::steady_clock::now();
+        work();
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (wall < best.wall) best = {wall, cpuSeconds() - cpu0};
+    }
+    return best;
+}
+
+void printLine(const char* name, size_t triangles, int threads, const Timing& t,
+               const Timing& base) {
+    std::printf("%-34s %8zu tris %d thr  wall %7.3f s (%6.3fx ref)  cpu %7.3f s (%6.3fx ref)\n",
+                name, triangles, threads, t.wall, t.wall / base.wall, t.cpu, t.cpu / base.cpu);
 }
 
 } // namespace
@@ -65,7 +81,7 @@ int main(int argc, char** argv) {
     std::printf("mesh: %zu triangles, %zu vertices, 8 UV islands (4 mirrored)\n", n,
                 mesh.vertexCount());
 
-    double baseline = 0;
+    Timing baseline{0, 0};
     std::vector<glm::vec4> referenceTangents;
     if (reference) {
         const std::string dir = std::string(MESO_SOURCE_DIR) + "/tests/reference";
@@ -81,29 +97,36 @@ int main(int argc, char** argv) {
                 std::printf("reference failed: %s\n",
                             run ? "no timings" : run.error().message().c_str());
             } else {
-                std::vector<double> s = run->seconds;
-                std::sort(s.begin(), s.end());
-                baseline = s.front();
+                baseline.wall = 1e30;
+                for (size_t i = 0; i < run->seconds.size(); ++i)
+                    if (run->seconds[i] < baseline.wall)
+                        baseline = {run->seconds[i],
+                                    i < run->cpuSeconds.size() ? run->cpuSeconds[i] : 0.0};
                 referenceTangents = run->tangents[0];
             }
         }
     }
-    if (baseline > 0) printLine("mikktspace reference (npm, wasm)", n, 1, baseline, baseline);
-    const double shown = baseline > 0 ? baseline : 1.0;
+    const Timing shown = baseline.wall > 0 ? baseline : Timing{1.0, 1.0};
+    if (baseline.wall > 0) printLine("mikktspace reference (npm, wasm)", n, 1, baseline, shown);
 
     std::vector<glm::vec4> single, dual;
     for (const int threads : {1, 2}) {
         ThreadLimit limit(threads);
         std::vector<glm::vec4>& out = threads == 1 ? single : dual;
-        const double mikk = medianSeconds(
-            runs, [&] { out = computeCornerTangents(view, TangentMethod::kMikkTSpace).value(); });
-        printLine("meso mikktspace", n, threads, mikk, shown);
-        const double lecture = medianSeconds(
-            runs, [&] { (void)computeCornerTangents(view, TangentMethod::kLecture).value(); });
-        printLine("meso lecture", n, threads, lecture, shown);
-        const double full = medianSeconds(
-            runs, [&] { (void)withTangents(mesh, TangentMethod::kMikkTSpace).value(); });
-        printLine("meso withTangents (mikk + weld)", n, threads, full, shown);
+        printLine(
+            "meso mikktspace", n, threads,
+            fastest(runs,
+                    [&] { out = computeCornerTangents(view, TangentMethod::kMikkTSpace).value(); }),
+            shown);
+        printLine(
+            "meso lecture", n, threads,
+            fastest(runs,
+                    [&] { (void)computeCornerTangents(view, TangentMethod::kLecture).value(); }),
+            shown);
+        printLine(
+            "meso withTangents (mikk + weld)", n, threads,
+            fastest(runs, [&] { (void)withTangents(mesh, TangentMethod::kMikkTSpace).value(); }),
+            shown);
     }
     const bool identical =
         single.size() == dual.size() &&

@@ -6,7 +6,8 @@
 //   IN:  uint32 meshCount, then per mesh: uint32 cornerCount (a multiple of 3), float32
 //        positions[3·n], normals[3·n], uvs[2·n] (little-endian, one entry per corner).
 //   OUT: per mesh float32 tangents[4·n] (xyz, w = ±1), as generateTangents returns them.
-// Prints one JSON line on stdout: {"meshes": count, "seconds": [time in generateTangents per mesh]}.
+// Prints one JSON line on stdout: {"meshes": count, "seconds": [wall time in generateTangents per
+// mesh], "cpuSeconds": [process CPU time (user + system) in generateTangents per mesh]}.
 'use strict';
 const fs = require('fs');
 const path = require('path');
@@ -35,12 +36,16 @@ function f32(count) {
 const meshCount = u32();
 const outputs = [];
 const seconds = [];
+const cpuSeconds = [];
 for (let m = 0; m < meshCount; ++m) {
     const n = u32();
     const positions = f32(3 * n), normals = f32(3 * n), uvs = f32(2 * n);
     const start = process.hrtime.bigint();
+    const cpuStart = process.cpuUsage();
     const tangents = generateTangents(positions, normals, uvs);
+    const cpu = process.cpuUsage(cpuStart);
     seconds.push(Number(process.hrtime.bigint() - start) / 1e9);
+    cpuSeconds.push((cpu.user + cpu.system) / 1e6);
     if (tangents.length !== 4 * n) {
         process.stderr.write(`mesh ${m}: expected ${4 * n} floats, got ${tangents.length}\n`);
         process.exit(1);
@@ -48,4 +53,4 @@ for (let m = 0; m < meshCount; ++m) {
     outputs.push(Buffer.from(tangents.buffer, tangents.byteOffset, tangents.byteLength));
 }
 fs.writeFileSync(outPath, Buffer.concat(outputs));
-process.stdout.write(JSON.stringify({ meshes: meshCount, seconds }) + '\n');
+process.stdout.write(JSON.stringify({ meshes: meshCount, seconds, cpuSeconds }) + '\n');

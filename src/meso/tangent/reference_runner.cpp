@@ -76,6 +76,8 @@ Result<ReferenceRun> runMikkTSpaceReference(std::span<const CornerSoup> meshes,
     const nlohmann::json j = nlohmann::json::parse(logFile, nullptr, false);
     if (j.is_object() && j.contains("seconds"))
         for (const auto& s : j["seconds"]) run.seconds.push_back(s.get<double>());
+    if (j.is_object() && j.contains("cpuSeconds"))
+        for (const auto& s : j["cpuSeconds"]) run.cpuSeconds.push_back(s.get<double>());
     return run;
 }
 

@@ -26,7 +26,8 @@ CornerSoup toCornerSoup(const TangentMeshView& mesh);
 
 struct ReferenceRun {
     std::vector<std::vector<glm::vec4>> tangents; // per mesh, per corner
-    std::vector<double> seconds;                  // per mesh, time inside generateTangents
+    std::vector<double> seconds;                  // per mesh, wall time inside generateTangents
+    std::vector<double> cpuSeconds;               // per mesh, node's CPU time (user + system) there
 };
 
 // Empty when node and the npm package under `referenceDir` (tests/reference) are usable,

@@ -147,13 +147,15 @@ Result<Mesh> withTangents(const Mesh& mesh, TangentMethod method, int uvSet,
     }
     Mesh base = mesh;
     // Normals: computed when missing, and zero-length ones replaced by the area-weighted normal.
-    const std::vector<glm::vec3> computed = computeVertexNormals(mesh);
     if (!base.hasNormals()) {
-        base.normals = computed;
+        base.normals = computeVertexNormals(mesh);
     } else {
+        std::vector<glm::vec3> computed;
         for (size_t v = 0; v < base.normals.size(); ++v)
-            if (!(glm::dot(base.normals[v], base.normals[v]) > 1e-30f))
+            if (!(glm::dot(base.normals[v], base.normals[v]) > 1e-30f)) {
+                if (computed.empty()) computed = computeVertexNormals(mesh);
                 base.normals[v] = computed[v];
+            }
     }
     TangentMeshView view;
     view.positions = base.positions;
