@@ -89,7 +89,11 @@ Result<std::vector<glm::vec4>> computeCornerTangents(const TangentMeshView& mesh
     return tangents;
 }
 
-Mesh weldTangentCorners(const Mesh& mesh, std::span<const glm::vec4> cornerTangents) {
+namespace {
+
+// weldTangentCorners with the normals given separately (withTangents may have repaired them).
+Mesh weldCorners(const Mesh& mesh, std::span<const glm::vec3> normals,
+                 std::span<const glm::vec4> cornerTangents) {
     MESO_CHECK(cornerTangents.size() == mesh.indices.size(), "one tangent per corner required");
     Mesh out;
     out.uvSets.resize(mesh.uvSets.size());
@@ -119,17 +123,23 @@ Mesh weldTangentCorners(const Mesh& mesh, std::span<const glm::vec4> cornerTange
     }
     const size_t n = source.size();
     assignHugePages(out.positions, n, glm::vec3(0.0f));
-    if (mesh.hasNormals()) assignHugePages(out.normals, n, glm::vec3(0.0f));
+    if (!normals.empty()) assignHugePages(out.normals, n, glm::vec3(0.0f));
     for (auto& set : out.uvSets) assignHugePages(set, n, glm::vec2(0.0f));
     parallelFor(n, 1 << 14, [&](size_t begin, size_t end) {
         for (size_t o = begin; o < end; ++o) {
             const uint32_t v = source[o];
             out.positions[o] = mesh.positions[v];
-            if (mesh.hasNormals()) out.normals[o] = mesh.normals[v];
+            if (!normals.empty()) out.normals[o] = normals[v];
             for (size_t s = 0; s < mesh.uvSets.size(); ++s) out.uvSets[s][o] = mesh.uvSets[s][v];
         }
     });
     return out;
+}
+
+} // namespace
+
+Mesh weldTangentCorners(const Mesh& mesh, std::span<const glm::vec4> cornerTangents) {
+    return weldCorners(mesh, mesh.normals, cornerTangents);
 }
 
 Result<Mesh> withTangents(const Mesh& mesh, TangentMethod method, int uvSet,
@@ -145,31 +155,34 @@ Result<Mesh> withTangents(const Mesh& mesh, TangentMethod method, int uvSet,
                                     " does not exist (the mesh has " +
                                     std::to_string(mesh.uvSets.size()) + ")");
     }
-    Mesh base = mesh;
-    // Normals: computed when missing, and zero-length ones replaced by the area-weighted normal.
-    if (!base.hasNormals()) {
-        base.normals = computeVertexNormals(mesh);
+    // Normals: computed when missing, and zero-length ones replaced by the area-weighted normal
+    // (a copy only when something changes).
+    std::vector<glm::vec3> repaired;
+    if (!mesh.hasNormals()) {
+        repaired = computeVertexNormals(mesh);
     } else {
         std::vector<glm::vec3> computed;
-        for (size_t v = 0; v < base.normals.size(); ++v)
-            if (!(glm::dot(base.normals[v], base.normals[v]) > 1e-30f)) {
-                if (computed.empty()) computed = computeVertexNormals(mesh);
-                base.normals[v] = computed[v];
+        for (size_t v = 0; v < mesh.normals.size(); ++v)
+            if (!(glm::dot(mesh.normals[v], mesh.normals[v]) > 1e-30f)) {
+                if (computed.empty()) {
+                    computed = computeVertexNormals(mesh);
+                    repaired = mesh.normals;
+                }
+                repaired[v] = computed[v];
             }
     }
     TangentMeshView view;
-    view.positions = base.positions;
-    view.normals = base.normals;
-    if (!noUvsAtAll) view.uvs = base.uvSets[size_t(uvSet)];
-    view.indices = base.indices;
+    view.positions = mesh.positions;
+    view.normals = repaired.empty() ? std::span<const glm::vec3>(mesh.normals) : repaired;
+    if (!noUvsAtAll) view.uvs = mesh.uvSets[size_t(uvSet)];
+    view.indices = mesh.indices;
     Result<std::vector<glm::vec4>> tangents = computeCornerTangents(view, method);
     if (!tangents) {
         Error e = tangents.error();
         e.file = path;
         return e;
     }
-    base.tangents.clear();
-    return weldTangentCorners(base, *tangents);
+    return weldCorners(mesh, view.normals, *tangents);
 }
 
 } // namespace meso
