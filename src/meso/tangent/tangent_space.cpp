@@ -17,12 +17,30 @@ const char* toString(TangentMethod method) {
 
 namespace {
 
+// The first i in [0, count) with bad(i), or count: chunks in parallel, the earliest wins.
+template <class Bad>
+size_t firstWhere(size_t count, const Bad& bad) {
+    constexpr size_t kGrain = 1 << 16;
+    std::vector<size_t> firsts(chunkCount(count, kGrain), count);
+    parallelFor(count, kGrain, [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i)
+            if (bad(i)) {
+                firsts[begin / kGrain] = i;
+                return;
+            }
+    });
+    for (const size_t f : firsts)
+        if (f < count) return f;
+    return count;
+}
+
 template <class Vec>
 size_t firstNonFinite(std::span<const Vec> values) {
-    for (size_t i = 0; i < values.size(); ++i)
+    return firstWhere(values.size(), [&](size_t i) {
         for (int k = 0; k < Vec::length(); ++k)
-            if (!std::isfinite(values[i][k])) return i;
-    return values.size();
+            if (!std::isfinite(values[i][k])) return true;
+        return false;
+    });
 }
 
 } // namespace
@@ -42,8 +60,10 @@ Result<std::vector<glm::vec4>> computeCornerTangents(const TangentMeshView& mesh
         }
         MESO_CHECK(sum == mesh.indices.size(), "face sizes must sum to the index count");
     }
-    for (const uint32_t i : mesh.indices)
-        MESO_CHECK(i < mesh.positions.size(), "vertex index out of range");
+    MESO_CHECK(firstWhere(mesh.indices.size(),
+                          [&](size_t i) { return mesh.indices[i] >= mesh.positions.size(); }) ==
+                   mesh.indices.size(),
+               "vertex index out of range");
 
     if (method == TangentMethod::kMikkTSpace && mesh.uvs.empty())
         return inputError({}, "mesh has no UVs, which MikkTSpace needs; add UVs or use "
@@ -57,13 +77,14 @@ Result<std::vector<glm::vec4>> computeCornerTangents(const TangentMeshView& mesh
 
     // Unit normals (MikkTSpace assumes them). Values already of unit length are kept bit for
     // bit, so corners the input welds stay welded.
-    bool allUnit = true;
-    for (size_t v = 0; v < mesh.normals.size(); ++v) {
-        const float len2 = glm::dot(mesh.normals[v], mesh.normals[v]);
-        if (!(len2 > 1e-30f))
-            return inputError({}, "zero-length normal", "vertex " + std::to_string(v));
-        if (std::abs(len2 - 1.0f) > 4e-7f) allUnit = false;
-    }
+    auto lengthSquared = [&](size_t v) { return glm::dot(mesh.normals[v], mesh.normals[v]); };
+    if (size_t bad =
+            firstWhere(mesh.normals.size(), [&](size_t v) { return !(lengthSquared(v) > 1e-30f); });
+        bad < mesh.normals.size())
+        return inputError({}, "zero-length normal", "vertex " + std::to_string(bad));
+    const bool allUnit = firstWhere(mesh.normals.size(), [&](size_t v) {
+                             return std::abs(lengthSquared(v) - 1.0f) > 4e-7f;
+                         }) == mesh.normals.size();
     std::vector<glm::vec3> normals;
     TangentMeshView view = mesh;
     if (!allUnit) {
