@@ -3,6 +3,9 @@
 #include <meso/core/atomic_file.h>
 
 #include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
+
+#include <cstring>
 
 #include <algorithm>
 #include <cctype>
@@ -11,6 +14,8 @@
 namespace meso {
 
 namespace {
+
+constexpr const char* kDescriptionPrefix = "meso-metadata:";
 
 std::string lowerExtension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
@@ -40,7 +45,10 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return inputError(path, "file not found");
     if (std::filesystem::is_directory(path, error)) return inputError(path, "is a directory");
-    auto input = OIIO::ImageInput::open(path);
+    // Data maps keep alpha as stored: never premultiply on read.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(path, &config);
     if (!input) {
         const std::string why = lastOiioError();
         return inputError(path, "cannot read image" + (why.empty() ? "" : ": " + why));
@@ -64,6 +72,16 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
     for (const OIIO::ParamValue& p : spec.extra_attribs) {
         const std::string name = p.name().string();
         if (name.rfind("meso:", 0) == 0) loaded.info.metadata[name.substr(5)] = p.get_string();
+    }
+    // Formats without free-form attributes (TIFF, TGA) carry meso's metadata as JSON in the
+    // image description.
+    const std::string description = spec.get_string_attribute("ImageDescription");
+    if (description.rfind(kDescriptionPrefix, 0) == 0) {
+        const nlohmann::json j = nlohmann::json::parse(
+            description.substr(std::strlen(kDescriptionPrefix)), nullptr, false);
+        if (j.is_object())
+            for (const auto& [key, value] : j.items())
+                if (value.is_string()) loaded.info.metadata.emplace(key, value.get<std::string>());
     }
 
     loaded.image = Image(spec.width, spec.height, channels);
@@ -120,7 +138,11 @@ Status writeImage(const std::string& path, const Image& image, const ImageWriteO
     OIIO::ImageSpec spec(image.width(), image.height(), image.channels(), type);
     spec.attribute("oiio:ColorSpace", options.space == ColorSpace::kSrgb ? "sRGB" : "Linear");
     spec.attribute("Software", "meso " MESO_VERSION);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     for (const auto& [key, value] : options.metadata) spec.attribute("meso:" + key, value);
+    if (!options.metadata.empty())
+        spec.attribute("ImageDescription",
+                       kDescriptionPrefix + nlohmann::json(options.metadata).dump());
     if (ext == ".png") spec.attribute("png:compressionLevel", 3);
     if (ext == ".exr") spec.attribute("compression", "zip");
 

@@ -78,68 +78,110 @@ bool isReadableMeshExtension(const std::string& path) {
                        [&](const char* e) { return ext == e; });
 }
 
+// tinyobjloader reads "nan" or "1.#INF" as 0 without a word; meso refuses such files. Vertex
+// lines may hold only numbers, so any letter other than an exponent marks a bad coordinate.
+Status checkObjCoordinates(const std::string& text, const std::string& path) {
+    size_t line = 1;
+    for (size_t i = 0, n = text.size(); i < n; ++line) {
+        const size_t end = std::min(text.find('\n', i), n);
+        if (text[i] == 'v' && i + 1 < end &&
+            (text[i + 1] == ' ' || text[i + 1] == 't' || text[i + 1] == 'n' ||
+             text[i + 1] == '\t')) {
+            for (size_t k = i + 2; k < end; ++k) {
+                const char c = text[k];
+                if (std::isalpha(static_cast<unsigned char>(c)) && c != 'e' && c != 'E')
+                    return inputError(path, "NaN or infinite position",
+                                      "line " + std::to_string(line));
+            }
+        }
+        i = end + 1;
+    }
+    return {};
+}
+
 Result<Mesh> readObjTinyObj(const std::string& path) {
     MESO_TRY(checkReadable(path));
+    std::string text;
+    {
+        std::ifstream in(path, std::ios::binary | std::ios::ate);
+        text.resize(size_t(in.tellg()));
+        in.seekg(0);
+        in.read(text.data(), std::streamsize(text.size()));
+        if (!in) return inputError(path, "cannot read file");
+    }
+    MESO_TRY(checkObjCoordinates(text, path));
+    // Polygons are fan-triangulated here, (0, i, i+1) as OBJ exporters intend, rather than by
+    // tinyobjloader's own splitting.
     tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
+    config.triangulate = false;
     config.vertex_color = false;
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path, config)) {
+    if (!reader.ParseFromString(text, std::string(), config)) {
         std::string why = reader.Error();
         std::replace(why.begin(), why.end(), '\n', ' ');
         while (!why.empty() && why.back() == ' ') why.pop_back();
         return inputError(path, "cannot parse OBJ" + (why.empty() ? "" : ": " + why));
     }
+    std::string().swap(text);
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
-    size_t cornerCount = 0;
-    for (const auto& shape : reader.GetShapes()) cornerCount += shape.mesh.indices.size();
+    std::vector<tinyobj::index_t> fan;
+    for (const auto& shape : reader.GetShapes()) {
+        size_t offset = 0;
+        for (const unsigned char sides : shape.mesh.num_face_vertices) {
+            const tinyobj::index_t* face = &shape.mesh.indices[offset];
+            for (unsigned k = 1; k + 1 < sides; ++k) {
+                fan.push_back(face[0]);
+                fan.push_back(face[k]);
+                fan.push_back(face[k + 1]);
+            }
+            offset += sides;
+        }
+    }
+    const size_t cornerCount = fan.size();
     if (cornerCount == 0) return inputError(path, "mesh has no triangles");
 
     const int positionCount = int(attrib.vertices.size() / 3);
     const int normalCount = int(attrib.normals.size() / 3);
     const int uvCount = int(attrib.texcoords.size() / 2);
     bool anyNormal = false, anyUv = false;
-    for (const auto& shape : reader.GetShapes())
-        for (const tinyobj::index_t& idx : shape.mesh.indices) {
-            if (idx.vertex_index < 0 || idx.vertex_index >= positionCount)
-                return inputError(path, "vertex index out of range");
-            if (idx.normal_index >= normalCount || idx.texcoord_index >= uvCount)
-                return inputError(path, "normal or UV index out of range");
-            anyNormal |= idx.normal_index >= 0;
-            anyUv |= idx.texcoord_index >= 0;
-        }
+    for (const tinyobj::index_t& idx : fan) {
+        if (idx.vertex_index < 0 || idx.vertex_index >= positionCount)
+            return inputError(path, "vertex index out of range");
+        if (idx.normal_index >= normalCount || idx.texcoord_index >= uvCount)
+            return inputError(path, "normal or UV index out of range");
+        anyNormal |= idx.normal_index >= 0;
+        anyUv |= idx.texcoord_index >= 0;
+    }
 
     Mesh mesh;
     mesh.indices.reserve(cornerCount);
     CornerMap corners(cornerCount);
     std::vector<glm::vec2> uvs;
-    for (const auto& shape : reader.GetShapes())
-        for (const tinyobj::index_t& idx : shape.mesh.indices) {
-            bool inserted = false;
-            const uint32_t vertex =
-                corners.find(idx.vertex_index, idx.texcoord_index, idx.normal_index,
-                             uint32_t(mesh.positions.size()), inserted);
-            mesh.indices.push_back(vertex);
-            if (!inserted) continue;
-            const float* p = &attrib.vertices[3 * size_t(idx.vertex_index)];
-            mesh.positions.emplace_back(p[0], p[1], p[2]);
-            if (anyNormal) {
-                if (idx.normal_index >= 0) {
-                    const float* n = &attrib.normals[3 * size_t(idx.normal_index)];
-                    mesh.normals.emplace_back(n[0], n[1], n[2]);
-                } else {
-                    mesh.normals.emplace_back(0.0f); // filled below from the faces
-                }
-            }
-            if (anyUv) {
-                if (idx.texcoord_index >= 0) {
-                    const float* t = &attrib.texcoords[2 * size_t(idx.texcoord_index)];
-                    uvs.emplace_back(t[0], t[1]);
-                } else {
-                    uvs.emplace_back(0.0f);
-                }
+    for (const tinyobj::index_t& idx : fan) {
+        bool inserted = false;
+        const uint32_t vertex = corners.find(idx.vertex_index, idx.texcoord_index, idx.normal_index,
+                                             uint32_t(mesh.positions.size()), inserted);
+        mesh.indices.push_back(vertex);
+        if (!inserted) continue;
+        const float* p = &attrib.vertices[3 * size_t(idx.vertex_index)];
+        mesh.positions.emplace_back(p[0], p[1], p[2]);
+        if (anyNormal) {
+            if (idx.normal_index >= 0) {
+                const float* n = &attrib.normals[3 * size_t(idx.normal_index)];
+                mesh.normals.emplace_back(n[0], n[1], n[2]);
+            } else {
+                mesh.normals.emplace_back(0.0f); // filled below from the faces
             }
         }
+        if (anyUv) {
+            if (idx.texcoord_index >= 0) {
+                const float* t = &attrib.texcoords[2 * size_t(idx.texcoord_index)];
+                uvs.emplace_back(t[0], t[1]);
+            } else {
+                uvs.emplace_back(0.0f);
+            }
+        }
+    }
     if (anyUv) mesh.uvSets.push_back(std::move(uvs));
     if (anyNormal) {
         // Corners without a normal take the area-weighted face normal sum.

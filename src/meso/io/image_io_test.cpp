@@ -1,0 +1,157 @@
+#include <meso/io/image_io.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace meso {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch() {
+    const fs::path dir = fs::temp_directory_path() / "meso-image-io";
+    fs::create_directories(dir);
+    return dir;
+}
+
+Image gradient(int w, int h, int channels) {
+    Image image(w, h, channels);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < channels; ++c)
+                image.at(x, y, c) = float((x * 7 + y * 13 + c * 29) % 97) / 96.0f;
+    return image;
+}
+
+float maxDifference(const Image& a, const Image& b) {
+    float worst = 0;
+    for (size_t i = 0; i < a.values().size(); ++i)
+        worst = std::max(worst, std::abs(a.values()[i] - b.values()[i]));
+    return worst;
+}
+
+struct FormatCase {
+    const char* extension;
+    int bits;
+    int channels;
+    float tolerance;
+};
+
+} // namespace
+
+TEST(ImageIo, RoundTripsEveryWritableFormat) {
+    const FormatCase cases[] = {
+        {".png", 8, 3, 0.5001f / 255},    {".png", 16, 4, 0.5001f / 65535},
+        {".tga", 8, 4, 0.5001f / 255},    {".tif", 8, 1, 0.5001f / 255},
+        {".tif", 16, 3, 0.5001f / 65535}, {".tif", 32, 3, 0.0f},
+        {".exr", 16, 3, 1e-3f},           {".exr", 32, 4, 0.0f},
+        {".hdr", 32, 3, 0.01f},
+    };
+    for (const FormatCase& c : cases) {
+        SCOPED_TRACE(std::string(c.extension) + " " + std::to_string(c.bits));
+        const Image image = gradient(37, 23, c.channels);
+        const std::string path =
+            (scratch() / ("rt" + std::to_string(c.bits) + c.extension)).string();
+        ImageWriteOptions options;
+        options.bits = c.bits;
+        ASSERT_TRUE(writeImage(path, image, options).ok());
+        Result<LoadedImage> back = readImage(path);
+        ASSERT_TRUE(back.ok()) << back.error().message();
+        ASSERT_EQ(back->image.width(), 37);
+        ASSERT_EQ(back->image.height(), 23);
+        ASSERT_EQ(back->image.channels(), c.channels);
+        EXPECT_LE(maxDifference(image, back->image), c.tolerance);
+    }
+}
+
+TEST(ImageIo, ReadsJpeg) {
+    // JPEG is an input-only format: make one with OpenImageIO's writer through a PNG-free path.
+    Image image(16, 16, 3); // smooth, so that JPEG's loss stays small
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x)
+            for (int c = 0; c < 3; ++c) image.at(x, y, c) = 0.2f + 0.02f * float(x + y);
+    const std::string png = (scratch() / "for-jpeg.png").string();
+    ASSERT_TRUE(writeImage(png, image, {}).ok());
+    const std::string jpeg = (scratch() / "photo.jpg").string();
+    ASSERT_EQ(std::system(("oiiotool '" + png + "' -o '" + jpeg + "' 2>/dev/null").c_str()), 0);
+    Result<LoadedImage> back = readImage(jpeg);
+    ASSERT_TRUE(back.ok()) << back.error().message();
+    EXPECT_EQ(back->info.format, "jpeg");
+    EXPECT_LE(maxDifference(image, back->image), 0.05f); // lossy
+}
+
+TEST(ImageIo, SrgbColourRoundTripsAndIsStoredEncoded) {
+    Image albedo(4, 1, 3);
+    for (int x = 0; x < 4; ++x)
+        for (int c = 0; c < 3; ++c) albedo.at(x, 0, c) = 0.2f * float(x + 1);
+    const std::string path = (scratch() / "albedo.png").string();
+    ImageWriteOptions options;
+    options.space = ColorSpace::kSrgb;
+    ASSERT_TRUE(writeImage(path, albedo, options).ok());
+    Result<LoadedImage> raw = readImage(path, ColorSpace::kLinear);
+    ASSERT_TRUE(raw.ok());
+    // The file holds sRGB codes: linear 0.2 is stored as about 0.4845.
+    EXPECT_NEAR(raw->image.at(0, 0, 0), linearToSrgb(0.2f), 0.5f / 255);
+    Result<LoadedImage> decoded = readImage(path, ColorSpace::kSrgb);
+    ASSERT_TRUE(decoded.ok());
+    EXPECT_NEAR(decoded->image.at(0, 0, 0), 0.2f, 2e-3f);
+}
+
+TEST(ImageIo, MetadataRoundTripsWhereTheFormatAllows) {
+    for (const char* ext : {".png", ".exr", ".tif"}) {
+        SCOPED_TRACE(ext);
+        const std::string path = (scratch() / (std::string("meta") + ext)).string();
+        ImageWriteOptions options;
+        options.bits = 16;
+        options.metadata["displacement_min"] = "-0.125";
+        options.metadata["displacement_max"] = "0.5";
+        ASSERT_TRUE(writeImage(path, gradient(8, 8, 1), options).ok());
+        Result<LoadedImage> back = readImage(path);
+        ASSERT_TRUE(back.ok());
+        EXPECT_EQ(back->info.metadata["displacement_min"], "-0.125");
+        EXPECT_EQ(back->info.metadata["displacement_max"], "0.5");
+    }
+}
+
+TEST(ImageIo, MissingFileIsAnInputError) {
+    Result<LoadedImage> r = readImage("/nonexistent/height.png");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ExitCode::kInput);
+    EXPECT_EQ(r.error().message(), "file not found '/nonexistent/height.png'");
+}
+
+TEST(ImageIo, TruncatedPngIsRefused) {
+    const std::string good = (scratch() / "whole.png").string();
+    ASSERT_TRUE(writeImage(good, gradient(64, 64, 3), {}).ok());
+    std::ifstream in(good, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const std::string cut = (scratch() / "cut.png").string();
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() / 2));
+    Result<LoadedImage> r = readImage(cut);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().file, cut);
+}
+
+TEST(ImageIo, OversizedImageIsRefusedBeforeDecoding) {
+    // A TGA header claiming 40000 x 2 pixels, with no pixel data behind it.
+    const unsigned char header[18] = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0x40, 0x9C, 2, 0, 24, 0};
+    const std::string path = (scratch() / "huge.tga").string();
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(header), 18);
+    Result<LoadedImage> r = readImage(path);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().problem.find("larger than 32768"), std::string::npos)
+        << r.error().message();
+}
+
+TEST(ImageIo, UnknownOutputExtensionWritesNothing) {
+    const std::string path = (scratch() / "out.xyz").string();
+    const Status s = writeImage(path, gradient(2, 2, 1), {});
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error().code, ExitCode::kOutput);
+    EXPECT_FALSE(fs::exists(path));
+}
+
+} // namespace meso
