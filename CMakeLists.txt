@@ -19,7 +19,9 @@ if(MESO_SANITIZE)
 endif()
 
 # Warnings as errors on meso's own code only (applied per target, never to dependencies).
-set(MESO_WARNINGS -Wall -Wextra -Wshadow -Wimplicit-fallthrough -Werror)
+# -Wno-restrict: GCC 12 at -O3 reports false overlaps inside std::string concatenation (GCC bug
+# 105329); the warning has no true positives in meso's code to lose.
+set(MESO_WARNINGS -Wall -Wextra -Wshadow -Wimplicit-fallthrough -Werror -Wno-restrict)
 
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
@@ -43,6 +45,13 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 enable_testing()
+if(MESO_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # Paths every test binary knows (tests/support/test_environment.cpp puts them in its env).
+  set(MESO_TEST_PATHS MESO_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MESO_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
+      MESO_TEST_EXE="${PROJECT_BINARY_DIR}/bin/meso")
+endif()
 
 add_subdirectory(shaders)
 add_subdirectory(src/meso)

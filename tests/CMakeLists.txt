@@ -3,13 +3,14 @@
 # glob, so a new test is a new file.
 file(GLOB MESO_E2E_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(MESO_E2E_SOURCES)
-  add_executable(meso_e2e_tests ${MESO_E2E_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  add_executable(meso_e2e_tests ${MESO_E2E_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/test_environment.cpp)
+  target_compile_definitions(meso_e2e_tests PRIVATE ${MESO_TEST_PATHS})
   target_compile_options(meso_e2e_tests PRIVATE ${MESO_WARNINGS})
   target_include_directories(meso_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(meso_e2e_tests PRIVATE meso GTest::gtest_main PkgConfig::EPOXY)
   add_dependencies(meso_e2e_tests meso_cli)
-  gtest_discover_tests(meso_e2e_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "MESO_SOURCE_DIR=${PROJECT_SOURCE_DIR};MESO_BINARY_DIR=${PROJECT_BINARY_DIR};MESO_EXE=$<TARGET_FILE:meso_cli>")
+  gtest_discover_tests(meso_e2e_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 file(GLOB MESO_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

@@ -15,11 +15,9 @@ target_link_libraries(meso
           PkgConfig::EPOXY PkgConfig::FFTW3F glfw meso_shaders)
 
 if(MESO_BUILD_TESTS)
-  find_package(GTest REQUIRED)
-  add_executable(meso_unit_tests ${MESO_TEST_SOURCES})
+  add_executable(meso_unit_tests ${MESO_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/test_environment.cpp)
+  target_compile_definitions(meso_unit_tests PRIVATE ${MESO_TEST_PATHS})
   target_compile_options(meso_unit_tests PRIVATE ${MESO_WARNINGS})
   target_link_libraries(meso_unit_tests PRIVATE meso GTest::gtest_main PkgConfig::EPOXY)
-  include(GoogleTest)
-  gtest_discover_tests(meso_unit_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "MESO_SOURCE_DIR=${PROJECT_SOURCE_DIR};MESO_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(meso_unit_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
 
 namespace meso {
 
@@ -32,6 +33,32 @@ std::string lastOiioError() {
     return message;
 }
 
+// Walks a PNG's chunks: a file cut short is refused here with a clear message, before libpng
+// (which would print its own complaint on stderr) ever sees it.
+Status checkPngStructure(const std::string& path) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const uint64_t size = uint64_t(in.tellg());
+    in.seekg(0);
+    unsigned char signature[8] = {};
+    in.read(reinterpret_cast<char*>(signature), 8);
+    static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (!in || std::memcmp(signature, kSignature, 8) != 0) return {}; // not a PNG: OIIO decides
+    uint64_t offset = 8;
+    while (offset + 12 <= size) {
+        unsigned char header[8];
+        in.seekg(std::streamoff(offset));
+        in.read(reinterpret_cast<char*>(header), 8);
+        const uint64_t length = uint64_t(header[0]) << 24 | uint64_t(header[1]) << 16 |
+                                uint64_t(header[2]) << 8 | uint64_t(header[3]);
+        const std::string type(reinterpret_cast<const char*>(header + 4), 4);
+        if (offset + 12 + length > size)
+            return inputError(path, "truncated PNG (chunk " + type + " runs past the end)");
+        if (type == "IEND") return {};
+        offset += 12 + length;
+    }
+    return inputError(path, "truncated PNG (no IEND chunk)");
+}
+
 } // namespace
 
 bool isWritableImageExtension(const std::string& path) {
@@ -45,6 +72,7 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return inputError(path, "file not found");
     if (std::filesystem::is_directory(path, error)) return inputError(path, "is a directory");
+    MESO_TRY(checkPngStructure(path));
     // Data maps keep alpha as stored: never premultiply on read.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);

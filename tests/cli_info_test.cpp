@@ -1,0 +1,111 @@
+// End-to-end tests of `meso info` and of the command line's error contract: one line
+// "error: <problem> '<path>'...", the documented exit code, nothing written.
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace meso::test {
+
+namespace {
+
+std::string writeText(const ScratchDir& dir, const std::string& name, const std::string& text) {
+    const std::string path = dir / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+size_t lineCount(const std::string& text) {
+    return size_t(std::count(text.begin(), text.end(), '\n'));
+}
+
+} // namespace
+
+TEST(CliInfo, DescribesTheSampleMesh) {
+    const CommandResult r = runMeso("info --json '" + sourcePath("data/sample/sphere.obj") + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["kind"], "mesh");
+    EXPECT_EQ(j["triangles"], 960);
+    EXPECT_EQ(j["zero_area_triangles"], 0);
+    // 32 x 16 quads minus the two polar rows' half-quads: 15/16 of the UV square.
+    EXPECT_NEAR(j["uv"][0]["covered"].get<double>(), 15.0 / 16.0, 2e-3);
+    EXPECT_EQ(j["uv"][0]["overlapped"], 0.0);
+    EXPECT_EQ(j["bounds"]["max"][1], 1.0);
+}
+
+TEST(CliInfo, CountsZeroAreaAndZeroUvAreaTriangles) {
+    ScratchDir dir("info-degenerate");
+    const std::string path =
+        writeText(dir, "degenerate.obj",
+                  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                  "f 1/1 2/2 3/3\nf 1/1 2/2 4/2\nf 2/1 3/1 1/1\n");
+    const CommandResult r = runMeso("info --json '" + path + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["zero_area_triangles"], 1);             // 1, 2, 4 are colinear
+    EXPECT_EQ(j["uv"][0]["zero_uv_area_triangles"], 2); // the last two
+    EXPECT_NEAR(j["uv"][0]["covered"].get<double>(), 0.5, 2e-3);
+}
+
+TEST(CliInfo, DescribesTheSampleImage) {
+    const CommandResult r =
+        runMeso("info --json '" + sourcePath("data/sample/bricks_height.png") + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["width"], 256);
+    EXPECT_EQ(j["channels"], 1);
+    EXPECT_EQ(j["bits_per_channel"], 16);
+    EXPECT_NEAR(j["range"][0][1].get<double>(), 1.0, 1e-4);
+    EXPECT_EQ(j["normal_map"]["kind"], "not a normal map");
+}
+
+TEST(CliInfo, VersionAndHelp) {
+    EXPECT_EQ(runMeso("--version").out, "meso " MESO_VERSION "\n");
+    const CommandResult help = runMeso("--help");
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_NE(help.out.find("info"), std::string::npos);
+}
+
+TEST(CliErrors, UnknownOptionIsAUsageError) {
+    const CommandResult r = runMeso("info --frobnicate x.obj");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(lineCount(r.err), 1u) << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u);
+}
+
+TEST(CliErrors, BadInputFilesGiveOneLineAndExitCode3) {
+    ScratchDir dir("info-errors");
+    std::string truncatedPng = "\x89PNG\r\n\x1a\n";
+    truncatedPng += std::string("\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x02\0\0\0", 21);
+    struct Case {
+        std::string path;
+        std::string expected; // part of the message
+    };
+    const Case cases[] = {
+        {dir / "missing.obj", "file not found"},
+        {writeText(dir, "truncated.png", truncatedPng), "truncated PNG"},
+        {writeText(dir, "noise.png", "this is not a png"), "cannot read image"},
+        {writeText(dir, "model.xyz", "v 0 0 0\n"), "cannot read image"},
+        {writeText(dir, "empty.obj", ""), "mesh has no triangles"},
+        {writeText(dir, "nan.obj", "v 0 0 0\nv NaN 1 0\nv 0 1 0\nf 1 2 3\n"), "NaN"},
+        {writeText(dir, "range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), "out of range"},
+        {writeText(dir, "empty.stl", ""), "cannot read mesh"},
+        {writeText(dir, "broken.gltf", "{\"asset\": "), "cannot read mesh"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.path);
+        const std::string before = listFiles(dir.path());
+        const CommandResult r = runMeso("info '" + c.path + "'");
+        EXPECT_EQ(r.exitCode, 3);
+        EXPECT_EQ(lineCount(r.err), 1u) << r.err;
+        EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+        EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("'" + c.path + "'"), std::string::npos) << r.err;
+        EXPECT_EQ(listFiles(dir.path()), before); // nothing written
+    }
+}
+
+} // namespace meso::test
