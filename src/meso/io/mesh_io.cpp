@@ -80,49 +80,58 @@ bool isReadableMeshExtension(const std::string& path) {
 
 // tinyobjloader reads "nan" or "1.#INF" as 0 without a word; meso refuses such files. Vertex
 // lines may hold only numbers, so any letter other than an exponent marks a bad coordinate.
-Status checkObjCoordinates(const std::string& text, const std::string& path) {
+// Streams the file in blocks with a small state machine, so it costs one pass over the bytes.
+Status checkObjCoordinates(const std::string& path) {
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (!file) return inputError(path, "cannot open file");
+    std::vector<char> block(1 << 22);
+    enum class State { kLineStart, kAfterV, kVertexLine, kOtherLine } state = State::kLineStart;
     size_t line = 1;
-    for (size_t i = 0, n = text.size(); i < n; ++line) {
-        const size_t end = std::min(text.find('\n', i), n);
-        if (text[i] == 'v' && i + 1 < end &&
-            (text[i + 1] == ' ' || text[i + 1] == 't' || text[i + 1] == 'n' ||
-             text[i + 1] == '\t')) {
-            for (size_t k = i + 2; k < end; ++k) {
-                const char c = text[k];
-                if (std::isalpha(static_cast<unsigned char>(c)) && c != 'e' && c != 'E')
+    size_t got = 0;
+    while ((got = std::fread(block.data(), 1, block.size(), file)) > 0) {
+        for (size_t i = 0; i < got; ++i) {
+            const char c = block[i];
+            if (c == '\n') {
+                state = State::kLineStart;
+                ++line;
+                continue;
+            }
+            switch (state) {
+            case State::kLineStart: state = c == 'v' ? State::kAfterV : State::kOtherLine; break;
+            case State::kAfterV:
+                state = c == ' ' || c == '\t' || c == 'n' || c == 't' ? State::kVertexLine
+                                                                      : State::kOtherLine;
+                break;
+            case State::kVertexLine:
+                if (std::isalpha(static_cast<unsigned char>(c)) && c != 'e' && c != 'E') {
+                    std::fclose(file);
                     return inputError(path, "NaN or infinite position",
                                       "line " + std::to_string(line));
+                }
+                break;
+            case State::kOtherLine: break;
             }
         }
-        i = end + 1;
     }
+    std::fclose(file);
     return {};
 }
 
 Result<Mesh> readObjTinyObj(const std::string& path) {
     MESO_TRY(checkReadable(path));
-    std::string text;
-    {
-        std::ifstream in(path, std::ios::binary | std::ios::ate);
-        text.resize(size_t(in.tellg()));
-        in.seekg(0);
-        in.read(text.data(), std::streamsize(text.size()));
-        if (!in) return inputError(path, "cannot read file");
-    }
-    MESO_TRY(checkObjCoordinates(text, path));
+    MESO_TRY(checkObjCoordinates(path));
     // Polygons are fan-triangulated here, (0, i, i+1) as OBJ exporters intend, rather than by
     // tinyobjloader's own splitting.
     tinyobj::ObjReaderConfig config;
     config.triangulate = false;
     config.vertex_color = false;
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromString(text, std::string(), config)) {
+    if (!reader.ParseFromFile(path, config)) {
         std::string why = reader.Error();
         std::replace(why.begin(), why.end(), '\n', ' ');
         while (!why.empty() && why.back() == ' ') why.pop_back();
         return inputError(path, "cannot parse OBJ" + (why.empty() ? "" : ": " + why));
     }
-    std::string().swap(text);
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
     std::vector<tinyobj::index_t> fan;
     for (const auto& shape : reader.GetShapes()) {
