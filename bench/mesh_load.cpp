@@ -64,7 +64,7 @@ Measurement measure(bool assimp, const std::string& path) {
             assimp ? meso::readMeshAssimp(path) : meso::readObjTinyObj(path);
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const Measurement m{seconds, 0, mesh.ok() ? mesh->triangleCount() : 0};
+        const Measurement m{seconds, 0, 0, mesh.ok() ? mesh->triangleCount() : 0};
         (void)!write(fds[1], &m, sizeof m);
         _exit(mesh.ok() ? 0 : 1);
     }
