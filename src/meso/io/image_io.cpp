@@ -3,14 +3,20 @@
 #include <meso/core/atomic_file.h>
 
 #include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
+
+#include <cstring>
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
 
 namespace meso {
 
 namespace {
+
+constexpr const char* kDescriptionPrefix = "meso-metadata:";
 
 std::string lowerExtension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
@@ -27,6 +33,32 @@ std::string lastOiioError() {
     return message;
 }
 
+// Walks a PNG's chunks: a file cut short is refused here with a clear message, before libpng
+// (which would print its own complaint on stderr) ever sees it.
+Status checkPngStructure(const std::string& path) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const uint64_t size = uint64_t(in.tellg());
+    in.seekg(0);
+    unsigned char signature[8] = {};
+    in.read(reinterpret_cast<char*>(signature), 8);
+    static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (!in || std::memcmp(signature, kSignature, 8) != 0) return {}; // not a PNG: OIIO decides
+    uint64_t offset = 8;
+    while (offset + 12 <= size) {
+        unsigned char header[8];
+        in.seekg(std::streamoff(offset));
+        in.read(reinterpret_cast<char*>(header), 8);
+        const uint64_t length = uint64_t(header[0]) << 24 | uint64_t(header[1]) << 16 |
+                                uint64_t(header[2]) << 8 | uint64_t(header[3]);
+        const std::string type(reinterpret_cast<const char*>(header + 4), 4);
+        if (offset + 12 + length > size)
+            return inputError(path, "truncated PNG (chunk " + type + " runs past the end)");
+        if (type == "IEND") return {};
+        offset += 12 + length;
+    }
+    return inputError(path, "truncated PNG (no IEND chunk)");
+}
+
 } // namespace
 
 bool isWritableImageExtension(const std::string& path) {
@@ -40,7 +72,11 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return inputError(path, "file not found");
     if (std::filesystem::is_directory(path, error)) return inputError(path, "is a directory");
-    auto input = OIIO::ImageInput::open(path);
+    MESO_TRY(checkPngStructure(path));
+    // Data maps keep alpha as stored: never premultiply on read.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(path, &config);
     if (!input) {
         const std::string why = lastOiioError();
         return inputError(path, "cannot read image" + (why.empty() ? "" : ": " + why));
@@ -64,6 +100,16 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
     for (const OIIO::ParamValue& p : spec.extra_attribs) {
         const std::string name = p.name().string();
         if (name.rfind("meso:", 0) == 0) loaded.info.metadata[name.substr(5)] = p.get_string();
+    }
+    // Formats without free-form attributes (TIFF, TGA) carry meso's metadata as JSON in the
+    // image description.
+    const std::string description = spec.get_string_attribute("ImageDescription");
+    if (description.rfind(kDescriptionPrefix, 0) == 0) {
+        const nlohmann::json j = nlohmann::json::parse(
+            description.substr(std::strlen(kDescriptionPrefix)), nullptr, false);
+        if (j.is_object())
+            for (const auto& [key, value] : j.items())
+                if (value.is_string()) loaded.info.metadata.emplace(key, value.get<std::string>());
     }
 
     loaded.image = Image(spec.width, spec.height, channels);
@@ -120,7 +166,11 @@ Status writeImage(const std::string& path, const Image& image, const ImageWriteO
     OIIO::ImageSpec spec(image.width(), image.height(), image.channels(), type);
     spec.attribute("oiio:ColorSpace", options.space == ColorSpace::kSrgb ? "sRGB" : "Linear");
     spec.attribute("Software", "meso " MESO_VERSION);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     for (const auto& [key, value] : options.metadata) spec.attribute("meso:" + key, value);
+    if (!options.metadata.empty())
+        spec.attribute("ImageDescription",
+                       kDescriptionPrefix + nlohmann::json(options.metadata).dump());
     if (ext == ".png") spec.attribute("png:compressionLevel", 3);
     if (ext == ".exr") spec.attribute("compression", "zip");
 
