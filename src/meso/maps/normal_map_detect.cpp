@@ -1,5 +1,8 @@
 #include <meso/maps/normal_map_detect.h>
 
+#include <meso/maps/normal_to_height.h>
+
+#include <algorithm>
 #include <cmath>
 
 namespace meso {
@@ -21,6 +24,34 @@ const char* toString(GreenConvention green) {
     }
     return "unknown";
 }
+
+namespace {
+
+// The green channel's convention from the curl of the implied gradient field. Read with the
+// right convention, a tangent-space normal map is the gradient of a height field, whose curl
+// ∂g_y/∂x − ∂g_x/∂y vanishes; read with the wrong one, g_y changes sign and the curl becomes
+// −2·∂²h/∂x∂y. Of the two readings, the one with the smaller RMS curl wins; the confidence is
+// how much smaller, (c_wrong − c_right) / (c_wrong + c_right). Maps without mixed derivatives
+// (flat, a ramp, h = f(x) + g(y)) give equal curls and confidence 0.
+void guessGreenConvention(const Image& image, NormalMapGuess& guess) {
+    const int channels = image.channels();
+    Image normals(image.width(), image.height(), 3);
+    for (size_t i = 0, n = image.pixelCount(); i < n; ++i) {
+        const float* p = image.data() + i * size_t(channels);
+        const float x = 2 * p[0] - 1, y = 2 * p[1] - 1;
+        const float z = channels >= 3 ? 2 * p[2] - 1 : std::sqrt(std::max(0.0f, 1 - x * x - y * y));
+        float* q = normals.data() + 3 * i;
+        q[0] = x, q[1] = y, q[2] = z;
+    }
+    const double gl = integrabilityResidual(normals, GreenConvention::kOpenGl, false);
+    const double dx = integrabilityResidual(normals, GreenConvention::kDirectX, false);
+    if (!(gl + dx > 1e-9)) return;
+    guess.green = gl <= dx ? GreenConvention::kOpenGl : GreenConvention::kDirectX;
+    guess.greenConfidence = std::abs(dx - gl) / (dx + gl);
+    if (guess.greenConfidence < kMinGreenConfidence) guess.green = GreenConvention::kUnknown;
+}
+
+} // namespace
 
 NormalMapGuess guessNormalMap(const Image& image) {
     NormalMapGuess guess;
@@ -44,6 +75,8 @@ NormalMapGuess guessNormalMap(const Image& image) {
     guess.kind = double(positiveZ) / double(n) > 0.99 && guess.meanZ > 0.5
                      ? NormalMapKind::kTangentSpace
                      : NormalMapKind::kObjectSpace;
+    if (guess.kind != NormalMapKind::kTangentSpace) return guess;
+    guessGreenConvention(image, guess);
     return guess;
 }
 

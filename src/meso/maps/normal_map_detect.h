@@ -20,7 +20,15 @@ struct NormalMapGuess {
     double greenConfidence = 0; // 0 (no idea) .. 1 (certain)
 };
 
-// Decodes texels as n = 2c − 1 (three channels at least; two-channel maps rebuild z).
+// Below this confidence the green convention is reported as unknown.
+inline constexpr double kMinGreenConfidence = 0.05;
+
+// Decodes texels as n = 2c − 1 (three channels at least; two-channel maps rebuild z). A map is
+// a normal map when 90% of its texels decode to length 1 ± 0.1; tangent-space when 99% of them
+// have z > 0 and the mean z exceeds 0.5, object-space otherwise. For tangent-space maps, the
+// green convention is the one under which the implied gradient field has the smaller mean
+// (RMS) curl, with confidence (c_other − c_chosen) / (c_other + c_chosen) in [0, 1]; unknown
+// (confidence below kMinGreenConfidence) for maps without mixed derivatives, such as ramps.
 NormalMapGuess guessNormalMap(const Image& image);
 
 const char* toString(NormalMapKind kind);
