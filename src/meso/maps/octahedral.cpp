@@ -59,14 +59,20 @@ glm::ivec2 octEncodePrecise(const glm::vec3& n, int bits) {
     const glm::vec2 scaled = p * float(m) + float(m);
     const glm::ivec2 base(int(std::floor(scaled.x)), int(std::floor(scaled.y)));
     const glm::vec3 target = glm::normalize(n);
+    // Compare squared distances, not dot products: for 16-bit codes the angles are ~1e-5 rad,
+    // below the resolution of a float cosine near 1.
+    const auto distance2 = [&](glm::ivec2 code) {
+        const glm::vec3 d = octDecode(code, bits) - target;
+        return glm::dot(d, d);
+    };
     glm::ivec2 best = octQuantize(p, bits);
-    float bestCos = glm::dot(octDecode(best, bits), target);
+    float bestDistance = distance2(best);
     // §4: the best of the four codes around the point (floor/ceil of each coordinate).
     for (int dy = 0; dy <= 1; ++dy)
         for (int dx = 0; dx <= 1; ++dx) {
             const glm::ivec2 code = glm::clamp(base + glm::ivec2(dx, dy), 0, 2 * m);
-            const float c = glm::dot(octDecode(code, bits), target);
-            if (c > bestCos) bestCos = c, best = code;
+            const float d = distance2(code);
+            if (d < bestDistance) bestDistance = d, best = code;
         }
     return best;
 }

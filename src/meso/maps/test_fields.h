@@ -4,6 +4,8 @@
 
 #include <meso/core/image.h>
 
+#include <glm/glm.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -72,6 +74,15 @@ inline double angleDegrees(const float* a, const double b[3]) {
     const double la = std::sqrt(double(a[0]) * a[0] + double(a[1]) * a[1] + double(a[2]) * a[2]);
     const double c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / la;
     return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / std::numbers::pi;
+}
+
+// Angle between two vectors in double precision via atan2(|a × b|, a · b), accurate for tiny
+// angles (acos of a float dot product is not below ~0.03°).
+inline double angleBetweenDegrees(const float* a, const glm::vec3& b) {
+    const double ax = a[0], ay = a[1], az = a[2], bx = b.x, by = b.y, bz = b.z;
+    const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+    return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz) * 180 /
+           std::numbers::pi;
 }
 
 inline bool sanitized() { return std::getenv("MESO_SANITIZED") != nullptr; }

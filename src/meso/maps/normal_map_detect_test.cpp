@@ -1,0 +1,72 @@
+#include <meso/maps/normal_map_detect.h>
+
+#include <meso/maps/encoding.h>
+#include <meso/maps/height_to_normal.h>
+#include <meso/maps/test_fields.h>
+
+#include <gtest/gtest.h>
+
+namespace meso {
+namespace {
+
+// A tangent-space map of sin·sin (which has mixed derivatives), rgb8-encoded.
+Image sinSinMap(GreenConvention green) {
+    const Image height = test::sampleHeight(test::sinSin(8.0, 128, 128, 3, 2), 128, 128, 16.0);
+    HeightToNormalSettings s;
+    s.heightScaleTexels = 16.0, s.green = green;
+    return heightToEncodedNormals(height, s, Encoding::kRgb8);
+}
+
+TEST(NormalMapDetect, OpenGlMapGuessedOpenGlWithHighConfidence) {
+    const NormalMapGuess g = guessNormalMap(sinSinMap(GreenConvention::kOpenGl));
+    EXPECT_EQ(g.kind, NormalMapKind::kTangentSpace);
+    EXPECT_EQ(g.green, GreenConvention::kOpenGl);
+    EXPECT_GT(g.greenConfidence, 0.5);
+}
+
+TEST(NormalMapDetect, DirectXMapGuessedDirectXWithHighConfidence) {
+    const NormalMapGuess g = guessNormalMap(sinSinMap(GreenConvention::kDirectX));
+    EXPECT_EQ(g.green, GreenConvention::kDirectX);
+    EXPECT_GT(g.greenConfidence, 0.5);
+}
+
+// h = f(x) has no mixed derivative: both readings are curl-free, so no guess.
+TEST(NormalMapDetect, RampGivesNoGreenGuess) {
+    Image height(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) height.at(x, y, 0) = 0.5f + 0.4f * std::sin(0.2f * float(x));
+    HeightToNormalSettings s;
+    s.heightScaleTexels = 4.0;
+    const NormalMapGuess g = guessNormalMap(heightToEncodedNormals(height, s, Encoding::kRgb16));
+    EXPECT_EQ(g.kind, NormalMapKind::kTangentSpace);
+    EXPECT_EQ(g.green, GreenConvention::kUnknown);
+    EXPECT_LT(g.greenConfidence, kMinGreenConfidence);
+}
+
+// Object-space normals of a sphere seen from every side: vectors in all directions.
+TEST(NormalMapDetect, ObjectSpaceSphereMap) {
+    Image codes(64, 32, 3);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const double theta = std::numbers::pi * (y + 0.5) / 32,
+                         phi = 2 * std::numbers::pi * (x + 0.5) / 64;
+            const double n[3] = {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                                 std::cos(theta)};
+            for (int c = 0; c < 3; ++c) codes.at(x, y, c) = float(n[c] * 0.5 + 0.5);
+        }
+    const NormalMapGuess g = guessNormalMap(codes);
+    EXPECT_EQ(g.kind, NormalMapKind::kObjectSpace);
+    EXPECT_EQ(g.green, GreenConvention::kUnknown);
+}
+
+TEST(NormalMapDetect, PhotoIsNotANormalMap) {
+    Image photo(16, 16, 3); // a colour ramp: decoded lengths from 0.3 to 1.7
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x)
+            photo.at(x, y, 0) = float(x) / 15, photo.at(x, y, 1) = float(y) / 15,
+                           photo.at(x, y, 2) = 0.8f;
+    EXPECT_EQ(guessNormalMap(photo).kind, NormalMapKind::kNotNormalMap);
+}
+
+} // namespace
+} // namespace meso
