@@ -33,5 +33,8 @@ CLI::Option* addChoice(CLI::App& app, const std::string& name, std::string& valu
 
 // The subcommands (one file each).
 RunCommand addInfoCommand(CLI::App& parent, const GlobalOptions& global);
+RunCommand addHeight2NormalCommand(CLI::App& parent, const GlobalOptions& global);
+RunCommand addNormal2HeightCommand(CLI::App& parent, const GlobalOptions& global);
+RunCommand addConvertCommand(CLI::App& parent, const GlobalOptions& global);
 
 } // namespace meso::cli

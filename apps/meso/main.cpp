@@ -15,6 +15,9 @@ namespace {
 // One row per subcommand, in the order --help lists them.
 constexpr AddCommand kCommands[] = {
     addInfoCommand,
+    addHeight2NormalCommand,
+    addNormal2HeightCommand,
+    addConvertCommand,
 };
 
 size_t editDistance(const std::string& a, const std::string& b) {

@@ -1,0 +1,104 @@
+// meso convert IN -o OUT: change a normal map's encoding, green convention, or space.
+#include "command.h"
+
+#include <meso/core/atomic_file.h>
+#include <meso/core/progress.h>
+#include <meso/maps/green_flip.h>
+#include <meso/maps/map_file.h>
+
+#include <fmt/format.h>
+
+namespace meso::cli {
+
+namespace {
+
+struct ConvertOptions {
+    std::string input, output;
+    std::string encoding = "same";
+    std::string inputEncoding = "auto";
+    std::string green = "same";
+    std::string inputGreen = "auto";
+    std::string dither = "none";
+    std::string space;
+    std::string mesh;
+    bool force = false;
+};
+
+int runConvert(const ConvertOptions& o) {
+    std::vector<std::string> inputs = {o.input};
+    if (!o.mesh.empty()) inputs.push_back(o.mesh);
+    const std::string outputs[] = {o.output};
+    if (Status s = checkOutputs(outputs, inputs); !s) return reportError(s.error());
+    if (!o.space.empty() || !o.mesh.empty())
+        return reportError({{},
+                            {},
+                            "--space/--mesh conversion is not built in this version",
+                            ExitCode::kMissingFeature});
+    Result<NormalMapFile> file = readNormalMapFile(
+        o.input, o.inputEncoding == "auto" ? std::nullopt : parseEncoding(o.inputEncoding));
+    if (!file) return reportError(file.error());
+    const Encoding encoding =
+        o.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(o.encoding);
+    if (Status s = checkEncodingFile(o.output, encoding); !s) return reportError(s.error());
+
+    GreenConvention from = GreenConvention::kUnknown;
+    if (o.inputGreen != "auto") {
+        from = *parseGreen(o.inputGreen);
+    } else if (file->green != GreenConvention::kUnknown) {
+        from = file->green;
+        if (!file->greenStated && o.green != "same")
+            warn(fmt::format("'{}': green convention guessed as {} (confidence {:.2f}); set "
+                             "--input-y to override",
+                             o.input, toString(from), file->guess.greenConfidence));
+    } else if (o.green != "same") {
+        return reportError(inputError(o.input, "green convention unknown (no meso:green "
+                                               "metadata, no confident guess): set --input-y"));
+    }
+    const GreenConvention to = o.green == "same" ? from : *parseGreen(o.green);
+
+    Progress progress("convert", 2, "steps");
+    const bool flip = from != GreenConvention::kUnknown && to != from;
+    Image codes;
+    if (encoding == decodingEncoding(file->encoding) && !file->codes.empty()) {
+        // Same encoding: work on the codes, so that an unchanged map keeps its bits exactly.
+        codes = std::move(file->codes);
+        if (flip) flipGreenCodes(codes, encoding);
+    } else {
+        if (flip) flipGreen(file->normals);
+        codes = encodeNormalMap(file->normals, encoding, *parseDither(o.dither));
+    }
+    progress.advance(1);
+    if (Status s = writeNormalMapFile(o.output, codes, encoding, to); !s)
+        return reportError(s.error());
+    progress.advance(1);
+    return 0;
+}
+
+} // namespace
+
+RunCommand addConvertCommand(CLI::App& parent, const GlobalOptions&) {
+    auto o = std::make_shared<ConvertOptions>();
+    CLI::App* sub = parent.add_subcommand(
+        "convert", "change a normal map's encoding, green convention or space");
+    sub->add_option("input", o->input, "normal map")->required();
+    sub->add_option("-o,--output", o->output, "output normal map")->required();
+    std::vector<std::string> out = encodingNames(), in = encodingNames();
+    out.insert(out.begin(), "same");
+    in.insert(in.begin(), "auto");
+    addChoice(*sub, "--encoding", o->encoding, out, "output encoding (same: the input's)");
+    addChoice(*sub, "--input-encoding", o->inputEncoding, in,
+              "input encoding (auto: meso:encoding metadata, else by channels and depth)");
+    addChoice(*sub, "--y", o->green, {"same", "gl", "dx"},
+              "output green convention; differs from the input's: green is flipped");
+    addChoice(*sub, "--input-y", o->inputGreen, {"auto", "gl", "dx"},
+              "input green convention (auto: meso:green metadata, else guessed)");
+    addChoice(*sub, "--dither", o->dither, {"none", "ordered", "blue-noise"},
+              "dithering of 8-bit encodings");
+    addChoice(*sub, "--space", o->space, {"object", "tangent"},
+              "output space (needs --mesh): object ↔ tangent");
+    sub->add_option("--mesh", o->mesh, "mesh whose MikkTSpace frames define tangent space");
+    sub->add_flag("--force", o->force, "convert maps that do not look like the expected space");
+    return [o] { return runConvert(*o); };
+}
+
+} // namespace meso::cli

@@ -1,0 +1,100 @@
+#include <meso/maps/map_file.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+namespace meso {
+
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+} // namespace
+
+Result<Encoding> detectEncoding(const LoadedImage& loaded, const std::string& path) {
+    const auto stated = loaded.info.metadata.find("encoding");
+    if (stated != loaded.info.metadata.end()) {
+        const std::optional<Encoding> e = parseEncoding(stated->second);
+        if (!e)
+            return inputError(path, "unknown encoding '" + stated->second + "' in meso:encoding");
+        return *e;
+    }
+    if (loaded.info.isFloat) return Encoding::kFloat32;
+    const bool wide = loaded.info.bitsPerChannel > 8;
+    if (loaded.image.channels() == 2) return wide ? Encoding::kRg16 : Encoding::kRg8;
+    return wide ? Encoding::kRgb16 : Encoding::kRgb8;
+}
+
+GreenConvention statedGreen(const LoadedImage& loaded) {
+    const auto stated = loaded.info.metadata.find("green");
+    if (stated == loaded.info.metadata.end()) return GreenConvention::kUnknown;
+    return parseGreen(stated->second).value_or(GreenConvention::kUnknown);
+}
+
+Status checkEncodingFile(const std::string& path, Encoding encoding) {
+    const std::string ext = lowerExtension(path);
+    const EncodingInfo& info = encodingInfo(encoding);
+    const auto oneOf = [&](std::initializer_list<const char*> list) {
+        return std::any_of(list.begin(), list.end(), [&](const char* e) { return ext == e; });
+    };
+    if (info.fileBits == 8 && !oneOf({".png", ".tga", ".tif", ".tiff", ".exr"}))
+        return outputError(path, std::string(info.name) + " needs .png, .tga, .tif or .exr");
+    if (info.fileBits == 16 && !oneOf({".png", ".tif", ".tiff"}))
+        return outputError(path, std::string(info.name) +
+                                     " holds 16-bit codes: write .png or .tif (.exr would store "
+                                     "half floats and lose bits)");
+    if (info.fileBits == 32 && !oneOf({".exr", ".tif", ".tiff"}))
+        return outputError(path, "float32 needs .exr or .tif");
+    return {};
+}
+
+Status writeNormalMapFile(const std::string& path, const Image& codes, Encoding encoding,
+                          GreenConvention green, std::map<std::string, std::string> extra) {
+    MESO_TRY(checkEncodingFile(path, encoding));
+    ImageWriteOptions options;
+    options.bits = encodingInfo(encoding).fileBits;
+    options.metadata = std::move(extra);
+    options.metadata["encoding"] = encodingInfo(decodingEncoding(encoding)).name;
+    if (green != GreenConvention::kUnknown) options.metadata["green"] = toString(green);
+    return writeImage(path, codes, options);
+}
+
+Result<NormalMapFile> readNormalMapFile(const std::string& path, std::optional<Encoding> encoding) {
+    Result<LoadedImage> loaded = readImage(path);
+    if (!loaded) return loaded.error();
+    NormalMapFile file;
+    if (encoding) {
+        file.encoding = *encoding;
+    } else {
+        Result<Encoding> detected = detectEncoding(*loaded, path);
+        if (!detected) return detected.error();
+        file.encoding = *detected;
+    }
+    Result<Image> normals = decodeNormalMap(loaded->image, decodingEncoding(file.encoding), path);
+    if (!normals) return normals.error();
+    file.normals = std::move(*normals);
+    // The guess works on rgb-style codes: re-encode the decoded vectors as rgb16 for it.
+    file.guess = guessNormalMap(encodingInfo(file.encoding).twoComponent ||
+                                        file.encoding == Encoding::kFloat32
+                                    ? encodeNormalMap(file.normals, Encoding::kRgb16)
+                                    : loaded->image);
+    const GreenConvention stated = statedGreen(*loaded);
+    file.codes = std::move(loaded->image);
+    file.greenStated = stated != GreenConvention::kUnknown;
+    file.green = file.greenStated ? stated : file.guess.green;
+    return file;
+}
+
+std::optional<GreenConvention> parseGreen(std::string_view name) {
+    if (name == "gl") return GreenConvention::kOpenGl;
+    if (name == "dx") return GreenConvention::kDirectX;
+    return std::nullopt;
+}
+
+} // namespace meso

@@ -1,0 +1,50 @@
+// Normal maps as files: which encoding and green convention a file holds (from the "meso:"
+// metadata meso writes, else from its shape), which file formats can hold an encoding exactly,
+// and writing with that metadata. Shared by height2normal, normal2height, convert and the baker.
+#pragma once
+
+#include <meso/core/result.h>
+#include <meso/io/image_io.h>
+#include <meso/maps/encoding.h>
+#include <meso/maps/normal_map_detect.h>
+
+#include <map>
+#include <string>
+
+namespace meso {
+
+// The encoding a loaded file holds: its "meso:encoding" metadata if present (an unknown name
+// is an input error), else float files → float32, two-channel files → rg8/rg16 by bit depth,
+// others → rgb8/rgb16 (10-bit data cannot be told from 16-bit without the metadata).
+Result<Encoding> detectEncoding(const LoadedImage& loaded, const std::string& path);
+
+// The green convention stated by "meso:green" ("gl" or "dx"), else kUnknown.
+GreenConvention statedGreen(const LoadedImage& loaded);
+
+// An output error unless `path`'s format stores `encoding` without loss: 8-bit codes in .png,
+// .tga, .tif, .exr; 16-bit codes (rgb16, rgb10a2, rg16, oct24, oct32) in .png or .tif only
+// (.exr would store half floats, which hold 11 significant bits); float32 in .exr or .tif.
+Status checkEncodingFile(const std::string& path, Encoding encoding);
+
+// Writes encoded codes (encodeNormalMap's output) with the bit depth the encoding needs and
+// metadata "meso:encoding", "meso:green" plus `extra`.
+Status writeNormalMapFile(const std::string& path, const Image& codes, Encoding encoding,
+                          GreenConvention green, std::map<std::string, std::string> extra = {});
+
+std::optional<GreenConvention> parseGreen(std::string_view name);
+
+struct NormalMapFile {
+    Image normals; // decoded unit vectors, three channels
+    Image codes; // the file's values, as read
+    Encoding encoding;
+    GreenConvention green; // as stated by the file's metadata, else guessed (guess.green)
+    NormalMapGuess guess;  // guessNormalMap of the codes (kind, green guess and confidence)
+    bool greenStated = false;
+};
+
+// Reads and decodes a normal map. `encoding` overrides the file's (detectEncoding). Errors:
+// unreadable file, values outside the encoding's range (decodeNormalMap).
+Result<NormalMapFile> readNormalMapFile(const std::string& path,
+                                        std::optional<Encoding> encoding = std::nullopt);
+
+} // namespace meso
