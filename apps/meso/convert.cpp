@@ -4,7 +4,10 @@
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
 #include <meso/maps/green_flip.h>
+#include <meso/io/mesh_io.h>
 #include <meso/maps/map_file.h>
+#include <meso/maps/space_conversion.h>
+#include <meso/tangent/tangent_space.h>
 
 #include <fmt/format.h>
 
@@ -24,6 +27,59 @@ struct ConvertOptions {
     bool force = false;
 };
 
+// --space: object-space map → tangent-space map for the mesh's MikkTSpace frames, or back.
+int runSpaceConversion(const ConvertOptions& o, NormalMapFile& file, Encoding encoding) {
+    const bool toTangent = o.space == "tangent";
+    const NormalMapKind expected =
+        toTangent ? NormalMapKind::kObjectSpace : NormalMapKind::kTangentSpace;
+    if (file.guess.kind != expected && !o.force)
+        return reportError(
+            inputError(o.input, std::string("looks like ") + toString(file.guess.kind) +
+                                    "; --space " + o.space + " converts " +
+                                    (toTangent ? "an object-space" : "a tangent-space") +
+                                    " map (--force to convert anyway)"));
+    Result<Mesh> mesh = readMesh(o.mesh);
+    if (!mesh) return reportError(mesh.error());
+    if (!mesh->hasUvs()) return reportError(inputError(o.mesh, "mesh has no UVs"));
+    Result<Mesh> framed = withTangents(*mesh, TangentMethod::kMikkTSpace, 0, o.mesh);
+    if (!framed) return reportError(framed.error());
+    Progress progress("convert", 3, "steps");
+    const Image& in = file.normals;
+    const TexelCoverage coverage = rasterizeUvTexels(*framed, 0, in.width(), in.height());
+    if (coverage.coveredCount() == 0)
+        return reportError(inputError(o.mesh, "its UVs cover no texel of the map"));
+    progress.advance(1);
+    GreenConvention green = GreenConvention::kUnknown;
+    Image out;
+    if (toTangent) {
+        green = o.green == "dx" ? GreenConvention::kDirectX : GreenConvention::kOpenGl;
+        out = objectToTangentSpace(in, *framed, coverage);
+        if (green == GreenConvention::kDirectX) flipGreen(out);
+    } else {
+        GreenConvention from = o.inputGreen != "auto" ? *parseGreen(o.inputGreen) : file.green;
+        if (from == GreenConvention::kUnknown) {
+            warn("'" + o.input + "': green convention unknown, assuming gl (set --input-y)");
+            from = GreenConvention::kOpenGl;
+        }
+        Image tangent = in;
+        if (from == GreenConvention::kDirectX) flipGreen(tangent);
+        out = tangentToObjectSpace(tangent, *framed, coverage);
+    }
+    progress.advance(1);
+    const Image codes = encodeNormalMap(out, encoding, *parseDither(o.dither));
+    const double share = double(coverage.coveredCount()) / double(coverage.triangle.size());
+    if (Status s = writeNormalMapFile(o.output, codes, encoding, green,
+                                      {{"space", toTangent ? "tangent" : "object"},
+                                       {"uv_coverage", fmt::format("{:.4f}", share)}});
+        !s)
+        return reportError(s.error());
+    progress.advance(1);
+    if (share < 1.0)
+        warn(fmt::format("the mesh's UVs cover {:.1f}% of the map; the rest is written flat (+Z)",
+                         100 * share));
+    return 0;
+}
+
 int runConvert(const ConvertOptions& o) {
     std::vector<std::string> inputs = {o.input};
     if (!o.mesh.empty()) inputs.push_back(o.mesh);
@@ -41,6 +97,7 @@ int runConvert(const ConvertOptions& o) {
         o.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(o.encoding);
     if (Status s = checkEncodingFile(o.output, encoding); !s) return reportError(s.error());
 
+    if (!o.space.empty()) return runSpaceConversion(o, *file, encoding);
     GreenConvention from = GreenConvention::kUnknown;
     if (o.inputGreen != "auto") {
         from = *parseGreen(o.inputGreen);
@@ -95,7 +152,7 @@ RunCommand addConvertCommand(CLI::App& parent, const GlobalOptions&) {
     addChoice(*sub, "--dither", o->dither, {"none", "ordered", "blue-noise"},
               "dithering of 8-bit encodings");
     addChoice(*sub, "--space", o->space, {"object", "tangent"},
-              "output space (needs --mesh): object ↔ tangent");
+              "output space (needs --mesh): tangent (from an object-space map) or object");
     sub->add_option("--mesh", o->mesh, "mesh whose MikkTSpace frames define tangent space");
     sub->add_flag("--force", o->force, "convert maps that do not look like the expected space");
     return [o] { return runConvert(*o); };
