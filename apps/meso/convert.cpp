@@ -85,11 +85,8 @@ int runConvert(const ConvertOptions& o) {
     if (!o.mesh.empty()) inputs.push_back(o.mesh);
     const std::string outputs[] = {o.output};
     if (Status s = checkOutputs(outputs, inputs); !s) return reportError(s.error());
-    if (!o.space.empty() || !o.mesh.empty())
-        return reportError({{},
-                            {},
-                            "--space/--mesh conversion is not built in this version",
-                            ExitCode::kMissingFeature});
+    if (o.space.empty() != o.mesh.empty())
+        return reportError({{}, {}, "--space and --mesh go together", ExitCode::kUsage});
     Result<NormalMapFile> file = readNormalMapFile(
         o.input, o.inputEncoding == "auto" ? std::nullopt : parseEncoding(o.inputEncoding));
     if (!file) return reportError(file.error());
