@@ -16,6 +16,9 @@ namespace {
 constexpr AddCommand kCommands[] = {
     addInfoCommand,
     addTangentsCommand,
+    addHeight2NormalCommand,
+    addNormal2HeightCommand,
+    addConvertCommand,
 };
 
 size_t editDistance(const std::string& a, const std::string& b) {
