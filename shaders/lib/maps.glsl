@@ -1,0 +1,26 @@
+// The four maps at the texture units of src/meso/render/bindings.h. A map the scene lacks (or
+// the viewer switched off) is a 1x1 default: white albedo and gloss, flat normal, height 0.
+#include "lib/common.glsl"
+
+layout(binding = MESO_TEXTURE_ALBEDO) uniform sampler2D uAlbedoMap;
+layout(binding = MESO_TEXTURE_NORMAL) uniform sampler2D uNormalMap;
+layout(binding = MESO_TEXTURE_HEIGHT) uniform sampler2D uHeightMap;
+layout(binding = MESO_TEXTURE_GLOSS) uniform sampler2D uGlossMap;
+
+vec3 albedoAt(vec2 uv) { return material.albedo.rgb * texture(uAlbedoMap, uv).rgb; }
+
+float glossAt(vec2 uv) { return texture(uGlossMap, uv).r; }
+
+// The unit tangent-space normal: decoded n = 2c - 1 (+Y green), then normalized.
+vec3 normalTangentAt(vec2 uv) { return normalize(texture(uNormalMap, uv).xyz * 2.0 - 1.0); }
+
+// (dh/du, dh/dv) of the height map in height units per UV unit: central differences one texel
+// apart on the base level (bilinear, so the derivative is continuous between texel centres).
+vec2 heightGradientAt(vec2 uv) {
+    const vec2 size = vec2(textureSize(uHeightMap, 0));
+    const vec2 du = vec2(1.0 / size.x, 0.0);
+    const vec2 dv = vec2(0.0, 1.0 / size.y);
+    const float hu = textureLod(uHeightMap, uv + du, 0.0).r - textureLod(uHeightMap, uv - du, 0.0).r;
+    const float hv = textureLod(uHeightMap, uv + dv, 0.0).r - textureLod(uHeightMap, uv - dv, 0.0).r;
+    return vec2(hu * size.x, hv * size.y) * 0.5;
+}

@@ -1,0 +1,59 @@
+#include <meso/render/technique_registry.h>
+
+#include <meso/render/techniques/techniques.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace meso::render {
+
+namespace {
+
+using Factory = std::unique_ptr<Technique> (*)();
+
+// The one list of techniques, in the order --help and the viewer show them.
+constexpr Factory kFactories[] = {
+    makePhongTechnique,
+};
+
+size_t distance(const std::string& a, const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diagonal = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            const size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+} // namespace
+
+std::vector<std::string> techniqueNames() {
+    std::vector<std::string> names;
+    for (Factory f : kFactories) names.push_back(f()->info().name);
+    return names;
+}
+
+Result<std::unique_ptr<Technique>> createTechnique(const std::string& name) {
+    std::string nearest;
+    size_t best = 1000;
+    for (Factory f : kFactories) {
+        std::unique_ptr<Technique> technique = f();
+        if (technique->info().name == name) return technique;
+        const size_t d = distance(technique->info().name, name);
+        if (d < best) best = d, nearest = technique->info().name;
+    }
+    Error error;
+    error.code = ExitCode::kUsage;
+    error.problem = fmt::format("no technique named '{}'", name);
+    if (best <= 3) error.problem += fmt::format("; did you mean '{}'?", nearest);
+    return error;
+}
+
+} // namespace meso::render

@@ -1,0 +1,22 @@
+// Factories of the techniques, one per file in this folder; technique_registry.cpp lists them.
+#pragma once
+
+#include <meso/render/technique.h>
+
+#include <memory>
+
+namespace meso::render {
+
+std::unique_ptr<Technique> makeGouraudTechnique();
+std::unique_ptr<Technique> makePhongTechnique();
+std::unique_ptr<Technique> makePhongFragmentTechnique();
+std::unique_ptr<Technique> makeBumpTechnique();
+std::unique_ptr<Technique> makeNormalTechnique();
+std::unique_ptr<Technique> makeNormalWorldTechnique();
+std::unique_ptr<Technique> makeArbLegacyTechnique();
+std::unique_ptr<Technique> makeDebugNormalsTechnique();
+std::unique_ptr<Technique> makeDebugTangentsTechnique();
+std::unique_ptr<Technique> makeDebugUvTechnique();
+std::unique_ptr<Technique> makeDebugSeamsTechnique();
+
+} // namespace meso::render
