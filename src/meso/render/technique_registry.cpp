@@ -14,7 +14,10 @@ using Factory = std::unique_ptr<Technique> (*)();
 
 // The one list of techniques, in the order --help and the viewer show them.
 constexpr Factory kFactories[] = {
-    makePhongTechnique,
+    makeGouraudTechnique,   makePhongTechnique,        makePhongFragmentTechnique,
+    makeBumpTechnique,      makeNormalTechnique,       makeNormalWorldTechnique,
+    makeArbLegacyTechnique, makeDebugNormalsTechnique, makeDebugTangentsTechnique,
+    makeDebugUvTechnique,   makeDebugSeamsTechnique,
 };
 
 size_t distance(const std::string& a, const std::string& b) {
