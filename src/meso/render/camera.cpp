@@ -29,10 +29,12 @@ glm::mat4 projectionMatrix(const Camera& camera, float aspect, float sceneRadius
     return glm::perspective(glm::radians(camera.fovYDegrees), aspect, nearPlane, farPlane);
 }
 
-Camera frameBounds(Camera camera, const Bounds& bounds, bool keepTarget) {
-    const glm::vec3 centre = 0.5f * (bounds.min + bounds.max);
-    const float radius = std::max(0.5f * glm::length(bounds.extent()), 1e-6f);
-    if (!keepTarget) camera.target = centre;
+Camera frameMesh(Camera camera, const Mesh& mesh, bool keepTarget) {
+    const Bounds bounds = computeBounds(mesh);
+    if (!keepTarget) camera.target = 0.5f * (bounds.min + bounds.max);
+    float radius = 1e-6f;
+    for (const glm::vec3& p : mesh.positions)
+        radius = std::max(radius, glm::length(p - camera.target));
     if (!camera.lookAt && camera.distance <= 0.0f) {
         const float halfFov = glm::radians(camera.fovYDegrees) * 0.5f;
         camera.distance = 1.1f * radius / std::sin(halfFov);

@@ -28,8 +28,9 @@ glm::mat4 viewMatrix(const Camera& camera);
 // the target and `sceneRadius` so that a sphere of that radius about the target is never clipped.
 glm::mat4 projectionMatrix(const Camera& camera, float aspect, float sceneRadius);
 
-// An orbit camera that keeps yaw, pitch and fov but targets the centre of `bounds` (unless
-// `keepTarget`) and, if its distance is 0, backs off until the bounding sphere fills the view.
-Camera frameBounds(Camera camera, const Bounds& bounds, bool keepTarget);
+// An orbit camera that keeps yaw, pitch and fov but targets the centre of the mesh's bounding
+// box (unless `keepTarget`) and, if its distance is 0, backs off until the sphere about the
+// target through the farthest vertex fills the view's height (with a 10% margin).
+Camera frameMesh(Camera camera, const Mesh& mesh, bool keepTarget);
 
 } // namespace meso::render

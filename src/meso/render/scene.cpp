@@ -3,6 +3,7 @@
 #include <meso/io/image_io.h>
 #include <meso/io/mesh_io.h>
 #include <meso/maps/normal_map_detect.h>
+#include <meso/tangent/tangent_space.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -202,8 +203,8 @@ Result<LoadedScene> loadScene(const SceneDescription& description, const SceneNe
         }
         scene.maps[s] = std::move(image->image);
     }
-    const Bounds bounds = computeBounds(scene.mesh);
-    scene.description.camera = frameBounds(description.camera, bounds, description.cameraTargetSet);
+    scene.description.camera =
+        frameMesh(description.camera, scene.mesh, description.cameraTargetSet);
     const glm::vec3 target = scene.description.camera.target;
     float radius = 0;
     for (const glm::vec3& p : scene.mesh.positions)
@@ -217,14 +218,11 @@ Result<LoadedScene> loadScene(const SceneDescription& description, const SceneNe
 
 Status ensureTangents(LoadedScene& scene) {
     if (scene.mesh.hasTangents()) return {};
-    // TEMPORARY until branch `tangent` (withTangents) is merged: meshes must bring tangents.
-    Error error;
-    error.file = scene.description.meshPath;
-    error.problem = fmt::format("technique '{}' needs tangents and this build cannot compute them "
-                                "yet (tangent module not merged)",
-                                scene.description.technique);
-    error.code = ExitCode::kMissingFeature;
-    return error;
+    Result<Mesh> withFrames =
+        withTangents(scene.mesh, TangentMethod::kMikkTSpace, 0, scene.description.meshPath);
+    if (!withFrames) return withFrames.error();
+    scene.mesh = std::move(*withFrames);
+    return {};
 }
 
 } // namespace meso::render
