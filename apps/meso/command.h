@@ -34,5 +34,6 @@ CLI::Option* addChoice(CLI::App& app, const std::string& name, std::string& valu
 // The subcommands (one file each).
 RunCommand addInfoCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addRenderCommand(CLI::App& parent, const GlobalOptions& global);
+RunCommand addViewCommand(CLI::App& parent, const GlobalOptions& global);
 
 } // namespace meso::cli

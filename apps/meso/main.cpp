@@ -16,6 +16,7 @@ namespace {
 constexpr AddCommand kCommands[] = {
     addInfoCommand,
     addRenderCommand,
+    addViewCommand,
 };
 
 size_t editDistance(const std::string& a, const std::string& b) {

@@ -37,7 +37,9 @@ const std::vector<SamplerBinding>& samplerBindings() {
     static const std::vector<SamplerBinding> samplers = {{"uAlbedoMap", kTextureAlbedo},
                                                          {"uNormalMap", kTextureNormal},
                                                          {"uHeightMap", kTextureHeight},
-                                                         {"uGlossMap", kTextureGloss}};
+                                                         {"uGlossMap", kTextureGloss},
+                                                         {"uPresentLeft", kTexturePresentLeft},
+                                                         {"uPresentRight", kTexturePresentRight}};
     return samplers;
 }
 
@@ -65,6 +67,8 @@ std::string glslPreamble() {
     define("MESO_TEXTURE_NORMAL", kTextureNormal);
     define("MESO_TEXTURE_HEIGHT", kTextureHeight);
     define("MESO_TEXTURE_GLOSS", kTextureGloss);
+    define("MESO_TEXTURE_PRESENT_LEFT", kTexturePresentLeft);
+    define("MESO_TEXTURE_PRESENT_RIGHT", kTexturePresentRight);
     define("MESO_OUTPUT_COLOR", kOutputColor);
     define("MESO_SPECULAR_BLINN_PHONG", kSpecularBlinnPhong);
     define("MESO_SPECULAR_PHONG", kSpecularPhong);

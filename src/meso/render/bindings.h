@@ -33,6 +33,9 @@ inline constexpr int kTextureNormal = 1; // tangent-space normal, linear, +Y gre
 inline constexpr int kTextureHeight = 2; // height in [0, 1], linear
 inline constexpr int kTextureGloss = 3;  // gloss in [0, 1] scaling the Blinn-Phong exponent
 inline constexpr int kTextureCount = 4;
+// The viewer's present pass (shaders/present/present.frag): the two frames of a split view.
+inline constexpr int kTexturePresentLeft = 0;
+inline constexpr int kTexturePresentRight = 1;
 
 // Fragment outputs.
 inline constexpr int kOutputColor = 0; // linear RGB, alpha 1
