@@ -37,5 +37,7 @@ RunCommand addTangentsCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addHeight2NormalCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addNormal2HeightCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addConvertCommand(CLI::App& parent, const GlobalOptions& global);
+RunCommand addRenderCommand(CLI::App& parent, const GlobalOptions& global);
+RunCommand addViewCommand(CLI::App& parent, const GlobalOptions& global);
 
 } // namespace meso::cli

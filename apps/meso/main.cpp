@@ -19,6 +19,8 @@ constexpr AddCommand kCommands[] = {
     addHeight2NormalCommand,
     addNormal2HeightCommand,
     addConvertCommand,
+    addRenderCommand,
+    addViewCommand,
 };
 
 size_t editDistance(const std::string& a, const std::string& b) {
