@@ -1,0 +1,147 @@
+// Inverse-displacement marches, step for step the CPU reference in
+// src/meso/displace/height_march.cpp (see its header for the papers):
+// parallax with offset limiting (Kaneko 2001, Welsh 2004), steep (McGuire 2005), parallax
+// occlusion (Tatarchuk 2006), relief (Policarpo et al. 2005) and the exact maximum-mipmap march
+// (Tevs, Ihrke & Seidel 2008). Each returns the hit as vec3(texel.xy, depth).
+
+#ifndef MESO_DISPLACE_MARCH_GLSL
+#define MESO_DISPLACE_MARCH_GLSL
+
+#include "displace/lib/layer.glsl"
+
+vec3 marchParallax(LayerRay ray, LayerGradients g) {
+    float depth = layerDepth(ray.entry, g);
+    // Offset limiting: slope · depth · cos θ never exceeds the layer depth sideways.
+    return vec3(ray.entry + depth * ray.cosTheta * ray.slope, depth);
+}
+
+// The linear search: x = depth before, y = surface before, z = depth after, w = surface after.
+vec4 linearSearch(LayerRay ray, int steps, LayerGradients g) {
+    float layer = 1.0 / float(steps);
+    float depth = 0.0;
+    float surface = layerDepth(ray.entry, g);
+    vec2 before = vec2(depth, surface);
+    for (int i = 1; i <= steps && depth < surface; ++i) {
+        before = vec2(depth, surface);
+        depth = i == steps ? 1.0 : float(i) * layer;
+        surface = layerDepth(rayAt(ray, depth), g);
+    }
+    return vec4(before, depth, surface);
+}
+
+vec3 marchSteep(LayerRay ray, int steps, LayerGradients g) {
+    vec4 s = linearSearch(ray, steps, g);
+    return vec3(rayAt(ray, s.z), s.z);
+}
+
+vec3 marchPom(LayerRay ray, int steps, LayerGradients g) {
+    vec4 s = linearSearch(ray, steps, g);
+    if (s.z == s.x) return vec3(rayAt(ray, s.z), s.z);
+    float before = s.y - s.x; // > 0, above the surface
+    float after = s.w - s.z;  // <= 0, at or below it
+    float weight = after / (after - before);
+    float depth = s.x * weight + s.z * (1.0 - weight);
+    return vec3(rayAt(ray, depth), depth);
+}
+
+vec3 marchRelief(LayerRay ray, int steps, int binarySteps, LayerGradients g) {
+    vec4 s = linearSearch(ray, steps, g);
+    float above = s.x, below = s.z;
+    if (above == below) return vec3(rayAt(ray, below), below);
+    for (int i = 0; i < binarySteps; ++i) {
+        float middle = 0.5 * (above + below);
+        if (middle >= layerDepth(rayAt(ray, middle), g)) below = middle;
+        else above = middle;
+    }
+    float depth = 0.5 * (above + below);
+    return vec3(rayAt(ray, depth), depth);
+}
+
+// The four corner heights of cell (i, j) (texel centres (i, j) .. (i + 1, j + 1)), in the
+// order h00, h10, h01, h11, with one textureGather at the corner they share. Gather returns
+// (i0, j1), (i1, j1), (i1, j0), (i0, j0) in GL's t-up texel order, and t-up row j1 is our row j.
+vec4 cellCorners(ivec2 cell) {
+    MESO_COUNT_FETCH();
+    vec4 g = textureGather(uHeightMap, texelToUv(vec2(cell) + 1.0), 0);
+    return vec4(g.x, g.y, g.w, g.z);
+}
+
+// First depth in [d0, d1] where the ray meets the bilinear patch, or -1 (see intersectCell in
+// height_march.cpp: g(d) = d - 1 + h(d) is quadratic along the ray).
+float intersectCell(LayerRay ray, ivec2 cell, vec4 h, float d0, float d1) {
+    float A = h.x, B = h.y - h.x, C = h.z - h.x, E = h.w - h.y - h.z + h.x;
+    float a = ray.entry.x - (float(cell.x) + 0.5), b = ray.entry.y - (float(cell.y) + 0.5);
+    float sx = ray.slope.x, sy = ray.slope.y;
+    float q2 = E * sx * sy;
+    float q1 = 1.0 + B * sx + C * sy + E * (a * sy + b * sx);
+    float q0 = -1.0 + A + B * a + C * b + E * a * b;
+    if ((q2 * d0 + q1) * d0 + q0 >= 0.0) return d0;
+    float best = -1.0;
+    if (abs(q2) < 1e-8) {
+        if (q1 != 0.0) {
+            float r = -q0 / q1;
+            if (r > d0 && r <= d1 + 1e-6) best = r;
+        }
+    } else {
+        float disc = q1 * q1 - 4.0 * q2 * q0;
+        if (disc >= 0.0) {
+            float q = -0.5 * (q1 + (q1 >= 0.0 ? sqrt(disc) : -sqrt(disc)));
+            float r0 = q != 0.0 ? q0 / q : -1.0, r1 = q / q2;
+            if (r0 > d0 && r0 <= d1 + 1e-6) best = r0;
+            if (r1 > d0 && r1 <= d1 + 1e-6 && (best < 0.0 || r1 < best)) best = r1;
+        }
+    }
+    return best < 0.0 ? -1.0 : min(best, d1);
+}
+
+float exitDepth(float position, float slope, float lo, float hi, float depth) {
+    if (slope > 0.0) return depth + (hi - position) / slope;
+    if (slope < 0.0) return depth + (lo - position) / slope;
+    return 1e30;
+}
+
+int cellIndex(float c, float slope) {
+    return int(floor(c + (slope > 0.0 ? 1e-4 : slope < 0.0 ? -1e-4 : 0.0)));
+}
+
+// The exact hierarchical march over uMaxMip (repeat wrapping, power-of-two sizes; level k of
+// the texture holds max over 2^k × 2^k cells, level 0 the max of each cell's four corners).
+vec3 marchMaxMip(LayerRay ray, int maxIterations) {
+    ivec2 size = textureSize(uHeightMap, 0);
+    int top = textureQueryLevels(uMaxMip) - 1;
+    int level = top;
+    float depth = 0.0;
+    for (int iteration = 0; iteration < maxIterations && depth < 1.0; ++iteration) {
+        vec2 c = rayAt(ray, depth) - 0.5;
+        ivec2 cell = ivec2(cellIndex(c.x, ray.slope.x), cellIndex(c.y, ray.slope.y));
+        ivec2 tile = ivec2(floor(vec2(cell) / vec2(size)));
+        ivec2 local = cell - tile * size;
+        ivec2 node = local >> level;
+        vec2 lo = vec2(tile * size + (node << level));
+        vec2 hi = min(lo + float(1 << level), vec2(tile * size + size));
+        float exitD = min(min(exitDepth(c.x, ray.slope.x, lo.x, hi.x, depth),
+                              exitDepth(c.y, ray.slope.y, lo.y, hi.y, depth)),
+                          1.0);
+        MESO_COUNT_FETCH();
+        // Max-mip texel rows follow the height map's GL (t-up) rows.
+        ivec2 levelSize = textureSize(uMaxMip, level);
+        float nodeMax = texelFetch(uMaxMip, ivec2(node.x, levelSize.y - 1 - node.y), level).r;
+        float nodeTop = 1.0 - nodeMax;
+        if (nodeTop >= exitD) {
+            depth = max(exitD, depth);
+            level = min(level + 1, top);
+        } else if (level > 0) {
+            depth = max(depth, nodeTop);
+            --level;
+        } else {
+            float hit = intersectCell(ray, cell, cellCorners(cell), max(depth, nodeTop), exitD);
+            if (hit >= 0.0) return vec3(rayAt(ray, hit), hit);
+            depth = max(exitD, depth);
+            level = min(level + 1, top);
+        }
+    }
+    depth = min(depth, 1.0);
+    return vec3(rayAt(ray, depth), depth);
+}
+
+#endif
