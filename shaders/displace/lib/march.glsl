@@ -105,40 +105,56 @@ int cellIndex(float c, float slope) {
 }
 
 // The exact hierarchical march over uMaxMip (repeat wrapping, power-of-two sizes; level k of
-// the texture holds max over 2^k × 2^k cells, level 0 the max of each cell's four corners).
+// the texture holds the max over 2^k × 2^k cells, level 0 the max of each cell's corners).
+// Starts at the level whose nodes span a quarter of the ray's sideways travel (any start is
+// exact); at level 0 one gather gives the cell's maximum and its patch; after passing a node
+// it climbs one level only if it left the parent node.
+ivec2 nodeLow(ivec2 cell, int level, ivec2 size) {
+    ivec2 tile = ivec2(floor(vec2(cell) / vec2(size)));
+    return tile * size + (((cell - tile * size) >> level) << level);
+}
+
 vec3 marchMaxMip(LayerRay ray, int maxIterations) {
     ivec2 size = textureSize(uHeightMap, 0);
     int top = textureQueryLevels(uMaxMip) - 1;
-    int level = top;
+    float travel = max(abs(ray.slope.x), abs(ray.slope.y));
+    int level = min(top, int(ceil(log2(0.25 * travel + 1.0))));
     float depth = 0.0;
     for (int iteration = 0; iteration < maxIterations && depth < 1.0; ++iteration) {
         vec2 c = rayAt(ray, depth) - 0.5;
         ivec2 cell = ivec2(cellIndex(c.x, ray.slope.x), cellIndex(c.y, ray.slope.y));
-        ivec2 tile = ivec2(floor(vec2(cell) / vec2(size)));
-        ivec2 local = cell - tile * size;
-        ivec2 node = local >> level;
-        vec2 lo = vec2(tile * size + (node << level));
-        vec2 hi = min(lo + float(1 << level), vec2(tile * size + size));
+        vec2 lo = vec2(nodeLow(cell, level, size));
+        vec2 hi = lo + float(1 << level);
         float exitD = min(min(exitDepth(c.x, ray.slope.x, lo.x, hi.x, depth),
                               exitDepth(c.y, ray.slope.y, lo.y, hi.y, depth)),
                           1.0);
-        MESO_COUNT_FETCH();
-        // Max-mip texel rows follow the height map's GL (t-up) rows.
-        ivec2 levelSize = textureSize(uMaxMip, level);
-        float nodeMax = texelFetch(uMaxMip, ivec2(node.x, levelSize.y - 1 - node.y), level).r;
-        float nodeTop = 1.0 - nodeMax;
-        if (nodeTop >= exitD) {
-            depth = max(exitD, depth);
-            level = min(level + 1, top);
-        } else if (level > 0) {
-            depth = max(depth, nodeTop);
-            --level;
+        if (level == 0) {
+            vec4 corners = cellCorners(cell);
+            float nodeTop = 1.0 - max(max(corners.x, corners.y), max(corners.z, corners.w));
+            if (nodeTop < exitD) {
+                float hit = intersectCell(ray, cell, corners, max(depth, nodeTop), exitD);
+                if (hit >= 0.0) return vec3(rayAt(ray, hit), hit);
+            }
         } else {
-            float hit = intersectCell(ray, cell, cellCorners(cell), max(depth, nodeTop), exitD);
-            if (hit >= 0.0) return vec3(rayAt(ray, hit), hit);
-            depth = max(exitD, depth);
-            level = min(level + 1, top);
+            MESO_COUNT_FETCH();
+            // Max-mip rows follow the height map's GL (t-up) rows.
+            ivec2 levelSize = textureSize(uMaxMip, level);
+            ivec2 node = ((cell % size + size) % size) >> level;
+            float nodeTop =
+                1.0 - texelFetch(uMaxMip, ivec2(node.x, levelSize.y - 1 - node.y), level).r;
+            if (nodeTop < exitD) {
+                depth = max(depth, nodeTop);
+                --level;
+                continue;
+            }
         }
+        float next = max(exitD, depth);
+        if (level < top) {
+            vec2 cn = rayAt(ray, next) - 0.5;
+            ivec2 nextCell = ivec2(cellIndex(cn.x, ray.slope.x), cellIndex(cn.y, ray.slope.y));
+            if (nodeLow(nextCell, level + 1, size) != nodeLow(cell, level + 1, size)) ++level;
+        }
+        depth = next;
     }
     depth = min(depth, 1.0);
     return vec3(rayAt(ray, depth), depth);

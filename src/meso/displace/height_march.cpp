@@ -187,49 +187,59 @@ LayerHit marchMaxMip(const HeightField& field, const MaxMipmap& mips, const Laye
                "the max mipmap must be built from this height field");
     const glm::vec2 s = ray.slopeTexelsPerDepth;
     const int top = mips.levelCount() - 1;
-    int level = top;
+    const int w = field.width(), h = field.height();
+    // Start at the level whose nodes span the ray's whole sideways travel through the layer.
+    // Any start level is exact (every node test is conservative); this one spares a frontal ray
+    // the descent from the root.
+    const float travel = std::max(std::abs(s.x), std::abs(s.y));
+    int level = std::min(top, int(std::ceil(std::log2(0.25f * travel + 1.0f))));
     float depth = 0.0f;
     int fetches = 0;
     for (int iteration = 0; iteration < maxIterations && depth < 1.0f; ++iteration) {
         glm::vec2 c = ray.at(depth) - 0.5f;
         int ci = cellIndex(c.x, s.x), cj = cellIndex(c.y, s.y);
         int x0, x1, y0, y1;
-        bool inside = nodeExtent(ci, level, field.width(), field.wrap, x0, x1) &&
-                      nodeExtent(cj, level, field.height(), field.wrap, y0, y1);
+        bool inside = nodeExtent(ci, level, w, field.wrap, x0, x1) &&
+                      nodeExtent(cj, level, h, field.wrap, y0, y1);
         if (!inside) {
             level = 0;
-            nodeExtent(ci, 0, field.width(), field.wrap, x0, x1);
-            nodeExtent(cj, 0, field.height(), field.wrap, y0, y1);
+            nodeExtent(ci, 0, w, field.wrap, x0, x1);
+            nodeExtent(cj, 0, h, field.wrap, y0, y1);
         }
         float exit = std::min(
             {exitDepth(c.x, s.x, x0, x1, depth), exitDepth(c.y, s.y, y0, y1, depth), 1.0f});
-        // The node's maximum: a clamped cell outside the image reads its clamped corners.
-        float nodeMax;
+        ++fetches;
         if (level == 0) {
-            nodeMax = std::max({field.texel(ci, cj), field.texel(ci + 1, cj),
-                                field.texel(ci, cj + 1), field.texel(ci + 1, cj + 1)});
+            // One textureGather of the cell's corners gives both its maximum and its patch.
+            float nodeTop = 1.0f - std::max({field.texel(ci, cj), field.texel(ci + 1, cj),
+                                             field.texel(ci, cj + 1), field.texel(ci + 1, cj + 1)});
+            if (nodeTop < exit) {
+                float hit = intersectCell(field, ray, ci, cj, std::max(depth, nodeTop), exit);
+                if (hit >= 0) return hitAt(ray, hit, fetches);
+            }
         } else {
             const Image& m = mips.levels[size_t(level)];
-            int w = field.width(), h = field.height();
             int li = (((ci % w) + w) % w) >> level, lj = (((cj % h) + h) % h) >> level;
-            nodeMax = m.at(li, lj, 0);
+            float nodeTop = 1.0f - m.at(li, lj, 0); // the shallowest depth reached in the node
+            if (nodeTop < exit) {
+                depth = std::max(depth, nodeTop);
+                --level;
+                continue;
+            }
         }
-        ++fetches;
-        float nodeTop = 1.0f - nodeMax; // the shallowest depth anything in the node reaches
-        if (nodeTop >= exit) {
-            // The ray passes above the whole node: skip it, and look wider next.
-            depth = std::max(exit, depth);
-            level = std::min(level + 1, top);
-        } else if (level > 0) {
-            depth = std::max(depth, nodeTop);
-            --level;
-        } else {
-            ++fetches; // the cell's four corners: one textureGather on the GPU
-            float hit = intersectCell(field, ray, ci, cj, std::max(depth, nodeTop), exit);
-            if (hit >= 0) return hitAt(ray, hit, fetches);
-            depth = std::max(exit, depth);
-            level = std::min(level + 1, top);
+        // The ray passes the node without a hit: go on to its neighbour, one level up if the
+        // step left the parent node (inside the parent, the parent's test would only descend).
+        float next = std::max(exit, depth);
+        if (level < top) {
+            glm::vec2 cn = ray.at(next) - 0.5f;
+            int ni = cellIndex(cn.x, s.x), nj = cellIndex(cn.y, s.y);
+            int px0, px1, py0, py1;
+            if (nodeExtent(ci, level + 1, w, field.wrap, px0, px1) &&
+                nodeExtent(cj, level + 1, h, field.wrap, py0, py1) &&
+                (ni < px0 || ni >= px1 || nj < py0 || nj >= py1))
+                ++level;
         }
+        depth = next;
     }
     return hitAt(ray, std::min(depth, 1.0f), fetches);
 }

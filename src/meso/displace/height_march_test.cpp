@@ -146,15 +146,15 @@ TEST(HeightMarchSpike, MaxMipFindsTheSpike) {
     EXPECT_NEAR(hit.depth, kSpikeDepth, 1e-5f);
 }
 
-TEST(HeightMarchSpike, MaxMipFetchesGrowWithTheLogOfTheSize) {
-    // Over a flat field at half depth a frontal ray descends the quadtree once: one fetch per
-    // level plus the cell's gather.
+TEST(HeightMarchSpike, MaxMipFrontalRayNeedsOneGather) {
+    // A frontal ray never leaves its cell: the march starts at level 0 and one gather of the
+    // cell's corners finds the hit.
     Image image(256, 256, 1);
     for (float& h : image.values()) h = 0.5f;
     HeightField field{&image, HeightWrap::kRepeat};
     MaxMipmap mips = buildMaxMipmap(field);
     LayerHit hit = marchMaxMip(field, mips, rayAlongX(100.3f, 0.0f));
-    EXPECT_EQ(hit.fetches, mips.levelCount() + 1);
+    EXPECT_EQ(hit.fetches, 1);
     EXPECT_NEAR(hit.depth, 0.5f, 1e-6f);
 }
 
