@@ -139,7 +139,8 @@ vec3 marchMaxMip(LayerRay ray, int maxIterations) {
             MESO_COUNT_FETCH();
             // Max-mip rows follow the height map's GL (t-up) rows.
             ivec2 levelSize = textureSize(uMaxMip, level);
-            ivec2 node = ((cell % size + size) % size) >> level;
+            // GLSL's % is undefined for negative operands: wrap with floor division.
+            ivec2 node = (cell - ivec2(floor(vec2(cell) / vec2(size))) * size) >> level;
             float nodeTop =
                 1.0 - texelFetch(uMaxMip, ivec2(node.x, levelSize.y - 1 - node.y), level).r;
             if (nodeTop < exitD) {
