@@ -1,4 +1,4 @@
-#version 450
+#version 450 core
 // Marches inside the prism in texture space from the entry point on its boundary: a linear
 // search through the layer from the entry depth, then a binary search (relief), testing after
 // each step whether the ray has left the prism (its uv outside the triangle's uvs). A ray that
@@ -8,13 +8,13 @@
 // except in the last prism before a silhouette.
 #include "displace/lib/surface.glsl"
 
-layout(location = 0) in vec3 gPositionObject;
-layout(location = 1) in vec3 gLayer;
-layout(location = 2) flat in mat3 gObjectToLayer;
-layout(location = 5) flat in vec2 gUv0;
-layout(location = 6) flat in vec2 gUv1;
-layout(location = 7) flat in vec2 gUv2;
-layout(location = 8) flat in vec3 gFaceNormal;
+in vec3 gPositionObject;
+in vec3 gLayer;
+flat in mat3 gObjectToLayer;
+flat in vec2 gUv0;
+flat in vec2 gUv1;
+flat in vec2 gUv2;
+flat in vec3 gFaceNormal;
 
 bool insideTriangle(vec2 uv) {
     vec2 a = gUv1 - gUv0, b = gUv2 - gUv0, p = uv - gUv0;
@@ -25,7 +25,7 @@ bool insideTriangle(vec2 uv) {
 }
 
 void main() {
-    vec3 dirObject = normalize(gPositionObject - uEyeObject.xyz);
+    vec3 dirObject = normalize(gPositionObject - eyeObject());
     vec3 d = gObjectToLayer * dirObject; // uv and depth per unit length
     if (d.z <= 1e-6) discard;
     vec2 size = layerSize();
@@ -36,7 +36,7 @@ void main() {
     ray.cosTheta = clamp(dot(-dirObject, gFaceNormal), 0.0, 1.0);
     LayerGradients g = LayerGradients(dFdx(texelToUv(gLayer.xy)), dFdy(texelToUv(gLayer.xy)));
 
-    int steps = adaptiveStepCount(ray.cosTheta, uMinSteps, uMaxSteps);
+    int steps = adaptiveStepCount(ray.cosTheta, minSteps(), maxSteps());
     float entryDepth = clamp(gLayer.z, 0.0, 1.0);
     float layer = (1.0 - entryDepth) / float(steps);
     float above = entryDepth, below = entryDepth;
@@ -50,21 +50,21 @@ void main() {
         found = depth >= layerDepth(p, g);
     }
     if (!found) discard;
-    for (int i = 0; i < uBinarySteps && below > above; ++i) {
+    for (int i = 0; i < binarySteps() && below > above; ++i) {
         float middle = 0.5 * (above + below);
         if (middle >= layerDepth(rayAt(ray, middle), g)) below = middle;
         else above = middle;
     }
     float depth = 0.5 * (above + below);
     vec3 hit = vec3(rayAt(ray, depth), depth);
-    vec3 l = normalize(uTowardLightObject.xyz);
+    vec3 pointObject = gPositionObject + dirObject * ((depth - gLayer.z) / d.z);
+    vec3 l = normalize(frame.lightObject.xyz - pointObject);
     vec3 lightLayer = gObjectToLayer * (-l);
     vec2 towardLightSlope = -vec2(lightLayer.x, -lightLayer.y) * size / max(lightLayer.z, 1e-6);
     mat3 toObject = inverse(gObjectToLayer);
-    shadeSurfacePoint(hit, toObject[0], toObject[1], gFaceNormal,
-                      uHeightScale / uMeshUnitsPerTexel, lightLayer.z > 0.0, towardLightSlope, g);
-    vec3 displaced = gPositionObject + dirObject * ((depth - gLayer.z) / d.z);
-    vec4 clip = uModelViewProjection * vec4(displaced, 1.0);
-    gl_FragDepth = uCorrectDepth != 0 ? clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0)
-                                      : gl_FragCoord.z;
+    float meshUnitsPerTexel =
+        0.5 * (length(toObject[0]) / size.x + length(toObject[1]) / size.y);
+    shadeSurfacePoint(hit, pointObject, toObject[0], toObject[1], gFaceNormal,
+                      heightScale() / meshUnitsPerTexel, lightLayer.z > 0.0, towardLightSlope, g);
+    gl_FragDepth = correctDepth() ? windowDepth(pointObject) : gl_FragCoord.z;
 }

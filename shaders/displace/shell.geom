@@ -1,4 +1,4 @@
-#version 450
+#version 450 core
 // One prism per triangle: the top cap (the extruded triangle) and three side quads; the base
 // cap is the mesh itself, which no eye outside the object sees first. Every vertex carries its
 // layer coordinate (texel.xy, depth: 0 on the cap, 1 on the base) and the prism's flat frame,
@@ -12,18 +12,18 @@
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 15) out;
 
-layout(location = 0) in vec3 vBase[];
-layout(location = 1) in vec3 vTop[];
-layout(location = 2) in vec3 vNormal[];
-layout(location = 3) in vec2 vUv[];
+in vec3 vBase[];
+in vec3 vTop[];
+in vec3 vNormal[];
+in vec2 vUv[];
 
-layout(location = 0) out vec3 gPositionObject;
-layout(location = 1) out vec3 gLayer; // texel.xy, depth
-layout(location = 2) flat out mat3 gObjectToLayer;
-layout(location = 5) flat out vec2 gUv0;
-layout(location = 6) flat out vec2 gUv1;
-layout(location = 7) flat out vec2 gUv2;
-layout(location = 8) flat out vec3 gFaceNormal;
+out vec3 gPositionObject;
+out vec3 gLayer; // texel.xy, depth
+flat out mat3 gObjectToLayer;
+flat out vec2 gUv0;
+flat out vec2 gUv1;
+flat out vec2 gUv2;
+flat out vec3 gFaceNormal;
 
 void emitCorner(vec3 p, vec2 uv, float depth, mat3 toLayer) {
     gPositionObject = p;
@@ -32,7 +32,7 @@ void emitCorner(vec3 p, vec2 uv, float depth, mat3 toLayer) {
     gUv0 = vUv[0];
     gUv1 = vUv[1];
     gUv2 = vUv[2];
-    gl_Position = uModelViewProjection * vec4(p, 1.0);
+    gl_Position = modelViewProjection() * vec4(p, 1.0);
     EmitVertex();
 }
 
@@ -45,7 +45,7 @@ void main() {
     vec3 dPdv = (e2 * t1.x - e1 * t2.x) / det;
     vec3 n = normalize(cross(e1, e2));
     gFaceNormal = n;
-    mat3 toLayer = inverse(mat3(dPdu, dPdv, -n * uHeightScale));
+    mat3 toLayer = inverse(mat3(dPdu, dPdv, -n * heightScale()));
 
     emitCorner(vTop[0], vUv[0], 0.0, toLayer);
     emitCorner(vTop[1], vUv[1], 0.0, toLayer);

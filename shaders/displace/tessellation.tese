@@ -1,35 +1,37 @@
-#version 450
-// Displaces each generated vertex along the interpolated normal by (h - uBaseHeight) · scale,
-// h read at level 0 (textureLod: no derivatives here). `precise` keeps the interpolation of a
-// shared edge's points bit-identical in both patches (no fused-multiply reordering). At a UV
-// seam the two sides read the height map at different uvs: seamless (periodic) maps, or maps
-// baked with matching seam texels, give the same height there.
+#version 450 core
+// Displaces each generated vertex along the interpolated normal by
+// (h - baseHeight()) · height scale, h read at level 0 (textureLod: no derivatives here).
+// `precise` keeps a shared edge's points bit-identical in both patches. At a UV seam the two
+// sides read the height map at different uvs: seamless (periodic) maps, or maps baked with
+// matching seam texels, give the same height there.
 #include "displace/lib/params.glsl"
-#include "displace/lib/layer.glsl"
+#include "lib/maps.glsl"
 
-layout(triangles, fractional_odd_spacing, ccw) in;
+layout(triangles, equal_spacing, ccw) in;
 
-layout(location = 0) in vec3 cPosition[];
-layout(location = 1) in vec3 cNormal[];
-layout(location = 2) in vec2 cUv[];
-layout(location = 3) in vec4 cTangent[];
+in vec3 cPosition[];
+in vec3 cNormal[];
+in vec2 cUv[];
+in vec4 cTangent[];
 
-layout(location = 0) out vec3 tNormal;
-layout(location = 1) out vec2 tUv;
-layout(location = 2) out vec4 tTangent;
+out vec3 tPositionObject;
+out vec3 tBaseObject;
+out vec3 tNormal;
+out vec2 tUv;
+out vec4 tTangent;
 
 void main() {
-    precise vec3 p = gl_TessCoord.x * cPosition[0] + gl_TessCoord.y * cPosition[1] +
-                     gl_TessCoord.z * cPosition[2];
-    vec3 n = normalize(gl_TessCoord.x * cNormal[0] + gl_TessCoord.y * cNormal[1] +
-                       gl_TessCoord.z * cNormal[2]);
-    precise vec2 uv = gl_TessCoord.x * cUv[0] + gl_TessCoord.y * cUv[1] + gl_TessCoord.z * cUv[2];
-    vec4 t = gl_TessCoord.x * cTangent[0] + gl_TessCoord.y * cTangent[1] +
-             gl_TessCoord.z * cTangent[2];
+    vec3 w = gl_TessCoord;
+    precise vec3 p = w.x * cPosition[0] + w.y * cPosition[1] + w.z * cPosition[2];
+    vec3 n = normalize(w.x * cNormal[0] + w.y * cNormal[1] + w.z * cNormal[2]);
+    precise vec2 uv = w.x * cUv[0] + w.y * cUv[1] + w.z * cUv[2];
+    vec4 t = w.x * cTangent[0] + w.y * cTangent[1] + w.z * cTangent[2];
     float h = textureLod(uHeightMap, uv, 0.0).r;
-    precise vec3 displaced = p + n * ((h - uBaseHeight) * uHeightScale);
+    precise vec3 displaced = p + n * ((h - baseHeight()) * heightScale());
+    tPositionObject = displaced;
+    tBaseObject = p;
     tNormal = n;
     tUv = uv;
     tTangent = vec4(t.xyz, cTangent[0].w);
-    gl_Position = uModelViewProjection * vec4(displaced, 1.0);
+    gl_Position = modelViewProjection() * vec4(displaced, 1.0);
 }

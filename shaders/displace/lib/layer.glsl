@@ -8,22 +8,14 @@
 #ifndef MESO_DISPLACE_LAYER_GLSL
 #define MESO_DISPLACE_LAYER_GLSL
 
-#ifndef MESO_BINDING_HEIGHT_MAP
-#define MESO_BINDING_HEIGHT_MAP 4
-#endif
-#ifndef MESO_BINDING_MAX_MIP
-#define MESO_BINDING_MAX_MIP 5
-#endif
-#ifndef MESO_BINDING_FETCH_COUNTER
-#define MESO_BINDING_FETCH_COUNTER 0
-#endif
+#include "lib/maps.glsl"
 
-layout(binding = MESO_BINDING_HEIGHT_MAP) uniform sampler2D uHeightMap; // R16/R32F, GL_LINEAR
-layout(binding = MESO_BINDING_MAX_MIP) uniform sampler2D uMaxMip; // R32F, level k = max of 2×2
+// R32F, nearest, level k = max over 2^k × 2^k cells (src/meso/displace/max_mipmap.h).
+layout(binding = MESO_TEXTURE_MAX_MIP) uniform sampler2D uMaxMip;
 
 // The instrumented variant counts fetch instructions (meso bench inverse-displacement).
 #ifdef MESO_COUNT_FETCHES
-layout(binding = MESO_BINDING_FETCH_COUNTER, offset = 0) uniform atomic_uint uFetchCount;
+layout(binding = MESO_COUNTER_FETCHES, offset = 0) uniform atomic_uint uFetchCount;
 #define MESO_COUNT_FETCH() atomicCounterIncrement(uFetchCount)
 #else
 #define MESO_COUNT_FETCH()

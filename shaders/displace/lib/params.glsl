@@ -1,36 +1,32 @@
-// The uniforms every displacement technique reads, one std140 block (mirrored by
-// DisplaceUniforms in src/meso/render/techniques/displace_uniforms.h; keep the two in step).
-// Object space throughout: the eye and the light are given in the mesh's own coordinates.
-// Attribute locations: 0 position, 1 normal, 2 uv, 3 tangent (xyz, w handedness).
+// The displacement techniques' parameters, read from the renderer's TechniqueBlock (slots as
+// src/meso/render/techniques/displacement.cpp declares them), and the frame's matrices.
+// Object space throughout: the eye (frame.cameraObject) and the point light
+// (frame.lightObject) are given in the mesh's own coordinates.
 
 #ifndef MESO_DISPLACE_PARAMS_GLSL
 #define MESO_DISPLACE_PARAMS_GLSL
 
-#ifndef MESO_BINDING_DISPLACE_BLOCK
-#define MESO_BINDING_DISPLACE_BLOCK 3
-#endif
+#include "lib/common.glsl"
 
-layout(std140, binding = MESO_BINDING_DISPLACE_BLOCK) uniform DisplaceBlock {
-    mat4 uModelViewProjection;
-    vec4 uEyeObject;         // xyz: eye position, object space
-    vec4 uTowardLightObject; // xyz: unit direction towards a directional light
-    vec4 uViewport;          // xy: size in pixels
-    float uHeightScale;      // layer depth, mesh units
-    float uBaseHeight;       // the height that lies on the mesh (1 per-pixel, 0 shells)
-    float uMeshUnitsPerTexel;
-    float uSoftness;         // the soft-shadow constant c
-    int uMinSteps;
-    int uMaxSteps;
-    int uBinarySteps;
-    int uShadowMode; // 0 none, 1 hard, 2 soft
-    int uShadowSteps;
-    int uCorrectDepth; // 1: write gl_FragDepth at the displaced point
-    int uMaxIterations;
-    int uUseChecker; // 1: procedural checker albedo, else uAlbedo
-    float uLodStart; // eye distance where the fade to bump mapping begins, mesh units
-    float uLodEnd;   // where it ends; <= 0 turns the fade off
-    float uTessPixelsPerEdge; // target edge length of the tessellation, pixels
-    float uPad0;
-};
+float displaceParam(int slot) { return technique.values[slot / 4][slot % 4]; }
+
+// Step budgets are clamped here too, so no value can hang the GPU.
+int minSteps() { return clamp(int(displaceParam(0)), 1, 1024); }
+int maxSteps() { return clamp(int(displaceParam(1)), minSteps(), 1024); }
+int binarySteps() { return clamp(int(displaceParam(2)), 0, 32); }
+int shadowMode() { return int(displaceParam(3)); } // 0 none, 1 hard, 2 soft
+int shadowSteps() { return clamp(int(displaceParam(4)), 1, 1024); }
+float softness() { return displaceParam(5); }
+float lodStart() { return displaceParam(6); }
+float lodEnd() { return displaceParam(7); }
+bool correctDepth() { return displaceParam(8) != 0.0; }
+int maxIterations() { return clamp(int(displaceParam(9)), 1, 4096); }
+bool useChecker() { return displaceParam(10) != 0.0; }
+float baseHeight() { return displaceParam(11); }
+float pixelsPerEdge() { return max(displaceParam(12), 0.5); }
+
+float heightScale() { return material.heightScale; }
+mat4 modelViewProjection() { return frame.projection * frame.modelView; }
+vec3 eyeObject() { return frame.cameraObject.xyz; }
 
 #endif

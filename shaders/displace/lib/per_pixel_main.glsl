@@ -10,13 +10,13 @@
 #include "displace/lib/lod.glsl"
 #include "displace/lib/surface.glsl"
 
-layout(location = 0) in vec3 vPositionObject;
-layout(location = 1) in vec3 vNormalObject;
-layout(location = 2) in vec2 vUv;
+in vec3 vPositionObject;
+in vec3 vNormalObject;
+in vec2 vUv;
 
 void main() {
     vec3 n = normalize(vNormalObject);
-    vec3 dirObject = normalize(vPositionObject - uEyeObject.xyz);
+    vec3 dirObject = normalize(vPositionObject - eyeObject());
     vec3 dp1 = dFdx(vPositionObject), dp2 = dFdy(vPositionObject);
     vec2 duv1 = dFdx(vUv), duv2 = dFdy(vUv);
     float det = duv1.x * duv2.y - duv1.y * duv2.x;
@@ -24,15 +24,15 @@ void main() {
     vec3 dPdu = (dp1 * duv2.y - dp2 * duv1.y) / det;
     vec3 dPdv = (dp2 * duv1.x - dp1 * duv2.x) / det;
     LayerGradients g = LayerGradients(duv1, duv2);
+    float meshUnitsPerTexel = 0.5 * (length(dPdu) / layerSize().x + length(dPdv) / layerSize().y);
 
-    float lod = displacementLodFactor(distance(vPositionObject, uEyeObject.xyz), uLodStart,
-                                      uLodEnd);
-    float scale = uHeightScale * lod;
+    float lod = displacementLodFactor(distance(vPositionObject, eyeObject()), lodStart(), lodEnd());
+    float scale = max(heightScale() * lod, 1e-6);
     vec2 entry = uvToTexel(vUv);
     vec3 hit = vec3(entry, 0.0);
-    LayerRay ray = layerRayFromFrame(entry, dirObject, dPdu, dPdv, n, max(scale, 1e-6));
+    LayerRay ray = layerRayFromFrame(entry, dirObject, dPdu, dPdv, n, scale);
     if (scale > 1e-6) {
-        int steps = adaptiveStepCount(ray.cosTheta, uMinSteps, uMaxSteps);
+        int steps = adaptiveStepCount(ray.cosTheta, minSteps(), maxSteps());
 #if MESO_METHOD == 1
         hit = marchParallax(ray, g);
 #elif MESO_METHOD == 2
@@ -40,27 +40,26 @@ void main() {
 #elif MESO_METHOD == 3
         hit = marchPom(ray, steps, g);
 #elif MESO_METHOD == 4
-        hit = marchRelief(ray, steps, uBinarySteps, g);
+        hit = marchRelief(ray, steps, binarySteps(), g);
 #elif MESO_METHOD == 5
-        hit = marchMaxMip(ray, uMaxIterations);
+        hit = marchMaxMip(ray, maxIterations());
 #else
 #error "MESO_METHOD must be 1 to 5"
 #endif
     }
-    // Towards the light: the light ray descending to this point, reversed.
-    vec3 l = normalize(uTowardLightObject.xyz);
-    LayerRay lightRay = layerRayFromFrame(hit.xy, -l, dPdu, dPdv, n, max(scale, 1e-6));
-    shadeSurfacePoint(hit, dPdu, dPdv, n, scale / uMeshUnitsPerTexel, scale > 1e-6,
+    // Depth d lies d / c units along the unit view direction, c being the direction's depth
+    // component in layer units (layerRayFromFrame's decomposition). Parallax's point is not on
+    // the ray; its depth is taken along the normal instead.
+    float c = (inverse(mat3(dPdu, dPdv, -n * scale)) * dirObject).z;
+#if MESO_METHOD == 1
+    vec3 pointObject = vPositionObject - n * (hit.z * scale);
+#else
+    vec3 pointObject = vPositionObject + dirObject * (hit.z / max(c, 1e-6));
+#endif
+    // Towards the light: the light ray descending to the hit, reversed.
+    vec3 l = normalize(frame.lightObject.xyz - pointObject);
+    LayerRay lightRay = layerRayFromFrame(hit.xy, -l, dPdu, dPdv, n, scale);
+    shadeSurfacePoint(hit, pointObject, dPdu, dPdv, n, scale / meshUnitsPerTexel, scale > 1e-6,
                       -lightRay.slope, g);
-
-    if (uCorrectDepth != 0) {
-        // Depth d lies d / c units along the unit view direction, with c the direction's
-        // depth component in layer units (layerRayFromFrame's decomposition).
-        float c = (inverse(mat3(dPdu, dPdv, -n * max(scale, 1e-6))) * dirObject).z;
-        vec3 displaced = vPositionObject + dirObject * (hit.z / max(c, 1e-6));
-        vec4 clip = uModelViewProjection * vec4(displaced, 1.0);
-        gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
-    } else {
-        gl_FragDepth = gl_FragCoord.z;
-    }
+    gl_FragDepth = correctDepth() ? windowDepth(pointObject) : gl_FragCoord.z;
 }

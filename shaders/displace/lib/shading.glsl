@@ -1,10 +1,9 @@
-// Shading shared by every displacement technique, ground truth included, so their colour
-// differences come only from where each finds the surface: albedo (sRGB texture decoded by
-// the sampler, or a procedural checker of 8 × 8 texels that makes texture-coordinate errors
-// visible) times Lambert with the normal of the height field, plus a small ambient term.
-// Normal from the height map: central differences of height in texels, scaled to the layer's
-// depth in texels, n_tangent = normalize(-dh/dx · k, dh/dy · k, 1) with texel y along -v
-// (green up, +Y "OpenGL" convention); bitangent = w · cross(N, T) as MikkTSpace requires.
+// The height field's own normal and the checker albedo, shared by every displacement technique
+// (ground truth included) so that their colour differences come only from where each finds
+// the surface. Normal from the height map: central differences of height one texel apart,
+// scaled to the layer's depth in texels, n_tangent = normalize(-dh/dx · k, dh/dy · k, 1) with
+// texel y along -v (+Y green, "OpenGL" convention). The CPU twin is in
+// src/meso/displace/inverse_displacement_eval.cpp.
 
 #ifndef MESO_DISPLACE_SHADING_GLSL
 #define MESO_DISPLACE_SHADING_GLSL
@@ -23,14 +22,10 @@ vec3 heightFieldNormal(vec2 texel, float depthTexels, LayerGradients g) {
     return normalize(vec3(-dhdx, dhdy, 1.0));
 }
 
+// An 8 × 8-texel checker: makes texture-coordinate errors visible.
 vec3 checkerAlbedo(vec2 texel) {
     ivec2 cell = ivec2(floor(texel / 8.0));
     return ((cell.x + cell.y) & 1) == 0 ? vec3(0.85, 0.8, 0.7) : vec3(0.35, 0.4, 0.5);
-}
-
-vec3 shadeLambert(vec3 albedo, vec3 normal, vec3 towardLight, float visibility) {
-    float diffuse = max(dot(normal, towardLight), 0.0) * visibility;
-    return albedo * (0.15 + 0.85 * diffuse);
 }
 
 #endif

@@ -65,6 +65,8 @@ std::string glslPreamble() {
     define("MESO_TEXTURE_NORMAL", kTextureNormal);
     define("MESO_TEXTURE_HEIGHT", kTextureHeight);
     define("MESO_TEXTURE_GLOSS", kTextureGloss);
+    define("MESO_TEXTURE_MAX_MIP", kTextureMaxMip);
+    define("MESO_COUNTER_FETCHES", kCounterFetches);
     define("MESO_OUTPUT_COLOR", kOutputColor);
     define("MESO_SPECULAR_BLINN_PHONG", kSpecularBlinnPhong);
     define("MESO_SPECULAR_PHONG", kSpecularPhong);

@@ -33,6 +33,11 @@ inline constexpr int kTextureNormal = 1; // tangent-space normal, linear, +Y gre
 inline constexpr int kTextureHeight = 2; // height in [0, 1], linear
 inline constexpr int kTextureGloss = 3;  // gloss in [0, 1] scaling the Blinn-Phong exponent
 inline constexpr int kTextureCount = 4;
+// Textures a technique binds itself (not scene maps).
+inline constexpr int kTextureMaxMip = 4; // maxmip: the height map's maximum mipmap, R32F
+
+// Atomic counter buffer bindings (the instrumented shader variants of the benchmarks).
+inline constexpr int kCounterFetches = 0; // texture fetches of the displacement marches
 
 // Fragment outputs.
 inline constexpr int kOutputColor = 0; // linear RGB, alpha 1

@@ -15,6 +15,9 @@ using Factory = std::unique_ptr<Technique> (*)();
 // The one list of techniques, in the order --help and the viewer show them.
 constexpr Factory kFactories[] = {
     makePhongTechnique,
+    makeGroundTruthTechnique, makeParallaxTechnique, makeSteepTechnique,
+    makePomTechnique, makeReliefTechnique, makeMaxMipTechnique,
+    makeTessellationTechnique, makeShellTechnique,
 };
 
 size_t distance(const std::string& a, const std::string& b) {

@@ -18,5 +18,14 @@ std::unique_ptr<Technique> makeDebugNormalsTechnique();
 std::unique_ptr<Technique> makeDebugTangentsTechnique();
 std::unique_ptr<Technique> makeDebugUvTechnique();
 std::unique_ptr<Technique> makeDebugSeamsTechnique();
+// displacement.cpp
+std::unique_ptr<Technique> makeGroundTruthTechnique();
+std::unique_ptr<Technique> makeParallaxTechnique();
+std::unique_ptr<Technique> makeSteepTechnique();
+std::unique_ptr<Technique> makePomTechnique();
+std::unique_ptr<Technique> makeReliefTechnique();
+std::unique_ptr<Technique> makeMaxMipTechnique();
+std::unique_ptr<Technique> makeTessellationTechnique();
+std::unique_ptr<Technique> makeShellTechnique();
 
 } // namespace meso::render
