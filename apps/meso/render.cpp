@@ -6,6 +6,7 @@
 
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
+#include <meso/displace/displace_options.h>
 #include <meso/io/image_io.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/technique_registry.h>
@@ -33,6 +34,16 @@ int runRender(CLI::App& sub, const RenderCommandOptions& options) {
     Result<std::unique_ptr<render::Technique>> technique =
         render::createTechnique(description->technique);
     if (!technique) return reportError(technique.error());
+    const std::optional<DisplaceTechnique> displace =
+        displaceTechniqueFromName(description->technique);
+    if (displace) { // issue 7's checks: height scale > 0, step counts clamped with a warning
+        std::vector<std::string> warnings;
+        if (Status s = checkDisplaceParameters(*displace, description->parameters,
+                                               description->material.heightScale, warnings);
+            !s)
+            return reportError(s.error());
+        for (const std::string& w : warnings) warn(w);
+    }
     Result<render::TechniqueBlock> values =
         render::techniqueValues((*technique)->info(), description->parameters);
     if (!values) return reportError(values.error());
@@ -45,6 +56,13 @@ int runRender(CLI::App& sub, const RenderCommandOptions& options) {
     Result<render::LoadedScene> scene = render::loadScene(*description, (*technique)->info().needs);
     if (!scene) return reportError(scene.error());
     for (const std::string& w : scene->warnings) warn(w);
+    if (displace) {
+        const Image& height = *scene->maps[int(render::MapSlot::kHeight)];
+        if (Status s = checkDisplaceHeightMap(*displace, height.width(), height.height(),
+                                              description->mapPaths[int(render::MapSlot::kHeight)]);
+            !s)
+            return reportError(s.error());
+    }
 
     Progress progress("render", uint64_t(options.frames), "frames");
     render::OffscreenOptions offscreen;

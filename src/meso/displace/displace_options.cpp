@@ -74,4 +74,41 @@ Status checkDisplaceOptions(DisplaceTechnique technique, DisplaceOptions& option
     return {};
 }
 
+Status checkDisplaceParameters(DisplaceTechnique technique, std::map<std::string, float>& values,
+                               float heightScaleMeshUnits, std::vector<std::string>& warnings) {
+    if (!std::isfinite(heightScaleMeshUnits) || heightScaleMeshUnits <= 0) {
+        Error error =
+            inputError("", fmt::format("technique '{}' needs a positive height scale "
+                                       "(--height-scale), got {}",
+                                       displaceTechniqueName(technique), heightScaleMeshUnits));
+        error.code = ExitCode::kUsage;
+        return error;
+    }
+    auto clampValue = [&](const char* name, int lo, int hi) {
+        auto it = values.find(name);
+        if (it == values.end()) return;
+        float clamped = std::clamp(std::round(it->second), float(lo), float(hi));
+        if (!(clamped == it->second)) {
+            warnings.push_back(fmt::format("{} {} is outside [{}, {}]; using {}", name, it->second,
+                                           lo, hi, clamped));
+            it->second = clamped;
+        }
+    };
+    clampValue("min-steps", kMinStepCount, kMaxStepCount);
+    clampValue("max-steps", kMinStepCount, kMaxStepCount);
+    clampValue("binary-steps", 0, 32);
+    clampValue("shadow-steps", kMinStepCount, kMaxStepCount);
+    return {};
+}
+
+Status checkDisplaceHeightMap(DisplaceTechnique technique, int width, int height,
+                              const std::string& path) {
+    auto powerOfTwo = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
+    if (technique == DisplaceTechnique::kMaxMip && (!powerOfTwo(width) || !powerOfTwo(height)))
+        return inputError(path, fmt::format("technique 'maxmip' needs a power-of-two height map, "
+                                            "this is {}x{}",
+                                            width, height));
+    return {};
+}
+
 } // namespace meso

@@ -6,6 +6,7 @@
 
 #include <meso/core/result.h>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,5 +52,18 @@ struct DisplaceOptions {
 Status checkDisplaceOptions(DisplaceTechnique technique, DisplaceOptions& options,
                             bool meshHasNormals, const std::string& meshPath,
                             std::vector<std::string>& warnings);
+
+// The renderer's form of the same checks, on `meso render --param` values by name: a height
+// scale that is not positive is an error (exit code usage); "min-steps", "max-steps",
+// "binary-steps" and "shadow-steps" outside [kMinStepCount, kMaxStepCount] (binary-steps:
+// [0, 32]) are clamped in place with one warning each.
+Status checkDisplaceParameters(DisplaceTechnique technique, std::map<std::string, float>& values,
+                               float heightScaleMeshUnits, std::vector<std::string>& warnings);
+
+// The maximum-mipmap march on the GPU needs power-of-two height maps (GL's mip sizes round down,
+// the max mipmap's round up). An input error naming `path` otherwise; other techniques accept
+// any size.
+Status checkDisplaceHeightMap(DisplaceTechnique technique, int width, int height,
+                              const std::string& path);
 
 } // namespace meso

@@ -82,5 +82,31 @@ TEST(DisplaceOptions, NamesRoundTrip) {
     EXPECT_FALSE(displaceTechniqueFromName("reliefs").has_value());
 }
 
+TEST(DisplaceParameters, NonPositiveHeightScaleIsAUsageError) {
+    std::map<std::string, float> values;
+    std::vector<std::string> warnings;
+    Status status = checkDisplaceParameters(DisplaceTechnique::kPom, values, 0.0f, warnings);
+    ASSERT_FALSE(status.ok());
+    EXPECT_EQ(status.error().code, ExitCode::kUsage);
+    EXPECT_EQ(status.error().problem,
+              "technique 'pom' needs a positive height scale (--height-scale), got 0");
+}
+
+TEST(DisplaceParameters, StepCountsAreClampedWithWarnings) {
+    std::map<std::string, float> values{{"max-steps", 0.0f}, {"shadow-steps", 1e7f}};
+    std::vector<std::string> warnings;
+    ASSERT_TRUE(checkDisplaceParameters(DisplaceTechnique::kRelief, values, 0.05f, warnings));
+    EXPECT_EQ(values["max-steps"], 1.0f);
+    EXPECT_EQ(values["shadow-steps"], 1024.0f);
+    ASSERT_EQ(warnings.size(), 2u);
+    EXPECT_EQ(warnings[0], "max-steps 0 is outside [1, 1024]; using 1");
+}
+
+TEST(DisplaceParameters, MaxMipNeedsAPowerOfTwoMap) {
+    EXPECT_FALSE(checkDisplaceHeightMap(DisplaceTechnique::kMaxMip, 200, 256, "h.png").ok());
+    EXPECT_TRUE(checkDisplaceHeightMap(DisplaceTechnique::kMaxMip, 256, 128, "h.png").ok());
+    EXPECT_TRUE(checkDisplaceHeightMap(DisplaceTechnique::kPom, 200, 256, "h.png").ok());
+}
+
 } // namespace
 } // namespace meso
