@@ -1,10 +1,14 @@
 # End-to-end tests: C++ tests of the `meso` command and of rendering on EGL (tests/*_test.cpp,
 # one binary), and shell tests of the CLI (tests/cli/*.sh, one CTest each). Each is found by
 # glob, so a new test is a new file.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 file(GLOB MESO_E2E_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(MESO_E2E_SOURCES)
   add_executable(meso_e2e_tests ${MESO_E2E_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
   target_compile_options(meso_e2e_tests PRIVATE ${MESO_WARNINGS})
+  # GCC 12 reports a false -Wrestrict inside std::string at -O3 (GCC bug 105329).
+  target_compile_options(meso_e2e_tests PRIVATE -Wno-restrict)
   target_include_directories(meso_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(meso_e2e_tests PRIVATE meso GTest::gtest_main PkgConfig::EPOXY)
   add_dependencies(meso_e2e_tests meso_cli)

@@ -24,6 +24,8 @@ int maxIterations() { return clamp(int(displaceParam(9)), 1, 4096); }
 bool useChecker() { return displaceParam(10) != 0.0; }
 float baseHeight() { return displaceParam(11); }
 float pixelsPerEdge() { return max(displaceParam(12), 0.5); }
+// 0: shaded colour; 1: the hit (texel.xy / map size, layer depth), for the tests and benchmark.
+int outputMode() { return int(displaceParam(13)); }
 
 float heightScale() { return material.heightScale; }
 mat4 modelViewProjection() { return frame.projection * frame.modelView; }

@@ -40,6 +40,7 @@ void shadeSurfacePoint(vec3 hit, vec3 pointObject, vec3 tangentU, vec3 tangentV,
     float gloss = textureGrad(uGlossMap, uv, g.dx, g.dy).r;
     oColor = vec4(shade(normal, l, v, albedo, gloss, lightAttenuation(distanceToLight) * visibility),
                   1.0);
+    if (outputMode() == 1) oColor = vec4(hit.xy / layerSize(), hit.z, 1.0);
 }
 
 // Window depth of an object-space point (OpenGL's default [-1, 1] clip depth range).

@@ -3,8 +3,10 @@
 // an edge compute the same factor and their edge vertices coincide: no cracks. The inner factor
 // is the largest edge factor; gl_TessLevelOuter[i] is the edge opposite corner i.
 //  - tessellation: the edge's length on screen in pixels / pixelsPerEdge().
-//  - ground-truth (MESO_TESS_PER_TEXEL): the edge's length in texels, so the displaced mesh has
-//    about one vertex per texel (up to the hardware's 64 segments per edge).
+//  - ground-truth (MESO_TESS_PER_TEXEL): twice the edge's length in texels, so the displaced
+//    mesh has two vertices per texel (up to the hardware's 64 segments per edge): where base
+//    vertices lie on texel corners, every texel centre is a vertex and the mesh is the bilinear
+//    surface the per-pixel methods intersect, exactly along the texel axes.
 
 #include "displace/lib/params.glsl"
 #include "lib/maps.glsl"
@@ -28,7 +30,7 @@ vec2 toPixels(vec3 p) {
 
 float edgeFactor(int a, int b) {
 #ifdef MESO_TESS_PER_TEXEL
-    float segments = length((vUv[a] - vUv[b]) * vec2(textureSize(uHeightMap, 0)));
+    float segments = 2.0 * length((vUv[a] - vUv[b]) * vec2(textureSize(uHeightMap, 0)));
 #else
     float segments = distance(toPixels(vPosition[a]), toPixels(vPosition[b])) / pixelsPerEdge();
 #endif

@@ -39,6 +39,8 @@ std::vector<TechniqueParameter> displacementParameters() {
         {"base-height", "height on the mesh: 1 puts the layer below it, 0 above", 1, 0, 1, 11},
         {"pixels-per-edge", "tessellation: target edge length on screen, pixels", 8, 0.5f, 1000,
          12},
+        {"output", "0: shaded colour; 1: the hit (texel / map size, layer depth) as RGB", 0, 0, 1,
+         13},
     };
 }
 
@@ -122,7 +124,7 @@ private:
 
 std::unique_ptr<Technique> makeGroundTruthTechnique() {
     return std::make_unique<TessellatedTechnique>(displacementInfo(
-        "ground-truth", "the height field as real geometry, about one vertex per texel",
+        "ground-truth", "the height field as real geometry, two vertices per texel",
         {"displace/tessellation.vert", "displace/ground_truth.tesc", "displace/tessellation.tese",
          "displace/tessellation.frag"}));
 }
