@@ -60,7 +60,7 @@ std::string readFile(const std::string& path) {
 // Replaces the section that starts with `heading` (up to the next "\n## ") or appends it.
 std::string replaceSection(const std::string& doc, const std::string& heading,
                            const std::string& section) {
-    size_t start = doc.find(heading);
+    size_t start = doc.find(heading + "\n");
     if (start == std::string::npos)
         return doc + (doc.empty() || doc.back() == '\n' ? "" : "\n") + (doc.empty() ? "" : "\n") +
                section;
@@ -234,7 +234,7 @@ int main(int argc, char** argv) {
     }
 
     std::string section =
-        "## Inverse displacement\n\n"
+        "## Inverse displacement (CPU reference marchers)\n\n"
         "Every per-pixel method against the exact first intersection of the same bilinear height "
         "field (`traceExact`, a cell-by-cell DDA with a closed-form patch intersection), on the "
         "CPU reference marchers, which are the GLSL in `shaders/displace/lib/march.glsl` step "
@@ -259,7 +259,8 @@ int main(int argc, char** argv) {
     std::string path = docs + "/docs/PERFORMANCE.md";
     std::string doc = readFile(path);
     if (doc.empty()) doc = "# Performance\n\n";
-    std::string updated = replaceSection(doc, "## Inverse displacement", section);
+    std::string updated =
+        replaceSection(doc, "## Inverse displacement (CPU reference marchers)", section);
     Status saved = writeFileAtomically(path, std::span<const char>(updated.data(), updated.size()));
     if (!saved.ok()) {
         std::fprintf(stderr, "error: %s\n", saved.error().message().c_str());

@@ -113,6 +113,16 @@ double stepError(const std::string& technique, std::map<std::string, float> para
 
 TEST_F(DisplacementRender, MaxMipHitsWithinHalfATexel) { EXPECT_LT(stepError("maxmip", {}), 0.5); }
 
+// Bumps vary along both texel axes (the step only along x): catches a swapped corner or row.
+TEST_F(DisplacementRender, MaxMipMatchesReliefOnBumps) {
+    Image height = makeTestHeightMap(TestHeightMap::kSmoothBumps, 64);
+    LoadedScene scene = planeScene(height, 16, glm::vec3(0.55f, -0.45f, 0.9f), 128);
+    Image relief =
+        renderWith(scene, "relief", {{"output", 1}, {"min-steps", 256}, {"max-steps", 256}});
+    Image maxmip = renderWith(scene, "maxmip", {{"output", 1}});
+    EXPECT_LT(meanTexelError(maxmip, relief, 64, 0.12f), 0.1);
+}
+
 TEST_F(DisplacementRender, ReliefHitsWithinHalfATexel) {
     EXPECT_LT(stepError("relief", {{"min-steps", 16}, {"max-steps", 64}}), 0.5);
 }

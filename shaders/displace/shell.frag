@@ -34,7 +34,7 @@ void main() {
     ray.slope = vec2(d.x, -d.y) * size / d.z;
     ray.entry = gLayer.xy - gLayer.z * ray.slope;
     ray.cosTheta = clamp(dot(-dirObject, gFaceNormal), 0.0, 1.0);
-    LayerGradients g = LayerGradients(dFdx(texelToUv(gLayer.xy)), dFdy(texelToUv(gLayer.xy)));
+    LayerGradients g = LayerGradients(vec2(0.0), vec2(0.0)); // base level, as the marches
 
     int steps = adaptiveStepCount(ray.cosTheta, minSteps(), maxSteps());
     float entryDepth = clamp(gLayer.z, 0.0, 1.0);

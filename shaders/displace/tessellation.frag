@@ -19,7 +19,7 @@ void main() {
     vec3 dPdu = (dp1 * duv2.y - dp2 * duv1.y) / det;
     vec3 dPdv = (dp2 * duv1.x - dp1 * duv2.x) / det;
     float meshUnitsPerTexel = 0.5 * (length(dPdu) / layerSize().x + length(dPdv) / layerSize().y);
-    LayerGradients g = LayerGradients(duv1, duv2);
+    LayerGradients g = LayerGradients(vec2(0.0), vec2(0.0)); // base level, as the marches
     vec2 texel = uvToTexel(tUv);
     shadeSurfacePoint(vec3(texel, layerDepth(texel, g)), tPositionObject, dPdu, dPdv, n,
                       heightScale() / meshUnitsPerTexel, false, vec2(0.0), g);

@@ -101,7 +101,7 @@ float exitDepth(float position, float slope, float lo, float hi, float depth) {
 }
 
 int cellIndex(float c, float slope) {
-    return int(floor(c + (slope > 0.0 ? 1e-4 : slope < 0.0 ? -1e-4 : 0.0)));
+    return int(floor(c + (slope > 0.0 ? 1e-3 : slope < 0.0 ? -1e-3 : 0.0)));
 }
 
 // The exact hierarchical march over uMaxMip (repeat wrapping, power-of-two sizes; level k of
@@ -138,7 +138,9 @@ vec3 marchMaxMip(LayerRay ray, int maxIterations) {
         } else {
             MESO_COUNT_FETCH();
             // Max-mip rows follow the height map's GL (t-up) rows.
-            ivec2 levelSize = textureSize(uMaxMip, level);
+            // Power-of-two sizes halve exactly. (textureSize with a per-pixel level is not used:
+            // llvmpipe returned wrong sizes for it, and the march went wrong.)
+            ivec2 levelSize = max(size >> level, ivec2(1));
             // GLSL's % is undefined for negative operands: wrap with floor division.
             ivec2 node = (cell - ivec2(floor(vec2(cell) / vec2(size))) * size) >> level;
             float nodeTop =
@@ -149,7 +151,9 @@ vec3 marchMaxMip(LayerRay ray, int maxIterations) {
                 continue;
             }
         }
-        float next = max(exitD, depth);
+        // A step past the boundary that float rounding cannot undo (a ray already below the
+        // surface there is caught at the next cell's entry, so nothing is skipped over).
+        float next = max(exitD, depth) + 1e-5;
         if (level < top) {
             vec2 cn = rayAt(ray, next) - 0.5;
             ivec2 nextCell = ivec2(cellIndex(cn.x, ray.slope.x), cellIndex(cn.y, ray.slope.y));

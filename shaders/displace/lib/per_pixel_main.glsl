@@ -23,7 +23,10 @@ void main() {
     if (abs(det) < 1e-20) det = 1e-20;
     vec3 dPdu = (dp1 * duv2.y - dp2 * duv1.y) / det;
     vec3 dPdv = (dp2 * duv1.x - dp1 * duv2.x) / det;
-    LayerGradients g = LayerGradients(duv1, duv2);
+    // The march samples the base level (explicit zero gradients): the surface it intersects is
+    // then the one the geometry displaces by, whatever the view's minification. Colour reads
+    // (albedo, gloss) use the real gradients.
+    LayerGradients g = LayerGradients(vec2(0.0), vec2(0.0));
     float meshUnitsPerTexel = 0.5 * (length(dPdu) / layerSize().x + length(dPdv) / layerSize().y);
 
     float lod = displacementLodFactor(distance(vPositionObject, eyeObject()), lodStart(), lodEnd());

@@ -35,9 +35,8 @@ void shadeSurfacePoint(vec3 hit, vec3 pointObject, vec3 tangentU, vec3 tangentV,
                                                softness(), g);
     }
     vec2 uv = texelToUv(hit.xy);
-    vec3 albedo = useChecker() ? checkerAlbedo(hit.xy)
-                               : material.albedo.rgb * textureGrad(uAlbedoMap, uv, g.dx, g.dy).rgb;
-    float gloss = textureGrad(uGlossMap, uv, g.dx, g.dy).r;
+    vec3 albedo = useChecker() ? checkerAlbedo(hit.xy) : albedoAt(uv);
+    float gloss = glossAt(uv);
     oColor = vec4(shade(normal, l, v, albedo, gloss, lightAttenuation(distanceToLight) * visibility),
                   1.0);
     if (outputMode() == 1) oColor = vec4(hit.xy / layerSize(), hit.z, 1.0);

@@ -256,6 +256,10 @@ TEST(HeightMarchRandom, MaxMipMatchesExactOnBricks) {
     expectMaxMipMatchesExact(TestHeightMap::kBricks, HeightWrap::kRepeat);
 }
 
+TEST(HeightMarchRandom, MaxMipMatchesExactOnBumps) {
+    expectMaxMipMatchesExact(TestHeightMap::kSmoothBumps, HeightWrap::kRepeat);
+}
+
 TEST(HeightMarchRandom, MaxMipMatchesExactWithClamp) {
     expectMaxMipMatchesExact(TestHeightMap::kSpikes, HeightWrap::kClamp);
 }

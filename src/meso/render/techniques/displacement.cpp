@@ -166,6 +166,18 @@ std::unique_ptr<Technique> makeMaxMipTechnique() {
         {"displace/per_pixel.vert", "displace/maxmip.frag"}));
 }
 
+std::unique_ptr<Technique> makeFetchCountingTechnique(const std::string& name) {
+    for (const char* method : {"parallax", "steep", "pom", "relief", "maxmip"}) {
+        if (name != method) continue;
+        TechniqueInfo info = displacementInfo(
+            method, "instrumented: counts texture fetches at MESO_COUNTER_FETCHES",
+            {"displace/per_pixel.vert", std::string("displace/counting/") + method + ".frag"});
+        if (name == "maxmip") return std::make_unique<MaxMipTechnique>(std::move(info));
+        return std::make_unique<ShaderTechnique>(std::move(info));
+    }
+    return nullptr;
+}
+
 std::unique_ptr<Technique> makeShellTechnique() {
     return std::make_unique<ShaderTechnique>(displacementInfo(
         "shell", "prisms extruded along the normals, marched per pixel; true silhouettes",

@@ -4,6 +4,7 @@
 #include <meso/render/technique.h>
 
 #include <memory>
+#include <string>
 
 namespace meso::render {
 
@@ -27,5 +28,9 @@ std::unique_ptr<Technique> makeReliefTechnique();
 std::unique_ptr<Technique> makeMaxMipTechnique();
 std::unique_ptr<Technique> makeTessellationTechnique();
 std::unique_ptr<Technique> makeShellTechnique();
+// The fetch-counting variant of a per-pixel displacement technique (parallax, steep, pom,
+// relief, maxmip) for the benchmark: each texture fetch of its march increments the atomic
+// counter bound at kCounterFetches. nullptr for other names. Not in the registry.
+std::unique_ptr<Technique> makeFetchCountingTechnique(const std::string& name);
 
 } // namespace meso::render
