@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
                                   {"silhouette", true, {0.0f, -0.35f, 1.4f}}};
     std::vector<Variant> variants{{"parallax"}};
     for (const char* t : {"steep", "pom", "relief"})
-        for (int steps : {16, 32, 64, 128}) variants.push_back({t, steps});
+        for (int steps : {8, 16, 32, 64, 128}) variants.push_back({t, steps});
     variants.push_back({"maxmip"});
     variants.push_back({"tessellation"});
     variants.push_back({"shell", 64});
@@ -287,7 +287,7 @@ int main(int argc, char** argv) {
     std::string budgets;
     for (const char* t : {"steep", "pom", "relief"}) {
         int reached = 0;
-        for (int steps : {16, 32, 64, 128}) {
+        for (int steps : {8, 16, 32, 64, 128}) {
             const Metrics& m = totals[fmt::format("{}@{}", t, steps)];
             if (!reached && m.texelError / m.samples < 0.5) reached = steps;
         }
@@ -295,6 +295,22 @@ int main(int argc, char** argv) {
                                          "steps.\n",
                                          t, reached)
                            : fmt::format("- `{}` stays above 0.5 texel up to 128 max steps.\n", t);
+        if (reached == 8) budgets.back() = ' ', budgets += "(8 is the smallest budget measured.)\n";
+    }
+    {
+        const Metrics& mm = totals["maxmip"];
+        const Metrics& sh = totals["shell@64"];
+        const double mmError = mm.texelError / mm.samples,
+                     mmRatio = mm.fetches / mm.samples / pomFetches;
+        const double shellSilhouette = sh.silhouette / (double(sh.samples) / double(views.size()));
+        budgets += fmt::format("- `maxmip`: mean error {:.3f} texel with {:.2f} of `pom@64`'s "
+                               "fetches per pixel (goal: "
+                               "under 0.5 texel with at most a third: {}).\n",
+                               mmError, mmRatio,
+                               mmError < 0.5 && mmRatio <= 1.0 / 3.0 ? "met" : "not met");
+        budgets += fmt::format("- `shell@64`: silhouette error {:.2f} px against `ground-truth` "
+                               "(goal: within 1 pixel: {}).\n",
+                               shellSilhouette, shellSilhouette <= 1.0 ? "met" : "not met");
     }
     fmt::print("{}", budgets);
     if (docs.empty()) return 0;
