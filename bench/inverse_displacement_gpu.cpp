@@ -352,12 +352,14 @@ int main(int argc, char** argv) {
         "over pixels both cover, inside the tile; colour RMSE is over the same pixels with the "
         "8-texel checker; silhouette error is the pixels of differing coverage per ground-truth "
         "outline pixel, on the cylinder view; fetches come from the instrumented variants "
-        "(`shaders/displace/counting/`, one atomic increment per texture-fetch instruction). "
+        "(`shaders/displace/counting/`, one atomic increment per texture-fetch instruction, "
+        "including the four fetches of the height-field normal every technique shades with). "
         "Steps are the adaptive maximum, the minimum a quarter of it. Means over maps and views; "
         "times are wall time per frame (draw to glFinish, median of 5), compared with `pom@64` "
         "of the same run.\n\n"
-        "Command: `build/bin/bench_inverse_displacement_gpu --docs .`\n\n" +
-        table + "\n" + budgets +
+        "Command: `build/bin/bench_inverse_displacement_gpu --docs ." +
+        (size == 128 ? std::string() : fmt::format(" --size {}", size)) + "`\n\n" + table + "\n" +
+        budgets +
         "\nImage grid (`docs/images/inverse_displacement_gpu_grid.png`, sample bricks, checker "
         "albedo): columns frontal, oblique, grazing, cylinder silhouette; rows ground-truth, "
         "parallax, steep@32, pom@32, relief@32, maxmip, tessellation, shell@64.\n\n"
