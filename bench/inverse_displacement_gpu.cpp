@@ -308,6 +308,14 @@ int main(int argc, char** argv) {
                                "under 0.5 texel with at most a third: {}).\n",
                                mmError, mmRatio,
                                mmError < 0.5 && mmRatio <= 1.0 / 3.0 ? "met" : "not met");
+        // The shading's own fetches (the height-field normal), the same in every technique:
+        // parallax's count less its single march fetch.
+        const Metrics& px = totals["parallax"];
+        const double shading = px.fetches / px.samples - 1.0;
+        budgets +=
+            fmt::format("- Without the {:.0f} shading fetches every technique makes, "
+                        "`maxmip` marches with {:.2f} of `pom@64`'s fetches.\n",
+                        shading, (mm.fetches / mm.samples - shading) / (pomFetches - shading));
         budgets += fmt::format("- `shell@64`: silhouette error {:.2f} px against `ground-truth` "
                                "(goal: within 1 pixel: {}).\n",
                                shellSilhouette, shellSilhouette <= 1.0 ? "met" : "not met");
