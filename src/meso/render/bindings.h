@@ -36,6 +36,11 @@ inline constexpr int kTextureCount = 4;
 // The viewer's present pass (shaders/present/present.frag): the two frames of a split view.
 inline constexpr int kTexturePresentLeft = 0;
 inline constexpr int kTexturePresentRight = 1;
+// Textures a technique binds itself (not scene maps).
+inline constexpr int kTextureMaxMip = 4; // maxmip: the height map's maximum mipmap, R32F
+
+// Atomic counter buffer bindings (the instrumented shader variants of the benchmarks).
+inline constexpr int kCounterFetches = 0; // texture fetches of the displacement marches
 
 // Fragment outputs.
 inline constexpr int kOutputColor = 0; // linear RGB, alpha 1

@@ -17,7 +17,10 @@ constexpr Factory kFactories[] = {
     makeGouraudTechnique,   makePhongTechnique,        makePhongFragmentTechnique,
     makeBumpTechnique,      makeNormalTechnique,       makeNormalWorldTechnique,
     makeArbLegacyTechnique, makeDebugNormalsTechnique, makeDebugTangentsTechnique,
-    makeDebugUvTechnique,   makeDebugSeamsTechnique,
+    makeDebugUvTechnique,   makeDebugSeamsTechnique,   makeGroundTruthTechnique,
+    makeParallaxTechnique,  makeSteepTechnique,        makePomTechnique,
+    makeReliefTechnique,    makeMaxMipTechnique,       makeTessellationTechnique,
+    makeShellTechnique,
 };
 
 size_t distance(const std::string& a, const std::string& b) {

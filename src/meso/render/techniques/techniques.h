@@ -4,6 +4,7 @@
 #include <meso/render/technique.h>
 
 #include <memory>
+#include <string>
 
 namespace meso::render {
 
@@ -18,5 +19,18 @@ std::unique_ptr<Technique> makeDebugNormalsTechnique();
 std::unique_ptr<Technique> makeDebugTangentsTechnique();
 std::unique_ptr<Technique> makeDebugUvTechnique();
 std::unique_ptr<Technique> makeDebugSeamsTechnique();
+// displacement.cpp
+std::unique_ptr<Technique> makeGroundTruthTechnique();
+std::unique_ptr<Technique> makeParallaxTechnique();
+std::unique_ptr<Technique> makeSteepTechnique();
+std::unique_ptr<Technique> makePomTechnique();
+std::unique_ptr<Technique> makeReliefTechnique();
+std::unique_ptr<Technique> makeMaxMipTechnique();
+std::unique_ptr<Technique> makeTessellationTechnique();
+std::unique_ptr<Technique> makeShellTechnique();
+// The fetch-counting variant of a per-pixel displacement technique (parallax, steep, pom,
+// relief, maxmip) for the benchmark: each texture fetch of its march increments the atomic
+// counter bound at kCounterFetches. nullptr for other names. Not in the registry.
+std::unique_ptr<Technique> makeFetchCountingTechnique(const std::string& name);
 
 } // namespace meso::render
