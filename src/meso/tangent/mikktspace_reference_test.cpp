@@ -14,6 +14,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <unistd.h>
 
 namespace meso {
 namespace {
@@ -133,28 +134,36 @@ struct CorpusEntry {
     std::vector<uint32_t> referenceTriangles; // ...and the reference this triangulation
 };
 
+// One corpus entry by name.
+CorpusEntry makeEntry(const std::string& name) {
+    if (name == "plane grid") return {name, makePlaneGrid(12, 9, 2.0f), {}, {}};
+    if (name == "UV sphere with seam") return {name, makeUvSphere(16, 24), {}, {}};
+    if (name == "cylinder, half mirrored") return {name, makeCylinder(24, 4, true), {}, {}};
+    if (name == "zero-area and zero-UV-area triangles") return {name, makeDegenerateMesh(), {}, {}};
+    if (name == "quad mesh") {
+        QuadMesh q = makeQuadMesh(10, 7);
+        std::vector<uint32_t> tris = splitQuadsLikeTheReference(q);
+        return {name, std::move(q.mesh), std::move(q.faceSizes), std::move(tris)};
+    }
+    if (name == "noisy mesh, 6 UV islands")
+        return {name, makeNoisyIslandMesh(sanitized() ? 20000 : 100000, 6, 3), {}, {}};
+    const uint32_t seed = uint32_t(std::stoul(name.substr(std::string("random mesh ").size())));
+    return {name, makeRandomMesh(seed), {}, {}};
+}
+
+// CTest runs each test in its own process, so each test computes only the entries it checks
+// (all of them in one node process), in a scratch folder of its own.
 class MikkTSpaceReference : public testing::Test {
 protected:
-    static void SetUpTestSuite() {
+    static void ensure(const std::vector<std::string>& names) {
         const std::string referenceDir =
             envOr("MESO_SOURCE_DIR", ".") + std::string("/tests/reference");
         sMissing = mikkTSpaceReferenceMissing(referenceDir);
         if (!sMissing.empty()) return;
         std::vector<CorpusEntry> corpus;
-        corpus.push_back({"plane grid", makePlaneGrid(12, 9, 2.0f), {}, {}});
-        corpus.push_back({"UV sphere with seam", makeUvSphere(16, 24), {}, {}});
-        corpus.push_back({"cylinder, half mirrored", makeCylinder(24, 4, true), {}, {}});
-        corpus.push_back({"zero-area and zero-UV-area triangles", makeDegenerateMesh(), {}, {}});
-        {
-            QuadMesh q = makeQuadMesh(10, 7);
-            std::vector<uint32_t> tris = splitQuadsLikeTheReference(q);
-            corpus.push_back(
-                {"quad mesh", std::move(q.mesh), std::move(q.faceSizes), std::move(tris)});
-        }
-        const size_t big = sanitized() ? 20000 : 100000;
-        corpus.push_back({"noisy mesh, 6 UV islands", makeNoisyIslandMesh(big, 6, 3), {}, {}});
-        for (uint32_t seed = 0; seed < 200; ++seed)
-            corpus.push_back({"random mesh " + std::to_string(seed), makeRandomMesh(seed), {}, {}});
+        for (const std::string& name : names)
+            if (!sAgreement.count(name)) corpus.push_back(makeEntry(name));
+        if (corpus.empty()) return;
 
         std::vector<CornerSoup> soups;
         for (const CorpusEntry& e : corpus) {
@@ -162,8 +171,9 @@ protected:
             if (!e.referenceTriangles.empty()) view.indices = e.referenceTriangles;
             soups.push_back(toCornerSoup(view));
         }
-        const std::string scratch =
-            envOr("MESO_BINARY_DIR", ".") + std::string("/tmp/mikktspace_reference_test");
+        const std::string scratch = envOr("MESO_BINARY_DIR", ".") +
+                                    std::string("/tmp/mikktspace_reference_test-") +
+                                    std::to_string(getpid());
         Result<ReferenceRun> run = runMikkTSpaceReference(soups, referenceDir, scratch);
         if (!run) {
             sMissing = "reference run failed: " + run.error().message();
@@ -207,6 +217,7 @@ protected:
 
     // Checks one corpus entry and prints its worst case.
     static void expectAgreement(const std::string& name) {
+        ensure({name});
         if (!sMissing.empty()) GTEST_SKIP() << "MikkTSpace reference unavailable: " << sMissing;
         ASSERT_TRUE(sAgreement.count(name)) << name;
         const TangentAgreement& a = sAgreement[name];
@@ -242,6 +253,10 @@ TEST_F(MikkTSpaceReference, QuadMesh) { expectAgreement("quad mesh"); }
 TEST_F(MikkTSpaceReference, NoisyMeshWithUvIslands) { expectAgreement("noisy mesh, 6 UV islands"); }
 
 TEST_F(MikkTSpaceReference, TwoHundredRandomMeshes) {
+    std::vector<std::string> names;
+    for (uint32_t seed = 0; seed < 200; ++seed)
+        names.push_back("random mesh " + std::to_string(seed));
+    ensure(names);
     if (!sMissing.empty()) GTEST_SKIP() << "MikkTSpace reference unavailable: " << sMissing;
     TangentAgreement worst;
     std::string worstName;
