@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <random>
 #include <string>
@@ -175,6 +176,7 @@ protected:
                                     std::string("/tmp/mikktspace_reference_test-") +
                                     std::to_string(getpid());
         Result<ReferenceRun> run = runMikkTSpaceReference(soups, referenceDir, scratch);
+        std::filesystem::remove_all(scratch);
         if (!run) {
             sMissing = "reference run failed: " + run.error().message();
             return;
