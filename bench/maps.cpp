@@ -152,24 +152,30 @@ void heightToNormalSpeed(bool quick) {
     const Image height = realisticHeight(size);
     HeightToNormalSettings s;
     s.heightScaleTexels = 8;
-    const int repeats = quick ? 3 : 7;
+    const int repeats = quick ? 3 : 5;
     const double scalar =
         medianSeconds(quick ? 1 : 3, [&] { (void)scalarHeightToRgb8(height, 8); });
     std::printf("\n### height2normal + encode, %d², excluding file I/O (median of %d)\n\n", size,
                 repeats);
+    std::printf("\"reused\": output image reused between runs (steady state); \"fresh\": a new "
+                "output image each run (its first-touch page faults included).\n\n");
     std::printf("| case | threads | time (s) | speed-up vs scalar |\n|---|---:|---:|---:|\n");
-    std::printf("| plain scalar loop, rgb8 (baseline) | 1 | %.4f | 1.00 |\n", scalar);
+    std::printf("| plain scalar loop, rgb8, fresh (baseline) | 1 | %.4f | 1.00 |\n", scalar);
     for (int threads : {1, 2}) {
         ThreadLimit limit(threads);
         for (auto [e, d] : {std::pair{Encoding::kRgb8, Dither::kNone},
                             std::pair{Encoding::kRgb8, Dither::kBlueNoise},
-                            std::pair{Encoding::kOct16, Dither::kNone},
-                            std::pair{Encoding::kRgb16, Dither::kNone}}) {
+                            std::pair{Encoding::kOct16, Dither::kNone}}) {
+            Image codes;
             const double t =
-                medianSeconds(repeats, [&] { (void)heightToEncodedNormals(height, s, e, d); });
-            std::printf("| meso central, %s%s | %d | %.4f | %.2f |\n", encodingInfo(e).name,
+                medianSeconds(repeats, [&] { heightToEncodedNormals(height, s, e, d, codes); });
+            std::printf("| meso central, %s%s, reused | %d | %.4f | %.2f |\n", encodingInfo(e).name,
                         d == Dither::kBlueNoise ? " blue-noise" : "", threads, t, scalar / t);
         }
+        const double fresh = medianSeconds(
+            repeats, [&] { (void)heightToEncodedNormals(height, s, Encoding::kRgb8); });
+        std::printf("| meso central, rgb8, fresh | %d | %.4f | %.2f |\n", threads, fresh,
+                    scalar / fresh);
     }
 }
 
@@ -180,7 +186,8 @@ void normalToHeightSpeed(bool quick) {
     HeightToNormalSettings s;
     s.heightScaleTexels = 8;
     const Image normals = heightToNormals(realisticHeight(size), s);
-    std::printf("\n### normal2height, %d², excluding file I/O (median of 3)\n\n", size);
+    const int repeats = quick ? 1 : 3;
+    std::printf("\n### normal2height, %d², excluding file I/O (median of %d)\n\n", size, repeats);
     std::printf("| method | threads | time (s) | ratio to 1 thread |\n|---|---:|---:|---:|\n");
     for (Integration method : {Integration::kFourier, Integration::kPoisson}) {
         NormalToHeightSettings settings;
@@ -188,7 +195,8 @@ void normalToHeightSpeed(bool quick) {
         double one = 0;
         for (int threads : {1, 2}) {
             ThreadLimit limit(threads);
-            const double t = medianSeconds(3, [&] { (void)integrateNormals(normals, settings); });
+            const double t =
+                medianSeconds(repeats, [&] { (void)integrateNormals(normals, settings); });
             if (threads == 1) one = t;
             std::printf("| %s | %d | %.3f | %.2f |\n", toString(method), threads, t, one / t);
         }
@@ -230,7 +238,7 @@ void wholeRunAgainstNvcompress(bool quick) {
     options.bits = 8;
     (void)writeImage(input, realisticHeight(2048), options);
     const bool haveNvtt = std::system("command -v nvcompress >/dev/null 2>&1") == 0;
-    const int repeats = quick ? 1 : 5;
+    const int repeats = quick ? 1 : 3;
     std::vector<RunTime> nv, me;
     for (int i = 0; i < repeats; ++i) {
         if (haveNvtt)

@@ -30,10 +30,13 @@ constexpr std::array<EncodingInfo, 12> kInfos = {{
 
 float maxCode(int bits) { return bits >= 31 ? 1.0f : float((1 << bits) - 1); }
 
-// Dithered or rounded quantization of u (in code units) to an integer code in [0, top].
+// Dithered or rounded quantization of u (in code units) to an integer code in [0, top]:
+// ⌊u + t⌋ clamped. The clamp comes first so that truncation equals floor (and vectorizes).
 float quantize(float u, float threshold, float top) {
-    const float code = std::floor(u + threshold);
-    return code < 0.0f ? 0.0f : (code > top ? top : code);
+    float v = u + threshold;
+    v = v < 0.0f ? 0.0f : v;
+    v = v > top ? top : v;
+    return float(int(v));
 }
 
 glm::vec3 safeUnit(const float* n) {
@@ -114,6 +117,22 @@ void encodeNormalRow(const float* normals, int count, int x0, int y, Encoding en
         return;
     }
     const int stored = info.twoComponent ? 2 : 3;
+    if (!dithered && stored == 3 && out == 3) {
+        // rgb8/rgb16 without dithering: the hot path of height2normal, kept branch-free.
+        for (int i = 0; i < count; ++i) {
+            const float* src = normals + 3 * i;
+            const float len2 = src[0] * src[0] + src[1] * src[1] + src[2] * src[2];
+            const bool valid = len2 > 0.0f && len2 < 1e30f; // false for NaN and infinity
+            const float inv = valid ? 1.0f / std::sqrt(valid ? len2 : 1.0f) : 0.0f;
+            const float n0 = valid ? src[0] * inv : 0.0f, n1 = valid ? src[1] * inv : 0.0f;
+            const float n2 = valid ? src[2] * inv : 1.0f;
+            float* c = codes + 3 * i;
+            c[0] = quantize((n0 * 0.5f + 0.5f) * top, 0.5f, top) * codeScale;
+            c[1] = quantize((n1 * 0.5f + 0.5f) * top, 0.5f, top) * codeScale;
+            c[2] = quantize((n2 * 0.5f + 0.5f) * top, 0.5f, top) * codeScale;
+        }
+        return;
+    }
     for (int i = 0; i < count; ++i) {
         const float* src = normals + 3 * i;
         float n[3] = {src[0], src[1], src[2]};

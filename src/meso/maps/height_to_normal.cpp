@@ -109,10 +109,12 @@ Image heightToNormals(const Image& height, const HeightToNormalSettings& setting
     return normals;
 }
 
-Image heightToEncodedNormals(const Image& height, const HeightToNormalSettings& settings,
-                             Encoding encoding, Dither dither) {
+void heightToEncodedNormals(const Image& height, const HeightToNormalSettings& settings,
+                            Encoding encoding, Dither dither, Image& codes) {
     const int w = height.width();
-    Image codes(w, height.height(), encodingInfo(encoding).fileChannels);
+    const int channels = encodingInfo(encoding).fileChannels;
+    if (codes.width() != w || codes.height() != height.height() || codes.channels() != channels)
+        codes = Image(w, height.height(), channels);
     const float greenSign = greenSignOf(settings.green);
     parallelFor(size_t(height.height()), kRowGrain, [&](size_t begin, size_t end) {
         RowDerivatives rows(height, settings);
@@ -125,6 +127,12 @@ Image heightToEncodedNormals(const Image& height, const HeightToNormalSettings& 
                             codes.row(int(y)).data());
         }
     });
+}
+
+Image heightToEncodedNormals(const Image& height, const HeightToNormalSettings& settings,
+                             Encoding encoding, Dither dither) {
+    Image codes;
+    heightToEncodedNormals(height, settings, encoding, dither, codes);
     return codes;
 }
 

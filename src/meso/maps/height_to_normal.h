@@ -43,6 +43,11 @@ Image heightToNormals(const Image& height, const HeightToNormalSettings& setting
 // form height2normal and the benchmark use.
 Image heightToEncodedNormals(const Image& height, const HeightToNormalSettings& settings,
                              Encoding encoding, Dither dither = Dither::kNone);
+// The same into `codes`, which is reused when it already has the right size and channel count
+// (fresh memory costs a page fault per 4 KiB on first touch, which dominates this kernel on
+// virtual machines), else reallocated.
+void heightToEncodedNormals(const Image& height, const HeightToNormalSettings& settings,
+                            Encoding encoding, Dither dither, Image& codes);
 
 // Derivative map for bump mapping on the fly (Mikkelsen, "Bump Mapping Unparametrized Surfaces
 // on the GPU", JGT 2010): three channels (∂h/∂s, ∂h/∂t, 0) with h = k·H in texels and s, t in

@@ -35,7 +35,7 @@ std::optional<GreenConvention> parseGreen(std::string_view name);
 
 struct NormalMapFile {
     Image normals; // decoded unit vectors, three channels
-    Image codes; // the file's values, as read
+    Image codes;   // the file's values, as read
     Encoding encoding;
     GreenConvention green; // as stated by the file's metadata, else guessed (guess.green)
     NormalMapGuess guess;  // guessNormalMap of the codes (kind, green guess and confidence)
