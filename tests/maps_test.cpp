@@ -18,7 +18,9 @@ namespace {
 using test::runMeso;
 using test::ScratchDir;
 
-const std::string kBricks = test::sourcePath("data/sample/bricks_height.png");
+// A function, not a global: the test environment (MESO_SOURCE_DIR) is set by a static
+// initializer in another file, whose order relative to this one is unspecified.
+std::string bricks() { return test::sourcePath("data/sample/bricks_height.png"); }
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
@@ -46,7 +48,7 @@ void writeTestImage(const std::string& path, const Image& image, int bits) {
 
 TEST(MapsCli, Height2NormalWritesTangentSpaceMapWithMetadata) {
     ScratchDir dir("maps-h2n");
-    const auto r = runMeso("height2normal " + quoted(kBricks) + " -o " + quoted(dir / "n.png") +
+    const auto r = runMeso("height2normal " + quoted(bricks()) + " -o " + quoted(dir / "n.png") +
                            " --height-scale 16 --filter sobel");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     Result<LoadedImage> loaded = readImage(dir / "n.png");
@@ -61,7 +63,7 @@ TEST(MapsCli, Height2NormalWritesTangentSpaceMapWithMetadata) {
 
 TEST(MapsCli, InfoGuessesDirectXGreenOfUnlabelledMap) {
     ScratchDir dir("maps-dx");
-    ASSERT_EQ(runMeso("height2normal " + quoted(kBricks) + " -o " + quoted(dir / "n.png") +
+    ASSERT_EQ(runMeso("height2normal " + quoted(bricks()) + " -o " + quoted(dir / "n.png") +
                       " --height-scale 16 --y dx")
                   .exitCode,
               0);
@@ -92,7 +94,7 @@ TEST(MapsCli, ColourHeightMapWarnsAndStrictRefuses) {
 
 TEST(MapsCli, SixteenBitEncodingRefusesHalfFloatFile) {
     ScratchDir dir("maps-lossy");
-    const auto r = runMeso("height2normal " + quoted(kBricks) + " --encoding rgb16 -o " +
+    const auto r = runMeso("height2normal " + quoted(bricks()) + " --encoding rgb16 -o " +
                            quoted(dir / "n.exr"));
     EXPECT_EQ(r.exitCode, 4);
     EXPECT_NE(r.err.find("half floats"), std::string::npos) << r.err;
@@ -101,7 +103,7 @@ TEST(MapsCli, SixteenBitEncodingRefusesHalfFloatFile) {
 
 TEST(MapsCli, OutputNamingTheInputIsRefused) {
     ScratchDir dir("maps-self");
-    writeTestImage(dir / "h.png", readPixels(kBricks), 16);
+    writeTestImage(dir / "h.png", readPixels(bricks()), 16);
     const auto r =
         runMeso("height2normal " + quoted(dir / "h.png") + " -o " + quoted(dir / "h.png"));
     EXPECT_EQ(r.exitCode, 4);
@@ -125,7 +127,7 @@ TEST(MapsCli, TypoInFilterSuggestsNearestChoice) {
 // convert --y twice restores the codes exactly (the flip works on codes).
 TEST(MapsCli, ConvertGreenFlipIsAnInvolution) {
     ScratchDir dir("maps-flip");
-    ASSERT_EQ(runMeso("height2normal " + quoted(kBricks) + " -o " + quoted(dir / "gl.png") +
+    ASSERT_EQ(runMeso("height2normal " + quoted(bricks()) + " -o " + quoted(dir / "gl.png") +
                       " --height-scale 8")
                   .exitCode,
               0);
@@ -146,7 +148,7 @@ TEST(MapsCli, ConvertGreenFlipIsAnInvolution) {
 // rgb8 → oct32 → rgb8 within the rgb8 quantization bound (oct32 adds ~0.002°).
 TEST(MapsCli, ConvertEncodingsRoundTrip) {
     ScratchDir dir("maps-enc");
-    ASSERT_EQ(runMeso("height2normal " + quoted(kBricks) + " --encoding rgb16 -o " +
+    ASSERT_EQ(runMeso("height2normal " + quoted(bricks()) + " --encoding rgb16 -o " +
                       quoted(dir / "n16.png") + " --height-scale 8")
                   .exitCode,
               0);
@@ -207,7 +209,7 @@ TEST(MapsCli, Normal2HeightRefusesObjectSpaceMap) {
 // mortar's one-texel-sharp edges (smooth fields come back within 0.5%, see the unit tests).
 TEST(MapsCli, HeightNormalHeightRoundTripThroughFiles) {
     ScratchDir dir("maps-rt");
-    ASSERT_EQ(runMeso("height2normal " + quoted(kBricks) + " --encoding rgb16 -o " +
+    ASSERT_EQ(runMeso("height2normal " + quoted(bricks()) + " --encoding rgb16 -o " +
                       quoted(dir / "n.png") + " --height-scale 8")
                   .exitCode,
               0);
@@ -215,7 +217,7 @@ TEST(MapsCli, HeightNormalHeightRoundTripThroughFiles) {
                            quoted(dir / "h.exr"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("integrability residual"), std::string::npos);
-    const Image original = readPixels(kBricks), back = readPixels(dir / "h.exr");
+    const Image original = readPixels(bricks()), back = readPixels(dir / "h.exr");
     ASSERT_EQ(back.width(), original.width());
     double ma = 0, mb = 0;
     const size_t n = back.pixelCount();
@@ -251,7 +253,7 @@ TEST(MapsCli, Normal2HeightHandlesOddNonSquareMap) {
 TEST(MapsCli, ConvertSpaceRoundTripOnSphere) {
     ScratchDir dir("maps-space");
     const std::string sphere = quoted(test::sourcePath("data/sample/sphere.obj"));
-    ASSERT_EQ(runMeso("height2normal " + quoted(kBricks) + " --encoding rgb16 -o " +
+    ASSERT_EQ(runMeso("height2normal " + quoted(bricks()) + " --encoding rgb16 -o " +
                       quoted(dir / "t.png") + " --height-scale 4")
                   .exitCode,
               0);
@@ -281,8 +283,8 @@ TEST(MapsCli, ConvertSpaceRoundTripOnSphere) {
 
 TEST(MapsCli, ConvertSpaceRefusesTangentMapAsObjectInput) {
     ScratchDir dir("maps-space-bad");
-    ASSERT_EQ(runMeso("height2normal " + quoted(kBricks) + " -o " + quoted(dir / "t.png")).exitCode,
-              0);
+    ASSERT_EQ(
+        runMeso("height2normal " + quoted(bricks()) + " -o " + quoted(dir / "t.png")).exitCode, 0);
     const auto r = runMeso("convert " + quoted(dir / "t.png") + " --space tangent --mesh " +
                            quoted(test::sourcePath("data/sample/sphere.obj")) + " -o " +
                            quoted(dir / "x.png"));
@@ -294,7 +296,7 @@ TEST(MapsCli, ConvertSpaceRefusesTangentMapAsObjectInput) {
 TEST(MapsCli, DerivativeMapIsFloat) {
     ScratchDir dir("maps-deriv");
     const auto r =
-        runMeso("height2normal --derivative " + quoted(kBricks) + " -o " + quoted(dir / "d.exr"));
+        runMeso("height2normal --derivative " + quoted(bricks()) + " -o " + quoted(dir / "d.exr"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(readImage(dir / "d.exr")->info.isFloat);
 }
