@@ -1,0 +1,338 @@
+// meso bake: normal, height, displacement, AO and miss maps of a high mesh in a low mesh's UV
+// atlas (src/meso/bake/). Loads both meshes, builds MikkTSpace tangents and the cage, casts,
+// pads and writes every requested map in one pass; --gltf also writes the low mesh with the
+// exact tangents used and the normal map bound.
+#include "command.h"
+
+#include <meso/bake/baker.h>
+#include <meso/bake/cage.h>
+#include <meso/bake/dither.h>
+#include <meso/bake/padding.h>
+#include <meso/bake/ray_scene.h>
+#include <meso/core/atomic_file.h>
+#include <meso/io/gltf_writer.h>
+#include <meso/io/image_io.h>
+#include <meso/io/mesh_io.h>
+#include <meso/mesh/uv_stats.h>
+#include <meso/tangent/tangent_space.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+// Returns the CLI exit code of a failed Status from the enclosing command.
+#define MESO_TRY_CLI(expr)                                                                         \
+    do {                                                                                           \
+        if (::meso::Status mesoStatus_ = (expr); !mesoStatus_)                                     \
+            return reportError(mesoStatus_.error());                                               \
+    } while (0)
+
+namespace meso::cli {
+
+namespace {
+
+struct BakeCommandOptions {
+    std::string high, low, output, cage, gltf;
+    std::vector<std::string> maps{"normal"};
+    int size = 1024, width = 0, height = 0;
+    int samples = 1;
+    float extrude = -1, maxFront = -1, maxBack = -1;
+    std::string padding = "16";
+    std::string y = "gl";
+    int bits = 8;
+    std::string bitangent = "per-pixel";
+    int aoRays = 16;
+    float aoDistance = -1;
+    bool json = false;
+    bool allowMisses = false;
+};
+
+class Stopwatch {
+public:
+    double lap() {
+        const auto now = std::chrono::steady_clock::now();
+        const double s = std::chrono::duration<double>(now - mLast).count();
+        mLast = now;
+        return s;
+    }
+
+private:
+    std::chrono::steady_clock::time_point mLast = std::chrono::steady_clock::now();
+};
+
+BakeMap parseMap(const std::string& name) {
+    for (BakeMap m : {BakeMap::kNormal, BakeMap::kObjectNormal, BakeMap::kHeight,
+                      BakeMap::kDisplacement, BakeMap::kAmbientOcclusion, BakeMap::kMissMask})
+        if (name == toString(m)) return m;
+    return BakeMap::kNormal;
+}
+
+bool isFloatExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".exr" || ext == ".tif" || ext == ".tiff";
+}
+
+// OUT itself for one map; OUT's stem + "_<map>" for several (displacement in .exr where OUT's
+// format holds no floats).
+std::string outputPath(const BakeCommandOptions& o, BakeMap map) {
+    if (o.maps.size() == 1) return o.output;
+    std::filesystem::path p(o.output);
+    std::string ext = p.extension().string();
+    if (map == BakeMap::kDisplacement && !isFloatExtension(o.output)) ext = ".exr";
+    return (p.parent_path() / (p.stem().string() + "_" + toString(map) + ext)).string();
+}
+
+Error usageError(std::string problem) {
+    Error e;
+    e.problem = std::move(problem);
+    e.code = ExitCode::kUsage;
+    return e;
+}
+
+int runBake(const BakeCommandOptions& o) {
+    Stopwatch clock;
+    const int width = o.width > 0 ? o.width : o.size, height = o.height > 0 ? o.height : o.size;
+    if (width > kMaxImageSide || height > kMaxImageSide || width <= 0 || height <= 0)
+        return reportError(
+            usageError(fmt::format("the target size {} x {} is outside 1 .. {} texels per side",
+                                   width, height, kMaxImageSide)));
+    const int grid = int(std::lround(std::sqrt(double(o.samples))));
+    if (o.samples < 1 || grid * grid != o.samples)
+        return reportError(usageError(fmt::format(
+            "--samples {} is not a square number (use 1, 4, 9, 16, 25, 36, 49 or 64)", o.samples)));
+    int padding = kPadFull;
+    if (o.padding != "full") {
+        try {
+            size_t used = 0;
+            padding = std::stoi(o.padding, &used);
+            if (used != o.padding.size() || padding < 0) throw std::invalid_argument("");
+        } catch (const std::exception&) {
+            return reportError(
+                usageError("--padding takes a texel count or 'full', not '" + o.padding + "'"));
+        }
+    }
+    std::vector<BakeMap> maps;
+    for (const std::string& m : o.maps) {
+        const BakeMap map = parseMap(m);
+        if (std::find(maps.begin(), maps.end(), map) == maps.end()) maps.push_back(map);
+    }
+    if (o.bits == 32 && !isFloatExtension(o.output))
+        return reportError(usageError("--bits 32 writes floats: name an .exr or .tif output"));
+    if (maps.size() == 1 && maps[0] == BakeMap::kDisplacement && !isFloatExtension(o.output))
+        return reportError(usageError(
+            "a displacement map holds mesh units as floats: name an .exr or .tif output"));
+    if (!o.gltf.empty()) {
+        const auto normal = std::find(maps.begin(), maps.end(), BakeMap::kNormal);
+        if (normal == maps.end())
+            return reportError(usageError("--gltf binds the normal map: add --map normal"));
+        std::string ext =
+            std::filesystem::path(outputPath(o, BakeMap::kNormal)).extension().string();
+        if (ext != ".png" || o.bits == 32)
+            return reportError(usageError("--gltf needs the normal map as an 8- or 16-bit .png"));
+    }
+
+    std::vector<std::string> outputs, inputs{o.high, o.low};
+    if (!o.cage.empty()) inputs.push_back(o.cage);
+    for (BakeMap m : maps) outputs.push_back(outputPath(o, m));
+    if (!o.gltf.empty()) outputs.push_back(o.gltf);
+    MESO_TRY_CLI(checkOutputs(outputs, inputs));
+
+    // Load.
+    Result<Mesh> lowRead = readMesh(o.low);
+    if (!lowRead) return reportError(lowRead.error());
+    if (!lowRead->hasUvs())
+        return reportError(inputError(o.low, "the low mesh has no UVs: a bake writes into its UV "
+                                             "atlas, so unwrap it first (e.g. Blender's Smart UV "
+                                             "Project) and export the UVs"));
+    Result<Mesh> high = readMesh(o.high);
+    if (!high) return reportError(high.error());
+    Result<Mesh> low = withTangents(*lowRead, TangentMethod::kMikkTSpace, 0, o.low);
+    if (!low) return reportError(low.error());
+    const UvStats uv = computeUvStats(*lowRead, 0, std::min(1024, std::max(width, height)));
+    if (uv.outsideShare > 0)
+        warn(fmt::format("{:.1f}% of the low mesh's UV area lies outside [0,1]²: those texels are "
+                         "not baked ('{}')",
+                         100 * uv.outsideShare, o.low));
+    if (uv.overlappedShare > 0)
+        warn(fmt::format("{:.2f}% of the UV square is covered by overlapping triangles: those "
+                         "texels show only the lowest-numbered triangle ('{}')",
+                         100 * uv.overlappedShare, o.low));
+    CageCorners cage;
+    const Bounds lowBounds = computeBounds(*lowRead);
+    const float diagonal = glm::length(lowBounds.extent());
+    if (!o.cage.empty()) {
+        Result<Mesh> cageMesh = readMesh(o.cage);
+        if (!cageMesh) return reportError(cageMesh.error());
+        Result<CageCorners> c = explicitCage(*lowRead, *cageMesh, o.cage);
+        if (!c) return reportError(c.error());
+        cage = std::move(*c);
+    } else {
+        cage = extrudedCage(*lowRead, o.extrude >= 0 ? o.extrude : 0.01f * diagonal);
+    }
+    const double loadSeconds = clock.lap();
+
+    Result<RayScene> scene = RayScene::build(*high, o.high);
+    if (!scene) return reportError(scene.error());
+    const double bvhSeconds = clock.lap();
+
+    BakeOptions options;
+    options.width = width, options.height = height;
+    options.samplesPerTexel = o.samples;
+    options.maps = maps;
+    options.maxFrontMeshUnits = o.maxFront;
+    options.maxBackMeshUnits = o.maxBack;
+    options.bitangent =
+        o.bitangent == "per-vertex" ? BitangentMode::kPerVertex : BitangentMode::kPerPixel;
+    options.aoRays = o.aoRays;
+    options.aoDistanceMeshUnits =
+        o.aoDistance > 0 ? o.aoDistance : 0.1f * glm::length(computeBounds(*high).extent());
+    BakeOutput baked = bakeMaps(*low, cage, *scene, options);
+    const double raySeconds = clock.lap();
+    const BakeStats& stats = baked.stats;
+
+    auto summary = [&](double padSeconds, double writeSeconds) {
+        nlohmann::json j;
+        j["texels"] = stats.coveredTexels;
+        j["rays"] = stats.rays;
+        j["hits"] = stats.hits;
+        j["misses"] = stats.misses;
+        j["ao_rays"] = stats.aoRays;
+        j["seconds"] = {{"load", loadSeconds},
+                        {"bvh", bvhSeconds},
+                        {"rays", raySeconds},
+                        {"pad", padSeconds},
+                        {"write", writeSeconds}};
+        j["rays_per_second"] = raySeconds > 0 ? double(stats.rays + stats.aoRays) / raySeconds : 0;
+        j["height_range"] = {baked.heightMinMeshUnits, baked.heightMaxMeshUnits};
+        j["outputs"] = outputs;
+        if (o.json) {
+            std::printf("%s\n", j.dump().c_str());
+        } else {
+            std::printf("baked %llu texels, %llu rays: %llu hits, %llu misses (%.2f%%)\n",
+                        (unsigned long long)stats.coveredTexels, (unsigned long long)stats.rays,
+                        (unsigned long long)stats.hits, (unsigned long long)stats.misses,
+                        stats.rays ? 100.0 * double(stats.misses) / double(stats.rays) : 0.0);
+            std::printf("height range %g .. %g mesh units\n", baked.heightMinMeshUnits,
+                        baked.heightMaxMeshUnits);
+            std::printf("seconds: load %.3f, bvh %.3f, rays %.3f, pad %.3f, write %.3f "
+                        "(%.2f Mrays/s)\n",
+                        loadSeconds, bvhSeconds, raySeconds, padSeconds, writeSeconds,
+                        j["rays_per_second"].get<double>() * 1e-6);
+        }
+    };
+    if (stats.coveredTexels == 0) {
+        summary(0, 0);
+        return reportError(inputError(o.low, "no texel of the target lies inside the low mesh's "
+                                             "UV triangles (are its UVs inside [0,1]²?)"));
+    }
+    if (stats.hits == 0 && !o.allowMisses) {
+        summary(0, 0);
+        Error e = inputError(o.high, "every ray missed the high mesh (nothing written; check "
+                                     "--extrude, --max-front and --max-back, or pass "
+                                     "--allow-misses)");
+        e.code = ExitCode::kFailure;
+        return reportError(e);
+    }
+    if (stats.misses > 0)
+        warn(fmt::format("{:.2f}% of the rays missed the high mesh (see --map misses)",
+                         100.0 * double(stats.misses) / double(stats.rays)));
+
+    for (size_t m = 0; m < maps.size(); ++m) {
+        if (maps[m] == BakeMap::kMissMask) continue;
+        std::vector<uint8_t> filled = baked.coverage;
+        padImage(baked.maps[m], filled, padding,
+                 maps[m] == BakeMap::kNormal || maps[m] == BakeMap::kObjectNormal);
+    }
+    const double padSeconds = clock.lap();
+
+    for (size_t m = 0; m < maps.size(); ++m) {
+        Image& image = baked.maps[m];
+        if (maps[m] == BakeMap::kNormal && o.y == "dx")
+            for (size_t i = 0; i < image.pixelCount(); ++i)
+                image.data()[3 * i + 1] = 1.0f - image.data()[3 * i + 1];
+        ImageWriteOptions write;
+        write.bits = maps[m] == BakeMap::kDisplacement ? 32 : o.bits;
+        write.metadata["map"] = toString(maps[m]);
+        if (maps[m] == BakeMap::kNormal) {
+            write.metadata["green"] = o.y == "dx" ? "-y (DirectX)" : "+y (OpenGL)";
+            write.metadata["tangent_space"] = "mikktspace, bitangent " + o.bitangent;
+        }
+        if (maps[m] == BakeMap::kHeight || maps[m] == BakeMap::kDisplacement) {
+            write.metadata["height_min"] = fmt::format("{}", baked.heightMinMeshUnits);
+            write.metadata["height_max"] = fmt::format("{}", baked.heightMaxMeshUnits);
+            write.metadata["units"] = maps[m] == BakeMap::kHeight ? "normalized to height_min .. "
+                                                                    "height_max mesh units"
+                                                                  : "mesh units";
+        }
+        const Image& encoded = write.bits == 8 ? (image = ditherTo8Bit(image)) : image;
+        const std::string path = outputPath(o, maps[m]);
+        MESO_TRY_CLI(writeImage(path, encoded, write));
+    }
+    if (!o.gltf.empty()) {
+        GltfWriteOptions gltf;
+        gltf.normalTexturePath = outputPath(o, BakeMap::kNormal);
+        MESO_TRY_CLI(writeGltf(o.gltf, *low, gltf));
+    }
+    const double writeSeconds = clock.lap();
+    summary(padSeconds, writeSeconds);
+    if (stats.hits == 0) return int(ExitCode::kFailure);
+    return 0;
+}
+
+} // namespace
+
+RunCommand addBakeCommand(CLI::App& parent, const GlobalOptions&) {
+    auto o = std::make_shared<BakeCommandOptions>();
+    CLI::App* sub = parent.add_subcommand(
+        "bake",
+        "bake normal, height, displacement and AO maps of a high mesh into a low mesh's UVs");
+    sub->add_option("--high", o->high, "the fine mesh whose detail is baked")->required();
+    sub->add_option("--low", o->low, "the coarse mesh with UVs the maps belong to")->required();
+    sub->add_option("-o,--output", o->output,
+                    "output image (several maps: OUT's name + _<map> per map)")
+        ->required();
+    sub->add_option("--map", o->maps, "maps to bake, several allowed")
+        ->check(
+            CLI::IsMember({"normal", "object-normal", "height", "displacement", "ao", "misses"}))
+        ->capture_default_str();
+    sub->add_option("--size", o->size, "square target size in texels")->capture_default_str();
+    sub->add_option("--width", o->width, "target width (overrides --size)");
+    sub->add_option("--height", o->height, "target height (overrides --size)");
+    sub->add_option("--samples", o->samples,
+                    "stratified samples per texel (a square: 1, 4, 16, 64)")
+        ->capture_default_str();
+    sub->add_option("--cage", o->cage, "cage mesh with the low mesh's topology");
+    sub->add_option("--extrude", o->extrude,
+                    "cage distance along averaged normals, mesh units (default 1% of the low "
+                    "mesh's diagonal)");
+    sub->add_option("--max-front", o->maxFront,
+                    "farthest hit outside the low surface, mesh units (default: the cage)");
+    sub->add_option("--max-back", o->maxBack,
+                    "farthest hit inside the low surface, mesh units (default: the cage distance)");
+    sub->add_option("--padding", o->padding, "texels of padding around islands, or 'full'")
+        ->capture_default_str();
+    addChoice(*sub, "--y", o->y, {"gl", "dx"}, "green channel: +Y (OpenGL) or -Y (DirectX)");
+    sub->add_option("--bits", o->bits, "8 (dithered), 16, or 32 (float, .exr/.tif)")
+        ->check(CLI::IsMember({8, 16, 32}))
+        ->capture_default_str();
+    addChoice(*sub, "--bitangent", o->bitangent, {"per-pixel", "per-vertex"},
+              "how the renderer rebuilds the bitangent");
+    sub->add_option("--ao-rays", o->aoRays, "occlusion rays per sample")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    sub->add_option("--ao-distance", o->aoDistance,
+                    "occluders within this distance count, mesh units (default 10% of the high "
+                    "mesh's diagonal)");
+    sub->add_option("--gltf", o->gltf,
+                    "also write the low mesh (.gltf/.glb) with its tangents and the normal map");
+    sub->add_flag("--json", o->json, "print a one-line JSON summary");
+    sub->add_flag("--allow-misses", o->allowMisses, "exit 0 even when every ray misses");
+    return [o] { return runBake(*o); };
+}
+
+} // namespace meso::cli

@@ -1,0 +1,296 @@
+// The baker's ray stage. Method: the lecture's "Normal Maps Erzeugen" (per texel: the low
+// triangle, position and normal, a ray along the normal in both directions to the fine mesh, the
+// hit's normal expressed in the low surface's tangent frame), with the cage of xNormal/Blender
+// so that hard edges do not split the projection, and the decoding frame of MikkTSpace
+// (Mikkelsen, "Simulation of Wrinkled Surfaces Revisited", 2008): the tangent-space normal is
+// the exact inverse of what a renderer rebuilds from the interpolated, unnormalized N, T and w
+// (frame.h), not an orthonormalized approximation. Ambient occlusion uses cosine-weighted
+// hemisphere rays (Malley's method: uniform disk points projected up, Pharr, Jakob, Humphreys,
+// "Physically Based Rendering", 4th ed., §A.5.3) with stratified, hashed jitter.
+#include <meso/bake/baker.h>
+
+#include <meso/bake/texel_sampler.h>
+#include <meso/core/check.h>
+#include <meso/core/parallel.h>
+#include <meso/core/progress.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace meso {
+
+const char* toString(BakeMap map) {
+    switch (map) {
+    case BakeMap::kNormal: return "normal";
+    case BakeMap::kObjectNormal: return "object-normal";
+    case BakeMap::kHeight: return "height";
+    case BakeMap::kDisplacement: return "displacement";
+    case BakeMap::kAmbientOcclusion: return "ao";
+    case BakeMap::kMissMask: return "misses";
+    }
+    return "?";
+}
+
+int channelCount(BakeMap map) {
+    return map == BakeMap::kNormal || map == BakeMap::kObjectNormal ? 3 : 1;
+}
+
+namespace {
+
+// Per-sample geometry of the low mesh, interpolated with the sample's barycentrics.
+struct LowPoint {
+    glm::vec3 position, cage, smoothNormal;
+};
+
+LowPoint lowPoint(const Mesh& low, const CageCorners& cage, const TexelSample& s) {
+    const size_t c = 3 * size_t(s.triangle);
+    const glm::vec3& w = s.barycentric;
+    LowPoint p;
+    p.position = w.x * low.cornerPosition(c) + w.y * low.cornerPosition(c + 1) +
+                 w.z * low.cornerPosition(c + 2);
+    p.cage = w.x * cage.positions[c] + w.y * cage.positions[c + 1] + w.z * cage.positions[c + 2];
+    p.smoothNormal = w.x * cage.smoothNormals[c] + w.y * cage.smoothNormals[c + 1] +
+                     w.z * cage.smoothNormals[c + 2];
+    return p;
+}
+
+// The ray of one sample and its `front` distance (height = front - t).
+BakeRay sampleRay(const LowPoint& p, const BakeOptions& options, float& front) {
+    const glm::vec3 toLow = p.position - p.cage;
+    const float cageDistance = glm::length(toLow);
+    glm::vec3 direction;
+    if (cageDistance > 1e-7f * std::max(1.0f, glm::length(p.position)))
+        direction = toLow / cageDistance;
+    else {
+        const float n = glm::length(p.smoothNormal);
+        direction = n > 0 ? -p.smoothNormal / n : glm::vec3(0, 0, -1);
+    }
+    front = options.maxFrontMeshUnits >= 0 ? options.maxFrontMeshUnits : cageDistance;
+    const float back = options.maxBackMeshUnits >= 0 ? options.maxBackMeshUnits : cageDistance;
+    BakeRay ray;
+    ray.origin = p.position - front * direction;
+    ray.direction = direction;
+    ray.tNear = 0;
+    ray.tFar = front + back;
+    return ray;
+}
+
+SurfaceFrame lowFrame(const Mesh& low, const TexelSample& s) {
+    const glm::vec3& w = s.barycentric;
+    SurfaceFrame frame{glm::vec3(0.0f), glm::vec3(0.0f), 0.0f, glm::vec3(0.0f)};
+    for (int k = 0; k < 3; ++k) {
+        const uint32_t v = low.indices[3 * size_t(s.triangle) + size_t(k)];
+        const glm::vec3 n = low.normals[v];
+        const glm::vec4 t = low.tangents[v];
+        frame.normal += w[k] * n;
+        frame.tangent += w[k] * glm::vec3(t);
+        frame.sign += w[k] * t.w;
+        frame.bitangent += w[k] * (t.w * glm::cross(n, glm::vec3(t)));
+    }
+    return frame;
+}
+
+uint32_t hash32(uint32_t x) {
+    x ^= x >> 16, x *= 0x7feb352du;
+    x ^= x >> 15, x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+float unitFloat(uint32_t bits) { return float(bits >> 8) * (1.0f / 16777216.0f); }
+
+// Share of cosine-weighted rays from the hit that escape within aoDistance.
+float ambientOcclusion(const RayScene& high, const BakeHit& hit, const BakeOptions& options,
+                       float offset, uint32_t seed) {
+    const glm::vec3 n = high.shadingNormal(hit);
+    glm::vec3 g = high.faceNormal(hit.triangle);
+    if (glm::dot(g, n) < 0) g = -g;
+    const glm::vec3 origin = high.hitPosition(hit) + offset * g;
+    // Orthonormal basis around n (Duff et al., "Building an Orthonormal Basis, Revisited", 2017).
+    const float sign = std::copysign(1.0f, n.z);
+    const float a = -1.0f / (sign + n.z), b = n.x * n.y * a;
+    const glm::vec3 t1(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
+    const glm::vec3 t2(b, sign + n.y * n.y * a, -n.y);
+    const int strata = std::max(1, int(std::sqrt(double(options.aoRays))));
+    int open = 0;
+    for (int k = 0; k < options.aoRays; ++k) {
+        const uint32_t h = hash32(seed ^ hash32(uint32_t(k) * 0x9e3779b9u));
+        // Stratified over a strata × strata grid where k falls in it, jittered by the hash.
+        const int cell = k % (strata * strata);
+        const float u1 = (float(cell % strata) + unitFloat(h)) / float(strata);
+        const float u2 = (float(cell / strata) + unitFloat(hash32(h))) / float(strata);
+        const float r = std::sqrt(u1), phi = 2.0f * std::numbers::pi_v<float> * u2;
+        const float x = r * std::cos(phi), y = r * std::sin(phi);
+        const float z = std::sqrt(std::max(0.0f, 1.0f - u1));
+        glm::vec3 d = x * t1 + y * t2 + z * n;
+        if (glm::dot(d, g) <= 0) d -= 2.0f * glm::dot(d, g) * g; // keep above the triangle
+        BakeRay ray{origin, glm::normalize(d), 0.0f, options.aoDistanceMeshUnits};
+        open += !high.occluded(ray);
+    }
+    return options.aoRays > 0 ? float(open) / float(options.aoRays) : 1.0f;
+}
+
+glm::vec3 safeNormalize(glm::vec3 v, glm::vec3 fallback) {
+    const float length = glm::length(v);
+    return length > 0 && std::isfinite(length) ? v / length : fallback;
+}
+
+void checkInputs(const Mesh& low, const CageCorners& cage, const BakeOptions& options) {
+    MESO_CHECK(low.hasNormals() && low.hasTangents(), "the low mesh needs normals and tangents");
+    MESO_CHECK(options.uvSet >= 0 && options.uvSet < int(low.uvSets.size()), "no such UV set");
+    MESO_CHECK(cage.positions.size() == low.indices.size() &&
+                   cage.smoothNormals.size() == low.indices.size(),
+               "the cage needs one entry per corner");
+}
+
+std::vector<glm::vec2> cornerUvs(const Mesh& low, int uvSet) {
+    std::vector<glm::vec2> uvs(low.indices.size());
+    for (size_t c = 0; c < uvs.size(); ++c) uvs[c] = low.uvSets[size_t(uvSet)][low.indices[c]];
+    return uvs;
+}
+
+} // namespace
+
+BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& high,
+                    const BakeOptions& options) {
+    checkInputs(low, cage, options);
+    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet);
+    const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
+    const int samples = raster.samplesPerTexel();
+    const Bounds bounds = computeBounds(high.mesh());
+    const float aoOffset = 1e-4f * glm::length(bounds.extent());
+
+    BakeOutput out;
+    const size_t texels = size_t(options.width) * size_t(options.height);
+    out.coverage.assign(texels, 0);
+    std::vector<float> heights(texels, 0.0f);
+    std::vector<uint8_t> anyHit(texels, 0);
+    for (BakeMap map : options.maps)
+        out.maps.emplace_back(options.width, options.height, channelCount(map));
+
+    std::vector<BakeStats> tileStats(raster.tileCount());
+    Progress progress("baking", raster.tileCount(), "tiles");
+    parallelFor(raster.tileCount(), 1, [&](size_t begin, size_t end) {
+        // Scratch reused across the tiles a thread runs (contents never carry over).
+        thread_local std::vector<TexelSample> tileSamples;
+        thread_local std::vector<BakeRay> rays;
+        thread_local std::vector<float> fronts;
+        thread_local std::vector<BakeHit> hits;
+        for (size_t tile = begin; tile < end; ++tile) {
+            raster.sampleTile(tile, tileSamples);
+            const size_t n = tileSamples.size();
+            rays.resize(n), fronts.resize(n), hits.resize(n);
+            for (size_t i = 0; i < n; ++i)
+                rays[i] = sampleRay(lowPoint(low, cage, tileSamples[i]), options, fronts[i]);
+            for (size_t i = 0; i < n; i += 16)
+                high.intersect16(&rays[i], &hits[i], int(std::min<size_t>(16, n - i)));
+
+            BakeStats& stats = tileStats[tile];
+            for (size_t first = 0; first < n; first += size_t(samples)) {
+                const TexelSample& s0 = tileSamples[first];
+                const size_t texel = size_t(s0.y) * size_t(options.width) + size_t(s0.x);
+                glm::vec3 tangentSum(0.0f), objectSum(0.0f);
+                float heightSum = 0, aoSum = 0;
+                int hitCount = 0;
+                for (size_t i = first; i < first + size_t(samples); ++i) {
+                    ++stats.rays;
+                    if (!hits[i].hit) continue;
+                    ++hitCount;
+                    const glm::vec3 normal = high.shadingNormal(hits[i]);
+                    objectSum += normal;
+                    tangentSum +=
+                        objectToTangent(normal, lowFrame(low, tileSamples[i]), options.bitangent);
+                    heightSum += fronts[i] - hits[i].t;
+                    for (BakeMap map : options.maps)
+                        if (map == BakeMap::kAmbientOcclusion) {
+                            const uint32_t seed =
+                                hash32(uint32_t(texel) * 0x9e3779b9u + uint32_t(i - first));
+                            aoSum += ambientOcclusion(high, hits[i], options, aoOffset, seed);
+                            stats.aoRays += uint64_t(options.aoRays);
+                        }
+                }
+                stats.hits += uint64_t(hitCount);
+                stats.misses += uint64_t(samples - hitCount);
+                ++stats.coveredTexels;
+                out.coverage[texel] = 1;
+                anyHit[texel] = hitCount > 0;
+                const SurfaceFrame frame0 = lowFrame(low, s0);
+                const glm::vec3 tangentNormal = safeNormalize(tangentSum, glm::vec3(0, 0, 1));
+                const glm::vec3 objectNormal =
+                    safeNormalize(objectSum, safeNormalize(frame0.normal, glm::vec3(0, 0, 1)));
+                const float height = hitCount ? heightSum / float(hitCount) : 0.0f;
+                const float ao = hitCount ? aoSum / float(hitCount) : 1.0f;
+                heights[texel] = height;
+                for (size_t m = 0; m < options.maps.size(); ++m) {
+                    float* px = out.maps[m].pixel(s0.x, s0.y);
+                    switch (options.maps[m]) {
+                    case BakeMap::kNormal:
+                        for (int c = 0; c < 3; ++c) px[c] = 0.5f * tangentNormal[c] + 0.5f;
+                        break;
+                    case BakeMap::kObjectNormal:
+                        for (int c = 0; c < 3; ++c) px[c] = 0.5f * objectNormal[c] + 0.5f;
+                        break;
+                    case BakeMap::kHeight: // normalized below, once the range is known
+                    case BakeMap::kDisplacement: px[0] = height; break;
+                    case BakeMap::kAmbientOcclusion: px[0] = ao; break;
+                    case BakeMap::kMissMask:
+                        px[0] = float(samples - hitCount) / float(samples);
+                        break;
+                    }
+                }
+            }
+            progress.advance(1);
+        }
+    });
+    progress.finish();
+    for (const BakeStats& s : tileStats) {
+        out.stats.coveredTexels += s.coveredTexels;
+        out.stats.rays += s.rays;
+        out.stats.hits += s.hits;
+        out.stats.misses += s.misses;
+        out.stats.aoRays += s.aoRays;
+    }
+
+    // Height range over texels with at least one hit; normalize the height map with it.
+    float lo = 0, hi = 0;
+    bool first = true;
+    for (size_t t = 0; t < texels; ++t)
+        if (anyHit[t]) {
+            lo = first ? heights[t] : std::min(lo, heights[t]);
+            hi = first ? heights[t] : std::max(hi, heights[t]);
+            first = false;
+        }
+    out.heightMinMeshUnits = lo;
+    out.heightMaxMeshUnits = hi;
+    for (size_t m = 0; m < options.maps.size(); ++m) {
+        if (options.maps[m] != BakeMap::kHeight) continue;
+        float* values = out.maps[m].data();
+        for (size_t t = 0; t < texels; ++t)
+            if (out.coverage[t]) values[t] = hi > lo ? (heights[t] - lo) / (hi - lo) : 0.5f;
+    }
+    return out;
+}
+
+std::vector<BakeRay> bakeRays(const Mesh& low, const CageCorners& cage,
+                              const BakeOptions& options) {
+    checkInputs(low, cage, options);
+    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet);
+    const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
+    std::vector<std::vector<BakeRay>> perTile(raster.tileCount());
+    parallelFor(raster.tileCount(), 1, [&](size_t begin, size_t end) {
+        std::vector<TexelSample> tileSamples;
+        for (size_t tile = begin; tile < end; ++tile) {
+            raster.sampleTile(tile, tileSamples);
+            for (const TexelSample& s : tileSamples) {
+                float front;
+                perTile[tile].push_back(sampleRay(lowPoint(low, cage, s), options, front));
+            }
+        }
+    });
+    std::vector<BakeRay> rays;
+    for (const auto& tileRays : perTile) rays.insert(rays.end(), tileRays.begin(), tileRays.end());
+    return rays;
+}
+
+} // namespace meso

@@ -1,0 +1,79 @@
+// The baker: maps of a fine ("high") mesh in the UV atlas of a coarse ("low") one. Every texel
+// of the low mesh's atlas (or every stratified sub-texel sample, texel_sampler.h) becomes a ray
+// from the cage (cage.h) through the low surface; the nearest hit on the high mesh within the
+// accepted interval gives its normal, distance and occlusion.
+//
+// Ray of a sample with low position p and cage position c (both interpolated with the sample's
+// barycentrics): direction d = normalize(p - c) (inward), or, where the cage touches the low
+// surface, minus the interpolated position-averaged normal. With L = |p - c| it starts at
+// p - front·d and accepts t in [0, front + back], where front = maxFront (default L) and back =
+// maxBack (default L): hits may lie up to `front` outside and `back` inside the low surface.
+// The first hit from the start wins. Its signed height is front - t (mesh units, positive
+// outside the low surface).
+#pragma once
+
+#include <meso/bake/cage.h>
+#include <meso/bake/ray_scene.h>
+#include <meso/core/image.h>
+#include <meso/core/result.h>
+#include <meso/mesh/mesh.h>
+#include <meso/tangent/frame.h>
+
+#include <string>
+#include <vector>
+
+namespace meso {
+
+enum class BakeMap {
+    kNormal,           // tangent space, RGB = 0.5·n + 0.5, +Y green (flip for DirectX on write)
+    kObjectNormal,     // object space, RGB = 0.5·n + 0.5
+    kHeight,           // signed height normalized to [0, 1] over the hit texels (range returned)
+    kDisplacement,     // signed height in mesh units (float)
+    kAmbientOcclusion, // 1 = open, 0 = fully occluded, from cosine-weighted rays off the high mesh
+    kMissMask,         // share of a covered texel's samples whose ray hit nothing (0 elsewhere)
+};
+
+// "normal", "object-normal", "height", "displacement", "ao", "misses".
+const char* toString(BakeMap map);
+int channelCount(BakeMap map);
+
+struct BakeOptions {
+    int width = 1024, height = 1024;
+    int samplesPerTexel = 1; // a perfect square
+    std::vector<BakeMap> maps{BakeMap::kNormal};
+    float maxFrontMeshUnits = -1; // < 0: the cage distance L of each sample
+    float maxBackMeshUnits = -1;  // < 0: the cage distance L of each sample
+    BitangentMode bitangent = BitangentMode::kPerPixel;
+    int aoRays = 16;
+    float aoDistanceMeshUnits = 1; // occluders farther than this do not count
+    int uvSet = 0;
+};
+
+struct BakeStats {
+    uint64_t coveredTexels = 0;
+    uint64_t rays = 0; // primary rays, one per sample
+    uint64_t hits = 0;
+    uint64_t misses = 0;
+    uint64_t aoRays = 0;
+};
+
+struct BakeOutput {
+    std::vector<Image> maps;       // in the order of BakeOptions::maps, width × height each
+    std::vector<uint8_t> coverage; // 1 where a texel belongs to an island, row-major
+    float heightMinMeshUnits = 0;  // the range the height map was normalized with
+    float heightMaxMeshUnits = 0;
+    BakeStats stats;
+};
+
+// Bakes every requested map in one pass. `low` must have normals, tangents (MikkTSpace, as
+// withTangents makes them) and UV set options.uvSet; `cage` has one entry per corner of `low`.
+// Texels outside every island stay 0 (padding.h fills them); covered texels whose rays all miss
+// get the low surface's own values (flat normal, height 0, AO 1). Same bytes at any thread
+// count. Progress is shown on stderr when enabled.
+BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& high,
+                    const BakeOptions& options);
+
+// The primary rays the baker casts, in its order (for the benchmark's bare Embree loop).
+std::vector<BakeRay> bakeRays(const Mesh& low, const CageCorners& cage, const BakeOptions& options);
+
+} // namespace meso

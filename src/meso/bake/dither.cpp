@@ -1,0 +1,36 @@
+#include <meso/bake/dither.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace meso {
+
+namespace {
+
+// Bayer index of (x, y) in an 8×8 matrix, built by bit interleaving.
+int bayer8(int x, int y) {
+    int value = 0;
+    for (int bit = 2; bit >= 0; --bit) {
+        const int xb = (x >> (2 - bit)) & 1, yb = (y >> (2 - bit)) & 1;
+        value |= ((xb ^ yb) << (2 * bit + 1)) | (yb << (2 * bit));
+    }
+    return value;
+}
+
+} // namespace
+
+Image ditherTo8Bit(const Image& image) {
+    Image out = image;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const float threshold = (float(bayer8(x & 7, y & 7)) + 0.5f) / 64.0f;
+            float* p = out.pixel(x, y);
+            for (int c = 0; c < image.channels(); ++c) {
+                const float code = std::clamp(std::floor(p[c] * 255.0f + threshold), 0.0f, 255.0f);
+                p[c] = code / 255.0f;
+            }
+        }
+    return out;
+}
+
+} // namespace meso

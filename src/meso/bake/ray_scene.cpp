@@ -1,0 +1,178 @@
+// Embree 3 scene for baking (Wald et al., "Embree: A Kernel Framework for Efficient CPU Ray
+// Tracing", SIGGRAPH 2014). RTC_SCENE_FLAG_ROBUST selects the watertight triangle test
+// (Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2013).
+#include <meso/bake/ray_scene.h>
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <limits>
+
+namespace meso {
+
+struct RayScene::Impl {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    ~Impl() {
+        if (scene) rtcReleaseScene(scene);
+        if (device) rtcReleaseDevice(device);
+    }
+};
+
+RayScene::RayScene(RayScene&&) noexcept = default;
+RayScene& RayScene::operator=(RayScene&&) noexcept = default;
+RayScene::~RayScene() = default;
+
+Result<RayScene> RayScene::build(const Mesh& high, const std::string& path) {
+    if (high.triangleCount() == 0) return inputError(path, "the high mesh has no triangles");
+    for (size_t i = 0; i < high.positions.size(); ++i)
+        if (!std::isfinite(high.positions[i].x) || !std::isfinite(high.positions[i].y) ||
+            !std::isfinite(high.positions[i].z))
+            return inputError(path, "the high mesh has a NaN or infinite position",
+                              "vertex " + std::to_string(i));
+    for (size_t i = 0; i < high.normals.size(); ++i)
+        if (!std::isfinite(high.normals[i].x) || !std::isfinite(high.normals[i].y) ||
+            !std::isfinite(high.normals[i].z))
+            return inputError(path, "the high mesh has a NaN or infinite normal",
+                              "vertex " + std::to_string(i));
+    for (uint32_t index : high.indices)
+        if (index >= high.positions.size())
+            return inputError(path, "the high mesh has an index out of range");
+
+    auto mesh = std::make_shared<Mesh>();
+    mesh->positions = high.positions;
+    mesh->indices = high.indices;
+    mesh->normals = high.hasNormals() ? high.normals : computeVertexNormals(high);
+
+    RayScene scene;
+    scene.mMesh = mesh;
+    scene.mImpl = std::make_unique<Impl>();
+    Impl& impl = *scene.mImpl;
+    impl.device = rtcNewDevice(nullptr);
+    if (!impl.device) return inputError(path, "embree could not create a device");
+    impl.scene = rtcNewScene(impl.device);
+    rtcSetSceneFlags(impl.scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(impl.scene, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry geometry = rtcNewGeometry(impl.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // Shared buffers: Embree reads the mesh's own arrays. It may read 16 bytes at the last
+    // vertex, so the copy carries one spare vertex past the count given to Embree.
+    const size_t vertexCount = mesh->positions.size();
+    mesh->positions.push_back(glm::vec3(0.0f));
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                               mesh->positions.data(), 0, sizeof(glm::vec3), vertexCount);
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                               mesh->indices.data(), 0, 3 * sizeof(uint32_t),
+                               mesh->triangleCount());
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(impl.scene, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(impl.scene);
+    if (rtcGetDeviceError(impl.device) != RTC_ERROR_NONE)
+        return inputError(path, "embree could not build the ray tracing scene");
+    return scene;
+}
+
+void* RayScene::nativeScene() const { return mImpl->scene; }
+
+namespace {
+
+void toEmbree(const BakeRay& ray, RTCRay& out) {
+    out.org_x = ray.origin.x, out.org_y = ray.origin.y, out.org_z = ray.origin.z;
+    out.dir_x = ray.direction.x, out.dir_y = ray.direction.y, out.dir_z = ray.direction.z;
+    out.tnear = ray.tNear;
+    out.tfar = ray.tFar;
+    out.time = 0;
+    out.mask = 0xFFFFFFFFu;
+    out.id = 0;
+    out.flags = 0;
+}
+
+} // namespace
+
+BakeHit RayScene::intersect(const BakeRay& ray) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rayHit;
+    toEmbree(ray, rayHit.ray);
+    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(mImpl->scene, &context, &rayHit);
+    BakeHit hit;
+    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+    hit.hit = true;
+    hit.t = rayHit.ray.tfar;
+    hit.triangle = rayHit.hit.primID;
+    hit.barycentric = glm::vec3(1.0f - rayHit.hit.u - rayHit.hit.v, rayHit.hit.u, rayHit.hit.v);
+    return hit;
+}
+
+void RayScene::intersect16(const BakeRay* rays, BakeHit* hits, int count) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) RTCRayHit16 packet;
+    alignas(64) int valid[16];
+    for (int i = 0; i < 16; ++i) {
+        const BakeRay& ray = rays[i < count ? i : 0];
+        valid[i] = i < count ? -1 : 0;
+        packet.ray.org_x[i] = ray.origin.x, packet.ray.org_y[i] = ray.origin.y;
+        packet.ray.org_z[i] = ray.origin.z;
+        packet.ray.dir_x[i] = ray.direction.x, packet.ray.dir_y[i] = ray.direction.y;
+        packet.ray.dir_z[i] = ray.direction.z;
+        packet.ray.tnear[i] = ray.tNear;
+        packet.ray.tfar[i] = ray.tFar;
+        packet.ray.time[i] = 0;
+        packet.ray.mask[i] = 0xFFFFFFFFu;
+        packet.ray.id[i] = unsigned(i);
+        packet.ray.flags[i] = 0;
+        packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, mImpl->scene, &context, &packet);
+    for (int i = 0; i < count; ++i) {
+        BakeHit& hit = hits[i];
+        hit = BakeHit();
+        if (packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+        hit.hit = true;
+        hit.t = packet.ray.tfar[i];
+        hit.triangle = packet.hit.primID[i];
+        hit.barycentric =
+            glm::vec3(1.0f - packet.hit.u[i] - packet.hit.v[i], packet.hit.u[i], packet.hit.v[i]);
+    }
+}
+
+bool RayScene::occluded(const BakeRay& ray) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay r;
+    toEmbree(ray, r);
+    rtcOccluded1(mImpl->scene, &context, &r);
+    return r.tfar < 0; // Embree sets tfar to -inf on a hit
+}
+
+glm::vec3 RayScene::shadingNormal(const BakeHit& hit) const {
+    const Mesh& m = *mMesh;
+    const uint32_t* i = &m.indices[3 * size_t(hit.triangle)];
+    const glm::vec3 n = hit.barycentric.x * m.normals[i[0]] + hit.barycentric.y * m.normals[i[1]] +
+                        hit.barycentric.z * m.normals[i[2]];
+    const float length = glm::length(n);
+    return length > 0 ? n / length : faceNormal(hit.triangle);
+}
+
+glm::vec3 RayScene::faceNormal(uint32_t triangle) const {
+    const Mesh& m = *mMesh;
+    const uint32_t* i = &m.indices[3 * size_t(triangle)];
+    const glm::vec3 n =
+        glm::cross(m.positions[i[1]] - m.positions[i[0]], m.positions[i[2]] - m.positions[i[0]]);
+    const float length = glm::length(n);
+    return length > 0 ? n / length : glm::vec3(0, 0, 1);
+}
+
+glm::vec3 RayScene::hitPosition(const BakeHit& hit) const {
+    const Mesh& m = *mMesh;
+    const uint32_t* i = &m.indices[3 * size_t(hit.triangle)];
+    return hit.barycentric.x * m.positions[i[0]] + hit.barycentric.y * m.positions[i[1]] +
+           hit.barycentric.z * m.positions[i[2]];
+}
+
+} // namespace meso

@@ -1,0 +1,69 @@
+// The fine ("high") mesh as an Embree 3 scene for the baker's rays: robust mode (watertight
+// triangle tests, so rays through shared edges and vertices never slip between triangles),
+// high build quality, and the mesh's vertex normals kept for shading the hits.
+#pragma once
+
+#include <meso/core/result.h>
+#include <meso/mesh/mesh.h>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace meso {
+
+// One ray: origin, unit direction, and the accepted interval [tNear, tFar] along it (mesh
+// units).
+struct BakeRay {
+    glm::vec3 origin;
+    glm::vec3 direction;
+    float tNear = 0;
+    float tFar = 0;
+};
+
+struct BakeHit {
+    bool hit = false;
+    float t = 0;              // distance along the ray
+    uint32_t triangle = 0;    // high mesh triangle
+    glm::vec3 barycentric{0}; // of the triangle's corners
+};
+
+class RayScene {
+public:
+    // Builds the BVH. Errors: an empty mesh, NaN/infinite positions or normals, or an Embree
+    // device error; `path` names the mesh in them. Normals are computed (area-weighted) when
+    // the mesh has none.
+    static Result<RayScene> build(const Mesh& high, const std::string& path);
+
+    RayScene(RayScene&&) noexcept;
+    RayScene& operator=(RayScene&&) noexcept;
+    ~RayScene();
+
+    // Nearest hit in [tNear, tFar]. Thread-safe.
+    BakeHit intersect(const BakeRay& ray) const;
+    // Nearest hits of up to 16 rays at once (an Embree packet); count <= 16. Thread-safe.
+    void intersect16(const BakeRay* rays, BakeHit* hits, int count) const;
+    // True if anything lies in [tNear, tFar] (for ambient occlusion). Thread-safe.
+    bool occluded(const BakeRay& ray) const;
+
+    // The unit shading normal at a hit (interpolated vertex normals, normalized).
+    glm::vec3 shadingNormal(const BakeHit& hit) const;
+    // The unit geometric normal of a high triangle (counter-clockwise front).
+    glm::vec3 faceNormal(uint32_t triangle) const;
+    glm::vec3 hitPosition(const BakeHit& hit) const;
+
+    const Mesh& mesh() const { return *mMesh; }
+    // Embree's scene handle (RTCScene) for code that casts rays itself (the benchmark).
+    void* nativeScene() const;
+
+private:
+    RayScene() = default;
+    struct Impl;
+    std::unique_ptr<Impl> mImpl;
+    std::shared_ptr<const Mesh> mMesh;
+};
+
+} // namespace meso

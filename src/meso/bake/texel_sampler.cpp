@@ -1,0 +1,179 @@
+// Conservative UV rasterization for baking. Coverage uses the separating-axis test of the texel
+// square against the triangle (Akenine-Möller, "Fast 3D Triangle-Box Overlap Testing", 2001,
+// reduced to 2D: the box axes and the three edge normals); the nearest point of a triangle to
+// an outside sample follows Ericson, "Real-Time Collision Detection", 2005, §5.1.5.
+#include <meso/bake/texel_sampler.h>
+
+#include <meso/core/check.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace meso {
+
+namespace {
+
+float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
+
+// True if the triangle overlaps the axis-aligned square [lo, lo + 1]² (touching counts).
+bool overlapsTexel(const glm::vec2* p, glm::vec2 lo) {
+    const glm::vec2 hi = lo + glm::vec2(1.0f);
+    const glm::vec2 tmin = glm::min(p[0], glm::min(p[1], p[2]));
+    const glm::vec2 tmax = glm::max(p[0], glm::max(p[1], p[2]));
+    if (tmin.x > hi.x || tmin.y > hi.y || tmax.x < lo.x || tmax.y < lo.y) return false;
+    const float orientation = cross2(p[1] - p[0], p[2] - p[0]) > 0 ? 1.0f : -1.0f;
+    for (int e = 0; e < 3; ++e) {
+        const glm::vec2 a = p[e], b = p[(e + 1) % 3];
+        // Outward edge normal for either winding; the square is separated if all its corners
+        // lie strictly outside.
+        const glm::vec2 n = orientation * glm::vec2(b.y - a.y, a.x - b.x);
+        const float nearest = std::min(n.x * lo.x, n.x * hi.x) + std::min(n.y * lo.y, n.y * hi.y);
+        if (nearest > glm::dot(n, a)) return false;
+    }
+    return true;
+}
+
+// Barycentrics of q in triangle p (unclamped).
+glm::vec3 barycentricOf(const glm::vec2* p, glm::vec2 q) {
+    const float area = cross2(p[1] - p[0], p[2] - p[0]);
+    const float w0 = cross2(p[1] - q, p[2] - q) / area;
+    const float w1 = cross2(p[2] - q, p[0] - q) / area;
+    return glm::vec3(w0, w1, 1.0f - w0 - w1);
+}
+
+// Nearest point of the triangle to q, as barycentrics, and its squared distance.
+glm::vec3 closestBarycentric(const glm::vec2* p, glm::vec2 q, float& distance2) {
+    const glm::vec3 w = barycentricOf(p, q);
+    if (w.x >= 0 && w.y >= 0 && w.z >= 0) {
+        distance2 = 0;
+        return w;
+    }
+    // Outside: the nearest point lies on one of the edges.
+    glm::vec3 best(1, 0, 0);
+    distance2 = std::numeric_limits<float>::max();
+    for (int e = 0; e < 3; ++e) {
+        const glm::vec2 a = p[e], b = p[(e + 1) % 3];
+        const glm::vec2 ab = b - a;
+        const float len2 = glm::dot(ab, ab);
+        const float s = len2 > 0 ? std::clamp(glm::dot(q - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
+        const glm::vec2 c = a + s * ab;
+        const float d2 = glm::dot(q - c, q - c);
+        if (d2 < distance2) {
+            distance2 = d2;
+            best = glm::vec3(0.0f);
+            best[e] = 1.0f - s;
+            best[(e + 1) % 3] = s;
+        }
+    }
+    return best;
+}
+
+} // namespace
+
+UvRasterizer::UvRasterizer(std::span<const glm::vec2> cornerUvs, int width, int height,
+                           int samplesPerTexel)
+    : mWidth(width), mHeight(height) {
+    MESO_CHECK(cornerUvs.size() % 3 == 0, "corner count must be a multiple of 3");
+    MESO_CHECK(width > 0 && height > 0, "target size must be positive");
+    mGrid = int(std::lround(std::sqrt(double(samplesPerTexel))));
+    MESO_CHECK(samplesPerTexel > 0 && mGrid * mGrid == samplesPerTexel,
+               "samples per texel must be a perfect square");
+    mCorners.resize(cornerUvs.size());
+    mPlanes.resize(cornerUvs.size() / 3);
+    for (size_t c = 0; c < cornerUvs.size(); ++c)
+        mCorners[c] =
+            glm::vec2(cornerUvs[c].x * float(width), (1.0f - cornerUvs[c].y) * float(height));
+    mTilesX = (width + kTileSize - 1) / kTileSize;
+    const int tilesY = (height + kTileSize - 1) / kTileSize;
+    mBins.resize(size_t(mTilesX) * size_t(tilesY));
+    for (size_t t = 0; t < mCorners.size() / 3; ++t) {
+        const glm::vec2* p = &mCorners[3 * t];
+        const float area = cross2(p[1] - p[0], p[2] - p[0]);
+        if (!(std::abs(area) > 0)) continue; // zero area or NaN
+        // Barycentric weights as linear functions of the texel-space point.
+        auto plane = [&](glm::vec2 a, glm::vec2 b) {
+            // w(q) = cross(a - q, b - q) / area, expanded.
+            return glm::vec3(a.y - b.y, b.x - a.x, a.x * b.y - a.y * b.x) / area;
+        };
+        mPlanes[t] = Plane{plane(p[1], p[2]), plane(p[2], p[0])};
+        const glm::vec2 lo = glm::min(p[0], glm::min(p[1], p[2]));
+        const glm::vec2 hi = glm::max(p[0], glm::max(p[1], p[2]));
+        // Texels [x0, x1] overlap the bounds (a texel touching the bounds counts).
+        const int x0 = std::max(0, int(std::floor(lo.x)) - 1),
+                  y0 = std::max(0, int(std::floor(lo.y)) - 1);
+        const int x1 = std::min(width - 1, int(std::floor(hi.x))),
+                  y1 = std::min(height - 1, int(std::floor(hi.y)));
+        if (x0 > x1 || y0 > y1) continue;
+        for (int ty = y0 / kTileSize; ty <= y1 / kTileSize; ++ty)
+            for (int tx = x0 / kTileSize; tx <= x1 / kTileSize; ++tx)
+                mBins[size_t(ty) * size_t(mTilesX) + size_t(tx)].push_back(uint32_t(t));
+    }
+}
+
+void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const {
+    out.clear();
+    const std::vector<uint32_t>& bin = mBins[tile];
+    if (bin.empty()) return;
+    const int tx = int(tile % size_t(mTilesX)), ty = int(tile / size_t(mTilesX));
+    const int xEnd = std::min(mWidth, (tx + 1) * kTileSize);
+    const int yEnd = std::min(mHeight, (ty + 1) * kTileSize);
+    std::vector<uint32_t> overlapping;
+    std::vector<TexelSample> texel(size_t(mGrid * mGrid));
+    std::vector<uint8_t> inside(size_t(mGrid * mGrid));
+    for (int y = ty * kTileSize; y < yEnd; ++y)
+        for (int x = tx * kTileSize; x < xEnd; ++x) {
+            const glm::vec2 lo{float(x), float(y)};
+            // Fast path: each sample takes the first (lowest-index) triangle containing it.
+            int insideCount = 0;
+            for (int k = 0; k < mGrid * mGrid; ++k) {
+                const glm::vec2 q =
+                    lo + (glm::vec2(float(k % mGrid), float(k / mGrid)) + 0.5f) / float(mGrid);
+                inside[size_t(k)] = 0;
+                for (uint32_t t : bin) {
+                    const Plane& p = mPlanes[t];
+                    const float w0 = p.w0.x * q.x + p.w0.y * q.y + p.w0.z;
+                    const float w1 = p.w1.x * q.x + p.w1.y * q.y + p.w1.z;
+                    const float w2 = 1.0f - w0 - w1;
+                    if (w0 >= 0 && w1 >= 0 && w2 >= 0) {
+                        texel[size_t(k)] = TexelSample{x, y, t, glm::vec3(w0, w1, w2)};
+                        inside[size_t(k)] = 1;
+                        ++insideCount;
+                        break;
+                    }
+                }
+            }
+            if (insideCount < mGrid * mGrid) {
+                // Some samples lie outside every triangle: the texel counts if a triangle
+                // overlaps its square, and those samples move into the nearest one.
+                overlapping.clear();
+                for (uint32_t t : bin)
+                    if (overlapsTexel(&mCorners[3 * size_t(t)], lo)) overlapping.push_back(t);
+                if (overlapping.empty()) continue;
+                for (int k = 0; k < mGrid * mGrid; ++k) {
+                    if (inside[size_t(k)]) continue;
+                    const glm::vec2 q =
+                        lo + (glm::vec2(float(k % mGrid), float(k / mGrid)) + 0.5f) / float(mGrid);
+                    TexelSample best{x, y, overlapping[0], glm::vec3(1, 0, 0)};
+                    float bestDistance2 = std::numeric_limits<float>::max();
+                    for (uint32_t t : overlapping) {
+                        float d2;
+                        const glm::vec3 w = closestBarycentric(&mCorners[3 * size_t(t)], q, d2);
+                        // `overlapping` is sorted by index, so strict < keeps the lowest on ties.
+                        if (d2 < bestDistance2)
+                            bestDistance2 = d2, best.triangle = t, best.barycentric = w;
+                    }
+                    texel[size_t(k)] = best;
+                }
+            }
+            for (TexelSample& sample : texel) {
+                // Clamp rounding so weights are never negative and sum to one.
+                sample.barycentric = glm::max(sample.barycentric, glm::vec3(0.0f));
+                sample.barycentric /=
+                    sample.barycentric.x + sample.barycentric.y + sample.barycentric.z;
+                out.push_back(sample);
+            }
+        }
+}
+
+} // namespace meso
