@@ -16,20 +16,20 @@ namespace {
 
 float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
 
-// True if the triangle overlaps the axis-aligned square [lo, lo + 1]² (touching counts).
+// True if the triangle and the square [lo, lo + 1]² share area (touching does not count).
 bool overlapsTexel(const glm::vec2* p, glm::vec2 lo) {
     const glm::vec2 hi = lo + glm::vec2(1.0f);
     const glm::vec2 tmin = glm::min(p[0], glm::min(p[1], p[2]));
     const glm::vec2 tmax = glm::max(p[0], glm::max(p[1], p[2]));
-    if (tmin.x > hi.x || tmin.y > hi.y || tmax.x < lo.x || tmax.y < lo.y) return false;
+    if (tmin.x >= hi.x || tmin.y >= hi.y || tmax.x <= lo.x || tmax.y <= lo.y) return false;
     const float orientation = cross2(p[1] - p[0], p[2] - p[0]) > 0 ? 1.0f : -1.0f;
     for (int e = 0; e < 3; ++e) {
         const glm::vec2 a = p[e], b = p[(e + 1) % 3];
         // Outward edge normal for either winding; the square is separated if all its corners
-        // lie strictly outside.
+        // lie outside or on the edge's line.
         const glm::vec2 n = orientation * glm::vec2(b.y - a.y, a.x - b.x);
         const float nearest = std::min(n.x * lo.x, n.x * hi.x) + std::min(n.y * lo.y, n.y * hi.y);
-        if (nearest > glm::dot(n, a)) return false;
+        if (nearest >= glm::dot(n, a)) return false;
     }
     return true;
 }
