@@ -159,7 +159,8 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
     const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
     const int samples = raster.samplesPerTexel();
     const Bounds bounds = computeBounds(high.mesh());
-    const float aoOffset = 1e-4f * glm::length(bounds.extent());
+    // AO rays leave the hit this far along its face normal, past rounding of the hit point.
+    const float aoOffset = 1e-5f * glm::length(bounds.extent());
 
     BakeOutput out;
     const size_t texels = size_t(options.width) * size_t(options.height);
