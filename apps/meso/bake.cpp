@@ -280,7 +280,6 @@ int runBake(const BakeCommandOptions& o) {
     }
     const double writeSeconds = clock.lap();
     summary(padSeconds, writeSeconds);
-    if (stats.hits == 0) return int(ExitCode::kFailure);
     return 0;
 }
 

@@ -1,0 +1,231 @@
+// meso bake end to end: outputs, determinism across --threads, the glTF it writes, and every
+// bad input the issue names (message, exit code, nothing written).
+#include "support/test_support.h"
+
+#include <meso/bake/bake_test_meshes.h>
+#include <meso/io/image_io.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace meso::test {
+namespace {
+
+// Writes positions, UVs (if any) and triangles as OBJ.
+void writeObj(const std::string& path, const Mesh& mesh) {
+    std::ofstream out(path);
+    out.precision(9);
+    for (const glm::vec3& p : mesh.positions)
+        out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    const bool uvs = mesh.hasUvs();
+    if (uvs)
+        for (const glm::vec2& t : mesh.uvSets[0]) out << "vt " << t.x << ' ' << t.y << '\n';
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+        out << 'f';
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t i = mesh.indices[3 * t + size_t(k)] + 1;
+            out << ' ' << i;
+            if (uvs) out << '/' << i;
+        }
+        out << '\n';
+    }
+}
+
+std::string readBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// A scratch folder with low.obj (coarse UV sphere) and high.obj (dense sphere, 2% larger).
+struct Pair {
+    ScratchDir dir;
+    std::string low, high;
+    explicit Pair(const std::string& name)
+        : dir(name), low(dir / "low.obj"), high(dir / "high.obj") {
+        writeObj(low, makeUvSphere(24, 12, 1.0f));
+        Mesh dense = makeUvSphere(96, 48, 1.02f);
+        dense.uvSets.clear();
+        writeObj(high, dense);
+    }
+    std::string args(const std::string& extra) const {
+        return "bake --high '" + high + "' --low '" + low + "' --extrude 0.1 --size 64 " + extra;
+    }
+};
+
+TEST(BakeCommand, WritesTheNormalMapAndAJsonSummary) {
+    const Pair pair("bake_cmd_basic");
+    const CommandResult r = runMeso(pair.args("-o '" + (pair.dir / "n.png") + "' --json -q"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_GT(j["texels"].get<int>(), 64 * 64 / 2);
+    EXPECT_EQ(j["rays"].get<int>(), j["texels"].get<int>());
+    EXPECT_EQ(j["misses"].get<int>(), 0);
+    for (const char* stage : {"load", "bvh", "rays", "pad", "write"})
+        EXPECT_TRUE(j["seconds"].contains(stage)) << stage;
+    Result<LoadedImage> image = readImage(pair.dir / "n.png");
+    ASSERT_TRUE(image.ok());
+    EXPECT_EQ(image->image.width(), 64);
+    EXPECT_EQ(image->info.bitsPerChannel, 8);
+}
+
+TEST(BakeCommand, SeveralMapsGetOneFileEach) {
+    const Pair pair("bake_cmd_maps");
+    const CommandResult r = runMeso(pair.args("-o '" + (pair.dir / "m.png") +
+                                              "' --map normal --map height --map displacement "
+                                              "--map misses -q"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()),
+              "high.obj low.obj m_displacement.exr m_height.png m_misses.png m_normal.png");
+    Result<LoadedImage> height = readImage(pair.dir / "m_height.png");
+    ASSERT_TRUE(height.ok());
+    // The high sphere lies 0.02 outside the vertices of the low one, more between them.
+    const float lo = std::stof(height->info.metadata["height_min"]);
+    const float hi = std::stof(height->info.metadata["height_max"]);
+    EXPECT_NEAR(lo, 0.02f, 0.005f);
+    EXPECT_GT(hi, lo);
+    EXPECT_LT(hi, 0.06f);
+    Result<LoadedImage> displacement = readImage(pair.dir / "m_displacement.exr");
+    ASSERT_TRUE(displacement.ok());
+    EXPECT_TRUE(displacement->info.isFloat);
+}
+
+TEST(BakeCommand, OneAndTwoThreadsWriteTheSameBytes) {
+    const Pair pair("bake_cmd_threads");
+    const std::string common = " --map normal --map ao --ao-rays 4 --samples 4 -q";
+    ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "a.png") + "' --threads 1" + common)).exitCode,
+              0);
+    ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "b.png") + "' --threads 2" + common)).exitCode,
+              0);
+    EXPECT_EQ(readBytes(pair.dir / "a_normal.png"), readBytes(pair.dir / "b_normal.png"));
+    EXPECT_EQ(readBytes(pair.dir / "a_ao.png"), readBytes(pair.dir / "b_ao.png"));
+}
+
+TEST(BakeCommand, GltfPassesTheKhronosValidator) {
+    const Pair pair("bake_cmd_gltf");
+    const std::string glb = pair.dir / "low.glb";
+    ASSERT_EQ(
+        runMeso(pair.args("-o '" + (pair.dir / "n.png") + "' --gltf '" + glb + "' -q")).exitCode,
+        0);
+    const std::string validator = sourcePath("tests/reference/gltf_validate.js");
+    const std::string command = "node '" + validator + "' '" + glb + "' > /dev/null 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0);
+}
+
+TEST(BakeCommand, LowMeshWithoutUvsIsRefusedWithAHint) {
+    const Pair pair("bake_cmd_nouv");
+    Mesh bare = makeUvSphere(8, 4, 1.0f);
+    bare.uvSets.clear();
+    writeObj(pair.low, bare);
+    const CommandResult r = runMeso(pair.args("-o '" + (pair.dir / "n.png") + "'"));
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_NE(r.err.find("error: the low mesh has no UVs"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("unwrap"), std::string::npos) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
+}
+
+TEST(BakeCommand, CageWithOtherTopologyIsRefused) {
+    const Pair pair("bake_cmd_cage");
+    writeObj(pair.dir / "cage.obj", makeUvSphere(20, 10, 1.1f));
+    const CommandResult r = runMeso(
+        pair.args("-o '" + (pair.dir / "n.png") + "' --cage '" + (pair.dir / "cage.obj") + "'"));
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_NE(r.err.find("topology differs"), std::string::npos) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "cage.obj high.obj low.obj");
+}
+
+TEST(BakeCommand, ExplicitCageBakesLikeTheExtrudedOne) {
+    const Pair pair("bake_cmd_cage_ok");
+    Mesh cage = makeUvSphere(24, 12, 1.0f);
+    // The low sphere's vertices pushed out by 0.1 along their (radial, smooth) normals.
+    for (glm::vec3& p : cage.positions) p *= 1.1f;
+    writeObj(pair.dir / "cage.obj", cage);
+    ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "a.png") + "' -q --bits 16")).exitCode, 0);
+    ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "b.png") + "' -q --bits 16 --cage '" +
+                                (pair.dir / "cage.obj") + "'"))
+                  .exitCode,
+              0);
+    Result<LoadedImage> a = readImage(pair.dir / "a.png"), b = readImage(pair.dir / "b.png");
+    ASSERT_TRUE(a.ok() && b.ok());
+    float worst = 0;
+    for (size_t i = 0; i < a->image.values().size(); ++i)
+        worst = std::max(worst, std::abs(a->image.data()[i] - b->image.data()[i]));
+    EXPECT_LT(worst, 0.02f); // ray directions differ: radial vs face-averaged normals
+}
+
+TEST(BakeCommand, EmptyHighMeshIsRefused) {
+    const Pair pair("bake_cmd_empty");
+    std::ofstream(pair.high) << "v 0 0 0\nv 1 0 0\n";
+    const CommandResult r = runMeso(pair.args("-o '" + (pair.dir / "n.png") + "'"));
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_NE(r.err.find("error: "), std::string::npos);
+    EXPECT_NE(r.err.find("high.obj"), std::string::npos) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
+}
+
+TEST(BakeCommand, NanInTheHighMeshIsRefused) {
+    const Pair pair("bake_cmd_nan");
+    std::ofstream(pair.high) << "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n";
+    const CommandResult r = runMeso(pair.args("-o '" + (pair.dir / "n.png") + "'"));
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_NE(r.err.find("high.obj"), std::string::npos) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
+}
+
+TEST(BakeCommand, SizeOver32768IsAUsageError) {
+    const Pair pair("bake_cmd_size");
+    const CommandResult r = runMeso("bake --high '" + pair.high + "' --low '" + pair.low +
+                                    "' --size 40000 -o '" + (pair.dir / "n.png") + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("32768"), std::string::npos) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
+}
+
+TEST(BakeCommand, AllRaysMissingFailsAndWritesNothing) {
+    const Pair pair("bake_cmd_miss");
+    // A high sphere far from the low one.
+    Mesh far = makeUvSphere(16, 8, 1.0f);
+    for (glm::vec3& p : far.positions) p += glm::vec3(10, 0, 0);
+    far.uvSets.clear();
+    writeObj(pair.high, far);
+    const CommandResult r = runMeso(pair.args("-o '" + (pair.dir / "n.png") + "' --json"));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("every ray missed"), std::string::npos) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["hits"].get<int>(), 0);
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
+    const CommandResult allowed =
+        runMeso(pair.args("-o '" + (pair.dir / "n.png") + "' --allow-misses -q"));
+    EXPECT_EQ(allowed.exitCode, 0) << allowed.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj n.png");
+}
+
+TEST(BakeCommand, OverlappingUvsAreWarnedAbout) {
+    const Pair pair("bake_cmd_overlap");
+    // Two copies of the sphere on the same UVs.
+    Mesh twice = makeUvSphere(12, 6, 1.0f), copy = twice;
+    const uint32_t base = uint32_t(twice.positions.size());
+    twice.positions.insert(twice.positions.end(), copy.positions.begin(), copy.positions.end());
+    twice.normals.insert(twice.normals.end(), copy.normals.begin(), copy.normals.end());
+    twice.uvSets[0].insert(twice.uvSets[0].end(), copy.uvSets[0].begin(), copy.uvSets[0].end());
+    for (uint32_t i : copy.indices) twice.indices.push_back(base + i);
+    writeObj(pair.low, twice);
+    const CommandResult r = runMeso(pair.args("-o '" + (pair.dir / "n.png") + "'"));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: "), std::string::npos);
+    EXPECT_NE(r.err.find("overlapping"), std::string::npos) << r.err;
+}
+
+TEST(BakeCommand, NeverOverwritesAnInput) {
+    const Pair pair("bake_cmd_overwrite");
+    const std::string before = readBytes(pair.low);
+    const CommandResult r = runMeso(pair.args("-o '" + pair.low + "'"));
+    EXPECT_EQ(r.exitCode, 4);
+    EXPECT_EQ(readBytes(pair.low), before);
+}
+
+} // namespace
+} // namespace meso::test
