@@ -119,6 +119,9 @@ int rays(const std::string& dir, int size, int samples) {
     auto start = std::chrono::steady_clock::now();
     const BakeOutput baked = bakeMaps(*low, cage, *scene, options);
     const double bakeSeconds = seconds(start);
+    start = std::chrono::steady_clock::now();
+    const BakeOutput again = bakeMaps(*low, cage, *scene, options);
+    const double againSeconds = seconds(start);
 
     const std::vector<BakeRay> all = bakeRays(*low, cage, options);
     RTCScene native = static_cast<RTCScene>(scene->nativeScene());
@@ -160,6 +163,10 @@ int rays(const std::string& dir, int size, int samples) {
                 fmt::format("baker ray stage {} spp", samples).c_str(), size,
                 double(baked.stats.rays), bakeSeconds,
                 double(baked.stats.rays) / bakeSeconds * 1e-6, bakeSeconds / bareSeconds);
+    std::printf("%-28s %6d %10.0f %10.3f %12.2f %8.2f\n",
+                fmt::format("baker again {} spp", samples).c_str(), size, double(again.stats.rays),
+                againSeconds, double(again.stats.rays) / againSeconds * 1e-6,
+                againSeconds / bareSeconds);
     if (hits.load() != baked.stats.hits)
         std::printf("warning: hit counts differ (bare %llu, baker %llu)\n",
                     (unsigned long long)hits.load(), (unsigned long long)baked.stats.hits);

@@ -217,8 +217,9 @@ int runBake(const BakeCommandOptions& o) {
                         (unsigned long long)stats.coveredTexels, (unsigned long long)stats.rays,
                         (unsigned long long)stats.hits, (unsigned long long)stats.misses,
                         stats.rays ? 100.0 * double(stats.misses) / double(stats.rays) : 0.0);
-            std::printf("height range %g .. %g mesh units\n", baked.heightMinMeshUnits,
-                        baked.heightMaxMeshUnits);
+            if (baked.heightMaxMeshUnits > baked.heightMinMeshUnits)
+                std::printf("height range %g .. %g mesh units\n", baked.heightMinMeshUnits,
+                            baked.heightMaxMeshUnits);
             std::printf("seconds: load %.3f, bvh %.3f, rays %.3f, pad %.3f, write %.3f "
                         "(%.2f Mrays/s)\n",
                         loadSeconds, bvhSeconds, raySeconds, padSeconds, writeSeconds,

@@ -165,8 +165,12 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
     BakeOutput out;
     const size_t texels = size_t(options.width) * size_t(options.height);
     out.coverage.assign(texels, 0);
-    std::vector<float> heights(texels, 0.0f);
-    std::vector<uint8_t> anyHit(texels, 0);
+    // Per-texel heights only where a height map needs its range; coverage 2 marks a hit.
+    auto wants = [&](BakeMap m) {
+        return std::find(options.maps.begin(), options.maps.end(), m) != options.maps.end();
+    };
+    const bool wantHeight = wants(BakeMap::kHeight) || wants(BakeMap::kDisplacement);
+    std::vector<float> heights(wantHeight ? texels : 0, 0.0f);
     for (BakeMap map : options.maps)
         out.maps.emplace_back(options.width, options.height, channelCount(map));
 
@@ -214,15 +218,14 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                 stats.hits += uint64_t(hitCount);
                 stats.misses += uint64_t(samples - hitCount);
                 ++stats.coveredTexels;
-                out.coverage[texel] = 1;
-                anyHit[texel] = hitCount > 0;
+                out.coverage[texel] = hitCount > 0 ? 2 : 1;
                 const SurfaceFrame frame0 = lowFrame(low, s0);
                 const glm::vec3 tangentNormal = safeNormalize(tangentSum, glm::vec3(0, 0, 1));
                 const glm::vec3 objectNormal =
                     safeNormalize(objectSum, safeNormalize(frame0.normal, glm::vec3(0, 0, 1)));
                 const float height = hitCount ? heightSum / float(hitCount) : 0.0f;
                 const float ao = hitCount ? aoSum / float(hitCount) : 1.0f;
-                heights[texel] = height;
+                if (wantHeight) heights[texel] = height;
                 for (size_t m = 0; m < options.maps.size(); ++m) {
                     float* px = out.maps[m].pixel(s0.x, s0.y);
                     switch (options.maps[m]) {
@@ -256,8 +259,8 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
     // Height range over texels with at least one hit; normalize the height map with it.
     float lo = 0, hi = 0;
     bool first = true;
-    for (size_t t = 0; t < texels; ++t)
-        if (anyHit[t]) {
+    for (size_t t = 0; t < heights.size(); ++t)
+        if (out.coverage[t] == 2) {
             lo = first ? heights[t] : std::min(lo, heights[t]);
             hi = first ? heights[t] : std::max(hi, heights[t]);
             first = false;

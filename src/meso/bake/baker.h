@@ -59,9 +59,9 @@ struct BakeStats {
 
 struct BakeOutput {
     std::vector<Image> maps;       // in the order of BakeOptions::maps, width × height each
-    std::vector<uint8_t> coverage; // 1 where a texel belongs to an island, row-major
-    float heightMinMeshUnits = 0;  // the range the height map was normalized with
-    float heightMaxMeshUnits = 0;
+    std::vector<uint8_t> coverage; // 0 empty, 1 island texel, 2 island texel with a hit; row-major
+    float heightMinMeshUnits = 0;  // the range the height map was normalized with (computed only
+    float heightMaxMeshUnits = 0;  // with a height or displacement map; 0 .. 0 otherwise)
     BakeStats stats;
 };
 

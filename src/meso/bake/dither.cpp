@@ -1,5 +1,7 @@
 #include <meso/bake/dither.h>
 
+#include <meso/core/parallel.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -21,15 +23,18 @@ int bayer8(int x, int y) {
 
 Image ditherTo8Bit(const Image& image) {
     Image out = image;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-            const float threshold = (float(bayer8(x & 7, y & 7)) + 0.5f) / 64.0f;
-            float* p = out.pixel(x, y);
-            for (int c = 0; c < image.channels(); ++c) {
-                const float code = std::clamp(std::floor(p[c] * 255.0f + threshold), 0.0f, 255.0f);
-                p[c] = code / 255.0f;
+    parallelFor(size_t(image.height()), 64, [&](size_t begin, size_t end) {
+        for (int y = int(begin); y < int(end); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                const float threshold = (float(bayer8(x & 7, y & 7)) + 0.5f) / 64.0f;
+                float* p = out.pixel(x, y);
+                for (int c = 0; c < image.channels(); ++c) {
+                    const float code =
+                        std::clamp(std::floor(p[c] * 255.0f + threshold), 0.0f, 255.0f);
+                    p[c] = code / 255.0f;
+                }
             }
-        }
+    });
     return out;
 }
 

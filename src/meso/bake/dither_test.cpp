@@ -11,8 +11,7 @@ TEST(BakeDither, ValuesBecomeWholeCodes) {
     Image image(8, 8, 1);
     for (int i = 0; i < 64; ++i) image.data()[i] = float(i) / 63.0f;
     const Image d = ditherTo8Bit(image);
-    for (float v : d.values())
-        EXPECT_FLOAT_EQ(v * 255.0f, std::round(v * 255.0f));
+    for (float v : d.values()) EXPECT_FLOAT_EQ(v * 255.0f, std::round(v * 255.0f));
 }
 
 TEST(BakeDither, ErrorStaysBelowOneCode) {

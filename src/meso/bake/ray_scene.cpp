@@ -52,7 +52,7 @@ Result<RayScene> RayScene::build(const Mesh& high, const std::string& path) {
     if (!impl.device) return inputError(path, "embree could not create a device");
     impl.scene = rtcNewScene(impl.device);
     rtcSetSceneFlags(impl.scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(impl.scene, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneBuildQuality(impl.scene, RTC_BUILD_QUALITY_MEDIUM);
     RTCGeometry geometry = rtcNewGeometry(impl.device, RTC_GEOMETRY_TYPE_TRIANGLE);
     // Shared buffers: Embree reads the mesh's own arrays. It may read 16 bytes at the last
     // vertex, so the copy carries one spare vertex past the count given to Embree.

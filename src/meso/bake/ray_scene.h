@@ -1,6 +1,7 @@
 // The fine ("high") mesh as an Embree 3 scene for the baker's rays: robust mode (watertight
 // triangle tests, so rays through shared edges and vertices never slip between triangles),
-// high build quality, and the mesh's vertex normals kept for shading the hits.
+// medium build quality (the SAH builder; "high" adds spatial splits that cost more to build than
+// they save on one bake), and the mesh's vertex normals kept for shading the hits.
 #pragma once
 
 #include <meso/core/result.h>
