@@ -6,17 +6,21 @@
 //                              in one run: the baker's ray stage (bakeMaps) and a bare Embree
 //                              loop (rtcIntersect16 packets of the same rays, same scene, same
 //                              threads), one aligned line each with the ratio to the bare loop
+//   bench_bake compare-normals A B
+//                              angles between two tangent-space normal maps where A is not black
 // bench/bake.sh times whole `meso bake` runs (and Blender's, where installed) on the pair.
 #include <meso/bake/baker.h>
 #include <meso/bake/cage.h>
 #include <meso/bake/ray_scene.h>
 #include <meso/core/parallel.h>
+#include <meso/io/image_io.h>
 #include <meso/io/mesh_io.h>
 #include <meso/tangent/tangent_space.h>
 
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -173,14 +177,45 @@ int rays(const std::string& dir, int size, int samples) {
     return 0;
 }
 
+// Angles between two tangent-space normal maps over the texels where A is not black (bake A
+// with --padding 0): median, 99th percentile and mean in degrees.
+int compareNormals(const std::string& a, const std::string& b) {
+    Result<LoadedImage> ia = readImage(a), ib = readImage(b);
+    if (!ia || !ib || ia->image.width() != ib->image.width() ||
+        ia->image.height() != ib->image.height()) {
+        std::fprintf(stderr, "error: cannot compare '%s' and '%s'\n", a.c_str(), b.c_str());
+        return 3;
+    }
+    std::vector<float> angles;
+    const Image &A = ia->image, &B = ib->image;
+    for (int y = 0; y < A.height(); ++y)
+        for (int x = 0; x < A.width(); ++x) {
+            const float* p = A.pixel(x, y);
+            const float* q = B.pixel(x, y);
+            if (p[0] == 0 && p[1] == 0 && p[2] == 0) continue;
+            const glm::vec3 na = glm::normalize(glm::vec3(p[0], p[1], p[2]) * 2.0f - 1.0f);
+            const glm::vec3 nb = glm::normalize(glm::vec3(q[0], q[1], q[2]) * 2.0f - 1.0f);
+            angles.push_back(std::acos(std::clamp(glm::dot(na, nb), -1.0f, 1.0f)) * 57.29578f);
+        }
+    std::sort(angles.begin(), angles.end());
+    double sum = 0;
+    for (float v : angles) sum += v;
+    std::printf("%zu texels: median %.3f°, 99%% %.3f°, mean %.3f°\n", angles.size(),
+                angles[angles.size() / 2], angles[size_t(0.99 * double(angles.size() - 1))],
+                sum / double(angles.size()));
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     const std::string job = argc > 1 ? argv[1] : "";
     const std::string dir = argc > 2 ? argv[2] : "build/bench_bake";
     if (job == "make-pair") return makePair(dir);
+    if (job == "compare-normals" && argc > 3) return compareNormals(argv[2], argv[3]);
     if (job == "rays")
         return rays(dir, argc > 3 ? std::atoi(argv[3]) : 2048, argc > 4 ? std::atoi(argv[4]) : 1);
-    std::fprintf(stderr, "usage: bench_bake make-pair DIR | rays DIR [SIZE] [SAMPLES]\n");
+    std::fprintf(stderr, "usage: bench_bake make-pair DIR | rays DIR [SIZE] [SAMPLES] | "
+                         "compare-normals A.png B.png\n");
     return 2;
 }

@@ -17,6 +17,11 @@ bpy.ops.wm.obj_import(filepath=high_path)
 high = bpy.context.selected_objects[0]
 bpy.ops.wm.obj_import(filepath=low_path)
 low = bpy.context.selected_objects[0]
+# The OBJ files carry no normals, which Blender imports as flat shading; meso interpolates
+# area-weighted vertex normals, so shade both smooth for the same surfaces.
+for o in (high, low):
+    for polygon in o.data.polygons:
+        polygon.use_smooth = True
 t1 = time.time()
 
 scene = bpy.context.scene
