@@ -16,6 +16,8 @@ namespace {
 constexpr AddCommand kCommands[] = {
     addInfoCommand,
     addBakeCommand,
+    addRenderCommand,
+    addViewCommand,
 };
 
 size_t editDistance(const std::string& a, const std::string& b) {
