@@ -19,6 +19,7 @@ constexpr AddCommand kCommands[] = {
     addHeight2NormalCommand,
     addNormal2HeightCommand,
     addConvertCommand,
+    addBakeCommand,
     addRenderCommand,
     addViewCommand,
 };
