@@ -33,5 +33,6 @@ CLI::Option* addChoice(CLI::App& app, const std::string& name, std::string& valu
 
 // The subcommands (one file each).
 RunCommand addInfoCommand(CLI::App& parent, const GlobalOptions& global);
+RunCommand addMipsCommand(CLI::App& parent, const GlobalOptions& global);
 
 } // namespace meso::cli

@@ -15,6 +15,7 @@ namespace {
 // One row per subcommand, in the order --help lists them.
 constexpr AddCommand kCommands[] = {
     addInfoCommand,
+    addMipsCommand,
 };
 
 size_t editDistance(const std::string& a, const std::string& b) {
