@@ -3,6 +3,8 @@
 # glob, so a new test is a new file.
 file(GLOB MESO_E2E_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(MESO_E2E_SOURCES)
+  find_package(GTest REQUIRED) # imported targets are directory-scoped: src/meso finds its own
+  include(GoogleTest)
   add_executable(meso_e2e_tests ${MESO_E2E_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
   target_compile_options(meso_e2e_tests PRIVATE ${MESO_WARNINGS})
   target_include_directories(meso_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -33,8 +33,10 @@ CommandResult runMeso(const std::string& arguments) {
         std::filesystem::temp_directory_path() /
         ("meso-cmd-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
     const std::string outPath = base.string() + ".out", errPath = base.string() + ".err";
-    const std::string command = "'" + env("MESO_EXE", "meso") + "' " + arguments + " >'" + outPath +
-                                "' 2>'" + errPath + "' </dev/null";
+    // Built with append: GCC 12 warns falsely (-Wrestrict) on a chain of operator+.
+    std::string command("'");
+    command.append(env("MESO_EXE", "meso")).append("' ").append(arguments);
+    command.append(" >'").append(outPath).append("' 2>'").append(errPath).append("' </dev/null");
     const int status = std::system(command.c_str());
     CommandResult result;
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
