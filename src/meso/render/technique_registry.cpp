@@ -17,7 +17,8 @@ constexpr Factory kFactories[] = {
     makeGouraudTechnique,   makePhongTechnique,        makePhongFragmentTechnique,
     makeBumpTechnique,      makeNormalTechnique,       makeNormalWorldTechnique,
     makeArbLegacyTechnique, makeDebugNormalsTechnique, makeDebugTangentsTechnique,
-    makeDebugUvTechnique,   makeDebugSeamsTechnique,
+    makeDebugUvTechnique,   makeDebugSeamsTechnique,   makeToksvigTechnique,
+    makeLeanTechnique,      makeVmfTechnique,          makeSupersampledTechnique,
 };
 
 size_t distance(const std::string& a, const std::string& b) {

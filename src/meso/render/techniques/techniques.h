@@ -18,5 +18,9 @@ std::unique_ptr<Technique> makeDebugNormalsTechnique();
 std::unique_ptr<Technique> makeDebugTangentsTechnique();
 std::unique_ptr<Technique> makeDebugUvTechnique();
 std::unique_ptr<Technique> makeDebugSeamsTechnique();
+std::unique_ptr<Technique> makeToksvigTechnique();
+std::unique_ptr<Technique> makeLeanTechnique();
+std::unique_ptr<Technique> makeVmfTechnique();
+std::unique_ptr<Technique> makeSupersampledTechnique();
 
 } // namespace meso::render

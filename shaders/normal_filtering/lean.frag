@@ -1,0 +1,24 @@
+#version 450 core
+// normal-filtering technique 'lean', fragment stage: the filtered chain built from the normal map
+// (src/meso/filter/normal_mips.h) sampled trilinearly, its lobe convolved with the material's
+// (normal_filtering/filtered_lobes.glsl). L and V come in tangent space from normal/normal.vert.
+#include "lib/maps.glsl"
+#include "normal_filtering/filtered_lobes.glsl"
+
+in vec3 vLightTangent;
+in vec3 vViewTangent;
+in vec2 vUv;
+layout(location = MESO_OUTPUT_COLOR) out vec4 oColor;
+
+void main() {
+    const float distance = length(vLightTangent);
+    const vec3 l = vLightTangent / distance, v = normalize(vViewTangent), h = normalize(l + v);
+    const float s = materialExponent(glossAt(vUv));
+    // Texture 0: E[bx], E[by], E[bx^2], E[by^2]; texture 1: E[bx by]; b = n.xy / n.z.
+    const vec4 m = texture(uFiltered0, vUv);
+    const float mxy = texture(uFiltered1, vUv).r;
+    const vec3 meanNormal = normalize(vec3(m.xy, 1.0));
+    oColor = vec4(shadeFiltered(dot(meanNormal, l), leanLobe(m.xy, vec3(m.zw, mxy), h, s), l,
+                                albedoAt(vUv), lightAttenuation(distance)),
+                  1.0);
+}

@@ -1,0 +1,99 @@
+// The normal-filtering techniques on the headless context: on a flat map they must equal plain
+// normal mapping (an unfiltered texel gives the material's own lobe), and on a V-groove map seen
+// from far (about 64 texels per pixel) they must come much closer to the supersampled truth than
+// conventional mip-mapping, which flattens the groove into a mirror.
+#include <meso/io/image_io.h>
+#include <meso/render/offscreen.h>
+#include <meso/render/technique_registry.h>
+#include <meso/render/test_scenes.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace meso::render {
+namespace {
+
+using namespace meso::render::test;
+
+constexpr int kSize = 160;
+
+Image renderWith(const LoadedScene& scene, const std::string& technique) {
+    Result<std::unique_ptr<Technique>> t = createTechnique(technique);
+    EXPECT_TRUE(t.ok());
+    if (!t.ok()) return Image(kSize, kSize, 3);
+    Result<TechniqueBlock> values = techniqueValues((*t)->info(), {});
+    EXPECT_TRUE(values.ok());
+    Result<OffscreenResult> r = renderOffscreen(scene, **t, *values);
+    EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message());
+    if (!r.ok()) return Image(kSize, kSize, 3);
+    if (const char* folder = std::getenv("MESO_TEST_DUMP")) {
+        ImageWriteOptions o;
+        o.space = ColorSpace::kSrgb;
+        const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
+        EXPECT_TRUE(writeImage(std::string(folder) + "/" + info->name() + "." + technique + ".png",
+                               r->image, o)
+                        .ok());
+    }
+    return r->image;
+}
+
+// Root mean square difference of linear green.
+double rmse(const Image& a, const Image& b) {
+    double sum = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const double d = double(a.at(x, y, 1)) - b.at(x, y, 1);
+            sum += d * d;
+        }
+    return std::sqrt(sum / double(a.pixelCount()));
+}
+
+// A size × size normal map: flat, or V-grooves: runs of four columns alternately tilted ±angle
+// about y (runs, so that the truth's bilinear samples mostly see pure facets).
+Image grooveMap(int size, float angle) {
+    Image map(size, size, 3);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float sx = ((x / 4) % 2 ? -1.0f : 1.0f) * std::sin(angle);
+            map.at(x, y, 0) = 0.5f + 0.5f * sx;
+            map.at(x, y, 1) = 0.5f;
+            map.at(x, y, 2) = 0.5f + 0.5f * std::cos(angle);
+        }
+    return map;
+}
+
+// A unit plane seen from straight above (about 64 pixels across), light at the eye, so the
+// flat surface's mirror highlight covers it.
+LoadedScene grooveScene(float angle, int mapSize) {
+    Camera c;
+    c.lookAt = true, c.eye = {0, 0, 3}, c.target = {0, 0, 0}, c.up = {0, 1, 0};
+    LoadedScene s = makeScene(makePlane(4, 1.0f), kSize, kSize, c, {0.2f, 0.1f, 3.0f});
+    s.description.material.shininess = 64;
+    s.description.material.albedo = glm::vec3(0.1f); // keep the highlight below saturation
+    s.description.material.specular = glm::vec3(0.6f);
+    s.maps[int(MapSlot::kNormal)] = grooveMap(mapSize, angle);
+    return s;
+}
+
+TEST(RenderNormalFiltering, FlatMapGivesPlainNormalMapping) {
+    const LoadedScene s = grooveScene(0.0f, 64);
+    const Image reference = renderWith(s, "normal");
+    for (const char* technique : {"toksvig", "lean", "vmf", "supersampled"})
+        EXPECT_GE(shareWithin(renderWith(s, technique), reference, 2), 0.99) << technique;
+}
+
+TEST(RenderNormalFiltering, FilteredLobesFollowTheSupersampledGroove) {
+    const LoadedScene s = grooveScene(0.3f, sanitized() ? 256 : 512);
+    const Image truth = renderWith(s, "supersampled");
+    const double mip = rmse(renderWith(s, "normal"), truth);
+    EXPECT_GT(mip, 0.1); // the mirror highlight the groove does not have
+    // Toksvig and LEAN widen the flat normal's lobe into one wide lobe; the groove's truth is
+    // two facet lobes, which only the vMF mixture can hold.
+    for (const char* technique : {"toksvig", "lean"})
+        EXPECT_LT(rmse(renderWith(s, technique), truth), mip / 2) << technique;
+    EXPECT_LT(rmse(renderWith(s, "vmf"), truth), mip / 4);
+}
+
+} // namespace
+} // namespace meso::render
