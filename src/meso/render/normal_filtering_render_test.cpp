@@ -77,10 +77,13 @@ LoadedScene grooveScene(float angle, int mapSize) {
 }
 
 TEST(RenderNormalFiltering, FlatMapGivesPlainNormalMapping) {
-    const LoadedScene s = grooveScene(0.0f, 64);
+    const LoadedScene s = grooveScene(0.0f, 256);
     const Image reference = renderWith(s, "normal");
     for (const char* technique : {"toksvig", "lean", "vmf", "supersampled"})
         EXPECT_GE(shareWithin(renderWith(s, technique), reference, 2), 0.99) << technique;
+    // texture-space resamples its lit atlas bilinearly: about 1% of the pixels (the plane's
+    // border ring) differ by more than 2 codes.
+    EXPECT_GE(shareWithin(renderWith(s, "texture-space"), reference, 2), 0.98);
 }
 
 TEST(RenderNormalFiltering, FilteredLobesFollowTheSupersampledGroove) {
@@ -93,6 +96,8 @@ TEST(RenderNormalFiltering, FilteredLobesFollowTheSupersampledGroove) {
     for (const char* technique : {"toksvig", "lean"})
         EXPECT_LT(rmse(renderWith(s, technique), truth), mip / 2) << technique;
     EXPECT_LT(rmse(renderWith(s, "vmf"), truth), mip / 4);
+    // Lighting every texel first, filtering after: as close as the mixture.
+    EXPECT_LT(rmse(renderWith(s, "texture-space"), truth), mip / 4);
 }
 
 } // namespace

@@ -14,11 +14,12 @@ using Factory = std::unique_ptr<Technique> (*)();
 
 // The one list of techniques, in the order --help and the viewer show them.
 constexpr Factory kFactories[] = {
-    makeGouraudTechnique,   makePhongTechnique,        makePhongFragmentTechnique,
-    makeBumpTechnique,      makeNormalTechnique,       makeNormalWorldTechnique,
-    makeArbLegacyTechnique, makeDebugNormalsTechnique, makeDebugTangentsTechnique,
-    makeDebugUvTechnique,   makeDebugSeamsTechnique,   makeToksvigTechnique,
-    makeLeanTechnique,      makeVmfTechnique,          makeSupersampledTechnique,
+    makeGouraudTechnique,      makePhongTechnique,        makePhongFragmentTechnique,
+    makeBumpTechnique,         makeNormalTechnique,       makeNormalWorldTechnique,
+    makeArbLegacyTechnique,    makeDebugNormalsTechnique, makeDebugTangentsTechnique,
+    makeDebugUvTechnique,      makeDebugSeamsTechnique,   makeToksvigTechnique,
+    makeLeanTechnique,         makeVmfTechnique,          makeSupersampledTechnique,
+    makeTextureSpaceTechnique,
 };
 
 size_t distance(const std::string& a, const std::string& b) {

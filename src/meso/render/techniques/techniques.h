@@ -22,5 +22,6 @@ std::unique_ptr<Technique> makeToksvigTechnique();
 std::unique_ptr<Technique> makeLeanTechnique();
 std::unique_ptr<Technique> makeVmfTechnique();
 std::unique_ptr<Technique> makeSupersampledTechnique();
+std::unique_ptr<Technique> makeTextureSpaceTechnique();
 
 } // namespace meso::render
