@@ -13,13 +13,17 @@
 // Prints per scene and bucket the RMSE of each method against truth (linear radiance) and
 // its ratio to conventional mip-mapping, then bytes per texel and ms per frame (median of
 // --repeats frames, ratio to conventional mip-mapping measured in the same run).
-// Usage: bench_normal_filtering [--quick] [--images DIR] [--repeats N]
+// Usage: bench_normal_filtering [--quick] [--gpu] [--images DIR] [--repeats N]
+// --gpu runs the same comparison with the OpenGL techniques (see runGpu).
 #include <meso/core/image.h>
 #include <meso/core/parallel.h>
 #include <meso/filter/filtered_lobes.h>
 #include <meso/filter/mip_pyramid.h>
 #include <meso/filter/normal_mips.h>
 #include <meso/io/image_io.h>
+#include <meso/mesh/mesh.h>
+#include <meso/render/offscreen.h>
+#include <meso/render/technique_registry.h>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -548,8 +552,8 @@ Image renderTextureSpace(const Scene& scene, const Chains& c, const Material& m,
     return image;
 }
 
-Image render(Method method, const Scene& scene, const Chains& c, const Material& m,
-             const std::vector<Footprint>& fp) {
+Image renderCpu(Method method, const Scene& scene, const Chains& c, const Material& m,
+                const std::vector<Footprint>& fp) {
     return method == Method::kTextureSpace ? renderTextureSpace(scene, c, m, fp)
                                            : renderFiltered(method, scene, c, m, fp);
 }
@@ -618,25 +622,201 @@ double milliseconds(const std::function<void()>& work, int repeats) {
     return times[times.size() / 2];
 }
 
+// ---------------------------------------------------------------------------------------------
+// --gpu: the same comparison with the OpenGL techniques of `meso render` (normal = conventional
+// mip-mapping, toksvig, lean, vmf with 4 lobes, texture-space) against `supersampled`.
+
+Mesh gridMesh(int cells, float size) {
+    Mesh m;
+    m.uvSets.resize(1);
+    for (int j = 0; j <= cells; ++j)
+        for (int i = 0; i <= cells; ++i) {
+            const glm::vec2 uv(float(i) / float(cells), float(j) / float(cells));
+            m.positions.push_back({(uv.x - 0.5f) * size, (uv.y - 0.5f) * size, 0.0f});
+            m.normals.push_back({0, 0, 1});
+            m.uvSets[0].push_back(uv);
+            m.tangents.push_back({1, 0, 0, 1});
+        }
+    const uint32_t row = uint32_t(cells + 1);
+    for (uint32_t j = 0; j < uint32_t(cells); ++j)
+        for (uint32_t i = 0; i < uint32_t(cells); ++i) {
+            const uint32_t a = j * row + i, b = a + 1, c = a + row, d = c + 1;
+            m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
+        }
+    return m;
+}
+
+// Unit sphere, u = longitude / 2π, v from the south pole (0) to the north pole (1), tangent
+// ∂p/∂u (w = +1).
+Mesh sphereMesh(int segments, int rings) {
+    Mesh m;
+    m.uvSets.resize(1);
+    for (int r = 0; r <= rings; ++r)
+        for (int s = 0; s <= segments; ++s) {
+            const float u = float(s) / float(segments), v = float(r) / float(rings);
+            const float phi = 2.0f * std::numbers::pi_v<float> * u;
+            const float lat = std::numbers::pi_v<float> * (v - 0.5f);
+            const glm::vec3 n(std::cos(lat) * std::sin(phi), std::sin(lat),
+                              std::cos(lat) * std::cos(phi));
+            m.positions.push_back(n);
+            m.normals.push_back(n);
+            m.uvSets[0].push_back({u, v});
+            m.tangents.push_back({std::cos(phi), 0.0f, -std::sin(phi), 1.0f});
+        }
+    const uint32_t row = uint32_t(segments + 1);
+    for (uint32_t r = 0; r < uint32_t(rings); ++r)
+        for (uint32_t s = 0; s < uint32_t(segments); ++s) {
+            const uint32_t a = r * row + s, b = a + 1, c = a + row, d = c + 1;
+            m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
+        }
+    return m;
+}
+
+Image encodedMap(const DecodedNormals& normals) {
+    Image map(normals.width, normals.height, 3);
+    for (size_t i = 0; i < normals.normals.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            map.data()[i * 3 + size_t(k)] = 0.5f + 0.5f * normals.normals[i][k];
+    return map;
+}
+
+double rmseRgb(const Image& a, const Image& b) {
+    double sum = 0;
+    for (size_t i = 0; i < a.values().size(); ++i) {
+        const double d = double(a.values()[i]) - b.values()[i];
+        sum += d * d;
+    }
+    return std::sqrt(sum / double(a.values().size()));
+}
+
+int runGpu(int frames, const std::string& imageDir) {
+    using namespace meso::render;
+    struct GpuCase {
+        std::string label;
+        LoadedScene scene;
+    };
+    std::vector<GpuCase> cases;
+    auto material = [](LoadedScene& s) {
+        s.description.material.shininess = 256;
+        s.description.material.albedo = glm::vec3(0.08f);
+        s.description.material.specular = glm::vec3(0.5f);
+        s.description.material.ambient = 0;
+    };
+    {
+        LoadedScene s;
+        s.mesh = gridMesh(32, 4.0f);
+        s.description.width = 480, s.description.height = 270;
+        s.description.camera.lookAt = true;
+        s.description.camera.eye = {0.0f, -2.1f, 0.22f};
+        s.description.camera.target = {0.0f, 1.0f, 0.0f};
+        s.description.camera.up = {0, 0, 1};
+        s.description.light.placed = true;
+        s.description.light.positionWorld = {0.3f, 6.0f, 2.0f};
+        s.radius = 3;
+        material(s);
+        s.maps[int(MapSlot::kNormal)] = encodedMap(bumpNormals(1024, 1024, 8, 80, 1));
+        cases.push_back({"plane", std::move(s)});
+    }
+    const Image sphereMap = encodedMap(bumpNormals(1024, 512, 16, 120, 2));
+    for (int k : {1, 2, 4, 8}) {
+        LoadedScene s;
+        s.mesh = sphereMesh(128, 64);
+        s.description.width = s.description.height = 256;
+        // Texel spacing at the facing equator 2π / 1024; pixel 2 d tan(20°) / 256 at distance d.
+        const float d = float(k * (2 * std::numbers::pi / 1024) * 256 /
+                              (2 * std::tan(20 * std::numbers::pi / 180)));
+        s.description.camera.lookAt = true;
+        s.description.camera.eye = {0, 0, 1 + d};
+        s.description.camera.target = {0, 0, 0};
+        s.description.light.placed = true;
+        s.description.light.positionWorld = {-4.0f * (1 + d), 5.0f * (1 + d), 6.0f * (1 + d)};
+        s.radius = 1;
+        material(s);
+        s.maps[int(MapSlot::kNormal)] = sphereMap;
+        cases.push_back({"sphere " + std::to_string(k * k) + " tpp", std::move(s)});
+    }
+    const char* techniques[] = {"normal", "toksvig",       "lean",
+                                "vmf",    "texture-space", "supersampled"};
+    std::printf(
+        "GPU techniques (meso render) vs supersampled (16 x 16 samples per pixel), %d frames\n",
+        frames);
+    std::printf("%-16s", "scene");
+    for (const char* t : techniques) std::printf(" %13s", t);
+    std::printf("   mip/vmf  mip/lean  toksvig/vmf  toksvig/lean\n");
+    std::vector<std::vector<double>> times;
+    for (GpuCase& c : cases) {
+        std::vector<Image> images;
+        std::vector<double> ms;
+        for (const char* name : techniques) {
+            Result<std::unique_ptr<Technique>> t = createTechnique(name);
+            if (!t) return std::fprintf(stderr, "%s\n", t.error().message().c_str()), 1;
+            std::map<std::string, float> given;
+            if (std::string(name) == "supersampled") given["samples"] = 16;
+            Result<TechniqueBlock> values = techniqueValues((*t)->info(), given);
+            OffscreenOptions options;
+            options.frames = frames, options.timing = true;
+            Result<OffscreenResult> r = renderOffscreen(c.scene, **t, *values, options);
+            if (!r) return std::fprintf(stderr, "%s\n", r.error().message().c_str()), 1;
+            images.push_back(r->image);
+            std::vector<double> f = r->frameMilliseconds;
+            std::sort(f.begin(), f.end());
+            ms.push_back(f[f.size() / 2]);
+        }
+        std::printf("%-16s", c.label.c_str());
+        std::vector<double> e;
+        for (const Image& im : images) e.push_back(rmseRgb(im, images.back()));
+        for (double v : e) std::printf(" %13.5f", v);
+        std::printf("   %7.2f %9.2f %12.2f %13.2f\n", e[0] / e[3], e[0] / e[2], e[1] / e[3],
+                    e[1] / e[2]);
+        times.push_back(ms);
+        if (!imageDir.empty()) {
+            std::vector<Image> shown{toDisplay(images[5].channel(1)),
+                                     toDisplay(images[3].channel(1)),
+                                     toDisplay(images[0].channel(1))};
+            std::string stem = c.label;
+            std::replace(stem.begin(), stem.end(), ' ', '_');
+            ImageWriteOptions o;
+            o.space = ColorSpace::kSrgb;
+            (void)writeImage(imageDir + "/normal_filtering_gpu_" + stem + ".png",
+                             sideBySide({&shown[0], &shown[1], &shown[2]}, 4), o);
+        }
+    }
+    std::printf("\nms per frame (median of %d, wall clock draw to glFinish; the first frame of a "
+                "filtered technique builds its chain on the CPU)\n%-16s",
+                frames, "scene");
+    for (const char* t : techniques) std::printf(" %13s", t);
+    std::printf("\n");
+    for (size_t i = 0; i < cases.size(); ++i) {
+        std::printf("%-16s", cases[i].label.c_str());
+        for (double v : times[i]) std::printf(" %8.2f %4.1fx", v, v / times[i][0]);
+        std::printf("\n");
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    bool quick = false;
+    bool quick = false, gpu = false;
     int repeats = 3;
     std::string imageDir;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--quick"))
             quick = true;
+        else if (!std::strcmp(argv[i], "--gpu"))
+            gpu = true;
         else if (!std::strcmp(argv[i], "--images") && i + 1 < argc)
             imageDir = argv[++i];
         else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
             repeats = std::max(1, std::atoi(argv[++i]));
         else {
-            std::fprintf(stderr,
-                         "usage: bench_normal_filtering [--quick] [--images DIR] [--repeats N]\n");
+            std::fprintf(
+                stderr,
+                "usage: bench_normal_filtering [--quick] [--gpu] [--images DIR] [--repeats N]\n");
             return 2;
         }
     }
+    if (gpu) return runGpu(repeats, imageDir);
     const Material material;
     std::printf("normal-map filtering vs supersampled truth (CPU reference renderer, %d threads)\n",
                 activeThreadCount());
@@ -676,7 +856,7 @@ int main(int argc, char** argv) {
         const auto fp = footprints(c.scene, c.chains->normals.width, c.chains->normals.height);
         const Image truth = renderTruth(c.scene, *c.chains, material, fp);
         std::vector<Image> images;
-        for (Method m : kMethods) images.push_back(render(m, c.scene, *c.chains, material, fp));
+        for (Method m : kMethods) images.push_back(renderCpu(m, c.scene, *c.chains, material, fp));
         for (const Bucket& b : c.buckets) {
             size_t count = 0;
             std::vector<double> errors;
@@ -713,14 +893,16 @@ int main(int argc, char** argv) {
     const auto fp =
         footprints(timed.scene, timed.chains->normals.width, timed.chains->normals.height);
     const double baseline = milliseconds(
-        [&] { (void)render(Method::kNaive, timed.scene, *timed.chains, material, fp); }, repeats);
+        [&] { (void)renderCpu(Method::kNaive, timed.scene, *timed.chains, material, fp); },
+        repeats);
     std::printf("%-12s %8s %10s %8s\n", "method", "bytes", "ms/frame", "ratio");
     for (Method m : kMethods) {
         const double ms =
             m == Method::kNaive
                 ? baseline
-                : milliseconds([&] { (void)render(m, timed.scene, *timed.chains, material, fp); },
-                               repeats);
+                : milliseconds(
+                      [&] { (void)renderCpu(m, timed.scene, *timed.chains, material, fp); },
+                      repeats);
         std::printf("%-12s %8.1f %10.2f %8.2f\n", methodName(m), bytesPerTexel(m), ms,
                     ms / baseline);
     }
