@@ -38,6 +38,7 @@ RunCommand addHeight2NormalCommand(CLI::App& parent, const GlobalOptions& global
 RunCommand addNormal2HeightCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addConvertCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addBakeCommand(CLI::App& parent, const GlobalOptions& global);
+RunCommand addMipsCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addRenderCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addViewCommand(CLI::App& parent, const GlobalOptions& global);
 

@@ -20,6 +20,7 @@ constexpr AddCommand kCommands[] = {
     addNormal2HeightCommand,
     addConvertCommand,
     addBakeCommand,
+    addMipsCommand,
     addRenderCommand,
     addViewCommand,
 };

@@ -20,7 +20,8 @@ constexpr Factory kFactories[] = {
     makeDebugUvTechnique,   makeDebugSeamsTechnique,   makeGroundTruthTechnique,
     makeParallaxTechnique,  makeSteepTechnique,        makePomTechnique,
     makeReliefTechnique,    makeMaxMipTechnique,       makeTessellationTechnique,
-    makeShellTechnique,
+    makeShellTechnique,     makeToksvigTechnique,      makeLeanTechnique,
+    makeVmfTechnique,       makeSupersampledTechnique, makeTextureSpaceTechnique,
 };
 
 size_t distance(const std::string& a, const std::string& b) {

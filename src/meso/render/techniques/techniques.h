@@ -32,5 +32,10 @@ std::unique_ptr<Technique> makeShellTechnique();
 // relief, maxmip) for the benchmark: each texture fetch of its march increments the atomic
 // counter bound at kCounterFetches. nullptr for other names. Not in the registry.
 std::unique_ptr<Technique> makeFetchCountingTechnique(const std::string& name);
+std::unique_ptr<Technique> makeToksvigTechnique();
+std::unique_ptr<Technique> makeLeanTechnique();
+std::unique_ptr<Technique> makeVmfTechnique();
+std::unique_ptr<Technique> makeSupersampledTechnique();
+std::unique_ptr<Technique> makeTextureSpaceTechnique();
 
 } // namespace meso::render
