@@ -34,12 +34,10 @@ const std::vector<BlockLayout>& blockLayouts() {
 }
 
 const std::vector<SamplerBinding>& samplerBindings() {
-    static const std::vector<SamplerBinding> samplers = {{"uAlbedoMap", kTextureAlbedo},
-                                                         {"uNormalMap", kTextureNormal},
-                                                         {"uHeightMap", kTextureHeight},
-                                                         {"uGlossMap", kTextureGloss},
-                                                         {"uPresentLeft", kTexturePresentLeft},
-                                                         {"uPresentRight", kTexturePresentRight}};
+    static const std::vector<SamplerBinding> samplers = {
+        {"uAlbedoMap", kTextureAlbedo},        {"uNormalMap", kTextureNormal},
+        {"uHeightMap", kTextureHeight},        {"uGlossMap", kTextureGloss},
+        {"uPresentLeft", kTexturePresentLeft}, {"uPresentRight", kTexturePresentRight}};
     return samplers;
 }
 

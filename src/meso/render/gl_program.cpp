@@ -76,16 +76,27 @@ unsigned stageForFile(const std::string& name) {
 }
 
 Result<GlProgram> buildProgram(const std::vector<std::string>& stageFiles) {
+    std::vector<std::pair<std::string, std::string>> stages;
+    for (const std::string& file : stageFiles) {
+        Result<std::string_view> text = shaderText(file);
+        if (!text) return text.error();
+        stages.emplace_back(file, std::string(*text));
+    }
+    return buildProgramFromSources(stages);
+}
+
+Result<GlProgram>
+buildProgramFromSources(const std::vector<std::pair<std::string, std::string>>& stages) {
     GlProgram program(glCreateProgram());
     const std::string preamble = glslPreamble();
-    for (const std::string& file : stageFiles) {
+    for (const auto& [file, text] : stages) {
         const GLenum stage = stageForFile(file);
         if (stage == 0) return inputError("shaders/" + file, "not a GLSL stage file");
-        Result<ExpandedShader> source = expandShader(file, preamble);
+        Result<ExpandedShader> source = expandShaderText(file, text, preamble);
         if (!source) return source.error();
         const GLuint shader = glCreateShader(stage);
-        const char* text = source->text.c_str();
-        glShaderSource(shader, 1, &text, nullptr);
+        const char* expanded = source->text.c_str();
+        glShaderSource(shader, 1, &expanded, nullptr);
         glCompileShader(shader);
         GLint ok = 0;
         glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -103,7 +114,7 @@ Result<GlProgram> buildProgram(const std::vector<std::string>& stageFiles) {
     if (!linked) {
         std::string log = infoLog(program.id(), true);
         std::replace(log.begin(), log.end(), '\n', ' ');
-        return inputError("shaders/" + stageFiles.front(), "GLSL link error: " + log);
+        return inputError("shaders/" + stages.front().first, "GLSL link error: " + log);
     }
     return program;
 }

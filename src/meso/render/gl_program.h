@@ -33,6 +33,11 @@ private:
 // 'shaders/phong/phong.frag' (line 12)"); a link error names the first stage file.
 Result<GlProgram> buildProgram(const std::vector<std::string>& stageFiles);
 
+// The same from sources given as (name, text) pairs, whose includes resolve against the
+// embedded library (tests compile sources that are not embedded).
+Result<GlProgram>
+buildProgramFromSources(const std::vector<std::pair<std::string, std::string>>& stages);
+
 // The GL stage enum for a file name's extension, or 0 if it names no GLSL stage.
 unsigned stageForFile(const std::string& name);
 

@@ -20,11 +20,14 @@ namespace {
 
 struct Expander {
     std::string preamble;
+    std::string rootName, rootText; // a stage given as text (expandShaderText)
     ExpandedShader out;
     std::vector<std::string> stack;
 
     Status expand(std::string_view name) {
-        Result<std::string_view> text = shaderText(name);
+        Result<std::string_view> text = !rootName.empty() && name == rootName
+                                            ? Result<std::string_view>(std::string_view(rootText))
+                                            : shaderText(name);
         if (!text) return text.error();
         if (std::find(stack.begin(), stack.end(), name) != stack.end())
             return inputError("shaders/" + std::string(name), "include cycle");
@@ -85,6 +88,16 @@ Result<std::string_view> shaderText(std::string_view name) {
 Result<ExpandedShader> expandShader(std::string_view name, const std::string& preamble) {
     Expander expander;
     expander.preamble = preamble;
+    MESO_TRY(expander.expand(name));
+    return std::move(expander.out);
+}
+
+Result<ExpandedShader> expandShaderText(std::string_view name, std::string_view text,
+                                        const std::string& preamble) {
+    Expander expander;
+    expander.preamble = preamble;
+    expander.rootName = std::string(name);
+    expander.rootText = std::string(text);
     MESO_TRY(expander.expand(name));
     return std::move(expander.out);
 }

@@ -32,6 +32,10 @@ struct ExpandedShader {
 // include cycle, an #include line that does not name a file in quotes.
 Result<ExpandedShader> expandShader(std::string_view name, const std::string& preamble);
 
+// The same for a stage given as text under the name `name` (not embedded).
+Result<ExpandedShader> expandShaderText(std::string_view name, std::string_view text,
+                                        const std::string& preamble);
+
 // Rewrites a driver's info log so that "0:12(3): error" (Mesa), "0(12) : error" (NVIDIA) and
 // "ERROR: 0:12:" (glslang) read "shaders/<file>:12: error". Lines without a location stay.
 std::string mapShaderLog(std::string_view log, const std::vector<std::string>& files);
