@@ -14,15 +14,9 @@ namespace {
 
 // One row per subcommand, in the order --help lists them.
 constexpr AddCommand kCommands[] = {
-    addInfoCommand,
-    addTangentsCommand,
-    addHeight2NormalCommand,
-    addNormal2HeightCommand,
-    addConvertCommand,
-    addBakeCommand,
-    addMipsCommand,
-    addRenderCommand,
-    addViewCommand,
+    addInfoCommand,          addTangentsCommand, addHeight2NormalCommand,
+    addNormal2HeightCommand, addConvertCommand,  addBakeCommand,
+    addMipsCommand,          addRenderCommand,   addViewCommand,
 };
 
 size_t editDistance(const std::string& a, const std::string& b) {

@@ -148,8 +148,8 @@ TEST(ImageIo, OversizedImageIsRefusedBeforeDecoding) {
 
 TEST(ImageIo, ImageOverFourGibDecodedIsRefused) {
     // 32000 x 32000 RGBA: within the side limit, but 16 GB as float32.
-    const unsigned char header[18] = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                      0x00, 0x7D, 0x00, 0x7D, 32, 8};
+    const unsigned char header[18] = {0, 0, 2, 0,    0,    0,    0,    0,  0,
+                                      0, 0, 0, 0x00, 0x7D, 0x00, 0x7D, 32, 8};
     const std::string path = (scratch() / "vast.tga").string();
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(header), 18);
     Result<LoadedImage> r = readImage(path);

@@ -145,12 +145,19 @@ TEST(Bindings, EveryTechniqueProgramMatchesTheHeader) {
     int programs = 0;
     for (const std::string& name : techniqueNames()) {
         std::unique_ptr<Technique> t = createTechnique(name).value();
-        const std::vector<std::string>& files = t->info().shaderFiles;
-        for (size_t i = 0; i + 1 < files.size(); i += 2) {
-            if (!isStage(files[i])) continue;
-            Result<GlProgram> p = buildProgram({files[i], files[i + 1]});
-            ASSERT_TRUE(p.ok()) << p.error().message();
-            checkProgram(p->id(), files[i]);
+        // A technique lists its programs' stage files in order; each program starts at its
+        // vertex shader and takes the stages up to the next one (tessellation, geometry,
+        // fragment).
+        std::vector<std::vector<std::string>> groups;
+        for (const std::string& file : t->info().shaderFiles) {
+            if (!isStage(file)) continue;
+            if (file.ends_with(".vert") || groups.empty()) groups.emplace_back();
+            groups.back().push_back(file);
+        }
+        for (const std::vector<std::string>& stages : groups) {
+            Result<GlProgram> p = buildProgram(stages);
+            ASSERT_TRUE(p.ok()) << name << ": " << p.error().message();
+            checkProgram(p->id(), stages.front());
             ++programs;
         }
     }
