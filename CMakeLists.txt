@@ -22,6 +22,11 @@ endif()
 # -Wno-restrict: GCC 12 at -O3 reports false overlaps inside std::string concatenation (GCC bug
 # 105329); the warning has no true positives in meso's code to lose.
 set(MESO_WARNINGS -Wall -Wextra -Wshadow -Wimplicit-fallthrough -Werror -Wno-restrict)
+if(MESO_SANITIZE)
+  # The sanitizers' instrumentation makes GCC 12 report false maybe-uninitialized reads inside
+  # libstdc++ (std::regex, std::function); the plain build keeps the warning as an error.
+  list(APPEND MESO_WARNINGS -Wno-maybe-uninitialized)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)

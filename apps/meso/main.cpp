@@ -2,6 +2,8 @@
 // global options (--threads, --quiet, --version) and the mapping of errors to exit codes.
 #include "command.h"
 
+#include <meso/core/text.h>
+
 #include <meso/core/parallel.h>
 #include <meso/core/progress.h>
 
@@ -18,21 +20,6 @@ constexpr AddCommand kCommands[] = {
     addNormal2HeightCommand, addConvertCommand,  addBakeCommand,
     addMipsCommand,          addRenderCommand,   addViewCommand,
 };
-
-size_t editDistance(const std::string& a, const std::string& b) {
-    std::vector<size_t> row(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-        size_t diagonal = row[0];
-        row[0] = i;
-        for (size_t j = 1; j <= b.size(); ++j) {
-            const size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
 
 bool gQuiet = false;
 

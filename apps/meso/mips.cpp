@@ -4,6 +4,8 @@
 // formats get one file per level; methods with several textures write `<stem>_<suffix><ext>`.
 #include "command.h"
 
+#include <meso/core/text.h>
+
 #include <meso/core/atomic_file.h>
 #include <meso/filter/mip_pyramid.h>
 #include <meso/filter/normal_mips.h>
@@ -31,13 +33,6 @@ struct MipsOptions {
     double baseRoughness = 0;
     int bits = 0; // 0: by format
 };
-
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
 
 int defaultBits(const std::string& ext, bool signedValues) {
     if (ext == ".exr" || ext == ".hdr") return 32;

@@ -1,5 +1,7 @@
 #include <meso/io/image_io.h>
 
+#include <meso/core/text.h>
+
 #include <meso/core/atomic_file.h>
 
 #include <OpenImageIO/imageio.h>
@@ -17,13 +19,6 @@ namespace meso {
 namespace {
 
 constexpr const char* kDescriptionPrefix = "meso-metadata:";
-
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
 
 std::string lastOiioError() {
     std::string message = OIIO::geterror();

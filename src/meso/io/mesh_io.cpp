@@ -1,5 +1,7 @@
 #include <meso/io/mesh_io.h>
 
+#include <meso/core/text.h>
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -13,13 +15,6 @@
 namespace meso {
 
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
 
 Status checkReadable(const std::string& path) {
     std::error_code error;

@@ -1,5 +1,7 @@
 #include <meso/io/mip_chain_io.h>
 
+#include <meso/core/text.h>
+
 #include <meso/core/atomic_file.h>
 
 #include <OpenImageIO/imageio.h>
@@ -12,13 +14,6 @@
 namespace meso {
 
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
 
 // The same choice of pixel type as writeImage.
 OIIO::TypeDesc pixelType(const std::string& ext, int bits) {

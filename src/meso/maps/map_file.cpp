@@ -1,21 +1,14 @@
 #include <meso/maps/map_file.h>
 
+#include <meso/core/text.h>
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 
 namespace meso {
 
-namespace {
-
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
-
-} // namespace
+namespace {} // namespace
 
 Result<Encoding> detectEncoding(const LoadedImage& loaded, const std::string& path) {
     const auto stated = loaded.info.metadata.find("encoding");

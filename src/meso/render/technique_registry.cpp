@@ -1,5 +1,7 @@
 #include <meso/render/technique_registry.h>
 
+#include <meso/core/text.h>
+
 #include <meso/render/techniques/techniques.h>
 
 #include <fmt/format.h>
@@ -24,21 +26,6 @@ constexpr Factory kFactories[] = {
     makeVmfTechnique,       makeSupersampledTechnique, makeTextureSpaceTechnique,
 };
 
-size_t distance(const std::string& a, const std::string& b) {
-    std::vector<size_t> row(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-        size_t diagonal = row[0];
-        row[0] = i;
-        for (size_t j = 1; j <= b.size(); ++j) {
-            const size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
-
 } // namespace
 
 std::vector<std::string> techniqueNames() {
@@ -53,7 +40,7 @@ Result<std::unique_ptr<Technique>> createTechnique(const std::string& name) {
     for (Factory f : kFactories) {
         std::unique_ptr<Technique> technique = f();
         if (technique->info().name == name) return technique;
-        const size_t d = distance(technique->info().name, name);
+        const size_t d = editDistance(technique->info().name, name);
         if (d < best) best = d, nearest = technique->info().name;
     }
     Error error;
