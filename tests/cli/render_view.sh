@@ -31,6 +31,12 @@ expect 2 "has no parameter" render --mesh "$SPHERE" --param nope=1 -o "$DIR/a.pn
 [[ ! -e "$DIR/a.png" ]] || fail "a failed render wrote its output"
 expect 0 "has no normals" render --mesh "$DIR/no_normals.obj" --size 64x64 -o "$DIR/b.png"
 [[ -s "$DIR/b.png" ]] || fail "no image for a mesh without normals"
+# A normal map tagged sRGB is read as linear data, with a warning.
+"$MESO" height2normal "$HEIGHT" -o "$DIR/n.png" || fail "height2normal"
+oiiotool "$DIR/n.png" --attrib oiio:ColorSpace sRGB -o "$DIR/n_srgb.png" || fail "oiiotool"
+expect 0 "is tagged sRGB" render --mesh "$SPHERE" -t normal --normal "$DIR/n_srgb.png" --size 64x64 -o "$DIR/c.png"
+"$MESO" render --mesh "$SPHERE" -t normal --normal "$DIR/n.png" --size 64x64 -o "$DIR/d.png" -q || fail "render"
+cmp -s "$DIR/c.png" "$DIR/d.png" || fail "an sRGB-tagged normal map was not read as linear data"
 
 # Repeatable, and the viewer's screenshot equals the offscreen render.
 ARGS=(--mesh "$SPHERE" --height "$HEIGHT" -t bump --size 200x150)

@@ -4,6 +4,7 @@
 // the normal map made from the same heights; a plane lit through a known normal map equals
 // the CPU evaluation of the analytic perturbed normals.
 #include <meso/io/image_io.h>
+#include <meso/maps/height_to_normal.h>
 #include <meso/render/cpu_shading.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/scene_renderer.h>
@@ -89,22 +90,6 @@ Image heightMap(int size, const Waves& waves) {
 
 // The normal map the bump technique implies: central differences one texel apart on the height
 // image (repeating), exactly what shaders/lib/maps.glsl heightGradientAt does at texel centres.
-Image normalMapFromHeights(const Image& h, float k) {
-    const int n = h.width();
-    Image image(n, n, 3);
-    for (int y = 0; y < n; ++y)
-        for (int x = 0; x < n; ++x) {
-            const float du =
-                (h.at((x + 1) % n, y, 0) - h.at((x + n - 1) % n, y, 0)) * 0.5f * float(n);
-            // v grows upwards, rows downwards.
-            const float dv =
-                (h.at(x, (y + n - 1) % n, 0) - h.at(x, (y + 1) % n, 0)) * 0.5f * float(n);
-            const glm::vec3 nt = glm::normalize(glm::vec3(-k * du, -k * dv, 1.0f));
-            for (int c = 0; c < 3; ++c) image.at(x, y, c) = nt[c] * 0.5f + 0.5f;
-        }
-    return image;
-}
-
 // The unit plane seen from above and a little to the side, a point light over one corner.
 LoadedScene planeScene() {
     Camera c;
@@ -171,7 +156,16 @@ TEST(RenderBump, AgreesWithNormalMapOfSameHeights) {
     const Image heights = heightMap(128, Waves{});
     s.description.material.heightScale = kStrength;
     s.maps[int(MapSlot::kHeight)] = heights;
-    s.maps[int(MapSlot::kNormal)] = normalMapFromHeights(heights, kStrength);
+    // The normal map comes from the function `meso height2normal` runs (central differences,
+    // repeat edges, +Y green). The plane is one mesh unit across 128 texels, so a strength of
+    // kStrength mesh units per height unit is kStrength · 128 texels.
+    HeightToNormalSettings settings;
+    settings.heightScaleTexels = double(kStrength) * heights.width();
+    const Image normals = heightToNormals(heights, settings);
+    Image encoded(normals.width(), normals.height(), 3);
+    for (size_t i = 0; i < normals.values().size(); ++i)
+        encoded.values()[i] = normals.values()[i] * 0.5f + 0.5f;
+    s.maps[int(MapSlot::kNormal)] = encoded;
     EXPECT_GE(shareWithin(renderWith(s, "bump"), renderWith(s, "normal"), 2), 0.99);
 }
 
