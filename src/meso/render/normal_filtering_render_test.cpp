@@ -87,7 +87,8 @@ TEST(RenderNormalFiltering, FlatMapGivesPlainNormalMapping) {
 }
 
 TEST(RenderNormalFiltering, FilteredLobesFollowTheSupersampledGroove) {
-    const LoadedScene s = grooveScene(0.3f, sanitized() ? 256 : 512);
+    // 512 texels over about 64 pixels: 8 per pixel, where naive mip-mapping visibly fails.
+    const LoadedScene s = grooveScene(0.3f, 512);
     const Image truth = renderWith(s, "supersampled");
     const double mip = rmse(renderWith(s, "normal"), truth);
     EXPECT_GT(mip, 0.1); // the mirror highlight the groove does not have
