@@ -1,5 +1,6 @@
 #include <meso/io/mesh_io.h>
 
+#include <meso/core/huge_pages.h>
 #include <meso/core/text.h>
 
 #include <assimp/Importer.hpp>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -25,45 +27,6 @@ Status checkReadable(const std::string& path) {
     return {};
 }
 
-// Open-addressing map from an OBJ corner's (v, vt, vn) index triple to a meso vertex: the OBJ
-// path's hot spot, several times faster than std::unordered_map on million-triangle files.
-class CornerMap {
-public:
-    explicit CornerMap(size_t expected) {
-        size_t capacity = 64;
-        while (capacity < expected * 2) capacity *= 2;
-        mSlots.assign(capacity, Slot{});
-        mMask = capacity - 1;
-    }
-    // Returns the vertex for the key, inserting `next` if the key is new (then inserted = true).
-    uint32_t find(int v, int vt, int vn, uint32_t next, bool& inserted) {
-        uint64_t h = uint64_t(uint32_t(v)) * 0x9E3779B97F4A7C15ull ^
-                     uint64_t(uint32_t(vt)) * 0xC2B2AE3D27D4EB4Full ^
-                     uint64_t(uint32_t(vn)) * 0x165667B19E3779F9ull;
-        for (size_t i = size_t(h ^ (h >> 29)) & mMask;; i = (i + 1) & mMask) {
-            Slot& s = mSlots[i];
-            if (s.vertex == kEmpty) {
-                s = Slot{v, vt, vn, next};
-                inserted = true;
-                return next;
-            }
-            if (s.v == v && s.vt == vt && s.vn == vn) {
-                inserted = false;
-                return s.vertex;
-            }
-        }
-    }
-
-private:
-    static constexpr uint32_t kEmpty = 0xFFFFFFFFu;
-    struct Slot {
-        int v = 0, vt = 0, vn = 0;
-        uint32_t vertex = kEmpty;
-    };
-    std::vector<Slot> mSlots;
-    size_t mMask = 0;
-};
-
 } // namespace
 
 bool isReadableMeshExtension(const std::string& path) {
@@ -79,34 +42,43 @@ bool isReadableMeshExtension(const std::string& path) {
 Status checkObjCoordinates(const std::string& path) {
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (!file) return inputError(path, "cannot open file");
+    // Blocks end at a line break, so that every line is seen whole; a line longer than a block
+    // is read in pieces, and its first piece decides whether it is a vertex line.
     std::vector<char> block(1 << 22);
-    enum class State { kLineStart, kAfterV, kVertexLine, kOtherLine } state = State::kLineStart;
-    size_t line = 1;
-    size_t got = 0;
-    while ((got = std::fread(block.data(), 1, block.size(), file)) > 0) {
-        for (size_t i = 0; i < got; ++i) {
-            const char c = block[i];
-            if (c == '\n') {
-                state = State::kLineStart;
-                ++line;
-                continue;
-            }
-            switch (state) {
-            case State::kLineStart: state = c == 'v' ? State::kAfterV : State::kOtherLine; break;
-            case State::kAfterV:
-                state = c == ' ' || c == '\t' || c == 'n' || c == 't' ? State::kVertexLine
-                                                                      : State::kOtherLine;
-                break;
-            case State::kVertexLine:
-                if (std::isalpha(static_cast<unsigned char>(c)) && c != 'e' && c != 'E') {
-                    std::fclose(file);
-                    return inputError(path, "NaN or infinite position",
-                                      "line " + std::to_string(line));
-                }
-                break;
-            case State::kOtherLine: break;
-            }
+    size_t carry = 0, line = 1;
+    bool vertexLine = false; // the piece continues a vertex line
+    for (;;) {
+        const size_t got = std::fread(block.data() + carry, 1, block.size() - carry, file);
+        const size_t size = carry + got;
+        if (size == 0) break;
+        const char* data = block.data();
+        size_t end = size;
+        if (got > 0) { // keep a partial last line for the next block
+            const void* last = memrchr(data, '\n', size);
+            end = last ? size_t(static_cast<const char*>(last) - data) + 1 : size;
         }
+        for (size_t i = 0; i < end;) {
+            const char* nl = static_cast<const char*>(std::memchr(data + i, '\n', end - i));
+            const size_t lineEnd = nl ? size_t(nl - data) : end;
+            const bool isVertex = vertexLine || (lineEnd - i >= 2 && data[i] == 'v' &&
+                                                 (data[i + 1] == ' ' || data[i + 1] == '\t' ||
+                                                  data[i + 1] == 'n' || data[i + 1] == 't'));
+            if (isVertex)
+                for (size_t k = vertexLine ? i : i + 2; k < lineEnd; ++k) {
+                    const char c = data[k];
+                    if (std::isalpha(static_cast<unsigned char>(c)) && c != 'e' && c != 'E') {
+                        std::fclose(file);
+                        return inputError(path, "NaN or infinite position",
+                                          "line " + std::to_string(line));
+                    }
+                }
+            vertexLine = !nl && isVertex;
+            if (nl) ++line;
+            i = lineEnd + 1;
+        }
+        if (got == 0) break;
+        carry = size - end;
+        std::memmove(block.data(), data + end, carry);
     }
     std::fclose(file);
     return {};
@@ -115,8 +87,7 @@ Status checkObjCoordinates(const std::string& path) {
 Result<Mesh> readObjTinyObj(const std::string& path) {
     MESO_TRY(checkReadable(path));
     MESO_TRY(checkObjCoordinates(path));
-    // Polygons are fan-triangulated here, (0, i, i+1) as OBJ exporters intend, rather than by
-    // tinyobjloader's own splitting.
+    // tinyobjloader's own polygon splitting is off: meso fan-triangulates below.
     tinyobj::ObjReaderConfig config;
     config.triangulate = false;
     config.vertex_color = false;
@@ -128,45 +99,60 @@ Result<Mesh> readObjTinyObj(const std::string& path) {
         return inputError(path, "cannot parse OBJ" + (why.empty() ? "" : ": " + why));
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
-    std::vector<tinyobj::index_t> fan;
-    for (const auto& shape : reader.GetShapes()) {
-        size_t offset = 0;
-        for (const unsigned char sides : shape.mesh.num_face_vertices) {
-            const tinyobj::index_t* face = &shape.mesh.indices[offset];
-            for (unsigned k = 1; k + 1 < sides; ++k) {
-                fan.push_back(face[0]);
-                fan.push_back(face[k]);
-                fan.push_back(face[k + 1]);
-            }
-            offset += sides;
-        }
-    }
-    const size_t cornerCount = fan.size();
-    if (cornerCount == 0) return inputError(path, "mesh has no triangles");
-
     const int positionCount = int(attrib.vertices.size() / 3);
     const int normalCount = int(attrib.normals.size() / 3);
     const int uvCount = int(attrib.texcoords.size() / 2);
+    size_t cornerCount = 0;
     bool anyNormal = false, anyUv = false;
-    for (const tinyobj::index_t& idx : fan) {
-        if (idx.vertex_index < 0 || idx.vertex_index >= positionCount)
-            return inputError(path, "vertex index out of range");
-        if (idx.normal_index >= normalCount || idx.texcoord_index >= uvCount)
-            return inputError(path, "normal or UV index out of range");
-        anyNormal |= idx.normal_index >= 0;
-        anyUv |= idx.texcoord_index >= 0;
+    for (const auto& shape : reader.GetShapes()) {
+        for (const unsigned char sides : shape.mesh.num_face_vertices)
+            cornerCount += sides >= 3 ? 3 * size_t(sides - 2) : 0;
+        for (const tinyobj::index_t& idx : shape.mesh.indices) {
+            if (idx.vertex_index < 0 || idx.vertex_index >= positionCount)
+                return inputError(path, "vertex index out of range");
+            if (idx.normal_index >= normalCount || idx.texcoord_index >= uvCount)
+                return inputError(path, "normal or UV index out of range");
+            anyNormal |= idx.normal_index >= 0;
+            anyUv |= idx.texcoord_index >= 0;
+        }
     }
+    if (cornerCount == 0) return inputError(path, "mesh has no triangles");
 
+    // A meso vertex is one distinct (position, UV, normal) index triple. The vertices made
+    // from one file position are chained from it; most positions have one or two, so finding
+    // a corner's vertex is a short walk, and the arrays are touched nearly in file order (on
+    // virtual machines first touches of fresh pages dominate, hence the huge pages too).
+    constexpr uint32_t kNone = 0xFFFFFFFFu;
+    struct VertexKey {
+        int uv, normal;
+        uint32_t next;
+    };
+    std::vector<uint32_t> firstVertex;
+    assignHugePages(firstVertex, size_t(positionCount), kNone);
+    std::vector<VertexKey> keys;
+    const size_t expectedVertices = size_t(positionCount) + size_t(positionCount) / 4;
+    reserveHugePages(keys, expectedVertices);
     Mesh mesh;
-    mesh.indices.reserve(cornerCount);
-    CornerMap corners(cornerCount);
+    reserveHugePages(mesh.indices, cornerCount);
+    reserveHugePages(mesh.positions, expectedVertices);
+    if (anyNormal) reserveHugePages(mesh.normals, expectedVertices);
     std::vector<glm::vec2> uvs;
-    for (const tinyobj::index_t& idx : fan) {
-        bool inserted = false;
-        const uint32_t vertex = corners.find(idx.vertex_index, idx.texcoord_index, idx.normal_index,
-                                             uint32_t(mesh.positions.size()), inserted);
+    if (anyUv) reserveHugePages(uvs, expectedVertices);
+
+    const auto addCorner = [&](const tinyobj::index_t& idx) {
+        uint32_t* link = &firstVertex[size_t(idx.vertex_index)];
+        while (*link != kNone) {
+            const VertexKey& key = keys[*link];
+            if (key.uv == idx.texcoord_index && key.normal == idx.normal_index) {
+                mesh.indices.push_back(*link);
+                return;
+            }
+            link = &keys[*link].next;
+        }
+        const uint32_t vertex = uint32_t(mesh.positions.size());
+        *link = vertex;
+        keys.push_back(VertexKey{idx.texcoord_index, idx.normal_index, kNone});
         mesh.indices.push_back(vertex);
-        if (!inserted) continue;
         const float* p = &attrib.vertices[3 * size_t(idx.vertex_index)];
         mesh.positions.emplace_back(p[0], p[1], p[2]);
         if (anyNormal) {
@@ -184,6 +170,19 @@ Result<Mesh> readObjTinyObj(const std::string& path) {
             } else {
                 uvs.emplace_back(0.0f);
             }
+        }
+    };
+    // Polygons are fan-triangulated, (0, i, i+1), as OBJ exporters intend.
+    for (const auto& shape : reader.GetShapes()) {
+        size_t offset = 0;
+        for (const unsigned char sides : shape.mesh.num_face_vertices) {
+            const tinyobj::index_t* face = &shape.mesh.indices[offset];
+            for (unsigned k = 1; k + 1 < sides; ++k) {
+                addCorner(face[0]);
+                addCorner(face[k]);
+                addCorner(face[k + 1]);
+            }
+            offset += sides;
         }
     }
     if (anyUv) mesh.uvSets.push_back(std::move(uvs));
