@@ -24,6 +24,7 @@
 #include <meso/mesh/mesh.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/technique_registry.h>
+#include <meso/render/test_scenes.h>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -626,52 +627,6 @@ double milliseconds(const std::function<void()>& work, int repeats) {
 // --gpu: the same comparison with the OpenGL techniques of `meso render` (normal = conventional
 // mip-mapping, toksvig, lean, vmf with 4 lobes, texture-space) against `supersampled`.
 
-Mesh gridMesh(int cells, float size) {
-    Mesh m;
-    m.uvSets.resize(1);
-    for (int j = 0; j <= cells; ++j)
-        for (int i = 0; i <= cells; ++i) {
-            const glm::vec2 uv(float(i) / float(cells), float(j) / float(cells));
-            m.positions.push_back({(uv.x - 0.5f) * size, (uv.y - 0.5f) * size, 0.0f});
-            m.normals.push_back({0, 0, 1});
-            m.uvSets[0].push_back(uv);
-            m.tangents.push_back({1, 0, 0, 1});
-        }
-    const uint32_t row = uint32_t(cells + 1);
-    for (uint32_t j = 0; j < uint32_t(cells); ++j)
-        for (uint32_t i = 0; i < uint32_t(cells); ++i) {
-            const uint32_t a = j * row + i, b = a + 1, c = a + row, d = c + 1;
-            m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
-        }
-    return m;
-}
-
-// Unit sphere, u = longitude / 2π, v from the south pole (0) to the north pole (1), tangent
-// ∂p/∂u (w = +1).
-Mesh sphereMesh(int segments, int rings) {
-    Mesh m;
-    m.uvSets.resize(1);
-    for (int r = 0; r <= rings; ++r)
-        for (int s = 0; s <= segments; ++s) {
-            const float u = float(s) / float(segments), v = float(r) / float(rings);
-            const float phi = 2.0f * std::numbers::pi_v<float> * u;
-            const float lat = std::numbers::pi_v<float> * (v - 0.5f);
-            const glm::vec3 n(std::cos(lat) * std::sin(phi), std::sin(lat),
-                              std::cos(lat) * std::cos(phi));
-            m.positions.push_back(n);
-            m.normals.push_back(n);
-            m.uvSets[0].push_back({u, v});
-            m.tangents.push_back({std::cos(phi), 0.0f, -std::sin(phi), 1.0f});
-        }
-    const uint32_t row = uint32_t(segments + 1);
-    for (uint32_t r = 0; r < uint32_t(rings); ++r)
-        for (uint32_t s = 0; s < uint32_t(segments); ++s) {
-            const uint32_t a = r * row + s, b = a + 1, c = a + row, d = c + 1;
-            m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
-        }
-    return m;
-}
-
 Image encodedMap(const DecodedNormals& normals) {
     Image map(normals.width, normals.height, 3);
     for (size_t i = 0; i < normals.normals.size(); ++i)
@@ -704,7 +659,7 @@ int runGpu(int frames, const std::string& imageDir) {
     };
     {
         LoadedScene s;
-        s.mesh = gridMesh(32, 4.0f);
+        s.mesh = meso::render::test::makePlane(32, 4.0f);
         s.description.width = 480, s.description.height = 270;
         s.description.camera.lookAt = true;
         s.description.camera.eye = {0.0f, -2.1f, 0.22f};
@@ -720,7 +675,7 @@ int runGpu(int frames, const std::string& imageDir) {
     const Image sphereMap = encodedMap(bumpNormals(1024, 512, 16, 120, 2));
     for (int k : {1, 2, 4, 8}) {
         LoadedScene s;
-        s.mesh = sphereMesh(128, 64);
+        s.mesh = meso::render::test::makeUvSphere(128, 64);
         s.description.width = s.description.height = 256;
         // Texel spacing at the facing equator 2π / 1024; pixel 2 d tan(20°) / 256 at distance d.
         const float d = float(k * (2 * std::numbers::pi / 1024) * 256 /

@@ -4,7 +4,7 @@
 #include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 #include <meso/tangent/lecture_tangents.h>
-#include <meso/tangent/mikktspace.h>
+#include <meso/tangent/mikk_tangent_frames.h>
 
 #include <cmath>
 #include <cstring>

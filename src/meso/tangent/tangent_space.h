@@ -21,7 +21,8 @@
 namespace meso {
 
 enum class TangentMethod {
-    kMikkTSpace, // Mikkelsen 2008, the reference implementation's results (tangent/mikktspace.h)
+    kMikkTSpace, // Mikkelsen 2008, the reference implementation's results
+                 // (tangent/mikk_tangent_frames.h)
     kLecture,    // per-triangle 2×2 solve, Gram–Schmidt, per-vertex average, handedness
 };
 

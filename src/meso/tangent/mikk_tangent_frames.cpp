@@ -18,7 +18,7 @@
 //      fans hold such triangles in the reference's global order; all others run in parallel;
 //   6. per group the angle-weighted average of the projected, normalized ∂P/∂s and ∂P/∂t;
 //   7. degenerate triangles copy frames from healthy corners with the same welded vertex.
-#include <meso/tangent/mikktspace.h>
+#include <meso/tangent/mikk_tangent_frames.h>
 
 #include <meso/core/check.h>
 #include <meso/core/huge_pages.h>

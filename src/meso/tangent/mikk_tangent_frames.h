@@ -30,7 +30,7 @@
 namespace meso {
 
 // The reference's output for every corner of `mesh` (same order as mesh.indices): xyz = unit
-// tangent (the reference's vOs), w = +1 for orientation-preserving UVs and -1 otherwise. The
+// tangent along ∂P/∂s, w = +1 for orientation-preserving UVs and -1 otherwise. The
 // view must have UVs and unit normals, all finite (computeCornerTangents checks this). The
 // tangent can be (0, 0, 0) where the reference's is (∂P/∂s parallel to N at every triangle of
 // the group); computeCornerTangents replaces those.
