@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# A compiler cache, where one is installed, makes rebuilds in several checkouts cheap.
+find_program(MESO_CCACHE ccache)
+if(MESO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${MESO_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MESO_CCACHE})
+endif()
+
 option(MESO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MESO_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(MESO_BUILD_BENCH "Build the benchmarks in bench/" ON)
