@@ -41,5 +41,6 @@ RunCommand addBakeCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addMipsCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addRenderCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addViewCommand(CLI::App& parent, const GlobalOptions& global);
+RunCommand addBenchCommand(CLI::App& parent, const GlobalOptions& global);
 
 } // namespace meso::cli

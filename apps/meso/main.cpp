@@ -16,9 +16,9 @@ namespace {
 
 // One row per subcommand, in the order --help lists them.
 constexpr AddCommand kCommands[] = {
-    addInfoCommand,          addTangentsCommand, addHeight2NormalCommand,
-    addNormal2HeightCommand, addConvertCommand,  addBakeCommand,
-    addMipsCommand,          addRenderCommand,   addViewCommand,
+    addInfoCommand,    addTangentsCommand, addHeight2NormalCommand, addNormal2HeightCommand,
+    addConvertCommand, addBakeCommand,     addMipsCommand,          addRenderCommand,
+    addViewCommand,    addBenchCommand,
 };
 
 bool gQuiet = false;
@@ -75,10 +75,16 @@ int main(int argc, char** argv) {
         if (subs.size() > before) runs[subs.back()] = std::move(run);
     }
     // Subcommands take --threads and --quiet too, after their name.
-    for (auto& [sub, run] : runs) {
+    // So do the suites of `meso bench`, one level further down.
+    const auto addShared = [&global](CLI::App* sub) {
         sub->add_option("--threads", global.threads, "worker threads (0: all cores)")
             ->check(CLI::NonNegativeNumber);
         sub->add_flag("-q,--quiet", global.quiet, "no progress bars or warnings");
+    };
+    for (auto& [sub, run] : runs) {
+        addShared(sub);
+        for (CLI::App* nested : sub->get_subcommands([](CLI::App*) { return true; }))
+            addShared(nested);
     }
     try {
         app.parse(argc, argv);

@@ -1,0 +1,7 @@
+// The suites of `meso bench` (bench.cpp lists them; one file each). A suite adds itself as a
+// subcommand of `bench` and returns the function that runs it, like the top-level commands.
+#pragma once
+
+#include "command.h"
+
+namespace meso::cli {} // namespace meso::cli
