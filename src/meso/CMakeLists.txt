@@ -9,15 +9,21 @@ target_include_directories(meso PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(meso SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_compile_options(meso PRIVATE ${MESO_WARNINGS})
 target_compile_definitions(meso PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
+# Where the build tree keeps the OpenImageIO module (io/oiio_backend.h), for test and bench
+# programs that do not sit in bin/.
+target_compile_definitions(meso PRIVATE
+  MESO_OIIO_MODULE_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso_oiio.so")
 target_link_libraries(meso
   PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
-  PRIVATE OpenImageIO::OpenImageIO assimp::assimp tinyobjloader::tinyobjloader embree
+  PRIVATE PNG::PNG ZLIB::ZLIB ${CMAKE_DL_LIBS} assimp::assimp tinyobjloader::tinyobjloader embree
           PkgConfig::EPOXY PkgConfig::FFTW3F glfw meso_shaders)
 
 if(MESO_BUILD_TESTS)
-  add_executable(meso_unit_tests ${MESO_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/test_environment.cpp)
+  add_executable(meso_unit_tests ${MESO_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/test_environment.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/test_support.cpp)
+  target_include_directories(meso_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(meso_unit_tests PRIVATE ${MESO_TEST_PATHS})
   target_compile_options(meso_unit_tests PRIVATE ${MESO_WARNINGS})
-  target_link_libraries(meso_unit_tests PRIVATE meso GTest::gtest_main PkgConfig::EPOXY)
+  target_link_libraries(meso_unit_tests PRIVATE meso GTest::gtest_main PkgConfig::EPOXY ZLIB::ZLIB)
   gtest_discover_tests(meso_unit_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -1,6 +1,7 @@
 #include <meso/core/image.h>
 
 #include <meso/core/check.h>
+#include <meso/core/huge_pages.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,9 @@ Image::Image(int width, int height, int channels)
     : mWidth(width), mHeight(height), mChannels(channels) {
     MESO_CHECK(width > 0 && height > 0, "image size must be positive");
     MESO_CHECK(channels >= 1 && channels <= 4, "image channel count must be 1 to 4");
-    mPixels.assign(size_t(width) * size_t(height) * size_t(channels), 0.0f);
+    // Big images get huge pages before their first touch: on virtual machines the page faults
+    // of a fresh 4 KiB-paged image can cost more than the work done on it.
+    assignHugePages(mPixels, size_t(width) * size_t(height) * size_t(channels), 0.0f);
 }
 
 std::span<float> Image::row(int y) {
@@ -49,6 +52,21 @@ float linearToSrgb(float linear) {
 }
 
 // NaN fails both comparisons and maps to code 0.
+namespace {
+
+Image withCurve(Image image, float (*curve)(float)) {
+    const size_t channels = size_t(image.channels()), colour = std::min<size_t>(channels, 3);
+    float* data = image.data();
+    for (size_t i = 0, n = image.pixelCount(); i < n; ++i)
+        for (size_t c = 0; c < colour; ++c) data[i * channels + c] = curve(data[i * channels + c]);
+    return image;
+}
+
+} // namespace
+
+Image srgbEncoded(Image image) { return withCurve(std::move(image), linearToSrgb); }
+Image srgbDecoded(Image image) { return withCurve(std::move(image), srgbToLinear); }
+
 uint8_t quantizeUnorm8(float value) {
     if (!(value > 0.0f)) return 0;
     if (value >= 1.0f) return 255;

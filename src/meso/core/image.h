@@ -59,6 +59,11 @@ private:
 float srgbToLinear(float encoded);
 float linearToSrgb(float linear);
 
+// The image with the sRGB curve applied to (encode) or undone on (decode) its first three
+// channels; alpha stays linear. For colour data stored in integer files.
+Image srgbEncoded(Image image);
+Image srgbDecoded(Image image);
+
 // Unsigned normalized integers: value = code / (2^bits - 1). Quantization rounds to nearest and
 // clamps to [0, 1].
 uint8_t quantizeUnorm8(float value);

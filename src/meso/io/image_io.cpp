@@ -1,32 +1,20 @@
 #include <meso/io/image_io.h>
 
-#include <meso/core/text.h>
-
 #include <meso/core/atomic_file.h>
-
-#include <OpenImageIO/imageio.h>
-#include <nlohmann/json.hpp>
-
-#include <cstring>
+#include <meso/core/check.h>
+#include <meso/core/text.h>
+#include <meso/io/oiio_backend.h>
+#include <meso/io/png_file.h>
 
 #include <algorithm>
-#include <cctype>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 namespace meso {
 
 namespace {
-
-constexpr const char* kDescriptionPrefix = "meso-metadata:";
-
-std::string lastOiioError() {
-    std::string message = OIIO::geterror();
-    // OpenImageIO errors can span lines; the CLI prints one.
-    std::replace(message.begin(), message.end(), '\n', ' ');
-    while (!message.empty() && message.back() == ' ') message.pop_back();
-    return message;
-}
 
 // Walks a PNG's chunks: a file cut short is refused here with a clear message, before libpng
 // (which would print its own complaint on stderr) ever sees it.
@@ -37,7 +25,7 @@ Status checkPngStructure(const std::string& path) {
     unsigned char signature[8] = {};
     in.read(reinterpret_cast<char*>(signature), 8);
     static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (!in || std::memcmp(signature, kSignature, 8) != 0) return {}; // not a PNG: OIIO decides
+    if (!in || std::memcmp(signature, kSignature, 8) != 0) return {}; // not a PNG
     uint64_t offset = 8;
     while (offset + 12 <= size) {
         unsigned char header[8];
@@ -67,63 +55,21 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return inputError(path, "file not found");
     if (std::filesystem::is_directory(path, error)) return inputError(path, "is a directory");
-    MESO_TRY(checkPngStructure(path));
-    // Data maps keep alpha as stored: never premultiply on read.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(path, &config);
-    if (!input) {
-        const std::string why = lastOiioError();
-        return inputError(path, "cannot read image" + (why.empty() ? "" : ": " + why));
-    }
-    const OIIO::ImageSpec& spec = input->spec();
-    if (spec.width <= 0 || spec.height <= 0) return inputError(path, "image has no pixels");
-    if (spec.width > kMaxImageSide || spec.height > kMaxImageSide)
-        return inputError(path, "image is " + std::to_string(spec.width) + "x" +
-                                    std::to_string(spec.height) + ", larger than 32768 on a side");
-    const int channels = std::min(spec.nchannels, 4);
-    if (uint64_t(spec.width) * uint64_t(spec.height) * uint64_t(channels) * 4u > kMaxImageBytes)
-        return inputError(path, "image is larger than 4 GiB decoded");
-
-    LoadedImage loaded;
-    loaded.info.format = input->format_name();
-    loaded.info.isFloat = spec.format.is_floating_point();
-    loaded.info.bitsPerChannel = int(spec.format.size()) * 8;
-    if (spec.get_int_attribute("oiio:BitsPerSample", 0) > 0 && !loaded.info.isFloat)
-        loaded.info.bitsPerChannel = spec.get_int_attribute("oiio:BitsPerSample");
-    loaded.info.colorSpaceTag = spec.get_string_attribute("oiio:ColorSpace");
-    for (const OIIO::ParamValue& p : spec.extra_attribs) {
-        const std::string name = p.name().string();
-        if (name.rfind("meso:", 0) == 0) loaded.info.metadata[name.substr(5)] = p.get_string();
-    }
-    // Formats without free-form attributes (TIFF, TGA) carry meso's metadata as JSON in the
-    // image description.
-    const std::string description = spec.get_string_attribute("ImageDescription");
-    if (description.rfind(kDescriptionPrefix, 0) == 0) {
-        const nlohmann::json j = nlohmann::json::parse(
-            description.substr(std::strlen(kDescriptionPrefix)), nullptr, false);
-        if (j.is_object())
-            for (const auto& [key, value] : j.items())
-                if (value.is_string()) loaded.info.metadata.emplace(key, value.get<std::string>());
-    }
-
-    loaded.image = Image(spec.width, spec.height, channels);
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, loaded.image.data())) {
-        const std::string why = input->geterror();
-        return inputError(path, "cannot decode image" + (why.empty() ? "" : ": " + why));
-    }
-    input->close();
-    for (float v : loaded.image.values())
-        if (!std::isfinite(v)) return inputError(path, "image contains NaN or infinite values");
-
-    if (space == ColorSpace::kSrgb && !loaded.info.isFloat) {
-        const int colourChannels = std::min(channels, 3);
-        float* data = loaded.image.data();
-        for (size_t i = 0, n = loaded.image.pixelCount(); i < n; ++i)
-            for (int c = 0; c < colourChannels; ++c)
-                data[i * size_t(channels) + size_t(c)] =
-                    srgbToLinear(data[i * size_t(channels) + size_t(c)]);
-    }
+    Result<LoadedImage> loaded = [&]() -> Result<LoadedImage> {
+        if (hasPngSignature(path)) {
+            MESO_TRY(checkPngStructure(path));
+            return readPngFile(path);
+        }
+        const Result<const OiioBackend*> backend = oiioBackend(path);
+        if (!backend) return backend.error();
+        return (*backend)->readImage(path);
+    }();
+    if (!loaded) return loaded;
+    if (loaded->info.isFloat)
+        for (float v : loaded->image.values())
+            if (!std::isfinite(v)) return inputError(path, "image contains NaN or infinite values");
+    if (space == ColorSpace::kSrgb && !loaded->info.isFloat)
+        loaded->image = srgbDecoded(std::move(loaded->image));
     return loaded;
 }
 
@@ -132,52 +78,42 @@ Status writeImage(const std::string& path, const Image& image, const ImageWriteO
         return outputError(path, "unknown image extension (use .png, .tga, .tif, .exr or .hdr)");
     if (image.empty()) return outputError(path, "image is empty");
     const std::string ext = lowerExtension(path);
-    OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
-    if (ext == ".exr" || ext == ".hdr")
-        type = options.bits == 16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
-    else if (options.bits == 16)
-        type = OIIO::TypeDesc::UINT16;
-    else if (options.bits == 32)
-        type = ext == ".tif" || ext == ".tiff" ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16;
-    if (ext == ".tga" && type == OIIO::TypeDesc::UINT16) type = OIIO::TypeDesc::UINT8;
     if (ext == ".hdr" && image.channels() != 3)
         return outputError(path, "Radiance HDR holds exactly three channels");
-
-    // Integer files hold the encoded values: apply the sRGB curve first for colour data.
-    const bool encodeSrgb = options.space == ColorSpace::kSrgb && !type.is_floating_point();
-    Image encoded;
-    const Image* source = &image;
-    if (encodeSrgb) {
-        encoded = image;
-        const int channels = image.channels();
-        float* data = encoded.data();
-        for (size_t i = 0, n = encoded.pixelCount(); i < n; ++i)
-            for (int c = 0; c < std::min(channels, 3); ++c)
-                data[i * size_t(channels) + size_t(c)] =
-                    linearToSrgb(data[i * size_t(channels) + size_t(c)]);
-        source = &encoded;
-    }
-
-    OIIO::ImageSpec spec(image.width(), image.height(), image.channels(), type);
-    spec.attribute("oiio:ColorSpace", options.space == ColorSpace::kSrgb ? "sRGB" : "Linear");
-    spec.attribute("Software", "meso " MESO_VERSION);
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    for (const auto& [key, value] : options.metadata) spec.attribute("meso:" + key, value);
-    if (!options.metadata.empty())
-        spec.attribute("ImageDescription",
-                       kDescriptionPrefix + nlohmann::json(options.metadata).dump());
-    if (ext == ".png") spec.attribute("png:compressionLevel", 3);
-    if (ext == ".exr") spec.attribute("compression", "zip");
-
     AtomicFile file(path);
-    auto output = OIIO::ImageOutput::create(file.temporaryPath().string());
-    if (!output) return outputError(path, "cannot create image writer: " + lastOiioError());
-    if (!output->open(file.temporaryPath().string(), spec))
-        return outputError(path, "cannot open for writing: " + output->geterror());
-    if (!output->write_image(OIIO::TypeDesc::FLOAT, source->data()))
-        return outputError(path, "cannot write image: " + output->geterror());
-    if (!output->close()) return outputError(path, "cannot finish image: " + output->geterror());
+    MESO_TRY(
+        writeImageFile(file.temporaryPath().string(), path, {&image, 1}, options, false, 0, 1));
     return file.commit();
+}
+
+Status writeImageFile(const std::string& temporaryPath, const std::string& reportedPath,
+                      std::span<const Image> levels, const ImageWriteOptions& options,
+                      bool mipChain, int firstLevel, int levelCount) {
+    const std::string ext = lowerExtension(reportedPath);
+    const bool floatFile =
+        ext == ".exr" || ext == ".hdr" || ((ext == ".tif" || ext == ".tiff") && options.bits == 32);
+    // Integer files hold the encoded values: apply the sRGB curve first for colour data.
+    const bool encodeSrgb = options.space == ColorSpace::kSrgb && !floatFile;
+    std::vector<Image> encoded;
+    if (encodeSrgb)
+        for (const Image& level : levels) encoded.push_back(srgbEncoded(level));
+    const std::span<const Image> source = encodeSrgb ? std::span<const Image>(encoded) : levels;
+    if (ext == ".png") {
+        MESO_CHECK(source.size() == 1, "a PNG file holds one level");
+        PngWriteOptions png;
+        png.bits = options.bits == 8 ? 8 : 16;
+        png.srgbTagged = options.space == ColorSpace::kSrgb;
+        png.metadata = options.metadata;
+        if (mipChain) {
+            png.metadata["mip_level"] = std::to_string(firstLevel);
+            png.metadata["mip_levels"] = std::to_string(levelCount);
+        }
+        return writePngFile(temporaryPath, reportedPath, source[0], png);
+    }
+    const Result<const OiioBackend*> backend = oiioBackend(reportedPath);
+    if (!backend) return backend.error();
+    const OiioWriteRequest request{ext, options, mipChain, firstLevel, levelCount};
+    return (*backend)->writeImage(temporaryPath, reportedPath, source, request);
 }
 
 } // namespace meso

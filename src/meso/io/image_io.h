@@ -1,13 +1,15 @@
-// Image files through OpenImageIO: PNG 8/16-bit, TGA, TIFF 8/16/32, OpenEXR half/float, HDR,
-// JPEG in. Pixels arrive as linear float32; colour data (albedo) is read with ColorSpace::kSrgb,
-// which undoes the sRGB curve on the first three channels of integer files. Normal, height and
-// displacement maps are data and are read and written as-is (kLinear).
+// Image files: PNG 8/16-bit through meso's own codec (png_file.h); TGA, TIFF 8/16/32, OpenEXR
+// half/float, HDR and JPEG (in) through OpenImageIO, in a module loaded on first use
+// (oiio_backend.h). Pixels arrive as linear float32; colour data (albedo) is read with
+// ColorSpace::kSrgb, which undoes the sRGB curve on the first three channels of integer files.
+// Normal, height and displacement maps are data and are read and written as-is (kLinear).
 #pragma once
 
 #include <meso/core/image.h>
 #include <meso/core/result.h>
 
 #include <map>
+#include <span>
 #include <string>
 
 namespace meso {
@@ -43,6 +45,14 @@ struct ImageWriteOptions {
 // extension. Integer formats round to nearest and clamp to [0, 1]; dithering is the caller's
 // business (maps/encoding.h).
 Status writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options);
+
+// writeImage's encoder without the atomic rename, for writers that manage their own temporary
+// files (mip_chain_io): writes `levels` (one, or a whole chain where the format holds levels)
+// to `temporaryPath` in the format of `reportedPath`'s extension. `mipChain` tags each level
+// with "meso:mip_level" (firstLevel + i) and "meso:mip_levels" (levelCount).
+Status writeImageFile(const std::string& temporaryPath, const std::string& reportedPath,
+                      std::span<const Image> levels, const ImageWriteOptions& options,
+                      bool mipChain, int firstLevel, int levelCount);
 
 // True if the extension names a format meso can write.
 bool isWritableImageExtension(const std::string& path);

@@ -4,7 +4,7 @@
 
 #include <meso/core/atomic_file.h>
 
-#include <OpenImageIO/imageio.h>
+#include <meso/io/oiio_backend.h>
 
 #include <algorithm>
 #include <cctype>
@@ -15,79 +15,8 @@ namespace meso {
 
 namespace {
 
-// The same choice of pixel type as writeImage.
-OIIO::TypeDesc pixelType(const std::string& ext, int bits) {
-    OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
-    if (ext == ".exr" || ext == ".hdr")
-        type = bits == 16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
-    else if (bits == 16)
-        type = OIIO::TypeDesc::UINT16;
-    else if (bits == 32)
-        type = ext == ".tif" || ext == ".tiff" ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16;
-    if (ext == ".tga" && type == OIIO::TypeDesc::UINT16) type = OIIO::TypeDesc::UINT8;
-    return type;
-}
-
-Image encodedForFile(const Image& image, const ImageWriteOptions& options, OIIO::TypeDesc type) {
-    if (options.space != ColorSpace::kSrgb || type.is_floating_point()) return image;
-    Image encoded = image;
-    const int channels = image.channels();
-    for (size_t i = 0, n = encoded.pixelCount(); i < n; ++i)
-        for (int c = 0; c < std::min(channels, 3); ++c)
-            encoded.data()[i * size_t(channels) + size_t(c)] =
-                linearToSrgb(encoded.data()[i * size_t(channels) + size_t(c)]);
-    return encoded;
-}
-
 bool extensionHoldsLevels(const std::string& ext) {
     return ext == ".exr" || ext == ".tif" || ext == ".tiff";
-}
-
-OIIO::ImageSpec specFor(const Image& image, const ImageWriteOptions& options, OIIO::TypeDesc type,
-                        const std::string& ext, int level, int levelCount) {
-    OIIO::ImageSpec spec(image.width(), image.height(), image.channels(), type);
-    spec.attribute("oiio:ColorSpace", options.space == ColorSpace::kSrgb ? "sRGB" : "Linear");
-    spec.attribute("Software", "meso " MESO_VERSION);
-    for (const auto& [key, value] : options.metadata) spec.attribute("meso:" + key, value);
-    spec.attribute("meso:mip_level", std::to_string(level));
-    spec.attribute("meso:mip_levels", std::to_string(levelCount));
-    if (ext == ".png") spec.attribute("png:compressionLevel", 3);
-    if (ext == ".exr") spec.attribute("compression", "zip");
-    if (extensionHoldsLevels(ext) && levelCount > 1) {
-        // Tiled storage is what OpenEXR requires for levels; TIFF takes it too.
-        spec.tile_width = 64, spec.tile_height = 64, spec.tile_depth = 1;
-        spec.attribute("textureformat", "Plain Texture");
-        if (ext == ".exr") {
-            spec.attribute("openexr:levelmode", 1);    // MIPMAP_LEVELS
-            spec.attribute("openexr:roundingmode", 0); // ROUND_DOWN
-        }
-    }
-    return spec;
-}
-
-Status writeOneFile(const std::string& target, const std::string& temporary,
-                    std::span<const Image> levels, const ImageWriteOptions& options, int firstLevel,
-                    int levelCount) {
-    const std::string ext = lowerExtension(target);
-    const OIIO::TypeDesc type = pixelType(ext, options.bits);
-    auto output = OIIO::ImageOutput::create(temporary);
-    if (!output) return outputError(target, "cannot create image writer: " + OIIO::geterror());
-    for (size_t i = 0; i < levels.size(); ++i) {
-        const Image encoded = encodedForFile(levels[i], options, type);
-        const OIIO::ImageSpec spec =
-            specFor(levels[i], options, type, ext, firstLevel + int(i), levelCount);
-        // OpenImageIO's TIFF writer has no MIP mode: levels go in as subimages, which its
-        // reader (and maketx's convention) present as MIP levels of a "Plain Texture".
-        const auto append = output->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel
-                                                       : OIIO::ImageOutput::AppendSubimage;
-        const auto mode = i == 0 ? OIIO::ImageOutput::Create : append;
-        if (!output->open(temporary, spec, mode))
-            return outputError(target, "cannot open for writing: " + output->geterror());
-        if (!output->write_image(OIIO::TypeDesc::FLOAT, encoded.data()))
-            return outputError(target, "cannot write image: " + output->geterror());
-    }
-    if (!output->close()) return outputError(target, "cannot finish image: " + output->geterror());
-    return {};
 }
 
 } // namespace
@@ -137,8 +66,8 @@ Status writeMipChains(std::span<const MipChainOutput> chains) {
             const std::span<const Image> levels =
                 names.size() == 1 ? std::span<const Image>(chain.levels)
                                   : std::span<const Image>(chain.levels).subspan(f, 1);
-            MESO_TRY(writeOneFile(names[f], temporary, levels, chain.options,
-                                  names.size() == 1 ? 0 : int(f), levelCount));
+            MESO_TRY(writeImageFile(temporary, names[f], levels, chain.options, true,
+                                    names.size() == 1 ? 0 : int(f), levelCount));
         }
     }
     for (auto& file : files) MESO_TRY(file->commit());
@@ -148,20 +77,14 @@ Status writeMipChains(std::span<const MipChainOutput> chains) {
 Result<std::vector<Image>> readMipLevels(const std::string& path) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return inputError(path, "file not found");
-    auto input = OIIO::ImageInput::open(path);
-    if (!input) return inputError(path, "cannot read image: " + OIIO::geterror());
-    std::vector<Image> levels;
-    for (int level = 0; input->seek_subimage(0, level); ++level) {
-        const OIIO::ImageSpec& spec = input->spec();
-        const int channels = std::min(spec.nchannels, 4);
-        Image image(spec.width, spec.height, channels);
-        if (!input->read_image(0, level, 0, channels, OIIO::TypeDesc::FLOAT, image.data()))
-            return inputError(path, "cannot decode mip level " + std::to_string(level) + ": " +
-                                        input->geterror());
-        levels.push_back(std::move(image));
+    if (!holdsMipLevels(path)) {
+        Result<LoadedImage> image = readImage(path);
+        if (!image) return image.error();
+        return std::vector<Image>{std::move(image->image)};
     }
-    if (levels.empty()) return inputError(path, "image has no levels");
-    return levels;
+    const Result<const OiioBackend*> backend = oiioBackend(path);
+    if (!backend) return backend.error();
+    return (*backend)->readLevels(path);
 }
 
 } // namespace meso

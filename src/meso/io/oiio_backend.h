@@ -1,0 +1,47 @@
+// The formats meso reaches through OpenImageIO (TIFF, TGA, OpenEXR, Radiance HDR, JPEG and
+// whatever else OpenImageIO reads) live in a module, meso_oiio.so, that is loaded the first
+// time such a file is read or written. Debian's OpenImageIO pulls in about 260 shared
+// libraries whose loading costs about 0.4 s per process; a run that only touches PNG files
+// (png_file.h) or meshes never pays it. Both sides are built from this tree by one compiler,
+// so the table passes meso's own C++ types.
+#pragma once
+
+#include <meso/io/image_io.h>
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace meso {
+
+// What to write: pixel type from the extension and bits (as writeImage documents); values
+// already carry the sRGB curve where `options.space` asks for it.
+struct OiioWriteRequest {
+    std::string extension; // lower case, with the dot
+    ImageWriteOptions options;
+    bool mipChain = false; // tag each level with "meso:mip_level" and "meso:mip_levels"
+    int firstLevel = 0;    // the levels' index in their chain
+    int levelCount = 1;    // the chain's length
+};
+
+struct OiioBackend {
+    int version;
+    // Reads the first image as linear float32 (at most 4 channels) with no range or sRGB
+    // processing; the caller checks sizes and values.
+    Result<LoadedImage> (*readImage)(const std::string& path);
+    // Writes one image, or every level of a chain into one file (EXR mip levels, TIFF
+    // subimages), to `temporaryPath`; errors name `reportedPath`.
+    Status (*writeImage)(const std::string& temporaryPath, const std::string& reportedPath,
+                         std::span<const Image> levels, const OiioWriteRequest& request);
+    // Every mip level (or subimage) stored in one file.
+    Result<std::vector<Image>> (*readLevels)(const std::string& path);
+};
+
+inline constexpr int kOiioBackendVersion = 1;
+
+// The loaded module's table. Loads $MESO_OIIO_MODULE (a full path) where it is set; otherwise
+// looks for meso_oiio.so in ../lib/meso/ beside the running executable, then in the build tree. An error of kind
+// kMissingFeature, naming `pathForErrors`, if it is nowhere or does not load.
+Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors);
+
+} // namespace meso

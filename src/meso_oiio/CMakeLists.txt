@@ -1,0 +1,18 @@
+# meso_oiio.so: the image formats meso reaches through OpenImageIO, loaded on first use
+# (src/meso/io/oiio_backend.h), so that runs which touch only PNG files and meshes never load
+# OpenImageIO's ~260 shared libraries. It carries its own copy of the few core files it uses.
+add_library(meso_oiio MODULE
+  oiio_image_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/meso/core/image.cpp
+  ${PROJECT_SOURCE_DIR}/src/meso/core/result.cpp
+  ${PROJECT_SOURCE_DIR}/src/meso/core/check.cpp
+  ${PROJECT_SOURCE_DIR}/src/meso/core/huge_pages.cpp)
+set_target_properties(meso_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/meso
+  CXX_VISIBILITY_PRESET hidden)
+target_include_directories(meso_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(meso_oiio PRIVATE ${MESO_WARNINGS})
+target_compile_definitions(meso_oiio PRIVATE GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
+target_link_libraries(meso_oiio PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+  fmt::fmt glm::glm)
+# Every program that links libmeso may load it.
+add_dependencies(meso meso_oiio)
