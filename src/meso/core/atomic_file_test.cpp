@@ -1,5 +1,7 @@
 #include <meso/core/atomic_file.h>
 
+#include "support/test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -10,13 +12,6 @@ namespace meso {
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("meso-atomic-" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 std::string slurp(const fs::path& path) {
     std::ifstream in(path);
@@ -32,7 +27,8 @@ size_t fileCount(const fs::path& dir) {
 } // namespace
 
 TEST(AtomicFile, WritesThenRenames) {
-    const fs::path dir = scratch("write");
+    const test::ScratchDir scratchDir("atomic-write");
+    const fs::path& dir = scratchDir.path();
     const std::string text = "hello";
     ASSERT_TRUE(writeFileAtomically(dir / "a.txt", std::span<const char>(text)).ok());
     EXPECT_EQ(slurp(dir / "a.txt"), "hello");
@@ -40,7 +36,8 @@ TEST(AtomicFile, WritesThenRenames) {
 }
 
 TEST(AtomicFile, UncommittedLeavesTargetUntouched) {
-    const fs::path dir = scratch("abandon");
+    const test::ScratchDir scratchDir("atomic-abandon");
+    const fs::path& dir = scratchDir.path();
     {
         std::ofstream(dir / "keep.png") << "old";
         AtomicFile file(dir / "keep.png");
@@ -52,7 +49,8 @@ TEST(AtomicFile, UncommittedLeavesTargetUntouched) {
 }
 
 TEST(AtomicFile, RefusesToOverwriteAnInput) {
-    const fs::path dir = scratch("inputs");
+    const test::ScratchDir scratchDir("atomic-inputs");
+    const fs::path& dir = scratchDir.path();
     std::ofstream(dir / "in.png") << "x";
     const std::string in = (dir / "in.png").string();
     const std::string sameViaDot = (dir / "." / "in.png").string();

@@ -1,5 +1,7 @@
 #include <meso/io/image_io.h>
 
+#include "support/test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,10 +13,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// One scratch folder for the whole suite, removed when the test binary exits.
 fs::path scratch() {
-    const fs::path dir = fs::temp_directory_path() / "meso-image-io";
-    fs::create_directories(dir);
-    return dir;
+    static const test::ScratchDir dir("image-io");
+    return dir.path();
 }
 
 Image gradient(int w, int h, int channels) {

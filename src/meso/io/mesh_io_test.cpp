@@ -4,6 +4,8 @@
 
 #include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
+#include "support/test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,10 +17,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// One scratch folder for the whole suite, removed when the test binary exits.
 fs::path scratch() {
-    const fs::path dir = fs::temp_directory_path() / "meso-mesh-io";
-    fs::create_directories(dir);
-    return dir;
+    static const test::ScratchDir dir("mesh-io");
+    return dir.path();
 }
 
 std::string write(const std::string& name, const std::string& text) {
