@@ -239,8 +239,9 @@ void wholeRunAgainstNvcompress(bool quick) {
     (void)writeImage(input, realisticHeight(2048), options);
     const bool haveNvtt = std::system("command -v nvcompress >/dev/null 2>&1") == 0;
     const int repeats = quick ? 1 : 3;
-    std::vector<RunTime> nv, me;
+    std::vector<RunTime> nv, me, startup;
     for (int i = 0; i < repeats; ++i) {
+        startup.push_back(timeCommand("'" + meso + "' --version"));
         if (haveNvtt)
             nv.push_back(timeCommand("nvcompress -tonormal -rgb -repeat -nomips '" + input + "' '" +
                                      (dir / "nv.dds").string() + "'"));
@@ -269,6 +270,8 @@ void wholeRunAgainstNvcompress(bool quick) {
     std::printf("| meso height2normal (PNG rgb8) | %.3f | %.3f | %.2f× faster | %.2f× less |\n",
                 median(me, true), median(me, false), haveNvtt ? nvWall / median(me, true) : 0.0,
                 haveNvtt ? nvCpu / median(me, false) : 0.0);
+    std::printf("| meso --version (start-up alone) | %.3f | %.3f | – | – |\n",
+                median(startup, true), median(startup, false));
     std::filesystem::remove_all(dir);
 }
 
