@@ -1,17 +1,21 @@
 // bench_inverse_displacement: every per-pixel inverse-displacement method against the exact
 // intersection of the same height field, on the CPU reference marchers (height_march.h), over
 // fixed views of the tiled plane (frontal, oblique, grazing) and five height maps (smooth bumps,
-// sharp step, thin spikes, procedural bricks, data/sample/bricks_height.png), at several step
-// budgets. Prints one aligned line per method and budget; with --docs ROOT it also rewrites the
-// "## Inverse displacement" section of ROOT/docs/PERFORMANCE.md and the image grid
-// ROOT/docs/images/inverse_displacement_grid.png (rows: exact, parallax, steep, pom, relief,
-// maxmip at 16 steps; columns: frontal, oblique, grazing; sample bricks map).
+// sharp step, thin spikes, procedural bricks, data/sample/bricks_height.png), at the step
+// budgets of the GPU suite (inverse_displacement_table.h) and 256. Prints one aligned line per
+// method and budget; with --docs ROOT it also rewrites the "## Inverse displacement (CPU
+// reference marchers)" section of ROOT/docs/PERFORMANCE.md and the image grid
+// ROOT/docs/images/inverse_displacement_grid.png (rows: exact, parallax, steep, pom, relief at
+// 16 steps, maxmip; columns: frontal, oblique, grazing; sample bricks map). The GPU figures come
+// from `meso bench inverse-displacement`.
 //
 //   build/bin/bench_inverse_displacement [--docs .] [--size 128]
-#include <meso/core/atomic_file.h>
 #include <meso/core/image.h>
+#include <meso/core/markdown_section.h>
+#include <meso/core/text_table.h>
 #include <meso/displace/height_march.h>
 #include <meso/displace/inverse_displacement_eval.h>
+#include <meso/displace/inverse_displacement_table.h>
 #include <meso/displace/test_height_maps.h>
 #include <meso/io/image_io.h>
 
@@ -21,8 +25,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -36,40 +38,15 @@ struct Map {
 };
 
 struct Row {
-    MarchMethod method;
-    std::string label;
+    DisplaceVariant variant;
     double texelError[3] = {0, 0, 0}; // per view, mean over maps
     double texelErrorPerMap[8] = {0}; // oblique and grazing, per map
     double texelErrorAll = 0, depthError = 0, colourRmse = 0, fetches = 0, ms = 0;
 };
 
-std::string label(const MarchMethod& m) {
-    std::string name = displaceTechniqueName(m.technique);
-    if (m.technique == DisplaceTechnique::kParallax || m.technique == DisplaceTechnique::kMaxMip)
-        return name;
-    return fmt::format("{}@{}", name, m.maxSteps);
-}
-
-std::string readFile(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// Replaces the section that starts with `heading` (up to the next "\n## ") or appends it.
-std::string replaceSection(const std::string& doc, const std::string& heading,
-                           const std::string& section) {
-    size_t start = doc.find(heading + "\n");
-    if (start == std::string::npos)
-        return doc + (doc.empty() || doc.back() == '\n' ? "" : "\n") + (doc.empty() ? "" : "\n") +
-               section;
-    size_t end = doc.find("\n## ", start + heading.size());
-    return doc.substr(0, start) + section + (end == std::string::npos ? "" : doc.substr(end + 1));
-}
+std::string fixed(double value, int decimals) { return fmt::format("{:.{}f}", value, decimals); }
 
 } // namespace
-
 int main(int argc, char** argv) {
     std::string docs;
     int size = 128;
@@ -100,21 +77,22 @@ int main(int argc, char** argv) {
     PlaneScene scene;
     scene.imageSize = size;
 
-    std::vector<MarchMethod> methods{{DisplaceTechnique::kParallax, 1}};
-    for (auto technique :
-         {DisplaceTechnique::kSteep, DisplaceTechnique::kPom, DisplaceTechnique::kRelief})
-        for (int steps : {8, 16, 32, 64, 128, 256}) methods.push_back({technique, steps});
-    methods.push_back({DisplaceTechnique::kMaxMip, 1});
+    std::vector<int> budgets = defaultStepBudgets();
+    budgets.push_back(256);
+    const std::vector<DisplaceVariant> variants = displaceVariants(
+        {DisplaceTechnique::kParallax, DisplaceTechnique::kSteep, DisplaceTechnique::kPom,
+         DisplaceTechnique::kRelief, DisplaceTechnique::kMaxMip},
+        budgets);
 
     std::vector<Row> rows;
     const std::vector<std::string> gridRows{"parallax", "steep@16", "pom@16", "relief@16",
                                             "maxmip"};
     std::vector<std::vector<Image>> gridImages(gridRows.size() + 1,
                                                std::vector<Image>(views.size()));
-    for (const MarchMethod& method : methods) {
+    for (const DisplaceVariant& variant : variants) {
         Row row;
-        row.method = method;
-        row.label = label(method);
+        row.variant = variant;
+        const MarchMethod method{variant.technique, std::max(variant.maxSteps, 1)};
         int evaluations = 0;
         for (size_t m = 0; m < maps.size(); ++m) {
             HeightField field{&maps[m].image, HeightWrap::kRepeat};
@@ -131,7 +109,7 @@ int main(int argc, char** argv) {
                 ++evaluations;
                 if (maps[m].name == "sample-bricks") {
                     for (size_t g = 0; g < gridRows.size(); ++g)
-                        if (gridRows[g] == row.label) gridImages[g + 1][v] = metrics.colour;
+                        if (gridRows[g] == variant.label()) gridImages[g + 1][v] = metrics.colour;
                     gridImages[0][v] = metrics.reference;
                 }
             }
@@ -146,88 +124,59 @@ int main(int argc, char** argv) {
 
     const Row* pom64 = nullptr;
     for (const Row& r : rows)
-        if (r.label == "pom@64") pom64 = &r;
+        if (r.variant.label() == "pom@64") pom64 = &r;
 
-    std::string table;
-    table += "| method@max steps | texel err frontal | oblique | grazing | mean | depth err "
-             "(mesh units) | colour RMSE | fetches/pixel | fetches / pom@64 | CPU ms/frame | "
-             "time / pom@64 |\n";
-    table += "|---|---|---|---|---|---|---|---|---|---|---|\n";
-    fmt::print("{:<14} {:>9} {:>9} {:>9} {:>9} {:>10} {:>8} {:>9} {:>8} {:>9} {:>8}\n", "method",
-               "frontal", "oblique", "grazing", "mean", "depth", "rmse", "fetches", "/pom64", "ms",
-               "/pom64");
-    for (const Row& r : rows) {
-        double fetchRatio = r.fetches / pom64->fetches, timeRatio = r.ms / pom64->ms;
-        fmt::print("{:<14} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>10.5f} {:>8.4f} {:>9.1f} "
-                   "{:>8.2f} {:>9.2f} {:>8.2f}\n",
-                   r.label, r.texelError[0], r.texelError[1], r.texelError[2], r.texelErrorAll,
-                   r.depthError, r.colourRmse, r.fetches, fetchRatio, r.ms, timeRatio);
-        table +=
-            fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.5f} | {:.4f} | {:.1f} "
-                        "| {:.2f} | {:.2f} | {:.2f} |\n",
-                        r.label, r.texelError[0], r.texelError[1], r.texelError[2], r.texelErrorAll,
-                        r.depthError, r.colourRmse, r.fetches, fetchRatio, r.ms, timeRatio);
-    }
+    TextTable table;
+    table.header = {"method@max steps",
+                    "texel err frontal",
+                    "oblique",
+                    "grazing",
+                    "mean",
+                    "depth err (mesh units)",
+                    "colour RMSE",
+                    "fetches/pixel",
+                    "fetches / pom@64",
+                    "CPU ms/frame",
+                    "time / pom@64"};
+    for (const Row& r : rows)
+        table.rows.push_back(
+            {r.variant.label(), fixed(r.texelError[0], 3), fixed(r.texelError[1], 3),
+             fixed(r.texelError[2], 3), fixed(r.texelErrorAll, 3), fixed(r.depthError, 5),
+             fixed(r.colourRmse, 4), fixed(r.fetches, 1), fixed(r.fetches / pom64->fetches, 2),
+             fixed(r.ms, 2), fixed(r.ms / pom64->ms, 2)});
+    std::fputs(table.aligned().c_str(), stdout);
 
-    std::string perMap = "| method@max steps |";
-    std::string perMapRule = "|---|";
-    for (const Map& m : maps) {
-        perMap += " " + m.name + " |";
-        perMapRule += "---|";
-    }
-    perMap += "\n" + perMapRule + "\n";
+    TextTable perMap;
+    perMap.header = {"method@max steps"};
+    for (const Map& m : maps) perMap.header.push_back(m.name);
     for (const Row& r : rows) {
-        if (r.method.maxSteps != 64 && r.method.technique != DisplaceTechnique::kParallax &&
-            r.method.technique != DisplaceTechnique::kMaxMip)
-            continue;
-        perMap += "| " + r.label + " |";
+        if (r.variant.maxSteps != 64 && r.variant.maxSteps != 0) continue;
+        perMap.rows.push_back({r.variant.label()});
         for (size_t m = 0; m < maps.size(); ++m)
-            perMap += fmt::format(" {:.3f} |", r.texelErrorPerMap[m]);
-        perMap += "\n";
+            perMap.rows.back().push_back(fixed(r.texelErrorPerMap[m], 3));
     }
 
     // The budget at which each linear-search method first reaches a mean error of 0.5 texel.
-    std::string budgets;
+    std::string budgetLines;
     for (auto technique :
          {DisplaceTechnique::kSteep, DisplaceTechnique::kPom, DisplaceTechnique::kRelief}) {
-        int reached = 0;
+        std::vector<BudgetError> errors;
         for (const Row& r : rows)
-            if (r.method.technique == technique && r.texelErrorAll < 0.5 && reached == 0)
-                reached = r.method.maxSteps;
-        std::string line =
-            reached ? fmt::format("- `{}` reaches a mean error under 0.5 texel at {} max steps.\n",
-                                  displaceTechniqueName(technique), reached)
-                    : fmt::format("- `{}` does not reach 0.5 texel within 256 max steps.\n",
-                                  displaceTechniqueName(technique));
-        budgets += line;
-        fmt::print("{}", line);
+            if (r.variant.technique == technique)
+                errors.push_back({r.variant.maxSteps, r.texelErrorAll});
+        budgetLines += budgetReachedLine(technique, errors);
     }
     const Row& maxmip = rows.back();
-    std::string goal = fmt::format(
-        "- `maxmip`: mean error {:.4f} texel with {:.1f} fetches per pixel, {:.2f} of `pom@64`'s "
-        "{:.1f} (goal: under 0.5 texel with at most a third of the fetches: {}).\n",
-        maxmip.texelErrorAll, maxmip.fetches, maxmip.fetches / pom64->fetches, pom64->fetches,
-        maxmip.texelErrorAll < 0.5 && maxmip.fetches <= pom64->fetches / 3.0 ? "met" : "not met");
-    fmt::print("{}", goal);
+    const std::string goal = maxMipGoalLine(maxmip.texelErrorAll, maxmip.fetches, pom64->fetches);
+    std::fputs((budgetLines + goal).c_str(), stdout);
 
     if (docs.empty()) return 0;
 
-    // The image grid: (1 + techniques) rows × views columns.
-    const int cols = int(views.size()), gridHeight = int(gridImages.size());
-    Image gridImage(cols * size, gridHeight * size, 3);
-    for (int r = 0; r < gridHeight; ++r)
-        for (int c = 0; c < cols; ++c)
-            if (!gridImages[size_t(r)][size_t(c)].empty())
-                for (int y = 0; y < size; ++y)
-                    for (int x = 0; x < size; ++x)
-                        for (int k = 0; k < 3; ++k)
-                            gridImage.at(c * size + x, r * size + y, k) =
-                                gridImages[size_t(r)][size_t(c)].at(x, y, k);
     std::filesystem::create_directories(docs + "/docs/images");
     ImageWriteOptions png;
     png.space = ColorSpace::kSrgb;
-    Status written =
-        writeImage(docs + "/docs/images/inverse_displacement_grid.png", gridImage, png);
+    Status written = writeImage(docs + "/docs/images/inverse_displacement_grid.png",
+                                imageGrid(gridImages, size, size), png);
     if (!written.ok()) {
         std::fprintf(stderr, "error: %s\n", written.error().message().c_str());
         return 4;
@@ -251,17 +200,13 @@ int main(int argc, char** argv) {
         "this machine, all threads, compared as ratios to `pom@64` in the same run: they rank "
         "the methods' work, they are not GPU frame times.\n\n"
         "Command: `build/bin/bench_inverse_displacement --docs .`\n\n" +
-        table + "\nMean texel error per height map (oblique and grazing views):\n\n" + perMap +
-        "\n" + budgets + goal +
+        table.markdown() + "\nMean texel error per height map (oblique and grazing views):\n\n" +
+        perMap.markdown() + "\n" + budgetLines + goal +
         "\nImage grid (`docs/images/inverse_displacement_grid.png`), sample bricks map, columns "
         "frontal / oblique / grazing, rows: exact, parallax, steep@16, pom@16, relief@16, "
         "maxmip:\n\n![inverse displacement grid](images/inverse_displacement_grid.png)\n";
-    std::string path = docs + "/docs/PERFORMANCE.md";
-    std::string doc = readFile(path);
-    if (doc.empty()) doc = "# Performance\n\n";
-    std::string updated =
-        replaceSection(doc, "## Inverse displacement (CPU reference marchers)", section);
-    Status saved = writeFileAtomically(path, std::span<const char>(updated.data(), updated.size()));
+    Status saved = replaceMarkdownSectionInFile(
+        docs + "/docs/PERFORMANCE.md", "## Inverse displacement (CPU reference marchers)", section);
     if (!saved.ok()) {
         std::fprintf(stderr, "error: %s\n", saved.error().message().c_str());
         return 4;

@@ -67,7 +67,8 @@ bool haveGl() {
 // Mean distance in texels between two hit images (texel / size in RG), over pixels where both
 // see the surface and the ground truth's hit is inside [margin, 1 - margin]² of the tile (the
 // per-pixel methods wrap past the plane's edge, the real geometry ends there).
-double meanTexelError(const Image& method, const Image& truth, int mapSize, float margin) {
+double meanTexelError(const Image& method, const Image& truth, int mapWidth, int mapHeight,
+                      float margin) {
     double sum = 0;
     int count = 0;
     for (int y = 0; y < truth.height(); ++y) {
@@ -76,7 +77,7 @@ double meanTexelError(const Image& method, const Image& truth, int mapSize, floa
             const float* m = method.pixel(x, y);
             if (t[0] > 2 || m[0] > 2) continue;
             if (t[0] < margin || t[0] > 1 - margin || t[1] < margin || t[1] > 1 - margin) continue;
-            double dx = (m[0] - t[0]) * mapSize, dy = (m[1] - t[1]) * mapSize;
+            double dx = (m[0] - t[0]) * mapWidth, dy = (m[1] - t[1]) * mapHeight;
             sum += std::sqrt(dx * dx + dy * dy);
             ++count;
         }
@@ -108,7 +109,7 @@ StepHits& stepHits() {
 double stepError(const std::string& technique, std::map<std::string, float> parameters) {
     parameters["output"] = 1;
     StepHits& s = stepHits();
-    return meanTexelError(renderWith(s.scene, technique, parameters), s.truth, 64, 0.12f);
+    return meanTexelError(renderWith(s.scene, technique, parameters), s.truth, 64, 64, 0.12f);
 }
 
 TEST_F(DisplacementRender, MaxMipHitsWithinHalfATexel) { EXPECT_LT(stepError("maxmip", {}), 0.5); }
@@ -120,7 +121,24 @@ TEST_F(DisplacementRender, MaxMipMatchesReliefOnBumps) {
     Image relief =
         renderWith(scene, "relief", {{"output", 1}, {"min-steps", 256}, {"max-steps", 256}});
     Image maxmip = renderWith(scene, "maxmip", {{"output", 1}});
-    EXPECT_LT(meanTexelError(maxmip, relief, 64, 0.12f), 0.1);
+    EXPECT_LT(meanTexelError(maxmip, relief, 64, 64, 0.12f), 0.1);
+}
+
+// A non-power-of-two step, 45 × 27 texels (plateau for 20 ≤ x < 37): the max mipmap's edge
+// nodes cover fewer cells and its texture is padded to 64 × 32; the hits must still match the
+// real geometry's to well under half a texel, as on the power-of-two map.
+TEST_F(DisplacementRender, MaxMipHitsWithinHalfATexelOnANonPowerOfTwoMap) {
+    Image height(45, 27, 1);
+    for (int y = 0; y < 27; ++y)
+        for (int x = 20; x < 37; ++x) height.at(x, y, 0) = 1.0f;
+    LoadedScene scene = planeScene(height, 16, glm::vec3(0.55f, -0.45f, 0.9f), 128);
+    Image truth = renderWith(scene, "ground-truth", {{"output", 1}});
+    Image maxmip = renderWith(scene, "maxmip", {{"output", 1}});
+    const double maxmipError = meanTexelError(maxmip, truth, 45, 27, 0.12f);
+    EXPECT_LT(maxmipError, 0.5);
+    // Parallax's one fetch misses the walls: the measure tells a wrong hit from a right one.
+    Image parallax = renderWith(scene, "parallax", {{"output", 1}});
+    EXPECT_GT(meanTexelError(parallax, truth, 45, 27, 0.12f), 4.0 * maxmipError);
 }
 
 TEST_F(DisplacementRender, ReliefHitsWithinHalfATexel) {

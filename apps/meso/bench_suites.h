@@ -4,4 +4,9 @@
 
 #include "command.h"
 
-namespace meso::cli {} // namespace meso::cli
+namespace meso::cli {
+
+// meso bench inverse-displacement (bench_inverse_displacement.cpp).
+RunCommand addBenchInverseDisplacementSuite(CLI::App& parent, const GlobalOptions& global);
+
+} // namespace meso::cli

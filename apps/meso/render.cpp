@@ -55,15 +55,11 @@ int runRender(CLI::App& sub, const RenderCommandOptions& options) {
 
     Result<render::LoadedScene> scene = render::loadScene(*description, (*technique)->info().needs);
     if (!scene) return reportError(scene.error());
-    for (const std::string& w : scene->warnings) warn(w);
-    if (displace) {
-        const Image& height = *scene->maps[int(render::MapSlot::kHeight)];
-        if (Status s = checkDisplaceHeightMap(*displace, height.width(), height.height(),
-                                              description->mapPaths[int(render::MapSlot::kHeight)]);
+    if (displace)
+        if (Status s = checkDisplaceMesh(*displace, !scene->normalsComputed, description->meshPath);
             !s)
             return reportError(s.error());
-    }
-
+    for (const std::string& w : scene->warnings) warn(w);
     Progress progress("render", uint64_t(options.frames), "frames");
     render::OffscreenOptions offscreen;
     offscreen.frames = options.frames;

@@ -28,6 +28,17 @@ expect 2 "needs a positive height scale (--height-scale), got -0.1" --mesh "$mes
 expect 2 "did you mean 'relief'?" --mesh "$mesh" --height "$height" \
     --technique reliefs
 
+# A quad with uvs but no normals: shell and tessellation extrude along the vertex normals.
+printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n' \
+    >"$out/bare.obj"
+for technique in shell tessellation; do
+    expect 3 "error: technique '$technique' needs vertex normals, and the mesh has none '$out/bare.obj'" \
+        --mesh "$out/bare.obj" --height "$height" --technique "$technique"
+done
+# The per-pixel methods need no vertex normals from the file (they are computed, with a warning).
+"$meso" render --mesh "$out/bare.obj" --height "$height" --technique pom --size 16x16 \
+    -o "$out/pom.png" 2>"$out/err" >/dev/null || fail "pom without normals: $(cat "$out/err")"
+
 "$meso" render --mesh "$mesh" --height "$height" --technique steep --size 32x32 \
     --param max-steps=100000 --param min-steps=0 -o "$out/ok.png" 2>"$out/err" >/dev/null ||
     fail "clamped steps should render: $(cat "$out/err")"

@@ -10,7 +10,8 @@
 
 #include "lib/maps.glsl"
 
-// R32F, nearest, level k = max over 2^k × 2^k cells (src/meso/displace/max_mipmap.h).
+// R32F, nearest, level k = max over 2^k × 2^k cells (src/meso/displace/max_mipmap.h), in image
+// rows, allocated at the next power of two of each size (marchMaxMip clips nodes to the map).
 layout(binding = MESO_TEXTURE_MAX_MIP) uniform sampler2D uMaxMip;
 
 // The instrumented variant counts fetch instructions (meso bench inverse-displacement).

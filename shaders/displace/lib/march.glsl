@@ -104,14 +104,17 @@ int cellIndex(float c, float slope) {
     return int(floor(c + (slope > 0.0 ? 1e-3 : slope < 0.0 ? -1e-3 : 0.0)));
 }
 
-// The exact hierarchical march over uMaxMip (repeat wrapping, power-of-two sizes; level k of
-// the texture holds the max over 2^k × 2^k cells, level 0 the max of each cell's corners).
+// The exact hierarchical march over uMaxMip (repeat wrapping, any size; level k of the texture
+// holds, at texel (i, j) in image rows, the max over the cells of node (i, j): 2^k × 2^k cells,
+// fewer at the far edges of a non-power-of-two map, where a node is clipped to the map).
 // Starts at the level whose nodes span a quarter of the ray's sideways travel (any start is
 // exact); at level 0 one gather gives the cell's maximum and its patch; after passing a node
 // it climbs one level only if it left the parent node.
+ivec2 tileLow(ivec2 cell, ivec2 size) { return ivec2(floor(vec2(cell) / vec2(size))) * size; }
+
 ivec2 nodeLow(ivec2 cell, int level, ivec2 size) {
-    ivec2 tile = ivec2(floor(vec2(cell) / vec2(size)));
-    return tile * size + (((cell - tile * size) >> level) << level);
+    ivec2 tile = tileLow(cell, size);
+    return tile + (((cell - tile) >> level) << level);
 }
 
 vec3 marchMaxMip(LayerRay ray, int maxIterations) {
@@ -123,8 +126,9 @@ vec3 marchMaxMip(LayerRay ray, int maxIterations) {
     for (int iteration = 0; iteration < maxIterations && depth < 1.0; ++iteration) {
         vec2 c = rayAt(ray, depth) - 0.5;
         ivec2 cell = ivec2(cellIndex(c.x, ray.slope.x), cellIndex(c.y, ray.slope.y));
+        ivec2 tile = tileLow(cell, size);
         vec2 lo = vec2(nodeLow(cell, level, size));
-        vec2 hi = lo + float(1 << level);
+        vec2 hi = min(lo + float(1 << level), vec2(tile + size));
         float exitD = min(min(exitDepth(c.x, ray.slope.x, lo.x, hi.x, depth),
                               exitDepth(c.y, ray.slope.y, lo.y, hi.y, depth)),
                           1.0);
@@ -137,14 +141,9 @@ vec3 marchMaxMip(LayerRay ray, int maxIterations) {
             }
         } else {
             MESO_COUNT_FETCH();
-            // Max-mip rows follow the height map's GL (t-up) rows.
-            // Power-of-two sizes halve exactly. (textureSize with a per-pixel level is not used:
-            // llvmpipe returned wrong sizes for it, and the march went wrong.)
-            ivec2 levelSize = max(size >> level, ivec2(1));
-            // GLSL's % is undefined for negative operands: wrap with floor division.
-            ivec2 node = (cell - ivec2(floor(vec2(cell) / vec2(size))) * size) >> level;
-            float nodeTop =
-                1.0 - texelFetch(uMaxMip, ivec2(node.x, levelSize.y - 1 - node.y), level).r;
+            // (textureSize with a per-pixel level is not used: llvmpipe returned wrong sizes
+            // for it, and the march went wrong.)
+            float nodeTop = 1.0 - texelFetch(uMaxMip, (cell - tile) >> level, level).r;
             if (nodeTop < exitD) {
                 depth = max(depth, nodeTop);
                 --level;

@@ -21,7 +21,7 @@ void shadeSurfacePoint(vec3 hit, vec3 pointObject, vec3 tangentU, vec3 tangentV,
                        LayerGradients g) {
     vec3 t = normalize(tangentU - n * dot(n, tangentU));
     vec3 b = normalize(tangentV - n * dot(n, tangentV) - t * dot(t, tangentV));
-    vec3 nt = heightFieldNormal(hit.xy, layerDepthTexels, g);
+    vec3 nt = heightFieldNormal(hit.xy, layerDepthTexels);
     vec3 normal = normalize(t * nt.x + b * nt.y + n * nt.z);
     vec3 toLight = frame.lightObject.xyz - pointObject;
     float distanceToLight = length(toLight);

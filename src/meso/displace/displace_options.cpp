@@ -57,11 +57,7 @@ Status checkDisplaceOptions(DisplaceTechnique technique, DisplaceOptions& option
         return inputError(
             options.heightMapPath,
             fmt::format("height scale must be positive, got {}", options.heightScaleMeshUnits));
-    if ((technique == DisplaceTechnique::kShell || technique == DisplaceTechnique::kTessellation) &&
-        !meshHasNormals)
-        return inputError(meshPath, fmt::format("technique '{}' needs vertex normals, and the "
-                                                "mesh has none",
-                                                name));
+    MESO_TRY(checkDisplaceMesh(technique, meshHasNormals, meshPath));
     clampSteps("--min-steps", options.minSteps, warnings);
     clampSteps("--max-steps", options.maxSteps, warnings);
     clampSteps("--binary-steps", options.binarySteps, warnings);
@@ -101,13 +97,13 @@ Status checkDisplaceParameters(DisplaceTechnique technique, std::map<std::string
     return {};
 }
 
-Status checkDisplaceHeightMap(DisplaceTechnique technique, int width, int height,
-                              const std::string& path) {
-    auto powerOfTwo = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
-    if (technique == DisplaceTechnique::kMaxMip && (!powerOfTwo(width) || !powerOfTwo(height)))
-        return inputError(path, fmt::format("technique 'maxmip' needs a power-of-two height map, "
-                                            "this is {}x{}",
-                                            width, height));
+Status checkDisplaceMesh(DisplaceTechnique technique, bool meshHasNormals,
+                         const std::string& meshPath) {
+    if ((technique == DisplaceTechnique::kShell || technique == DisplaceTechnique::kTessellation) &&
+        !meshHasNormals)
+        return inputError(meshPath, fmt::format("technique '{}' needs vertex normals, and the "
+                                                "mesh has none",
+                                                displaceTechniqueName(technique)));
     return {};
 }
 

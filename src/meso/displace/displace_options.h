@@ -60,10 +60,9 @@ Status checkDisplaceOptions(DisplaceTechnique technique, DisplaceOptions& option
 Status checkDisplaceParameters(DisplaceTechnique technique, std::map<std::string, float>& values,
                                float heightScaleMeshUnits, std::vector<std::string>& warnings);
 
-// The maximum-mipmap march on the GPU needs power-of-two height maps (GL's mip sizes round down,
-// the max mipmap's round up). An input error naming `path` otherwise; other techniques accept
-// any size.
-Status checkDisplaceHeightMap(DisplaceTechnique technique, int width, int height,
-                              const std::string& path);
+// The mesh check alone, for callers that load the mesh later: shell and tessellation extrude
+// along the vertex normals, so a mesh without them is an input error naming `meshPath`.
+Status checkDisplaceMesh(DisplaceTechnique technique, bool meshHasNormals,
+                         const std::string& meshPath);
 
 } // namespace meso

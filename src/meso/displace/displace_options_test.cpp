@@ -102,11 +102,5 @@ TEST(DisplaceParameters, StepCountsAreClampedWithWarnings) {
     EXPECT_EQ(warnings[0], "max-steps 0 is outside [1, 1024]; using 1");
 }
 
-TEST(DisplaceParameters, MaxMipNeedsAPowerOfTwoMap) {
-    EXPECT_FALSE(checkDisplaceHeightMap(DisplaceTechnique::kMaxMip, 200, 256, "h.png").ok());
-    EXPECT_TRUE(checkDisplaceHeightMap(DisplaceTechnique::kMaxMip, 256, 128, "h.png").ok());
-    EXPECT_TRUE(checkDisplaceHeightMap(DisplaceTechnique::kPom, 200, 256, "h.png").ok());
-}
-
 } // namespace
 } // namespace meso

@@ -227,8 +227,7 @@ namespace {
 
 // The hierarchical march must agree with the cell-by-cell exact trace on every ray: over the
 // thin spikes and the bricks, from frontal to grazing, in both wrap modes.
-void expectMaxMipMatchesExact(TestHeightMap kind, HeightWrap wrap) {
-    Image image = makeTestHeightMap(kind, 64);
+void expectMaxMipMatchesExact(const Image& image, HeightWrap wrap) {
     HeightField field{&image, wrap};
     MaxMipmap mips = buildMaxMipmap(field);
     uint32_t state = 12345u;
@@ -237,7 +236,7 @@ void expectMaxMipMatchesExact(TestHeightMap kind, HeightWrap wrap) {
         return float(state >> 8) / 16777216.0f;
     };
     for (int r = 0; r < 400; ++r) {
-        glm::vec2 entry(random() * 64.0f, random() * 64.0f);
+        glm::vec2 entry(random() * float(image.width()), random() * float(image.height()));
         float angle = random() * 6.2831853f, tilt = random() * 1.45f; // up to 83 degrees
         glm::vec3 eye(std::sin(tilt) * std::cos(angle), std::sin(tilt) * std::sin(angle),
                       std::cos(tilt));
@@ -249,19 +248,78 @@ void expectMaxMipMatchesExact(TestHeightMap kind, HeightWrap wrap) {
 }
 
 TEST(HeightMarchRandom, MaxMipMatchesExactOnSpikes) {
-    expectMaxMipMatchesExact(TestHeightMap::kSpikes, HeightWrap::kRepeat);
+    expectMaxMipMatchesExact(makeTestHeightMap(TestHeightMap::kSpikes, 64), HeightWrap::kRepeat);
 }
 
 TEST(HeightMarchRandom, MaxMipMatchesExactOnBricks) {
-    expectMaxMipMatchesExact(TestHeightMap::kBricks, HeightWrap::kRepeat);
+    expectMaxMipMatchesExact(makeTestHeightMap(TestHeightMap::kBricks, 64), HeightWrap::kRepeat);
 }
 
 TEST(HeightMarchRandom, MaxMipMatchesExactOnBumps) {
-    expectMaxMipMatchesExact(TestHeightMap::kSmoothBumps, HeightWrap::kRepeat);
+    expectMaxMipMatchesExact(makeTestHeightMap(TestHeightMap::kSmoothBumps, 64),
+                             HeightWrap::kRepeat);
 }
 
 TEST(HeightMarchRandom, MaxMipMatchesExactWithClamp) {
-    expectMaxMipMatchesExact(TestHeightMap::kSpikes, HeightWrap::kClamp);
+    expectMaxMipMatchesExact(makeTestHeightMap(TestHeightMap::kSpikes, 64), HeightWrap::kClamp);
+}
+
+// Non-power-of-two maps: the max mipmap's nodes at the far edges cover fewer cells (45 × 27
+// halves to 23 × 14, 12 × 7, ...), and the march clips them to the map.
+Image oddSizedSpikes() {
+    Image spikes = makeTestHeightMap(TestHeightMap::kSpikes, 64);
+    Image image(45, 27, 1);
+    for (int y = 0; y < 27; ++y)
+        for (int x = 0; x < 45; ++x) image.at(x, y, 0) = spikes.at(x, y, 0);
+    return image;
+}
+
+TEST(HeightMarchRandom, MaxMipMatchesExactOnANonPowerOfTwoMap) {
+    expectMaxMipMatchesExact(oddSizedSpikes(), HeightWrap::kRepeat);
+}
+
+TEST(HeightMarchRandom, MaxMipMatchesExactOnANonPowerOfTwoMapWithClamp) {
+    expectMaxMipMatchesExact(oddSizedSpikes(), HeightWrap::kClamp);
+}
+
+// A 45 × 27 step: plateau (h = 1) for 20 ≤ x < 37, floor elsewhere. The bilinear ramps run
+// between texel centres 19.5 and 20.5 (depth 20.5 - x) and 36.5 and 37.5 (depth x - 36.5).
+Image oddStepImage() {
+    Image step(45, 27, 1);
+    for (int y = 0; y < 27; ++y)
+        for (int x = 20; x < 37; ++x) step.at(x, y, 0) = 1.0f;
+    return step;
+}
+
+struct OddStepField {
+    Image image = oddStepImage();
+    HeightField field{&image, HeightWrap::kRepeat};
+    MaxMipmap mips = buildMaxMipmap(field);
+};
+
+TEST(HeightMarchOddStep, MaxMipHitsTheRisingWall) {
+    OddStepField s;
+    // 16.3 + 8d = 20.5 - d.
+    LayerHit hit = marchMaxMip(s.field, s.mips, rayAlongX(16.3f, 8.0f));
+    EXPECT_NEAR(hit.depth, 4.2f / 9.0f, 1e-4f);
+    EXPECT_NEAR(hit.texel.x, 16.3f + 8.0f * 4.2f / 9.0f, 1e-3f);
+}
+
+TEST(HeightMarchOddStep, MaxMipHitsTheFallingWallGoingLeft) {
+    OddStepField s;
+    // 42 - 8d = 36.5 + d.
+    LayerHit hit = marchMaxMip(s.field, s.mips, rayAlongX(42.0f, -8.0f));
+    EXPECT_NEAR(hit.depth, 5.5f / 9.0f, 1e-4f);
+    EXPECT_NEAR(hit.texel.x, 42.0f - 8.0f * 5.5f / 9.0f, 1e-3f);
+}
+
+TEST(HeightMarchOddStep, MaxMipCrossesTheTileEdgeToTheFloor) {
+    OddStepField s;
+    // From x = 40 over the floor across the edge at x = 45 (texel 44 wraps to texel 0): the
+    // floor at depth 1, x = 48, one tile over.
+    LayerHit hit = marchMaxMip(s.field, s.mips, rayAlongX(40.0f, 8.0f));
+    EXPECT_NEAR(hit.depth, 1.0f, 1e-5f);
+    EXPECT_NEAR(hit.texel.x, 48.0f, 1e-3f);
 }
 
 } // namespace

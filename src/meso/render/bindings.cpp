@@ -68,6 +68,7 @@ std::string glslPreamble() {
     define("MESO_TEXTURE_PRESENT_LEFT", kTexturePresentLeft);
     define("MESO_TEXTURE_PRESENT_RIGHT", kTexturePresentRight);
     define("MESO_TEXTURE_MAX_MIP", kTextureMaxMip);
+    define("MESO_TEXTURE_HEIGHT_GRADIENT", kTextureHeightGradient);
     define("MESO_COUNTER_FETCHES", kCounterFetches);
     define("MESO_OUTPUT_COLOR", kOutputColor);
     define("MESO_SPECULAR_BLINN_PHONG", kSpecularBlinnPhong);

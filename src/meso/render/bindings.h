@@ -38,6 +38,8 @@ inline constexpr int kTexturePresentLeft = 0;
 inline constexpr int kTexturePresentRight = 1;
 // Textures a technique binds itself (not scene maps).
 inline constexpr int kTextureMaxMip = 4; // maxmip: the height map's maximum mipmap, R32F
+// Displacement techniques: the height map's central differences per texel, RG32F (shading).
+inline constexpr int kTextureHeightGradient = 5;
 
 // Atomic counter buffer bindings (the instrumented shader variants of the benchmarks).
 inline constexpr int kCounterFetches = 0; // texture fetches of the displacement marches

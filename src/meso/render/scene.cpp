@@ -162,6 +162,7 @@ Result<LoadedScene> loadScene(const SceneDescription& description, const SceneNe
     scene.mesh = std::move(*mesh);
     if (!scene.mesh.hasNormals()) {
         scene.mesh.normals = computeVertexNormals(scene.mesh);
+        scene.normalsComputed = true;
         scene.warnings.push_back(fmt::format("'{}' has no normals: computed area-weighted vertex "
                                              "normals",
                                              description.meshPath));

@@ -70,6 +70,7 @@ struct LoadedScene {
     float radius = 1; // bounding-sphere radius about the camera target's box centre
     std::optional<Image> maps[kMapSlotCount];
     std::vector<std::string> warnings;
+    bool normalsComputed = false; // the mesh file had none: loadScene computed vertex normals
 };
 
 // What a technique needs from the scene (technique.h fills it).
