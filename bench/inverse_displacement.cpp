@@ -84,6 +84,8 @@ int main(int argc, char** argv) {
          DisplaceTechnique::kRelief, DisplaceTechnique::kMaxMip},
         budgets);
 
+    double loadBefore[1] = {0};
+    getloadavg(loadBefore, 1);
     std::vector<Row> rows;
     const std::vector<std::string> gridRows{"parallax", "steep@16", "pom@16", "relief@16",
                                             "maxmip"};
@@ -182,6 +184,11 @@ int main(int argc, char** argv) {
         return 4;
     }
 
+    double loadAfter[1] = {0};
+    getloadavg(loadAfter, 1);
+    const std::string load =
+        fmt::format("load average {:.2f} before the run, {:.2f} after it (`uptime`)", loadBefore[0],
+                    loadAfter[0]);
     std::string section =
         "## Inverse displacement (CPU reference marchers)\n\n"
         "Every per-pixel method against the exact first intersection of the same bilinear height "
@@ -196,9 +203,12 @@ int main(int argc, char** argv) {
         "budget's maximum; the minimum is a quarter of it (the lecture's 32–128). Texel and depth "
         "errors are means over all pixels that see the plane, then over maps; fetches count "
         "texture-fetch instructions as the GPU issues them (one per bilinear sample, max-mipmap "
-        "node, or textureGather of a cell). Times are CPU times of the reference marchers on "
+        "node, or textureGather of a cell), of the march alone: unlike the GPU table's, they leave "
+        "out the shading's fetch. Times are CPU times of the reference marchers on "
         "this machine, all threads, compared as ratios to `pom@64` in the same run: they rank "
-        "the methods' work, they are not GPU frame times.\n\n"
+        "the methods' work, they are not GPU frame times; " +
+        load +
+        ".\n\n"
         "Command: `build/bin/bench_inverse_displacement --docs .`\n\n" +
         table.markdown() + "\nMean texel error per height map (oblique and grazing views):\n\n" +
         perMap.markdown() + "\n" + budgetLines + goal +

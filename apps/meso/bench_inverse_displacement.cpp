@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -118,6 +119,12 @@ Result<render::InverseDisplacementBenchOptions> benchOptions(const Options& o) {
     return bench;
 }
 
+// The 1-minute load average (other work on the machine inflates the times), or "unknown".
+std::string loadAverage() {
+    double load[1] = {0};
+    return getloadavg(load, 1) == 1 ? fmt::format("{:.2f}", load[0]) : std::string("unknown");
+}
+
 // What the command line was, for the docs ("meso bench inverse-displacement --docs .").
 std::string commandLine(const Options& o) {
     const Options defaults;
@@ -140,28 +147,34 @@ std::string commandLine(const Options& o) {
 
 std::string docsSection(const Options& o, const render::InverseDisplacementBenchOptions& bench,
                         const render::InverseDisplacementReport& report, const std::string& table,
-                        const std::string& goals) {
-    std::string maps, views, rows;
+                        const std::string& goals, const std::string& load) {
+    std::string maps, views, viewText, rows;
     for (const auto& m : bench.maps)
         maps += (maps.empty() ? "" : ", ") +
                 fmt::format("{} ({}×{})", m.name, m.heights.width(), m.heights.height());
-    for (const auto& v : bench.views) views += (views.empty() ? "" : ", ") + v.name;
+    for (const auto& v : bench.views) {
+        views += (views.empty() ? "" : ", ") + v.name;
+        viewText += (viewText.empty() ? "" : ", ") +
+                    (v.cylinder ? v.name + " (a cylinder patch of radius 0.6 over 126° of arc, "
+                                           "whose sides are silhouettes)"
+                                : v.name + " (the plane)");
+    }
     for (const auto& r : report.gridRows) rows += (rows.empty() ? "" : ", ") + r;
     return "## Inverse displacement\n\n"
            "Every displacement technique rendered by the renderer on this machine's OpenGL (" +
            report.renderer +
            "), judged against `ground-truth`, the same height field as real geometry (two "
            "vertices per texel, tessellated on the GPU). " +
-           fmt::format("{0}×{0}", bench.size) + " pixels; views " + views +
-           ": a plane seen frontal, oblique and grazing, and a cylinder patch (radius 0.6, 126° "
-           "of arc) whose sides are silhouettes; height maps " +
+           fmt::format("{0}×{0}", bench.size) + " pixels; views " + viewText + "; height maps " +
            maps + ", layer depth " + fmt::format("{}", bench.heightScale) +
            " mesh units over a plane one unit wide. Per-pixel methods and tessellation put the "
            "layer below the mesh (base height 1), shell above it (base height 0), each against "
            "the ground truth of the same convention. Texel and depth errors compare the hit "
            "buffers (`--param output=1`) over pixels both cover, inside the tile; colour RMSE is "
            "over the same pixels with the 8-texel checker; silhouette error is the pixels of "
-           "differing coverage per ground-truth outline pixel, on the cylinder view. Fetches come "
+           "differing coverage per ground-truth outline pixel, on the cylinder view (the per-pixel "
+           "methods draw the base mesh's outline, so they share one figure; tessellation and "
+           "shell move it). Fetches come "
            "from the instrumented variants (`shaders/displace/counting/`): one atomic increment "
            "per texture-fetch instruction a fragment executes — each bilinear height sample of a "
            "march, each max-mipmap node read (texelFetch) and each textureGather of a cell's four "
@@ -169,9 +182,9 @@ std::string docsSection(const Options& o, const render::InverseDisplacementBench
            "technique's hit — divided by the pixels the technique covers. Steps are the adaptive "
            "maximum, the minimum a quarter of it (at least 1). Means over maps and views; times "
            "are wall time per frame (draw to glFinish, median of " +
-           fmt::format("{}", bench.timedFrames) +
-           "), compared with `pom@64` of the same run.\n\nCommand: `" + commandLine(o) + "`\n\n" +
-           table + "\n" + goals + "\nImage grid (`" + kGridImage + "`, " +
+           fmt::format("{}", bench.timedFrames) + "), compared with `pom@64` of the same run; " +
+           load + ".\n\nCommand: `" + commandLine(o) + "`\n\n" + table + "\n" + goals +
+           "\nImage grid (`" + kGridImage + "`, " +
            (bench.gridMap.empty() ? bench.maps.back().name : bench.gridMap) +
            ", checker albedo): columns " + views + "; rows " + rows +
            ".\n\n![inverse displacement grid](images/inverse_displacement_gpu_grid.png)\n";
@@ -186,6 +199,7 @@ int run(const Options& o, const GlobalOptions& global) {
         bench->onCase = [](const std::string& map, const std::string& view) {
             std::fprintf(stderr, "  %s %s done\n", map.c_str(), view.c_str());
         };
+    const std::string loadBefore = loadAverage();
     auto report = render::runInverseDisplacementBench(*bench);
     if (!report) return reportError(report.error());
     const TextTable table = render::inverseDisplacementTable(*report);
@@ -199,7 +213,9 @@ int run(const Options& o, const GlobalOptions& global) {
     ImageWriteOptions png;
     png.space = ColorSpace::kSrgb;
     if (Status s = writeImage(gridPath, report->grid, png); !s) return reportError(s.error());
-    const std::string section = docsSection(o, *bench, *report, table.markdown(), goals);
+    const std::string load = fmt::format("load average {} before the run, {} after it (`uptime`)",
+                                         loadBefore, loadAverage());
+    const std::string section = docsSection(o, *bench, *report, table.markdown(), goals, load);
     if (Status s = replaceMarkdownSectionInFile(o.docs + "/docs/PERFORMANCE.md",
                                                 "## Inverse displacement", section);
         !s)
