@@ -245,11 +245,14 @@ RunCommand addBenchInverseDisplacementSuite(CLI::App& parent, const GlobalOption
                     "tessellation, shell")
         ->delimiter(',')
         ->capture_default_str();
-    sub->add_option("--map", options->maps,
-                    "procedural height maps, comma-separated: bumps, step, spikes, bricks "
-                    "(default: all four and data/sample/bricks_height.png)")
+    sub->add_option(
+           "--map", options->maps,
+           "procedural height maps, comma-separated: bumps, step, spikes, bricks "
+           "(default, without --map and --height: all four and data/sample/bricks_height.png, "
+           "looked up under the --docs directory or else the working directory)")
         ->delimiter(',');
-    sub->add_option("--height", options->heights, "height map files to measure as well");
+    sub->add_option("--height", options->heights,
+                    "height map files to measure (alongside --map's maps, if given)");
     sub->add_option("--view", options->views,
                     "views, comma-separated: frontal, oblique, grazing, silhouette")
         ->delimiter(',')
