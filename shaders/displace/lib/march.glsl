@@ -108,8 +108,9 @@ int cellIndex(float c, float slope) {
 // holds, at texel (i, j) in image rows, the max over the cells of node (i, j): 2^k × 2^k cells,
 // fewer at the far edges of a non-power-of-two map, where a node is clipped to the map).
 // Starts at the level whose nodes span a quarter of the ray's sideways travel (any start is
-// exact); at level 0 one gather gives the cell's maximum and its patch; after passing a node
-// it climbs one level only if it left the parent node.
+// exact); a ray that reaches below a node's maximum descends two levels at once; at level 0
+// one gather gives the cell's maximum and its patch; after passing a node it climbs one level
+// only if it left the parent node.
 ivec2 tileLow(ivec2 cell, ivec2 size) { return ivec2(floor(vec2(cell) / vec2(size))) * size; }
 
 ivec2 nodeLow(ivec2 cell, int level, ivec2 size) {
@@ -146,7 +147,7 @@ vec3 marchMaxMip(LayerRay ray, int maxIterations) {
             float nodeTop = 1.0 - texelFetch(uMaxMip, (cell - tile) >> level, level).r;
             if (nodeTop < exitD) {
                 depth = max(depth, nodeTop);
-                --level;
+                level = max(0, level - 2); // two levels down at once (height_march.cpp says why)
                 continue;
             }
         }
