@@ -40,8 +40,8 @@ struct OiioBackend {
 inline constexpr int kOiioBackendVersion = 1;
 
 // The loaded module's table. Loads $MESO_OIIO_MODULE (a full path) where it is set; otherwise
-// looks for meso_oiio.so in ../lib/meso/ beside the running executable, then in the build tree. An error of kind
-// kMissingFeature, naming `pathForErrors`, if it is nowhere or does not load.
+// looks for meso_oiio.so in ../lib/meso/ beside the running executable, then in the build tree. An
+// error of kind kMissingFeature, naming `pathForErrors`, if it is nowhere or does not load.
 Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors);
 
 } // namespace meso
