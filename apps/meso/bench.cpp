@@ -10,7 +10,7 @@ namespace meso::cli {
 namespace {
 
 constexpr AddCommand kBenchSuites[] = {
-    nullptr, // keeps the table valid while it is empty; suites follow
+    addBenchNormalFilteringSuite,
 };
 
 } // namespace

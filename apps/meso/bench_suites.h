@@ -4,4 +4,9 @@
 
 #include "command.h"
 
-namespace meso::cli {} // namespace meso::cli
+namespace meso::cli {
+
+// bench_normal_filtering.cpp: issue 8's normal-map filtering comparison.
+RunCommand addBenchNormalFilteringSuite(CLI::App& bench, const GlobalOptions& global);
+
+} // namespace meso::cli

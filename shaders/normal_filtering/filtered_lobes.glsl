@@ -1,50 +1,58 @@
-// Filtered specular lobes for the normal-filtering techniques, the GLSL twin of
-// src/meso/filter/filtered_lobes.cpp (Toksvig 2005, Olano & Baker 2010, Han et al. 2007).
-// Each lobe is the normalized one divided by Blinn-Phong's normalization (s + 2) / (2 pi), so
-// that an unfiltered texel (one normal) gives lib/lighting.glsl's pow(N.H, s) exactly and a
-// filtered one keeps the same reflected energy with a wider, lower lobe.
-// The filtered textures sit at units MESO_FILTER_TEXTURE_0 .. 3 (4 .. 7, after the four maps of
-// src/meso/render/bindings.h; the C++ side is kFilterTextureFirst in
-// src/meso/render/techniques/normal_filtering.cpp). They are uploaded with the normal map's row
-// order, so they are sampled with the mesh's UVs like the maps.
+// Filtered specular lobes for the normal-filtering techniques (Toksvig 2005, Olano & Baker
+// 2010, Han et al. 2007); src/meso/filter/filtered_lobes.h holds the CPU side of the formulas.
+// The truth they approximate is `supersampled`: the mean over a pixel's normals n of
+// lib/lighting.glsl's Blinn-Phong lobe pow(n.h, s). Each function below returns that mean for
+// the distribution a texel stores, in the same units, so an unfiltered texel (one normal) gives
+// pow(n.h, s) and a filtered one keeps the reflected energy in a wider, lower lobe.
+// The chain's textures sit at the units MESO_TEXTURE_FILTERED_0 .. 3 of bindings.h, uploaded with
+// the normal map's row order, so they are sampled with the mesh's UVs like the maps.
 #include "lib/lighting.glsl"
+#include "normal_filtering/footprint.glsl"
 
-#define MESO_FILTER_TEXTURE_0 4
-layout(binding = MESO_FILTER_TEXTURE_0 + 0) uniform sampler2D uFiltered0;
-layout(binding = MESO_FILTER_TEXTURE_0 + 1) uniform sampler2D uFiltered1;
-layout(binding = MESO_FILTER_TEXTURE_0 + 2) uniform sampler2D uFiltered2;
-layout(binding = MESO_FILTER_TEXTURE_0 + 3) uniform sampler2D uFiltered3;
+layout(binding = MESO_TEXTURE_FILTERED_0) uniform sampler2D uFiltered0;
+layout(binding = MESO_TEXTURE_FILTERED_1) uniform sampler2D uFiltered1;
+layout(binding = MESO_TEXTURE_FILTERED_2) uniform sampler2D uFiltered2;
+layout(binding = MESO_TEXTURE_FILTERED_3) uniform sampler2D uFiltered3;
 
 const float kPi = 3.14159265358979;
 
 float materialExponent(float gloss) { return max(material.shininess * gloss, 1.0); }
 
-// Normalized Blinn-Phong of exponent e relative to exponent s: (e + 2) / (s + 2) (n.h)^e.
-float relativeLobe(float cosine, float e, float s) {
-    return cosine > 0.0 ? (e + 2.0) / (s + 2.0) * pow(cosine, e) : 0.0;
-}
-
-// Toksvig: exponent f s with f = |N| / (|N| + s (1 - |N|)).
+// Toksvig: exponent e = f s, f = |N| / (|N| + s (1 - |N|)), and his energy factor
+// (1 + e) / (1 + s) (Toksvig 2005, eq. 4-5): the mean of pow(n.h, s) over normals whose
+// average is N.
 float toksvigLobe(vec3 average, vec3 h, float s) {
     const float len = max(length(average), 1e-6);
     const float e = max(len / (len + s * (1.0 - len)) * s, 1e-3);
-    return relativeLobe(dot(average / len, h), e, s);
+    const float c = dot(average / len, h);
+    return c > 0.0 ? (1.0 + e) / (1.0 + s) * pow(c, e) : 0.0;
 }
 
-// vMF lobe of mean vector r mu: kappa from Banerjee et al.'s closed form, exponent
-// kappa s / (kappa + s) (vMF convolved with the Blinn-Phong lobe taken as vMF(s)).
-float vmfLobe(vec3 meanVector, vec3 h, float s) {
-    const float r = min(length(meanVector), 0.99999);
-    if (r < 1e-6) return 0.0;
-    const float kappa = r * (3.0 - r * r) / (1.0 - r * r);
-    return relativeLobe(dot(meanVector / r, h), kappa * s / (kappa + s), s);
+// The concentration of a vMF lobe whose mean resultant length is r (Banerjee et al. 2005,
+// eq. 4.4); r is clamped below 1, so a single normal is a lobe of kappa ~ 1e5.
+float vmfConcentration(float r) {
+    const float rc = clamp(r, 1e-6, 0.99999);
+    return rc * (3.0 - rc * rc) / (1.0 - rc * rc);
 }
 
-// LEAN: Gaussian over slopes with mean b and covariance M - b b^T + I / (s + 2), mapped to
-// directions (D = N(h.xy / h.z) / h.z^4), relative to Blinn-Phong's normalization.
+// The mean of exp(s (n.h - 1)) ~ pow(n.h, s) over normals n ~ vMF(mu, kappa). The product of
+// two vMF lobes integrates in closed form (the convolution Han et al. 2007 approximate by
+// vMF(kappa s / (kappa + s))):
+//   kappa sinh(R) / (R sinh(kappa)) e^-s,  R = |kappa mu + s h|,
+// written with R - kappa = (s^2 + 2 kappa s mu.h) / (R + kappa) so that float keeps it exact.
+float vmfLobe(vec3 mu, float kappa, vec3 h, float s) {
+    const float R = length(kappa * mu + s * h);
+    const float excess = (s * s + 2.0 * kappa * s * dot(mu, h)) / (R + kappa) - s;
+    return kappa / R * exp(excess) * (1.0 - exp(-2.0 * R)) / (1.0 - exp(-2.0 * kappa));
+}
+
+// LEAN: Gaussian over slopes with mean b and covariance M - b b^T + I / s (Olano & Baker 2010:
+// a Blinn-Phong lobe of exponent s is a slope Gaussian of variance 1 / s), mapped to directions
+// (/ h.z^4) and scaled by 2 pi / s, the solid angle of pow(n.h, s): the mean of the lobe over
+// normals whose slopes are Gaussian.
 float leanLobe(vec2 b, vec3 second, vec3 h, float s) {
     if (h.z <= 0.0) return 0.0;
-    const float base = 1.0 / (s + 2.0);
+    const float base = 1.0 / s;
     const float sxx = max(second.x - b.x * b.x, 0.0) + base;
     const float syy = max(second.y - b.y * b.y, 0.0) + base;
     const float bound = 0.999 * sqrt(sxx * syy);
@@ -54,7 +62,7 @@ float leanLobe(vec2 b, vec3 second, vec3 h, float s) {
     const float q = (d.x * d.x * syy - 2.0 * d.x * d.y * sxy + d.y * d.y * sxx) / det;
     const float z2 = h.z * h.z;
     const float ndf = exp(-0.5 * q) / (2.0 * kPi * sqrt(det) * z2 * z2);
-    return ndf * 2.0 * kPi / (s + 2.0);
+    return ndf * 2.0 * kPi / s;
 }
 
 // lib/lighting.glsl's colour with a given diffuse cosine and specular lobe; the highlight is

@@ -1,7 +1,8 @@
 #version 450 core
-// normal-filtering technique 'lean', fragment stage: the filtered chain built from the normal map
-// (src/meso/filter/normal_mips.h) sampled trilinearly, its lobe convolved with the material's
-// (normal_filtering/filtered_lobes.glsl). L and V come in tangent space from normal/normal.vert.
+// normal-filtering technique 'lean', fragment stage: the slope moments of the filtered chain
+// (src/meso/filter/normal_mips.h) over the pixel's footprint (normal_filtering/footprint.glsl),
+// shaded with LEAN's anisotropic Gaussian (normal_filtering/filtered_lobes.glsl). L and V come
+// in tangent space from normal/normal.vert.
 #include "lib/maps.glsl"
 #include "normal_filtering/filtered_lobes.glsl"
 
@@ -11,12 +12,14 @@ in vec2 vUv;
 layout(location = MESO_OUTPUT_COLOR) out vec4 oColor;
 
 void main() {
+    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), vec2(textureSize(uFiltered0, 0)));
     const float distance = length(vLightTangent);
     const vec3 l = vLightTangent / distance, v = normalize(vViewTangent), h = normalize(l + v);
     const float s = materialExponent(glossAt(vUv));
-    // Texture 0: E[bx], E[by], E[bx^2], E[by^2]; texture 1: E[bx by]; b = n.xy / n.z.
-    const vec4 m = texture(uFiltered0, vUv);
-    const float mxy = texture(uFiltered1, vUv).r;
+    // Texture 0: E[bx], E[by], E[bx^2], E[by^2]; texture 1: E[bx by]; b = n.xy / n.z. Moments
+    // are linear, so they filter.
+    const vec4 m = sampleFootprint(uFiltered0, f);
+    const float mxy = sampleFootprint(uFiltered1, f).r;
     const vec3 meanNormal = normalize(vec3(m.xy, 1.0));
     oColor = vec4(shadeFiltered(dot(meanNormal, l), leanLobe(m.xy, vec3(m.zw, mxy), h, s), l,
                                 albedoAt(vUv), lightAttenuation(distance)),

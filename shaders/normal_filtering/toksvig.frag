@@ -1,6 +1,7 @@
 #version 450 core
-// normal-filtering technique 'toksvig', fragment stage: the filtered chain built from the normal map
-// (src/meso/filter/normal_mips.h) sampled trilinearly, its lobe convolved with the material's
+// normal-filtering technique 'toksvig', fragment stage: the unnormalized average normal of the
+// filtered chain (src/meso/filter/normal_mips.h) over the pixel's footprint
+// (normal_filtering/footprint.glsl), shaded with Toksvig's widened lobe
 // (normal_filtering/filtered_lobes.glsl). L and V come in tangent space from normal/normal.vert.
 #include "lib/maps.glsl"
 #include "normal_filtering/filtered_lobes.glsl"
@@ -11,11 +12,12 @@ in vec2 vUv;
 layout(location = MESO_OUTPUT_COLOR) out vec4 oColor;
 
 void main() {
+    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), vec2(textureSize(uFiltered0, 0)));
     const float distance = length(vLightTangent);
     const vec3 l = vLightTangent / distance, v = normalize(vViewTangent), h = normalize(l + v);
     const float s = materialExponent(glossAt(vUv));
-    // RGB = 0.5 + 0.5 N, the unnormalized average normal.
-    const vec3 average = texture(uFiltered0, vUv).xyz * 2.0 - 1.0;
+    // RGB = 0.5 + 0.5 N, the unnormalized average normal (linear, so it filters).
+    const vec3 average = sampleFootprint(uFiltered0, f).xyz * 2.0 - 1.0;
     oColor = vec4(shadeFiltered(dot(average, l), toksvigLobe(average, h, s), l, albedoAt(vUv),
                                 lightAttenuation(distance)),
                   1.0);

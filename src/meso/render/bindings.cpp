@@ -37,7 +37,10 @@ const std::vector<SamplerBinding>& samplerBindings() {
     static const std::vector<SamplerBinding> samplers = {
         {"uAlbedoMap", kTextureAlbedo},        {"uNormalMap", kTextureNormal},
         {"uHeightMap", kTextureHeight},        {"uGlossMap", kTextureGloss},
-        {"uPresentLeft", kTexturePresentLeft}, {"uPresentRight", kTexturePresentRight}};
+        {"uPresentLeft", kTexturePresentLeft}, {"uPresentRight", kTexturePresentRight},
+        {"uMaxMip", kTextureMaxMip},           {"uLitTexture", kTextureLit},
+        {"uFiltered0", kTextureFiltered0 + 0}, {"uFiltered1", kTextureFiltered0 + 1},
+        {"uFiltered2", kTextureFiltered0 + 2}, {"uFiltered3", kTextureFiltered0 + 3}};
     return samplers;
 }
 
@@ -68,6 +71,9 @@ std::string glslPreamble() {
     define("MESO_TEXTURE_PRESENT_LEFT", kTexturePresentLeft);
     define("MESO_TEXTURE_PRESENT_RIGHT", kTexturePresentRight);
     define("MESO_TEXTURE_MAX_MIP", kTextureMaxMip);
+    define("MESO_TEXTURE_LIT", kTextureLit);
+    for (int i = 0; i < kTextureFilteredCount; ++i)
+        define(fmt::format("MESO_TEXTURE_FILTERED_{}", i).c_str(), kTextureFiltered0 + i);
     define("MESO_COUNTER_FETCHES", kCounterFetches);
     define("MESO_OUTPUT_COLOR", kOutputColor);
     define("MESO_SPECULAR_BLINN_PHONG", kSpecularBlinnPhong);

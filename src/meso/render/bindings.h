@@ -38,6 +38,11 @@ inline constexpr int kTexturePresentLeft = 0;
 inline constexpr int kTexturePresentRight = 1;
 // Textures a technique binds itself (not scene maps).
 inline constexpr int kTextureMaxMip = 4; // maxmip: the height map's maximum mipmap, R32F
+inline constexpr int kTextureLit = 4;    // texture-space: the lit atlas, mip-mapped, RGBA16F
+// Normal filtering (toksvig, lean, vmf, box): the textures of the filtered chain
+// (src/meso/filter/normal_mips.h), RGBA32F with every level, sampled with the mesh's UVs.
+inline constexpr int kTextureFiltered0 = 4;
+inline constexpr int kTextureFilteredCount = 4; // units kTextureFiltered0 .. + 3
 
 // Atomic counter buffer bindings (the instrumented shader variants of the benchmarks).
 inline constexpr int kCounterFetches = 0; // texture fetches of the displacement marches

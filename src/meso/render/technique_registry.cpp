@@ -16,14 +16,19 @@ using Factory = std::unique_ptr<Technique> (*)();
 
 // The one list of techniques, in the order --help and the viewer show them.
 constexpr Factory kFactories[] = {
-    makeGouraudTechnique,   makePhongTechnique,        makePhongFragmentTechnique,
-    makeBumpTechnique,      makeNormalTechnique,       makeNormalWorldTechnique,
-    makeArbLegacyTechnique, makeDebugNormalsTechnique, makeDebugTangentsTechnique,
-    makeDebugUvTechnique,   makeDebugSeamsTechnique,   makeGroundTruthTechnique,
-    makeParallaxTechnique,  makeSteepTechnique,        makePomTechnique,
-    makeReliefTechnique,    makeMaxMipTechnique,       makeTessellationTechnique,
-    makeShellTechnique,     makeToksvigTechnique,      makeLeanTechnique,
-    makeVmfTechnique,       makeSupersampledTechnique, makeTextureSpaceTechnique,
+    makeGouraudTechnique,       makePhongTechnique,
+    makePhongFragmentTechnique, makeBumpTechnique,
+    makeNormalTechnique,        makeNormalWorldTechnique,
+    makeArbLegacyTechnique,     makeDebugNormalsTechnique,
+    makeDebugTangentsTechnique, makeDebugUvTechnique,
+    makeDebugSeamsTechnique,    makeGroundTruthTechnique,
+    makeParallaxTechnique,      makeSteepTechnique,
+    makePomTechnique,           makeReliefTechnique,
+    makeMaxMipTechnique,        makeTessellationTechnique,
+    makeShellTechnique,         makeBoxTechnique,
+    makeToksvigTechnique,       makeLeanTechnique,
+    makeVmfTechnique,           makeSupersampledTechnique,
+    makeTextureSpaceTechnique,  makeDebugFootprintTechnique,
 };
 
 } // namespace

@@ -4,10 +4,13 @@
 //   toksvig       Toksvig 2005: the unnormalized average's length widens the lobe.
 //   lean          Olano & Baker 2010: slope moments, an anisotropic Gaussian (two textures).
 //   vmf           Han et al. 2007: four von Mises-Fisher lobes per texel fitted by EM.
-//   supersampled  the truth: n x n full-resolution normals over each pixel's footprint, each lit.
+//   box           conventional mip-mapping (the baseline): the box chain, renormalized.
+//   supersampled  the truth: full-resolution normals over each pixel's footprint, each lit.
+// All but supersampled sample through shaders/normal_filtering/footprint.glsl (16x anisotropic
+// trilinear taps), so they differ only in what their texels store and how that is shaded.
 // The chains are built on the CPU from the normal map the scene bound (read back from its
 // texture on the first draw, rebuilt when the map changes) and uploaded as RGBA32F textures with
-// explicit levels at units kFilterTextureFirst.. (after the four maps of bindings.h).
+// explicit levels at units kTextureFiltered0.. of bindings.h.
 #include <meso/render/techniques/techniques.h>
 
 #include <meso/filter/normal_mips.h>
@@ -22,10 +25,6 @@
 namespace meso::render {
 
 namespace {
-
-// The GLSL side: MESO_FILTER_TEXTURE_0 in shaders/normal_filtering/filtered_lobes.glsl.
-constexpr int kFilterTextureFirst = kTextureCount;
-static_assert(kFilterTextureFirst == 4, "filtered_lobes.glsl binds units 4..7");
 
 class FilteredNormalTechnique : public Technique {
 public:
@@ -45,7 +44,7 @@ public:
     void draw(const DrawContext& context) override {
         updateChains();
         for (size_t i = 0; i < mTextures.size(); ++i)
-            glBindTextureUnit(GLuint(kFilterTextureFirst + int(i)), mTextures[i]);
+            glBindTextureUnit(GLuint(kTextureFiltered0 + int(i)), mTextures[i]);
         mProgram.use();
         context.gpuMesh.draw();
     }
@@ -113,11 +112,33 @@ TechniqueInfo filteredInfo(const std::string& name, const std::string& descripti
     info.name = name;
     info.description = description;
     info.needs = {true, true, {MapSlot::kNormal}};
+    info.parameters = {lodBiasParameter()};
     info.shaderFiles = {"normal/normal.vert", "normal_filtering/" + fragment};
     return info;
 }
 
 } // namespace
+
+std::unique_ptr<Technique> makeDebugFootprintTechnique() {
+    TechniqueInfo info = filteredInfo(
+        "debug-footprint",
+        "debug: normal-map texels per pixel (R), anisotropic probes (G), level of detail (B)",
+        "footprint_debug.frag");
+    info.parameters.clear();
+    return std::make_unique<ShaderTechnique>(std::move(info));
+}
+
+TechniqueParameter lodBiasParameter() {
+    return {"lod-bias", "levels added to the mip level of detail OpenGL would pick", 0, -4, 4, 0};
+}
+
+std::unique_ptr<Technique> makeBoxTechnique() {
+    return std::make_unique<FilteredNormalTechnique>(
+        filteredInfo("box",
+                     "conventional mip-mapping: box-filtered normals, renormalized (the baseline)",
+                     "box.frag"),
+        MipMethod::kBox, 1);
+}
 
 std::unique_ptr<Technique> makeToksvigTechnique() {
     return std::make_unique<FilteredNormalTechnique>(
@@ -141,9 +162,11 @@ std::unique_ptr<Technique> makeVmfTechnique() {
 
 std::unique_ptr<Technique> makeSupersampledTechnique() {
     TechniqueInfo info = filteredInfo(
-        "supersampled", "ground truth: n x n full-resolution normals lit per pixel, averaged",
+        "supersampled", "ground truth: full-resolution normals over each pixel, lit, averaged",
         "supersampled.frag");
-    info.parameters = {{"samples", "normal-map samples per pixel along each axis", 8, 1, 32, 0}};
+    info.parameters = {{"samples",
+                        "most normal-map samples per pixel along each axis (2 per texel)", 64, 1,
+                        256, 0}};
     return std::make_unique<ShaderTechnique>(std::move(info));
 }
 

@@ -32,10 +32,16 @@ std::unique_ptr<Technique> makeShellTechnique();
 // relief, maxmip) for the benchmark: each texture fetch of its march increments the atomic
 // counter bound at kCounterFetches. nullptr for other names. Not in the registry.
 std::unique_ptr<Technique> makeFetchCountingTechnique(const std::string& name);
+// normal_filtering.cpp: the baseline (box) and the filtered techniques, and the truth.
+std::unique_ptr<Technique> makeBoxTechnique();
 std::unique_ptr<Technique> makeToksvigTechnique();
 std::unique_ptr<Technique> makeLeanTechnique();
 std::unique_ptr<Technique> makeVmfTechnique();
 std::unique_ptr<Technique> makeSupersampledTechnique();
+std::unique_ptr<Technique> makeDebugFootprintTechnique();
 std::unique_ptr<Technique> makeTextureSpaceTechnique();
+// The LOD bias that the techniques sampling through shaders/normal_filtering/footprint.glsl share
+// (box, toksvig, lean, vmf, texture-space), in slot 0.
+TechniqueParameter lodBiasParameter();
 
 } // namespace meso::render

@@ -18,15 +18,13 @@ namespace meso::render {
 
 namespace {
 
-// The GLSL side: layout(binding = 4) in shaders/texture_space/draw.frag.
-constexpr int kLitTextureUnit = kTextureCount;
-
 class TextureSpaceTechnique : public Technique {
 public:
     TextureSpaceTechnique() {
         mInfo.name = "texture-space";
         mInfo.description = "lit into the UV atlas at the normal map's size, mip-mapped, drawn";
         mInfo.needs = {true, true, {MapSlot::kNormal}};
+        mInfo.parameters = {lodBiasParameter()};
         mInfo.shaderFiles = {"texture_space/bake.vert", "texture_space/bake.frag",
                              "normal/normal.vert", "texture_space/draw.frag"};
     }
@@ -72,7 +70,7 @@ public:
         if (cull) glEnable(GL_CULL_FACE);
         glGenerateTextureMipmap(mLit);
 
-        glBindTextureUnit(GLuint(kLitTextureUnit), mLit);
+        glBindTextureUnit(GLuint(kTextureLit), mLit);
         mDraw.use();
         context.gpuMesh.draw();
     }
