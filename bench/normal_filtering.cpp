@@ -13,18 +13,17 @@
 // Prints per scene and bucket the RMSE of each method against truth (linear radiance) and
 // its ratio to conventional mip-mapping, then bytes per texel and ms per frame (median of
 // --repeats frames, ratio to conventional mip-mapping measured in the same run).
-// Usage: bench_normal_filtering [--quick] [--gpu] [--images DIR] [--repeats N]
-// --gpu runs the same comparison with the OpenGL techniques (see runGpu).
+// Usage: bench_normal_filtering [--quick] [--images DIR] [--repeats N]
+// The same comparison with the OpenGL techniques is `meso bench normal-filtering`
+// (src/meso/render/normal_filtering_comparison.h).
 #include <meso/core/image.h>
 #include <meso/core/parallel.h>
 #include <meso/filter/filtered_lobes.h>
 #include <meso/filter/mip_pyramid.h>
 #include <meso/filter/normal_mips.h>
+#include <meso/filter/wave_normals.h>
 #include <meso/io/image_io.h>
 #include <meso/mesh/mesh.h>
-#include <meso/render/offscreen.h>
-#include <meso/render/technique_registry.h>
-#include <meso/render/test_scenes.h>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -46,51 +45,13 @@ namespace {
 using namespace meso;
 using glm::dvec3;
 
-// ---------------------------------------------------------------------------------------------
-// The bumpy material: a periodic height field of random waves, steeper across x than along it
-// (so the distribution of normals is anisotropic and multi-modal, like hammered, brushed or
-// corrugated metal), its normals analytic.
-
-struct Wave {
-    double fx, fy, amplitude, phase;
-};
-
-std::vector<Wave> makeWaves(int size, int minCycles, int maxCycles, uint32_t seed) {
-    std::mt19937 rng(seed);
-    std::uniform_int_distribution<int> freq(minCycles, maxCycles);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    std::vector<Wave> waves;
-    for (int i = 0; i < 20; ++i) {
-        const int kx = freq(rng) * (unit(rng) < 0.5 ? -1 : 1);
-        const int ky = freq(rng) / 4 * (unit(rng) < 0.5 ? -1 : 1); // mostly across x
-        const double f = std::sqrt(double(kx * kx + ky * ky));
-        // Slope amplitude per wave about 0.12 (amplitude × 2π f / size).
-        waves.push_back({double(kx), double(ky), 0.12 * size / (2 * std::numbers::pi * f),
-                         2 * std::numbers::pi * unit(rng)});
-    }
-    return waves;
-}
-
-// A width × height tangent-space normal map (decoded unit vectors) of 20 waves of
-// minCycles..maxCycles periods across the map.
+// The bumpy material: meso's wave normal map (src/meso/filter/wave_normals.h), the one
+// `meso bench normal-filtering` draws on the GPU.
 DecodedNormals bumpNormals(int width, int height, int minCycles, int maxCycles, uint32_t seed) {
-    const std::vector<Wave> waves = makeWaves(std::min(width, height), minCycles, maxCycles, seed);
-    DecodedNormals d;
-    d.width = width, d.height = height;
-    d.normals.resize(size_t(width) * size_t(height));
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            double dx = 0, dy = 0;
-            for (const Wave& w : waves) {
-                const double kx = 2 * std::numbers::pi * w.fx / width;
-                const double ky = 2 * std::numbers::pi * w.fy / height;
-                const double c = std::cos(kx * (x + 0.5) + ky * (y + 0.5) + w.phase);
-                dx += w.amplitude * kx * c, dy += w.amplitude * ky * c;
-            }
-            d.normals[size_t(y) * size_t(width) + size_t(x)] =
-                glm::vec3(glm::normalize(dvec3(-dx, -dy, 1.0)));
-        }
-    return d;
+    WaveNormalOptions o;
+    o.width = width, o.height = height, o.minCycles = minCycles, o.maxCycles = maxCycles;
+    o.seed = seed;
+    return waveNormalMap(o);
 }
 
 struct Material {
@@ -623,155 +584,25 @@ double milliseconds(const std::function<void()>& work, int repeats) {
     return times[times.size() / 2];
 }
 
-// ---------------------------------------------------------------------------------------------
-// --gpu: the same comparison with the OpenGL techniques of `meso render` (normal = conventional
-// mip-mapping, toksvig, lean, vmf with 4 lobes, texture-space) against `supersampled`.
-
-Image encodedMap(const DecodedNormals& normals) {
-    Image map(normals.width, normals.height, 3);
-    for (size_t i = 0; i < normals.normals.size(); ++i)
-        for (int k = 0; k < 3; ++k)
-            map.data()[i * 3 + size_t(k)] = 0.5f + 0.5f * normals.normals[i][k];
-    return map;
-}
-
-double rmseRgb(const Image& a, const Image& b) {
-    double sum = 0;
-    for (size_t i = 0; i < a.values().size(); ++i) {
-        const double d = double(a.values()[i]) - b.values()[i];
-        sum += d * d;
-    }
-    return std::sqrt(sum / double(a.values().size()));
-}
-
-int runGpu(int frames, const std::string& imageDir) {
-    using namespace meso::render;
-    struct GpuCase {
-        std::string label;
-        LoadedScene scene;
-    };
-    std::vector<GpuCase> cases;
-    auto material = [](LoadedScene& s) {
-        s.description.material.shininess = 256;
-        s.description.material.albedo = glm::vec3(0.08f);
-        s.description.material.specular = glm::vec3(0.5f);
-        s.description.material.ambient = 0;
-    };
-    {
-        LoadedScene s;
-        s.mesh = meso::render::test::makePlane(32, 4.0f);
-        s.description.width = 480, s.description.height = 270;
-        s.description.camera.lookAt = true;
-        s.description.camera.eye = {0.0f, -2.1f, 0.22f};
-        s.description.camera.target = {0.0f, 1.0f, 0.0f};
-        s.description.camera.up = {0, 0, 1};
-        s.description.light.placed = true;
-        s.description.light.positionWorld = {0.3f, 6.0f, 2.0f};
-        s.radius = 3;
-        material(s);
-        s.maps[int(MapSlot::kNormal)] = encodedMap(bumpNormals(1024, 1024, 8, 80, 1));
-        cases.push_back({"plane", std::move(s)});
-    }
-    const Image sphereMap = encodedMap(bumpNormals(1024, 512, 16, 120, 2));
-    for (int k : {1, 2, 4, 8}) {
-        LoadedScene s;
-        s.mesh = meso::render::test::makeUvSphere(128, 64);
-        s.description.width = s.description.height = 256;
-        // Texel spacing at the facing equator 2π / 1024; pixel 2 d tan(20°) / 256 at distance d.
-        const float d = float(k * (2 * std::numbers::pi / 1024) * 256 /
-                              (2 * std::tan(20 * std::numbers::pi / 180)));
-        s.description.camera.lookAt = true;
-        s.description.camera.eye = {0, 0, 1 + d};
-        s.description.camera.target = {0, 0, 0};
-        s.description.light.placed = true;
-        s.description.light.positionWorld = {-4.0f * (1 + d), 5.0f * (1 + d), 6.0f * (1 + d)};
-        s.radius = 1;
-        material(s);
-        s.maps[int(MapSlot::kNormal)] = sphereMap;
-        cases.push_back({"sphere " + std::to_string(k * k) + " tpp", std::move(s)});
-    }
-    const char* techniques[] = {"normal", "toksvig",       "lean",
-                                "vmf",    "texture-space", "supersampled"};
-    std::printf(
-        "GPU techniques (meso render) vs supersampled (16 x 16 samples per pixel), %d frames\n",
-        frames);
-    std::printf("%-16s", "scene");
-    for (const char* t : techniques) std::printf(" %13s", t);
-    std::printf("   mip/vmf  mip/lean  toksvig/vmf  toksvig/lean\n");
-    std::vector<std::vector<double>> times;
-    for (GpuCase& c : cases) {
-        std::vector<Image> images;
-        std::vector<double> ms;
-        for (const char* name : techniques) {
-            Result<std::unique_ptr<Technique>> t = createTechnique(name);
-            if (!t) return std::fprintf(stderr, "%s\n", t.error().message().c_str()), 1;
-            std::map<std::string, float> given;
-            if (std::string(name) == "supersampled") given["samples"] = 16;
-            Result<TechniqueBlock> values = techniqueValues((*t)->info(), given);
-            OffscreenOptions options;
-            options.frames = frames, options.timing = true;
-            Result<OffscreenResult> r = renderOffscreen(c.scene, **t, *values, options);
-            if (!r) return std::fprintf(stderr, "%s\n", r.error().message().c_str()), 1;
-            images.push_back(r->image);
-            std::vector<double> f = r->frameMilliseconds;
-            std::sort(f.begin(), f.end());
-            ms.push_back(f[f.size() / 2]);
-        }
-        std::printf("%-16s", c.label.c_str());
-        std::vector<double> e;
-        for (const Image& im : images) e.push_back(rmseRgb(im, images.back()));
-        for (double v : e) std::printf(" %13.5f", v);
-        std::printf("   %7.2f %9.2f %12.2f %13.2f\n", e[0] / e[3], e[0] / e[2], e[1] / e[3],
-                    e[1] / e[2]);
-        times.push_back(ms);
-        if (!imageDir.empty()) {
-            std::vector<Image> shown{toDisplay(images[5].channel(1)),
-                                     toDisplay(images[3].channel(1)),
-                                     toDisplay(images[0].channel(1))};
-            std::string stem = c.label;
-            std::replace(stem.begin(), stem.end(), ' ', '_');
-            ImageWriteOptions o;
-            o.space = ColorSpace::kSrgb;
-            (void)writeImage(imageDir + "/normal_filtering_gpu_" + stem + ".png",
-                             sideBySide({&shown[0], &shown[1], &shown[2]}, 4), o);
-        }
-    }
-    std::printf("\nms per frame (median of %d, wall clock draw to glFinish; the first frame of a "
-                "filtered technique builds its chain on the CPU)\n%-16s",
-                frames, "scene");
-    for (const char* t : techniques) std::printf(" %13s", t);
-    std::printf("\n");
-    for (size_t i = 0; i < cases.size(); ++i) {
-        std::printf("%-16s", cases[i].label.c_str());
-        for (double v : times[i]) std::printf(" %8.2f %4.1fx", v, v / times[i][0]);
-        std::printf("\n");
-    }
-    return 0;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
-    bool quick = false, gpu = false;
+    bool quick = false;
     int repeats = 3;
     std::string imageDir;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--quick"))
             quick = true;
-        else if (!std::strcmp(argv[i], "--gpu"))
-            gpu = true;
         else if (!std::strcmp(argv[i], "--images") && i + 1 < argc)
             imageDir = argv[++i];
         else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
             repeats = std::max(1, std::atoi(argv[++i]));
         else {
-            std::fprintf(
-                stderr,
-                "usage: bench_normal_filtering [--quick] [--gpu] [--images DIR] [--repeats N]\n");
+            std::fprintf(stderr,
+                         "usage: bench_normal_filtering [--quick] [--images DIR] [--repeats N]\n");
             return 2;
         }
     }
-    if (gpu) return runGpu(repeats, imageDir);
     const Material material;
     std::printf("normal-map filtering vs supersampled truth (CPU reference renderer, %d threads)\n",
                 activeThreadCount());

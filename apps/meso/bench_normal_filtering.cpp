@@ -31,7 +31,7 @@ struct NormalFilteringBenchOptions {
     bool quick = false;
     int frames = 3;
     int samples = 64;
-    float lodBias = 0;
+    float lodBias = render::kMatchedLodBias;
     std::string docs;
     std::string images;
 };
@@ -143,27 +143,39 @@ Result<std::string> readText(const std::string& path) {
     return text.str();
 }
 
-// Replaces the generated block of the section (or appends it at the section's end).
-Status writeDocs(const render::NormalFilteringReport& report, const std::string& root,
-                 const std::string& command) {
-    const std::string doc = (std::filesystem::path(root) / "docs" / "PERFORMANCE.md").string();
-    const std::filesystem::path images = std::filesystem::path(root) / "docs" / "images";
+std::string performanceDoc(const std::string& root) {
+    return (std::filesystem::path(root) / "docs" / "PERFORMANCE.md").string();
+}
+
+// The current PERFORMANCE.md under `root`, checked before any work: it has the section, and
+// docs/images/ exists.
+Result<std::string> readDocs(const std::string& root) {
+    const std::string doc = performanceDoc(root);
     Result<std::string> text = readText(doc);
     if (!text) return text.error();
-    const size_t section = text->find(kSection);
-    if (section == std::string::npos)
+    if (text->find(kSection) == std::string::npos)
         return inputError(doc, fmt::format("no '{}' section to write the table into", kSection));
+    const std::filesystem::path images = std::filesystem::path(root) / "docs" / "images";
     if (!std::filesystem::is_directory(images))
         return outputError(images.string(), "not a directory");
+    return text;
+}
+
+// Replaces the generated block of the section (or appends it at the section's end), and writes
+// the strips.
+Status writeDocs(const render::NormalFilteringReport& report, const std::string& root,
+                 const std::string& text, const std::string& command) {
+    const std::filesystem::path images = std::filesystem::path(root) / "docs" / "images";
+    const size_t section = text.find(kSection);
     const std::string block = markdown(report, command);
-    const size_t begin = text->find(kBegin, section), end = text->find(kEnd, section);
+    const size_t begin = text.find(kBegin, section), end = text.find(kEnd, section);
     std::string updated;
     if (begin != std::string::npos && end != std::string::npos && end > begin) {
-        updated = text->substr(0, begin) + block + text->substr(end + std::string(kEnd).size());
+        updated = text.substr(0, begin) + block + text.substr(end + std::string(kEnd).size());
     } else {
-        size_t next = text->find("\n## ", section + 1);
-        if (next == std::string::npos) next = text->size();
-        updated = text->substr(0, next) + "\n" + block + "\n" + text->substr(next);
+        size_t next = text.find("\n## ", section + 1);
+        if (next == std::string::npos) next = text.size();
+        updated = text.substr(0, next) + "\n" + block + "\n" + text.substr(next);
     }
     ImageWriteOptions o;
     o.space = ColorSpace::kSrgb;
@@ -171,7 +183,8 @@ Status writeDocs(const render::NormalFilteringReport& report, const std::string&
         const std::string path = (images / stemOf(report.scenes[i].name)).string();
         if (Status s = writeImage(path, comparisonStrip(report, i, "vmf", "box"), o); !s) return s;
     }
-    return writeFileAtomically(doc, std::span<const char>(updated.data(), updated.size()));
+    return writeFileAtomically(performanceDoc(root),
+                               std::span<const char>(updated.data(), updated.size()));
 }
 
 } // namespace
@@ -189,7 +202,8 @@ RunCommand addBenchNormalFilteringSuite(CLI::App& bench, const GlobalOptions& gl
                     "supersampled: most samples per pixel along each axis")
         ->check(CLI::Range(2, 256));
     app->add_option("--lod-bias", options->lodBias,
-                    "levels added to the level of detail of every filtered technique")
+                    "levels added to the level of detail of every filtered technique (default "
+                    "-0.79: the trilinear kernel's variance matches the pixel's box)")
         ->check(CLI::Range(-4.0, 4.0));
     app->add_option("--docs", options->docs,
                     "project root: rewrite docs/PERFORMANCE.md's table and docs/images/ strips");
@@ -203,12 +217,18 @@ RunCommand addBenchNormalFilteringSuite(CLI::App& bench, const GlobalOptions& gl
         if (options->quick) {
             o.planeWidth = 160, o.planeHeight = 90, o.planeMapSize = 256;
             o.sphereSize = 96, o.sphereMapWidth = 256;
-            o.sphereTexelsAcross = {1, 4};
+            o.sphereTexelsAcross = {4};
             o.frames = std::min(o.frames, 1);
             o.truthSamples = std::min(o.truthSamples, 32);
         }
         if (!global.quiet)
             o.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+        std::string docsText;
+        if (!options->docs.empty()) {
+            Result<std::string> text = readDocs(options->docs);
+            if (!text) return reportError(text.error());
+            docsText = std::move(*text);
+        }
         const auto start = std::chrono::steady_clock::now();
         Result<render::NormalFilteringReport> report = render::runNormalFilteringComparison(o);
         if (!report) return reportError(report.error());
@@ -248,7 +268,7 @@ RunCommand addBenchNormalFilteringSuite(CLI::App& bench, const GlobalOptions& gl
             if (app->count("--lod-bias"))
                 command += fmt::format(" --lod-bias {}", options->lodBias);
             command += " --docs .";
-            if (Status s = writeDocs(*report, options->docs, command); !s)
+            if (Status s = writeDocs(*report, options->docs, docsText, command); !s)
                 return reportError(s.error());
         }
         return 0;

@@ -6,7 +6,10 @@
 // lobe. What is linear is the distribution of normals: the footprint's is the weighted sum of
 // the texels' distributions, so each texel a trilinear probe reads (2 x 2 on each of two levels,
 // normal_filtering/footprint.glsl) is shaded with its own lobes and the shaded values are blended
-// with the filter's weights. L and V come in tangent space from normal/normal.vert.
+// with the filter's weights. Level 0 is different: each texel is one normal (one lobe, r = 1), a
+// sample of a continuous normal field, so there the bilinear blend of the mean vectors r mu is
+// the field's normal (shortened where it bends, which widens the lobe) and is shaded once.
+// L and V come in tangent space from normal/normal.vert.
 #include "lib/maps.glsl"
 #include "normal_filtering/filtered_lobes.glsl"
 
@@ -36,6 +39,14 @@ void main() {
     for (int i = 0; i < f.probes; ++i)
         for (int k = 0; k < 2; ++k) {
             if (levelWeights[k] <= 0.0) continue;
+            if (levels[k] == 0) {
+                const vec3 meanVector = textureLod(uFiltered0, probeUv(f, i), 0.0).xyz * 2.0 - 1.0;
+                const float r = length(meanVector);
+                diffuse += levelWeights[k] * dot(meanVector, l);
+                lobe += levelWeights[k] *
+                        vmfLobe(meanVector / max(r, 1e-6), vmfConcentration(r), h, s);
+                continue;
+            }
             ivec2 texels[4];
             vec4 weights;
             bilinearTexels(uFiltered0, levels[k], probeUv(f, i), texels, weights);

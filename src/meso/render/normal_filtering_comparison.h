@@ -17,6 +17,9 @@
 
 namespace meso::render {
 
+// -log2(√3): the bias that gives a trilinear lookup the variance of the pixel's box filter.
+inline constexpr float kMatchedLodBias = -0.79f;
+
 struct NormalFilteringOptions {
     int planeWidth = 480, planeHeight = 270; // pixels
     int planeMapSize = 1024;                 // the plane's square wave normal map
