@@ -62,7 +62,7 @@ TEST(BenchNormalFiltering, QuickRunBeatsMipMappingAtTheFarthestDistanceAndWrites
     EXPECT_NE(doc.find("## Renderer\n\nkept"), std::string::npos);
     EXPECT_NE(doc.find("| plane | 16-64 |"), std::string::npos) << doc;
     EXPECT_NE(doc.find("meso bench normal-filtering --quick"), std::string::npos);
-    EXPECT_TRUE(std::filesystem::exists(dir / "docs/images/normal_filtering_plane_strip.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "docs/images/normal_filtering_gpu_plane.png"));
 
     // A second run replaces the generated block instead of adding another.
     ASSERT_EQ(runMeso("bench normal-filtering --quick --quiet --docs '" + dir.path().string() + "'")

@@ -86,7 +86,7 @@ void printReport(const render::NormalFilteringReport& report) {
 std::string stemOf(const std::string& scene) {
     std::string stem = scene;
     std::replace(stem.begin(), stem.end(), ' ', '_');
-    return "normal_filtering_" + stem + "_strip.png";
+    return "normal_filtering_gpu_" + stem + ".png";
 }
 
 std::string markdown(const render::NormalFilteringReport& report, const std::string& command) {

@@ -46,13 +46,13 @@ float vmfLobe(vec3 mu, float kappa, vec3 h, float s) {
     return kappa / R * exp(excess) * (1.0 - exp(-2.0 * R)) / (1.0 - exp(-2.0 * kappa));
 }
 
-// LEAN: Gaussian over slopes with mean b and covariance M - b b^T + I / s (Olano & Baker 2010:
-// a Blinn-Phong lobe of exponent s is a slope Gaussian of variance 1 / s), mapped to directions
-// (/ h.z^4) and scaled by 2 pi / s, the solid angle of pow(n.h, s): the mean of the lobe over
-// normals whose slopes are Gaussian.
+// LEAN: Gaussian over slopes with mean b and covariance M - b b^T + I / (s + 2) (Olano & Baker
+// 2010; the Beckmann lobe matching Blinn-Phong, blinnPhongSlopeVariance on the CPU), mapped to
+// directions (/ h.z^4) and scaled by 2 pi / (s + 2), so that one normal gives pow(n.h, s)'s peak
+// and the mean of the lobe over normals whose slopes are Gaussian keeps its energy.
 float leanLobe(vec2 b, vec3 second, vec3 h, float s) {
     if (h.z <= 0.0) return 0.0;
-    const float base = 1.0 / s;
+    const float base = 1.0 / (s + 2.0);
     const float sxx = max(second.x - b.x * b.x, 0.0) + base;
     const float syy = max(second.y - b.y * b.y, 0.0) + base;
     const float bound = 0.999 * sqrt(sxx * syy);
@@ -62,7 +62,7 @@ float leanLobe(vec2 b, vec3 second, vec3 h, float s) {
     const float q = (d.x * d.x * syy - 2.0 * d.x * d.y * sxy + d.y * d.y * sxx) / det;
     const float z2 = h.z * h.z;
     const float ndf = exp(-0.5 * q) / (2.0 * kPi * sqrt(det) * z2 * z2);
-    return ndf * 2.0 * kPi / s;
+    return ndf * 2.0 * kPi / (s + 2.0);
 }
 
 // lib/lighting.glsl's colour with a given diffuse cosine and specular lobe; the highlight is

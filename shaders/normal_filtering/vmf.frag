@@ -7,8 +7,11 @@
 // the texels' distributions, so each texel a trilinear probe reads (2 x 2 on each of two levels,
 // normal_filtering/footprint.glsl) is shaded with its own lobes and the shaded values are blended
 // with the filter's weights. Level 0 is different: each texel is one normal (one lobe, r = 1), a
-// sample of a continuous normal field, so there the bilinear blend of the mean vectors r mu is
-// the field's normal (shortened where it bends, which widens the lobe) and is shaded once.
+// sample of a continuous normal field, so there the bilinear blend of the mean vectors is the
+// field's normal at the probe, shaded once as one lobe. Its shortening 1 - r measures the spread
+// of normals over about one texel; a probe of p < 1 texels sees a spread (variance) smaller by
+// p^2 on a smooth field, so 1 - r is scaled by min(1, p^2): conventional normal mapping when
+// the map is magnified, Toksvig's widening at one texel.
 // L and V come in tangent space from normal/normal.vert.
 #include "lib/maps.glsl"
 #include "normal_filtering/filtered_lobes.glsl"
@@ -41,10 +44,10 @@ void main() {
             if (levelWeights[k] <= 0.0) continue;
             if (levels[k] == 0) {
                 const vec3 meanVector = textureLod(uFiltered0, probeUv(f, i), 0.0).xyz * 2.0 - 1.0;
-                const float r = length(meanVector);
+                const float r = max(length(meanVector), 1e-6);
+                const float spread = (1.0 - r) * min(1.0, exp2(2.0 * f.lod));
                 diffuse += levelWeights[k] * dot(meanVector, l);
-                lobe += levelWeights[k] *
-                        vmfLobe(meanVector / max(r, 1e-6), vmfConcentration(r), h, s);
+                lobe += levelWeights[k] * vmfLobe(meanVector / r, vmfConcentration(1.0 - spread), h, s);
                 continue;
             }
             ivec2 texels[4];

@@ -211,18 +211,30 @@ Image comparisonStrip(const NormalFilteringReport& report, size_t scene, const s
     std::vector<const Image*> images{&s.truth};
     if (m >= 0) images.push_back(&s.images[size_t(m)]);
     if (r >= 0) images.push_back(&s.images[size_t(r)]);
+    // The surface's bounding box (2 pixels of margin), enlarged by an integer factor to at least
+    // 192 pixels tall, so a distant sphere is seen pixel by pixel.
+    const Image& covered = s.texelsPerPixel;
+    int x0 = covered.width(), y0 = covered.height(), x1 = -1, y1 = -1;
+    for (int y = 0; y < covered.height(); ++y)
+        for (int x = 0; x < covered.width(); ++x)
+            if (covered.at(x, y, 0) > 0)
+                x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x),
+                y1 = std::max(y1, y);
+    if (x1 < 0) x0 = 0, y0 = 0, x1 = covered.width() - 1, y1 = covered.height() - 1;
+    x0 = std::max(0, x0 - 2), y0 = std::max(0, y0 - 2);
+    x1 = std::min(covered.width() - 1, x1 + 2), y1 = std::min(covered.height() - 1, y1 + 2);
+    const int w = x1 - x0 + 1, h = y1 - y0 + 1, zoom = std::max(1, 192 / h);
     constexpr int kGap = 4;
-    int width = -kGap;
-    for (const Image* image : images) width += image->width() + kGap;
-    Image out(width, s.truth.height(), 3);
+    const int count = int(images.size());
+    Image out(count * w * zoom + (count - 1) * kGap, h * zoom, 3);
     for (float& v : out.values()) v = 1;
-    int x0 = 0;
-    for (const Image* image : images) {
-        for (int y = 0; y < image->height(); ++y)
-            for (int x = 0; x < image->width(); ++x)
+    for (int i = 0; i < count; ++i) {
+        const int left = i * (w * zoom + kGap);
+        for (int y = 0; y < h * zoom; ++y)
+            for (int x = 0; x < w * zoom; ++x)
                 for (int k = 0; k < 3; ++k)
-                    out.at(x0 + x, y, k) = std::clamp(image->at(x, y, k), 0.0f, 1.0f);
-        x0 += image->width() + kGap;
+                    out.at(left + x, y, k) = std::clamp(
+                        images[size_t(i)]->at(x0 + x / zoom, y0 + y / zoom, k), 0.0f, 1.0f);
     }
     return out;
 }
