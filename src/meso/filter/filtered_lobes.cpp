@@ -32,6 +32,16 @@ double vmfConvolvedExponent(double concentration, double exponent) {
     return concentration * exponent / (concentration + exponent);
 }
 
+double vmfMeanBlinnPhong(const glm::dvec3& mu, double concentration, double exponent,
+                         const glm::dvec3& halfVector) {
+    const double k = concentration, s = exponent;
+    const double r = glm::length(k * mu + s * halfVector);
+    // sinh R / sinh κ · e^−s = e^(R − κ − s) (1 − e^−2R) / (1 − e^−2κ), R − κ written so that
+    // it keeps its digits when κ ≫ s.
+    const double excess = (s * s + 2.0 * k * s * glm::dot(mu, halfVector)) / (r + k) - s;
+    return k / r * std::exp(excess) * -std::expm1(-2.0 * r) / -std::expm1(-2.0 * k);
+}
+
 double vmfMixtureNdf(std::span<const VmfLobe> lobes, double exponent,
                      const glm::dvec3& halfVector) {
     double sum = 0;

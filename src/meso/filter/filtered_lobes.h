@@ -37,6 +37,13 @@ double toksvigNdf(const glm::dvec3& average, double exponent, const glm::dvec3& 
 // The Blinn-Phong exponent of vMF(κ) ⊛ vMF(s): κ s / (κ + s) (Han et al. 2007).
 double vmfConvolvedExponent(double concentration, double exponent);
 
+// The mean of exp(s (n·h − 1)) (Blinn-Phong's pow(n·h, s) for large s) over normals
+// n ~ vMF(μ, κ), in closed form: the product of two vMF lobes integrates over the sphere to
+// κ sinh R / (R sinh κ) · e^−s with R = |κμ + s h|. The renderer's vmf technique shades each
+// lobe with it (shaders/normal_filtering/filtered_lobes.glsl). μ and h unit, κ > 0, s > 0.
+double vmfMeanBlinnPhong(const glm::dvec3& mu, double concentration, double exponent,
+                         const glm::dvec3& halfVector);
+
 // Σ_j weight_j · blinnPhongNdf(μ_j, vmfConvolvedExponent(κ_j, s), h) with κ_j from r_j.
 double vmfMixtureNdf(std::span<const VmfLobe> lobes, double exponent, const glm::dvec3& halfVector);
 

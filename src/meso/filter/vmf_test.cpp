@@ -1,4 +1,5 @@
 #include <meso/filter/vmf.h>
+#include <meso/filter/filtered_lobes.h>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -114,6 +115,32 @@ TEST(Vmf, WeightsActLikeRepeatedSamples) {
     const auto plain = fitVmfMixture(repeated, {}, 1, 0);
     EXPECT_NEAR(weighted[0].meanLength, plain[0].meanLength, 1e-6f);
     EXPECT_NEAR(weighted[0].meanDirection.x, plain[0].meanDirection.x, 1e-6f);
+}
+
+TEST(Vmf, MeanBlinnPhongOverALobeMatchesSampledNormals) {
+    // The closed form against the sample mean of pow(n·h, s) over normals drawn from the lobe.
+    const glm::dvec3 mu = glm::normalize(glm::dvec3(0.2, -0.1, 1.0));
+    const auto samples = sampleVmf(60.0, mu, 200000, 21);
+    for (double angle : {0.0, 0.1, 0.2}) {
+        const glm::dvec3 h =
+            glm::normalize(mu + glm::dvec3(std::sin(angle), 0, 0) / std::cos(angle));
+        double mean = 0;
+        for (const glm::vec3& n : samples)
+            mean += std::pow(std::max(0.0, glm::dot(glm::dvec3(n), h)), 256.0);
+        mean /= double(samples.size());
+        EXPECT_NEAR(vmfMeanBlinnPhong(mu, 60.0, 256.0, h), mean, 0.03 * mean + 1e-4) << angle;
+    }
+}
+
+TEST(Vmf, MeanBlinnPhongOfASharpLobeIsTheLobeItself) {
+    // κ = 1e5 (one normal): exp(s (μ·h − 1)), which is pow(μ·h, s) to 1% within the lobe.
+    const glm::dvec3 mu(0, 0, 1);
+    for (double angle : {0.0, 0.03, 0.06}) {
+        const glm::dvec3 h(std::sin(angle), 0, std::cos(angle));
+        EXPECT_NEAR(vmfMeanBlinnPhong(mu, 1e5, 256.0, h), std::pow(std::cos(angle), 256.0),
+                    0.01 * std::pow(std::cos(angle), 256.0))
+            << angle;
+    }
 }
 
 } // namespace meso
