@@ -1,5 +1,7 @@
 // Filtered specular lobes for the normal-filtering techniques (Toksvig 2005, Olano & Baker
-// 2010, Han et al. 2007); src/meso/filter/filtered_lobes.h holds the CPU side of the formulas.
+// 2010, Han et al. 2007). src/meso/filter/filtered_lobes.h holds the CPU side: the same
+// distributions as normalized NDFs for the CPU reference bench, and vmfMeanBlinnPhong, the
+// closed form vmfLobe below evaluates.
 // The truth they approximate is `supersampled`: the mean over a pixel's normals n of
 // lib/lighting.glsl's Blinn-Phong lobe pow(n.h, s). Each function below returns that mean for
 // the distribution a texel stores, in the same units, so an unfiltered texel (one normal) gives
