@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace meso::render {
 namespace {
@@ -99,6 +100,27 @@ TEST(RenderNormalFiltering, FilteredLobesFollowTheSupersampledGroove) {
     EXPECT_LT(rmse(renderWith(s, "vmf"), truth), mip / 4);
     // Lighting every texel first, filtering after: as close as the mixture.
     EXPECT_LT(rmse(renderWith(s, "texture-space"), truth), mip / 4);
+}
+
+TEST(RenderNormalFiltering, BoxIsConventionalMipMappingThroughTheFootprintSampler) {
+    // The bench's baseline: on the groove from far it loses the groove like `normal` does.
+    const LoadedScene s = grooveScene(0.3f, 512);
+    const Image truth = renderWith(s, "supersampled");
+    const double normal = rmse(renderWith(s, "normal"), truth);
+    EXPECT_NEAR(rmse(renderWith(s, "box"), truth), normal, 0.15 * normal);
+}
+
+TEST(RenderNormalFiltering, DebugFootprintReportsTheTexelsPerPixel) {
+    // Seen from straight above at distance 3 with a 40° field of view, a pixel spans
+    // 2 · 3 · tan 20° / kSize mesh units, and the unit plane holds the map's 512 texels per unit.
+    const LoadedScene s = grooveScene(0.0f, 512);
+    const Image footprint = renderWith(s, "debug-footprint");
+    const double across = 512.0 * 2.0 * 3.0 * std::tan(20.0 * std::numbers::pi / 180.0) / kSize;
+    const int c = kSize / 2;
+    EXPECT_NEAR(footprint.at(c, c, 0), across * across, 0.02 * across * across);
+    EXPECT_EQ(footprint.at(c, c, 1), 1.0f);                      // isotropic: one probe
+    EXPECT_NEAR(footprint.at(c, c, 2), std::log2(across), 0.02); // OpenGL's level of detail
+    EXPECT_EQ(footprint.at(2, 2, 0), 0.0f);                      // off the plane
 }
 
 } // namespace
