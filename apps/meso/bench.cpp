@@ -11,6 +11,7 @@ namespace {
 
 constexpr AddCommand kBenchSuites[] = {
     addBenchInverseDisplacementSuite,
+    addBenchNormalFilteringSuite,
 };
 
 } // namespace
