@@ -9,6 +9,7 @@
 // "Physically Based Rendering", 4th ed., §A.5.3) with stratified, hashed jitter.
 #include <meso/bake/baker.h>
 
+#include <meso/bake/low_surface.h>
 #include <meso/bake/texel_sampler.h>
 #include <meso/core/check.h>
 #include <meso/core/parallel.h>
@@ -38,57 +39,27 @@ int channelCount(BakeMap map) {
 
 namespace {
 
-// Per-sample geometry of the low mesh, interpolated with the sample's barycentrics.
-struct LowPoint {
-    glm::vec3 position, cage, smoothNormal;
-};
-
-LowPoint lowPoint(const Mesh& low, const CageCorners& cage, const TexelSample& s) {
-    const size_t c = 3 * size_t(s.triangle);
-    const glm::vec3& w = s.barycentric;
-    LowPoint p;
-    p.position = w.x * low.cornerPosition(c) + w.y * low.cornerPosition(c + 1) +
-                 w.z * low.cornerPosition(c + 2);
-    p.cage = w.x * cage.positions[c] + w.y * cage.positions[c + 1] + w.z * cage.positions[c + 2];
-    p.smoothNormal = w.x * cage.smoothNormals[c] + w.y * cage.smoothNormals[c + 1] +
-                     w.z * cage.smoothNormals[c + 2];
-    return p;
-}
-
-// The ray of one sample and its `front` distance (height = front - t).
-BakeRay sampleRay(const LowPoint& p, const BakeOptions& options, float& front) {
-    const glm::vec3 toLow = p.position - p.cage;
-    const float cageDistance = glm::length(toLow);
-    glm::vec3 direction;
-    if (cageDistance > 1e-7f * std::max(1.0f, glm::length(p.position)))
-        direction = toLow / cageDistance;
-    else {
-        const float n = glm::length(p.smoothNormal);
-        direction = n > 0 ? -p.smoothNormal / n : glm::vec3(0, 0, -1);
+// Builds the rays of samples [0, count) (count <= 16) into `packet` and traces them; hits[i]
+// and fronts[i] receive each sample's hit and `front` distance (height = front - t). Inactive
+// lanes repeat sample 0, so Embree never reads uninitialized lanes.
+void castPacket(const LowSurface& surface, const RayScene& high, const BakeOptions& options,
+                const TexelSample* samples, int count, BakeHit* hits, float* fronts) {
+    alignas(64) RayPacket16 packet;
+    alignas(64) int32_t valid[16];
+    for (int i = 0; i < 16; ++i) {
+        float front;
+        const BakeRay ray = sampleRay(surface, samples[i < count ? i : 0],
+                                      options.maxFrontMeshUnits, options.maxBackMeshUnits, front);
+        if (i < count) fronts[i] = front;
+        valid[i] = i < count ? -1 : 0;
+        packet.originX[i] = ray.origin.x, packet.originY[i] = ray.origin.y;
+        packet.originZ[i] = ray.origin.z;
+        packet.directionX[i] = ray.direction.x, packet.directionY[i] = ray.direction.y;
+        packet.directionZ[i] = ray.direction.z;
+        packet.tNear[i] = ray.tNear, packet.tFar[i] = ray.tFar;
     }
-    front = options.maxFrontMeshUnits >= 0 ? options.maxFrontMeshUnits : cageDistance;
-    const float back = options.maxBackMeshUnits >= 0 ? options.maxBackMeshUnits : cageDistance;
-    BakeRay ray;
-    ray.origin = p.position - front * direction;
-    ray.direction = direction;
-    ray.tNear = 0;
-    ray.tFar = front + back;
-    return ray;
-}
-
-SurfaceFrame lowFrame(const Mesh& low, const TexelSample& s) {
-    const glm::vec3& w = s.barycentric;
-    SurfaceFrame frame{glm::vec3(0.0f), glm::vec3(0.0f), 0.0f, glm::vec3(0.0f)};
-    for (int k = 0; k < 3; ++k) {
-        const uint32_t v = low.indices[3 * size_t(s.triangle) + size_t(k)];
-        const glm::vec3 n = low.normals[v];
-        const glm::vec4 t = low.tangents[v];
-        frame.normal += w[k] * n;
-        frame.tangent += w[k] * glm::vec3(t);
-        frame.sign += w[k] * t.w;
-        frame.bitangent += w[k] * (t.w * glm::cross(n, glm::vec3(t)));
-    }
-    return frame;
+    high.intersect16(packet, valid);
+    for (int i = 0; i < count; ++i) hits[i] = packet.hitOf(i);
 }
 
 uint32_t hash32(uint32_t x) {
@@ -170,26 +141,26 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
         return std::find(options.maps.begin(), options.maps.end(), m) != options.maps.end();
     };
     const bool wantHeight = wants(BakeMap::kHeight) || wants(BakeMap::kDisplacement);
+    const bool wantAo = wants(BakeMap::kAmbientOcclusion);
     std::vector<float> heights(wantHeight ? texels : 0, 0.0f);
     for (BakeMap map : options.maps)
         out.maps.emplace_back(options.width, options.height, channelCount(map));
 
+    const LowSurface surface(low, cage);
     std::vector<BakeStats> tileStats(raster.tileCount());
     Progress progress("baking", raster.tileCount(), "tiles");
     parallelFor(raster.tileCount(), 1, [&](size_t begin, size_t end) {
         // Scratch reused across the tiles a thread runs (contents never carry over).
         thread_local std::vector<TexelSample> tileSamples;
-        thread_local std::vector<BakeRay> rays;
         thread_local std::vector<float> fronts;
         thread_local std::vector<BakeHit> hits;
         for (size_t tile = begin; tile < end; ++tile) {
             raster.sampleTile(tile, tileSamples);
             const size_t n = tileSamples.size();
-            rays.resize(n), fronts.resize(n), hits.resize(n);
-            for (size_t i = 0; i < n; ++i)
-                rays[i] = sampleRay(lowPoint(low, cage, tileSamples[i]), options, fronts[i]);
+            fronts.resize(n), hits.resize(n);
             for (size_t i = 0; i < n; i += 16)
-                high.intersect16(&rays[i], &hits[i], int(std::min<size_t>(16, n - i)));
+                castPacket(surface, high, options, &tileSamples[i],
+                           int(std::min<size_t>(16, n - i)), &hits[i], &fronts[i]);
 
             BakeStats& stats = tileStats[tile];
             for (size_t first = 0; first < n; first += size_t(samples)) {
@@ -199,30 +170,29 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                 float heightSum = 0, aoSum = 0;
                 int hitCount = 0;
                 for (size_t i = first; i < first + size_t(samples); ++i) {
-                    ++stats.rays;
                     if (!hits[i].hit) continue;
                     ++hitCount;
                     const glm::vec3 normal = high.shadingNormal(hits[i]);
                     objectSum += normal;
                     tangentSum +=
-                        objectToTangent(normal, lowFrame(low, tileSamples[i]), options.bitangent);
+                        objectToTangent(normal, surface.frame(tileSamples[i]), options.bitangent);
                     heightSum += fronts[i] - hits[i].t;
-                    for (BakeMap map : options.maps)
-                        if (map == BakeMap::kAmbientOcclusion) {
-                            const uint32_t seed =
-                                hash32(uint32_t(texel) * 0x9e3779b9u + uint32_t(i - first));
-                            aoSum += ambientOcclusion(high, hits[i], options, aoOffset, seed);
-                            stats.aoRays += uint64_t(options.aoRays);
-                        }
+                    if (wantAo) {
+                        const uint32_t seed =
+                            hash32(uint32_t(texel) * 0x9e3779b9u + uint32_t(i - first));
+                        aoSum += ambientOcclusion(high, hits[i], options, aoOffset, seed);
+                        stats.aoRays += uint64_t(options.aoRays);
+                    }
                 }
+                stats.rays += uint64_t(samples);
                 stats.hits += uint64_t(hitCount);
                 stats.misses += uint64_t(samples - hitCount);
                 ++stats.coveredTexels;
                 out.coverage[texel] = hitCount > 0 ? 2 : 1;
-                const SurfaceFrame frame0 = lowFrame(low, s0);
                 const glm::vec3 tangentNormal = safeNormalize(tangentSum, glm::vec3(0, 0, 1));
-                const glm::vec3 objectNormal =
-                    safeNormalize(objectSum, safeNormalize(frame0.normal, glm::vec3(0, 0, 1)));
+                glm::vec3 objectNormal = safeNormalize(objectSum, glm::vec3(0.0f));
+                if (objectNormal == glm::vec3(0.0f)) // no hit: the low surface's own normal
+                    objectNormal = safeNormalize(surface.frame(s0).normal, glm::vec3(0, 0, 1));
                 const float height = hitCount ? heightSum / float(hitCount) : 0.0f;
                 const float ao = hitCount ? aoSum / float(hitCount) : 1.0f;
                 if (wantHeight) heights[texel] = height;
@@ -281,14 +251,17 @@ std::vector<BakeRay> bakeRays(const Mesh& low, const CageCorners& cage,
     checkInputs(low, cage, options);
     const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet);
     const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
+    const LowSurface surface(low, cage);
     std::vector<std::vector<BakeRay>> perTile(raster.tileCount());
     parallelFor(raster.tileCount(), 1, [&](size_t begin, size_t end) {
         std::vector<TexelSample> tileSamples;
         for (size_t tile = begin; tile < end; ++tile) {
             raster.sampleTile(tile, tileSamples);
+            perTile[tile].reserve(tileSamples.size());
             for (const TexelSample& s : tileSamples) {
                 float front;
-                perTile[tile].push_back(sampleRay(lowPoint(low, cage, s), options, front));
+                perTile[tile].push_back(sampleRay(surface, s, options.maxFrontMeshUnits,
+                                                  options.maxBackMeshUnits, front));
             }
         }
     });

@@ -6,6 +6,7 @@
 #include <embree3/rtcore.h>
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace meso {
@@ -139,6 +140,32 @@ void RayScene::intersect16(const BakeRay* rays, BakeHit* hits, int count) const 
         hit.barycentric =
             glm::vec3(1.0f - packet.hit.u[i] - packet.hit.v[i], packet.hit.u[i], packet.hit.v[i]);
     }
+}
+
+// RayPacket16 is traced as an RTCRayHit16 in place.
+static_assert(sizeof(RayPacket16) == sizeof(RTCRayHit16) && alignof(RayPacket16) >= 64);
+static_assert(offsetof(RayPacket16, tFar) == offsetof(RTCRayHit16, ray.tfar));
+static_assert(offsetof(RayPacket16, flags) == offsetof(RTCRayHit16, ray.flags));
+static_assert(offsetof(RayPacket16, normalX) == offsetof(RTCRayHit16, hit.Ng_x));
+static_assert(offsetof(RayPacket16, u) == offsetof(RTCRayHit16, hit.u));
+static_assert(offsetof(RayPacket16, triangle) == offsetof(RTCRayHit16, hit.primID));
+static_assert(offsetof(RayPacket16, geometry) == offsetof(RTCRayHit16, hit.geomID));
+static_assert(offsetof(RayPacket16, instance) == offsetof(RTCRayHit16, hit.instID));
+static_assert(RayPacket16::kNoHit == RTC_INVALID_GEOMETRY_ID);
+
+void RayScene::intersect16(RayPacket16& packet, const int32_t valid[16]) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (int i = 0; i < 16; ++i) {
+        packet.time[i] = 0;
+        packet.mask[i] = 0xFFFFFFFFu;
+        packet.id[i] = unsigned(i);
+        packet.flags[i] = 0;
+        packet.geometry[i] = RTC_INVALID_GEOMETRY_ID;
+        packet.instance[i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, mImpl->scene, &context, reinterpret_cast<RTCRayHit16*>(&packet));
 }
 
 bool RayScene::occluded(const BakeRay& ray) const {

@@ -32,6 +32,33 @@ struct BakeHit {
     glm::vec3 barycentric{0}; // of the triangle's corners
 };
 
+// 16 rays and their hits in Embree's RTCRayHit16 layout (checked in ray_scene.cpp): the baker
+// writes its rays straight into the packet that RayScene::intersect16 traces in place.
+struct alignas(64) RayPacket16 {
+    static constexpr int kSize = 16;
+    static constexpr uint32_t kNoHit = ~0u;
+    // Ray, set by the caller (time, mask, id and flags are set by intersect16).
+    float originX[16], originY[16], originZ[16], tNear[16];
+    float directionX[16], directionY[16], directionZ[16], time[16];
+    float tFar[16]; // on return: the hit's distance where a lane hit
+    uint32_t mask[16], id[16], flags[16];
+    // Hit, set by intersect16: geometric normal (unnormalized), barycentrics (u, v) of corners
+    // 1 and 2, the high triangle, and kNoHit in geometry where a lane missed.
+    float normalX[16], normalY[16], normalZ[16], u[16], v[16];
+    uint32_t triangle[16], geometry[16], instance[16];
+
+    bool hit(int lane) const { return geometry[lane] != kNoHit; }
+    BakeHit hitOf(int lane) const {
+        BakeHit h;
+        if (!hit(lane)) return h;
+        h.hit = true;
+        h.t = tFar[lane];
+        h.triangle = triangle[lane];
+        h.barycentric = glm::vec3(1.0f - u[lane] - v[lane], u[lane], v[lane]);
+        return h;
+    }
+};
+
 class RayScene {
 public:
     // Builds the BVH. Errors: an empty mesh, NaN/infinite positions or normals, or an Embree
@@ -47,6 +74,9 @@ public:
     BakeHit intersect(const BakeRay& ray) const;
     // Nearest hits of up to 16 rays at once (an Embree packet); count <= 16. Thread-safe.
     void intersect16(const BakeRay* rays, BakeHit* hits, int count) const;
+    // Nearest hits of the lanes whose `valid` entry is -1 (0: inactive), in place. The caller
+    // sets origin, direction, tNear and tFar of the active lanes. Thread-safe.
+    void intersect16(RayPacket16& packet, const int32_t valid[16]) const;
     // True if anything lies in [tNear, tFar] (for ambient occlusion). Thread-safe.
     bool occluded(const BakeRay& ray) const;
 
