@@ -11,7 +11,9 @@
 // bench/bake.sh times whole `meso bake` runs (and Blender's, where installed) on the pair.
 #include <meso/bake/baker.h>
 #include <meso/bake/cage.h>
+#include <meso/bake/low_surface.h>
 #include <meso/bake/ray_scene.h>
+#include <meso/bake/texel_sampler.h>
 #include <meso/core/parallel.h>
 #include <meso/io/image_io.h>
 #include <meso/io/mesh_io.h>
@@ -28,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <sys/resource.h>
 
 namespace {
 
@@ -95,6 +98,29 @@ double seconds(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// CPU seconds (user + system) of the whole process so far: on a loaded machine the work a
+// stage does shows here while its wall time depends on what else runs.
+double cpuSeconds() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    auto toSeconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+    return toSeconds(usage.ru_utime) + toSeconds(usage.ru_stime);
+}
+
+// Wall and CPU seconds of one call, kept as the fastest seen.
+struct Timing {
+    double wall = 1e30, cpu = 1e30;
+    template <class F>
+    auto measure(F&& f) {
+        const double cpuStart = cpuSeconds();
+        const auto start = std::chrono::steady_clock::now();
+        auto result = f();
+        wall = std::min(wall, seconds(start));
+        cpu = std::min(cpu, cpuSeconds() - cpuStart);
+        return result;
+    }
+};
+
 int makePair(const std::string& dir) {
     std::filesystem::create_directories(dir);
     writeCubeSphere(dir + "/high.obj", 204, false, 0.004f); // 6 · 204² · 2 = 499,392 triangles
@@ -104,33 +130,13 @@ int makePair(const std::string& dir) {
     return 0;
 }
 
-int rays(const std::string& dir, int size, int samples) {
-    Result<Mesh> lowRead = readMesh(dir + "/low.obj");
-    Result<Mesh> high = readMesh(dir + "/high.obj");
-    if (!lowRead || !high) {
-        std::fprintf(stderr, "error: run `bench_bake make-pair %s` first\n", dir.c_str());
-        return 3;
-    }
-    Result<Mesh> low = withTangents(*lowRead, TangentMethod::kMikkTSpace);
-    Result<RayScene> scene = RayScene::build(*high, dir + "/high.obj");
-    if (!low || !scene) return 3;
-    const CageCorners cage = extrudedCage(*lowRead, 0.02f);
-    BakeOptions options;
-    options.width = options.height = size;
-    options.samplesPerTexel = samples;
-    options.maps = {BakeMap::kNormal};
-
-    auto start = std::chrono::steady_clock::now();
-    const BakeOutput baked = bakeMaps(*low, cage, *scene, options);
-    const double bakeSeconds = seconds(start);
-    start = std::chrono::steady_clock::now();
-    const BakeOutput again = bakeMaps(*low, cage, *scene, options);
-    const double againSeconds = seconds(start);
-
-    const std::vector<BakeRay> all = bakeRays(*low, cage, options);
-    RTCScene native = static_cast<RTCScene>(scene->nativeScene());
+// The bare Embree loop the baker's ray stage is compared with: the same rays as rtcIntersect16
+// packets on the same scene with the same threads, storing each hit's distance and triangle
+// into arrays touched beforehand, nothing else. Returns the hit count.
+uint64_t bareLoop(const RayScene& scene, const std::vector<BakeRay>& all,
+                  std::vector<float>& hitDistance, std::vector<uint32_t>& hitTriangle) {
+    RTCScene native = static_cast<RTCScene>(scene.nativeScene());
     std::atomic<uint64_t> hits{0};
-    start = std::chrono::steady_clock::now();
     parallelFor((all.size() + 15) / 16, 64, [&](size_t begin, size_t end) {
         uint64_t localHits = 0;
         RTCIntersectContext context;
@@ -152,28 +158,92 @@ int rays(const std::string& dir, int size, int samples) {
                 packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
             }
             rtcIntersect16(valid, native, &context, &packet);
-            for (int i = 0; i < 16; ++i)
-                localHits += valid[i] && packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+            for (int i = 0; i < 16; ++i) {
+                const size_t r = 16 * p + size_t(i);
+                if (!valid[i] || packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+                ++localHits;
+                hitDistance[r] = packet.ray.tfar[i];
+                hitTriangle[r] = packet.hit.primID[i];
+            }
         }
         hits += localHits;
     });
-    const double bareSeconds = seconds(start);
+    return hits.load();
+}
+
+// Texel sampling of every tile as bakeMaps does it, optionally building each sample's ray too
+// (what bakeMaps does before tracing). Returns the sample count.
+uint64_t sampleAll(const UvRasterizer& raster, const LowSurface& surface, bool withRays) {
+    std::atomic<uint64_t> sampled{0};
+    parallelFor(raster.tileCount(), 1, [&](size_t begin, size_t end) {
+        std::vector<TexelSample> tileSamples;
+        uint64_t local = 0;
+        float sink = 0;
+        for (size_t tile = begin; tile < end; ++tile) {
+            raster.sampleTile(tile, tileSamples);
+            local += tileSamples.size();
+            if (withRays)
+                for (const TexelSample& s : tileSamples) {
+                    float front;
+                    sink += sampleRay(surface, s, -1, -1, front).tFar;
+                }
+        }
+        sampled += local + (sink < 0 ? 1 : 0); // keeps the rays from being optimized away
+    });
+    return sampled.load();
+}
+
+int rays(const std::string& dir, int size, int samples) {
+    Result<Mesh> lowRead = readMesh(dir + "/low.obj");
+    Result<Mesh> high = readMesh(dir + "/high.obj");
+    if (!lowRead || !high) {
+        std::fprintf(stderr, "error: run `bench_bake make-pair %s` first\n", dir.c_str());
+        return 3;
+    }
+    Result<Mesh> low = withTangents(*lowRead, TangentMethod::kMikkTSpace);
+    Result<RayScene> scene = RayScene::build(*high, dir + "/high.obj");
+    if (!low || !scene) return 3;
+    const CageCorners cage = extrudedCage(*lowRead, 0.02f);
+    BakeOptions options;
+    options.width = options.height = size;
+    options.samplesPerTexel = samples;
+    options.maps = {BakeMap::kNormal};
+
+    std::vector<glm::vec2> uvs(low->indices.size());
+    for (size_t c = 0; c < uvs.size(); ++c) uvs[c] = low->uvSets[0][low->indices[c]];
+    const UvRasterizer raster(uvs, size, size, samples);
+    const LowSurface surface(*low, cage);
+    const std::vector<BakeRay> all = bakeRays(*low, cage, options);
+    std::vector<float> hitDistance(all.size(), 0.0f);
+    std::vector<uint32_t> hitTriangle(all.size(), 0);
+
+    // Interleaved rounds, the fastest of each kind counts: other processes on a shared machine
+    // slow single runs down by different amounts.
+    constexpr int kRounds = 3;
+    Timing bake, bare, sampling, setup;
+    BakeStats stats;
+    uint64_t bareHits = 0, sampleCount = 0;
+    for (int round = 0; round < kRounds; ++round) {
+        stats = bake.measure([&] { return bakeMaps(*low, cage, *scene, options).stats; });
+        bareHits = bare.measure([&] { return bareLoop(*scene, all, hitDistance, hitTriangle); });
+        sampleCount = sampling.measure([&] { return sampleAll(raster, surface, false); });
+        setup.measure([&] { return sampleAll(raster, surface, true); });
+    }
     const double n = double(all.size());
-    std::printf("%-28s %6s %10s %10s %12s %8s\n", "case", "size", "rays", "seconds", "Mrays/s",
-                "ratio");
-    std::printf("%-28s %6d %10.0f %10.3f %12.2f %8.2f\n", "bare embree rtcIntersect16", size, n,
-                bareSeconds, n / bareSeconds * 1e-6, 1.0);
-    std::printf("%-28s %6d %10.0f %10.3f %12.2f %8.2f\n",
-                fmt::format("baker ray stage {} spp", samples).c_str(), size,
-                double(baked.stats.rays), bakeSeconds,
-                double(baked.stats.rays) / bakeSeconds * 1e-6, bakeSeconds / bareSeconds);
-    std::printf("%-28s %6d %10.0f %10.3f %12.2f %8.2f\n",
-                fmt::format("baker again {} spp", samples).c_str(), size, double(again.stats.rays),
-                againSeconds, double(again.stats.rays) / againSeconds * 1e-6,
-                againSeconds / bareSeconds);
-    if (hits.load() != baked.stats.hits)
-        std::printf("warning: hit counts differ (bare %llu, baker %llu)\n",
-                    (unsigned long long)hits.load(), (unsigned long long)baked.stats.hits);
+    std::printf("%-30s %6s %10s %8s %8s %8s %8s %8s\n", "case (fastest of 3)", "size", "rays",
+                "wall s", "Mrays/s", "ratio", "cpu s", "ratio");
+    auto line = [&](const std::string& name, double count, const Timing& t) {
+        std::printf("%-30s %6d %10.0f %8.3f %8.2f %8.2f %8.3f %8.2f\n", name.c_str(), size, count,
+                    t.wall, count / t.wall * 1e-6, t.wall / bare.wall, t.cpu, t.cpu / bare.cpu);
+    };
+    line("bare embree rtcIntersect16", n, bare);
+    line(fmt::format("baker ray stage {} spp", samples), double(stats.rays), bake);
+    line("  of it: texel sampling", double(sampleCount), sampling);
+    line("  of it: sampling + ray setup", double(sampleCount), setup);
+    if (bareHits != stats.hits || sampleCount != all.size())
+        std::printf("warning: counts differ (bare hits %llu, baker hits %llu, samples %llu)\n",
+                    (unsigned long long)bareHits, (unsigned long long)stats.hits,
+                    (unsigned long long)sampleCount);
     return 0;
 }
 

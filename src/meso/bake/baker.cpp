@@ -174,8 +174,8 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                     ++hitCount;
                     const glm::vec3 normal = high.shadingNormal(hits[i]);
                     objectSum += normal;
-                    tangentSum +=
-                        objectToTangent(normal, surface.frame(tileSamples[i]), options.bitangent);
+                    tangentSum += objectToTangentFast(normal, surface.frame(tileSamples[i]),
+                                                      options.bitangent);
                     heightSum += fronts[i] - hits[i].t;
                     if (wantAo) {
                         const uint32_t seed =

@@ -115,45 +115,82 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
     out.clear();
     const std::vector<uint32_t>& bin = mBins[tile];
     if (bin.empty()) return;
+    const int g = mGrid, perTexel = g * g;
     const int tx = int(tile % size_t(mTilesX)), ty = int(tile / size_t(mTilesX));
-    const int xEnd = std::min(mWidth, (tx + 1) * kTileSize);
-    const int yEnd = std::min(mHeight, (ty + 1) * kTileSize);
-    std::vector<uint32_t> overlapping;
-    std::vector<TexelSample> texel(size_t(mGrid * mGrid));
-    std::vector<uint8_t> inside(size_t(mGrid * mGrid));
-    for (int y = ty * kTileSize; y < yEnd; ++y)
-        for (int x = tx * kTileSize; x < xEnd; ++x) {
-            const glm::vec2 lo{float(x), float(y)};
-            // Fast path: each sample takes the first (lowest-index) triangle containing it.
-            int insideCount = 0;
-            for (int k = 0; k < mGrid * mGrid; ++k) {
-                const glm::vec2 q =
-                    lo + (glm::vec2(float(k % mGrid), float(k / mGrid)) + 0.5f) / float(mGrid);
-                inside[size_t(k)] = 0;
-                for (uint32_t t : bin) {
-                    const Plane& p = mPlanes[t];
-                    const float w0 = p.w0.x * q.x + p.w0.y * q.y + p.w0.z;
-                    const float w1 = p.w1.x * q.x + p.w1.y * q.y + p.w1.z;
-                    const float w2 = 1.0f - w0 - w1;
-                    if (w0 >= 0 && w1 >= 0 && w2 >= 0) {
-                        texel[size_t(k)] = TexelSample{x, y, t, glm::vec3(w0, w1, w2)};
-                        inside[size_t(k)] = 1;
-                        ++insideCount;
-                        break;
-                    }
-                }
+    const int xBegin = tx * kTileSize, yBegin = ty * kTileSize;
+    const int xEnd = std::min(mWidth, xBegin + kTileSize);
+    const int yEnd = std::min(mHeight, yBegin + kTileSize);
+    // The tile's samples as a grid of (xEnd - xBegin)·g × (yEnd - yBegin)·g points, row-major;
+    // sample (i, j) of texel (x, y) sits at column (x - xBegin)·g + i, row (y - yBegin)·g + j.
+    const int columns = (xEnd - xBegin) * g, rows = (yEnd - yBegin) * g;
+    thread_local std::vector<float> qx, qy, weight0, weight1;
+    thread_local std::vector<uint32_t> owner;
+    qx.resize(size_t(columns)), qy.resize(size_t(rows));
+    for (int c = 0; c < columns; ++c)
+        qx[size_t(c)] = float(xBegin + c / g) + (float(c % g) + 0.5f) / float(g);
+    for (int r = 0; r < rows; ++r)
+        qy[size_t(r)] = float(yBegin + r / g) + (float(r % g) + 0.5f) / float(g);
+    const size_t count = size_t(columns) * size_t(rows);
+    owner.assign(count, kNoTriangle);
+    weight0.resize(count), weight1.resize(count);
+
+    // Triangle by triangle in index order over its bounds (one texel wider, for rounding): a
+    // sample takes the first triangle that contains it, as testing the bin per sample would.
+    for (uint32_t t : bin) {
+        const glm::vec2* p = &mCorners[3 * size_t(t)];
+        const glm::vec2 lo = glm::min(p[0], glm::min(p[1], p[2]));
+        const glm::vec2 hi = glm::max(p[0], glm::max(p[1], p[2]));
+        const int c0 = (std::max(xBegin, int(std::floor(lo.x)) - 1) - xBegin) * g;
+        const int c1 = (std::min(xEnd - 1, int(std::floor(hi.x)) + 1) - xBegin + 1) * g;
+        const int r0 = (std::max(yBegin, int(std::floor(lo.y)) - 1) - yBegin) * g;
+        const int r1 = (std::min(yEnd - 1, int(std::floor(hi.y)) + 1) - yBegin + 1) * g;
+        const Plane& plane = mPlanes[t];
+        for (int r = r0; r < r1; ++r) {
+            const float y0 = plane.w0.y * qy[size_t(r)], y1 = plane.w1.y * qy[size_t(r)];
+            const size_t row = size_t(r) * size_t(columns);
+            uint32_t* own = owner.data() + row;
+            float* out0 = weight0.data() + row;
+            float* out1 = weight1.data() + row;
+            for (int c = c0; c < c1; ++c) {
+                const float w0 = plane.w0.x * qx[size_t(c)] + y0 + plane.w0.z;
+                const float w1 = plane.w1.x * qx[size_t(c)] + y1 + plane.w1.z;
+                const float w2 = 1.0f - w0 - w1;
+                const bool take = w0 >= 0 && w1 >= 0 && w2 >= 0 && own[c] == kNoTriangle;
+                own[c] = take ? t : own[c];
+                out0[c] = take ? w0 : out0[c];
+                out1[c] = take ? w1 : out1[c];
             }
-            if (insideCount < mGrid * mGrid) {
+        }
+    }
+
+    std::vector<uint32_t> overlapping;
+    std::vector<TexelSample> texel(static_cast<size_t>(perTexel));
+    for (int y = yBegin; y < yEnd; ++y)
+        for (int x = xBegin; x < xEnd; ++x) {
+            int insideCount = 0;
+            for (int k = 0; k < perTexel; ++k) {
+                const size_t i = size_t((y - yBegin) * g + k / g) * size_t(columns) +
+                                 size_t((x - xBegin) * g + k % g);
+                if (owner[i] == kNoTriangle) continue;
+                texel[size_t(k)] =
+                    TexelSample{x, y, owner[i],
+                                glm::vec3(weight0[i], weight1[i], 1.0f - weight0[i] - weight1[i])};
+                ++insideCount;
+            }
+            if (insideCount < perTexel) {
                 // Some samples lie outside every triangle: the texel counts if a triangle
                 // overlaps its square, and those samples move into the nearest one.
+                const glm::vec2 lo{float(x), float(y)};
                 overlapping.clear();
                 for (uint32_t t : bin)
                     if (overlapsTexel(&mCorners[3 * size_t(t)], lo)) overlapping.push_back(t);
                 if (overlapping.empty()) continue;
-                for (int k = 0; k < mGrid * mGrid; ++k) {
-                    if (inside[size_t(k)]) continue;
+                for (int k = 0; k < perTexel; ++k) {
+                    const size_t i = size_t((y - yBegin) * g + k / g) * size_t(columns) +
+                                     size_t((x - xBegin) * g + k % g);
+                    if (owner[i] != kNoTriangle) continue;
                     const glm::vec2 q =
-                        lo + (glm::vec2(float(k % mGrid), float(k / mGrid)) + 0.5f) / float(mGrid);
+                        lo + (glm::vec2(float(k % g), float(k / g)) + 0.5f) / float(g);
                     TexelSample best{x, y, overlapping[0], glm::vec3(1, 0, 0)};
                     float bestDistance2 = std::numeric_limits<float>::max();
                     for (uint32_t t : overlapping) {

@@ -45,6 +45,7 @@ public:
     void sampleTile(size_t tile, std::vector<TexelSample>& out) const;
 
 private:
+    static constexpr uint32_t kNoTriangle = ~0u;
     struct Plane {
         glm::vec3 w0, w1; // barycentric weights of corners 0 and 1: w = dot(xyz, (x, y, 1))
     };

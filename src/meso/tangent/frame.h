@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
+
 namespace meso {
 
 enum class BitangentMode {
@@ -48,5 +50,27 @@ glm::vec3 tangentToObject(const glm::vec3& normalTangentSpace, const SurfaceFram
 // frame; never NaN (+Z when even that is degenerate).
 glm::vec3 objectToTangent(const glm::vec3& normalObjectSpace, const SurfaceFrame& frame,
                           BitangentMode mode = BitangentMode::kPerPixel);
+
+// objectToTangent in single precision, for loops over millions of texels: Cramer's rule without
+// the division by the determinant (the result is normalized, so only its sign matters). Frames
+// with |det| at or below 1e-6 of the product of the column lengths, and inputs that give a zero
+// vector, take objectToTangent's double-precision path. Agrees with objectToTangent within a few
+// float rounding steps (about 1e-6 in each component for unit input).
+inline glm::vec3 objectToTangentFast(const glm::vec3& normalObjectSpace, const SurfaceFrame& frame,
+                                     BitangentMode mode = BitangentMode::kPerPixel) {
+    const glm::vec3& t = frame.tangent;
+    const glm::vec3& n = frame.normal;
+    const glm::vec3 b = frameBitangent(frame, mode);
+    const glm::vec3 bn = glm::cross(b, n), nt = glm::cross(n, t), tb = glm::cross(t, b);
+    const float det = glm::dot(t, bn);
+    const glm::vec3 x(glm::dot(normalObjectSpace, bn), glm::dot(normalObjectSpace, nt),
+                      glm::dot(normalObjectSpace, tb));
+    const float length2 = glm::dot(x, x);
+    const float scale2 = glm::dot(t, t) * glm::dot(b, b) * glm::dot(n, n);
+    // Squared test, 1e-6 on |det|: the double path keeps the frames this one cannot hold.
+    if (!(det * det > 1e-12f * scale2) || !(length2 > 0.0f) || !(length2 < 1e30f))
+        return objectToTangent(normalObjectSpace, frame, mode);
+    return x * ((det < 0.0f ? -1.0f : 1.0f) / std::sqrt(length2));
+}
 
 } // namespace meso

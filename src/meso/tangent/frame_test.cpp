@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -82,6 +83,39 @@ TEST(TangentFrame, PerVertexAndPerPixelAgreeAtAVertex) {
     const glm::vec3 pixel = frameBitangent(inside, BitangentMode::kPerPixel);
     const glm::vec3 vertex = frameBitangent(inside, BitangentMode::kPerVertex);
     EXPECT_GT(glm::length(pixel - vertex), 1e-4f);
+}
+
+// The single-precision inverse agrees with the double one on the skewed frames above, and on
+// near-singular frames takes the double path (the same result bit for bit).
+TEST(TangentFrame, FastInverseAgreesWithTheDoubleOne) {
+    std::mt19937 random(9);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    float worst = 0;
+    for (int i = 0; i < 10000; ++i) {
+        SurfaceFrame f;
+        f.normal = glm::vec3(0.2f * u(random), 0.2f * u(random), 0.7f + 0.3f * u(random));
+        f.tangent = glm::vec3(0.8f + 0.3f * u(random), 0.3f * u(random), 0.3f * u(random));
+        f.sign = u(random) < 0 ? -1.0f : 1.0f;
+        f.bitangent =
+            glm::vec3(0.3f * u(random), f.sign * (0.8f + 0.2f * u(random)), 0.2f * u(random));
+        const glm::vec3 object = glm::normalize(glm::vec3(u(random), u(random), u(random) + 1.5f));
+        for (const BitangentMode mode : {BitangentMode::kPerPixel, BitangentMode::kPerVertex}) {
+            const glm::vec3 d =
+                objectToTangentFast(object, f, mode) - objectToTangent(object, f, mode);
+            worst = std::max(worst, std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}));
+        }
+    }
+    EXPECT_LT(worst, 2e-6f);
+    EXPECT_GT(worst, 0.0f); // single precision differs somewhere: the fast path did run
+
+    SurfaceFrame nearlySingular = orthonormalFrame(1.0f);
+    nearlySingular.tangent = glm::vec3(1e-7f, 0, 1); // almost parallel to the normal
+    const glm::vec3 object = glm::normalize(glm::vec3(0.3f, -0.2f, 1.0f));
+    const glm::vec3 fast = objectToTangentFast(object, nearlySingular);
+    const glm::vec3 exact = objectToTangent(object, nearlySingular);
+    EXPECT_EQ(fast.x, exact.x);
+    EXPECT_EQ(fast.y, exact.y);
+    EXPECT_EQ(fast.z, exact.z);
 }
 
 TEST(TangentFrame, DegenerateFramesNeverGiveNan) {
