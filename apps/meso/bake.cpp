@@ -243,11 +243,15 @@ int runBake(const BakeCommandOptions& o) {
         warn(fmt::format("{:.2f}% of the rays missed the high mesh (see --map misses)",
                          100.0 * double(stats.misses) / double(stats.rays)));
 
-    for (size_t m = 0; m < maps.size(); ++m) {
-        if (maps[m] == BakeMap::kMissMask) continue;
-        std::vector<uint8_t> filled = baked.coverage;
-        padImage(baked.maps[m], filled, padding,
-                 maps[m] == BakeMap::kNormal || maps[m] == BakeMap::kObjectNormal);
+    // Each map pads from the bake's coverage; the last one may use it up.
+    std::vector<size_t> padded;
+    for (size_t m = 0; m < maps.size(); ++m)
+        if (maps[m] != BakeMap::kMissMask) padded.push_back(m);
+    for (size_t m : padded) {
+        std::vector<uint8_t> copy;
+        if (m != padded.back()) copy = baked.coverage;
+        padImage(baked.maps[m], m != padded.back() ? std::span<uint8_t>(copy) : baked.coverage,
+                 padding, maps[m] == BakeMap::kNormal || maps[m] == BakeMap::kObjectNormal);
     }
     const double padSeconds = clock.lap();
 
@@ -270,9 +274,9 @@ int runBake(const BakeCommandOptions& o) {
                                                                     "height_max mesh units"
                                                                   : "mesh units";
         }
-        const Image& encoded = write.bits == 8 ? (image = ditherTo8Bit(image)) : image;
+        if (write.bits == 8) ditherTo8BitInPlace(image);
         const std::string path = outputPath(o, maps[m]);
-        MESO_TRY_CLI(writeImage(path, encoded, write));
+        MESO_TRY_CLI(writeImage(path, image, write));
     }
     if (!o.gltf.empty()) {
         GltfWriteOptions gltf;

@@ -23,19 +23,23 @@ int bayer8(int x, int y) {
 
 Image ditherTo8Bit(const Image& image) {
     Image out = image;
-    parallelFor(size_t(image.height()), 64, [&](size_t begin, size_t end) {
+    ditherTo8BitInPlace(out);
+    return out;
+}
+
+void ditherTo8BitInPlace(Image& out) {
+    parallelFor(size_t(out.height()), 64, [&](size_t begin, size_t end) {
         for (int y = int(begin); y < int(end); ++y)
-            for (int x = 0; x < image.width(); ++x) {
+            for (int x = 0; x < out.width(); ++x) {
                 const float threshold = (float(bayer8(x & 7, y & 7)) + 0.5f) / 64.0f;
                 float* p = out.pixel(x, y);
-                for (int c = 0; c < image.channels(); ++c) {
+                for (int c = 0; c < out.channels(); ++c) {
                     const float code =
                         std::clamp(std::floor(p[c] * 255.0f + threshold), 0.0f, 255.0f);
                     p[c] = code / 255.0f;
                 }
             }
     });
-    return out;
 }
 
 } // namespace meso

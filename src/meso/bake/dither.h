@@ -13,5 +13,7 @@ namespace meso {
 // channel of a pixel uses the same threshold. Writing the result as 8 bits reproduces the codes
 // exactly. (A local encoder until maps/encoding.h provides the shared one.)
 Image ditherTo8Bit(const Image& image);
+// The same, in place: no second copy of a map that can be hundreds of megabytes.
+void ditherTo8BitInPlace(Image& image);
 
 } // namespace meso

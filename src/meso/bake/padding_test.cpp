@@ -1,9 +1,12 @@
 #include <meso/bake/padding.h>
 
+#include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <random>
+#include <vector>
 
 namespace meso {
 namespace {
@@ -70,6 +73,79 @@ TEST(BakePadding, UnitVectorsStayUnit) {
     EXPECT_NEAR(image.at(1, 0, 0), s, 1e-6f);
     EXPECT_NEAR(image.at(1, 0, 1), s, 1e-6f);
     EXPECT_NEAR(image.at(1, 0, 2), 0.5f, 1e-6f);
+}
+
+// The definition, scanned over the whole image ring after ring: every empty texel with an
+// 8-neighbour filled before this ring takes the mean of those neighbours (renormalized for
+// unit vectors).
+void padByFullScans(Image& image, std::vector<uint8_t>& filled, int rings, bool unitVectors) {
+    const int w = image.width(), h = image.height(), channels = image.channels();
+    for (int k = 1; rings == kPadFull || k <= rings; ++k) {
+        const std::vector<uint8_t> before = filled;
+        bool any = false;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                if (before[size_t(y * w + x)]) continue;
+                float sum[4] = {0, 0, 0, 0};
+                int count = 0;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = x + dx, ny = y + dy;
+                        if ((!dx && !dy) || nx < 0 || ny < 0 || nx >= w || ny >= h ||
+                            !before[size_t(ny * w + nx)])
+                            continue;
+                        for (int c = 0; c < channels; ++c) sum[c] += image.at(nx, ny, c);
+                        ++count;
+                    }
+                if (!count) continue;
+                for (int c = 0; c < channels; ++c) sum[c] /= float(count);
+                if (unitVectors) {
+                    float n[3], length2 = 0;
+                    for (int c = 0; c < 3; ++c) n[c] = 2 * sum[c] - 1, length2 += n[c] * n[c];
+                    const float length = std::sqrt(length2);
+                    if (length > 0)
+                        for (int c = 0; c < 3; ++c) sum[c] = 0.5f * n[c] / length + 0.5f;
+                }
+                for (int c = 0; c < channels; ++c) image.at(x, y, c) = sum[c];
+                filled[size_t(y * w + x)] = 1;
+                any = true;
+            }
+        if (!any) break;
+    }
+}
+
+// Random islands of random unit vectors: the front-based dilation equals the full scans bit
+// for bit, for a few rings and for `full`.
+TEST(BakePadding, FrontsEqualFullScansOfTheDefinition) {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const int w = 61, h = 37;
+    Image image(w, h, 3);
+    std::vector<uint8_t> filled(size_t(w * h), 0);
+    for (int i = 0; i < 9; ++i) { // rectangles
+        const int x0 = int(unit(random) * w), y0 = int(unit(random) * h);
+        const int x1 = std::min(w, x0 + 1 + int(unit(random) * 8));
+        const int y1 = std::min(h, y0 + 1 + int(unit(random) * 6));
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+                const glm::vec3 n =
+                    glm::normalize(glm::vec3(unit(random) - 0.5f, unit(random) - 0.5f, 1.0f));
+                for (int c = 0; c < 3; ++c) image.at(x, y, c) = 0.5f * n[c] + 0.5f;
+                filled[size_t(y * w + x)] = 2; // any non-zero value marks an island
+            }
+    }
+    for (const int rings : {4, kPadFull}) {
+        Image fast = image, reference = image;
+        std::vector<uint8_t> fastFilled = filled, referenceFilled = filled;
+        padImage(fast, fastFilled, rings, true);
+        padByFullScans(reference, referenceFilled, rings, true);
+        EXPECT_EQ(fast.values().size(), reference.values().size());
+        for (size_t i = 0; i < fast.values().size(); ++i)
+            ASSERT_EQ(fast.values()[i], reference.values()[i])
+                << "value " << i << ", rings " << rings;
+        for (size_t t = 0; t < filled.size(); ++t)
+            EXPECT_EQ(fastFilled[t] != 0, referenceFilled[t] != 0) << t;
+    }
 }
 
 } // namespace
