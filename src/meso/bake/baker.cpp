@@ -104,7 +104,7 @@ float ambientOcclusion(const RayScene& high, const BakeHit& hit, const BakeOptio
 
 glm::vec3 safeNormalize(glm::vec3 v, glm::vec3 fallback) {
     const float length = glm::length(v);
-    return length > 0 && std::isfinite(length) ? v / length : fallback;
+    return length > 0 && std::isfinite(length) ? v * (1.0f / length) : fallback;
 }
 
 void checkInputs(const Mesh& low, const CageCorners& cage, const BakeOptions& options) {
@@ -142,6 +142,8 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
     };
     const bool wantHeight = wants(BakeMap::kHeight) || wants(BakeMap::kDisplacement);
     const bool wantAo = wants(BakeMap::kAmbientOcclusion);
+    const bool wantTangent = wants(BakeMap::kNormal);
+    const bool wantObject = wants(BakeMap::kObjectNormal);
     std::vector<float> heights(wantHeight ? texels : 0, 0.0f);
     for (BakeMap map : options.maps)
         out.maps.emplace_back(options.width, options.height, channelCount(map));
@@ -170,17 +172,24 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                 float heightSum = 0, aoSum = 0;
                 int hitCount = 0;
                 for (size_t i = first; i < first + size_t(samples); ++i) {
-                    if (!hits[i].hit) continue;
+                    const BakeHit& hit = hits[i];
+                    if (!hit.hit) continue;
                     ++hitCount;
-                    const glm::vec3 normal = high.shadingNormal(hits[i]);
+                    // The tangent-space solve is scale-invariant: only the object-space map
+                    // needs the unit normal.
+                    glm::vec3 normal = high.interpolatedNormal(hit);
+                    if (wantObject || !(glm::dot(normal, normal) > 0))
+                        normal = high.shadingNormal(hit);
                     objectSum += normal;
-                    tangentSum += objectToTangentFast(normal, surface.frame(tileSamples[i]),
-                                                      options.bitangent);
-                    heightSum += fronts[i] - hits[i].t;
+                    if (wantTangent)
+                        tangentSum += objectToTangentFast(
+                            normal, surface.frame(tileSamples[i], options.bitangent),
+                            options.bitangent);
+                    heightSum += fronts[i] - hit.t;
                     if (wantAo) {
                         const uint32_t seed =
                             hash32(uint32_t(texel) * 0x9e3779b9u + uint32_t(i - first));
-                        aoSum += ambientOcclusion(high, hits[i], options, aoOffset, seed);
+                        aoSum += ambientOcclusion(high, hit, options, aoOffset, seed);
                         stats.aoRays += uint64_t(options.aoRays);
                     }
                 }
@@ -189,12 +198,19 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                 stats.misses += uint64_t(samples - hitCount);
                 ++stats.coveredTexels;
                 out.coverage[texel] = hitCount > 0 ? 2 : 1;
-                const glm::vec3 tangentNormal = safeNormalize(tangentSum, glm::vec3(0, 0, 1));
-                glm::vec3 objectNormal = safeNormalize(objectSum, glm::vec3(0.0f));
-                if (objectNormal == glm::vec3(0.0f)) // no hit: the low surface's own normal
-                    objectNormal = safeNormalize(surface.frame(s0).normal, glm::vec3(0, 0, 1));
-                const float height = hitCount ? heightSum / float(hitCount) : 0.0f;
-                const float ao = hitCount ? aoSum / float(hitCount) : 1.0f;
+                // One sample's tangent normal is unit already.
+                const glm::vec3 tangentNormal = samples == 1 && hitCount
+                                                    ? tangentSum
+                                                    : safeNormalize(tangentSum, glm::vec3(0, 0, 1));
+                glm::vec3 objectNormal(0.0f);
+                if (wantObject) {
+                    objectNormal = safeNormalize(objectSum, glm::vec3(0.0f));
+                    if (objectNormal == glm::vec3(0.0f)) // no hit: the low surface's own normal
+                        objectNormal = safeNormalize(
+                            surface.frame(s0, BitangentMode::kPerPixel).normal, glm::vec3(0, 0, 1));
+                }
+                const float height = hitCount > 1 ? heightSum / float(hitCount) : heightSum;
+                const float ao = hitCount > 1 ? aoSum / float(hitCount) : (hitCount ? aoSum : 1.0f);
                 if (wantHeight) heights[texel] = height;
                 for (size_t m = 0; m < options.maps.size(); ++m) {
                     float* px = out.maps[m].pixel(s0.x, s0.y);

@@ -36,10 +36,11 @@ BakeRay sampleRay(const LowSurface& surface, const TexelSample& s, float maxFron
     const LowTriangle& t = surface.triangle(s.triangle);
     const glm::vec3 position = interpolateCorners(t.position, s.barycentric);
     const glm::vec3 toLow = position - interpolateCorners(t.cage, s.barycentric);
-    const float cageDistance = glm::length(toLow);
+    const float cageDistance = std::sqrt(glm::dot(toLow, toLow));
     glm::vec3 direction;
-    if (cageDistance > 1e-7f * std::max(1.0f, glm::length(position)))
-        direction = toLow / cageDistance;
+    // cageDistance > 1e-7 · max(1, |position|), squared.
+    if (cageDistance * cageDistance > 1e-14f * std::max(1.0f, glm::dot(position, position)))
+        direction = toLow * (1.0f / cageDistance);
     else {
         // The cage touches the low surface here: go against the averaged normal.
         const glm::vec3 smooth = interpolateCorners(t.smoothNormal, s.barycentric);

@@ -39,13 +39,15 @@ public:
 
     const LowTriangle& triangle(uint32_t t) const { return mTriangles[t]; }
 
-    // The frame a renderer interpolates at the sample (frame.h; sign is the weighted w).
-    SurfaceFrame frame(const TexelSample& s) const {
+    // The frame a renderer interpolates at the sample (frame.h; sign is the weighted w). The
+    // per-vertex bitangent is interpolated only for kPerVertex (kPerPixel leaves it zero).
+    SurfaceFrame frame(const TexelSample& s, BitangentMode mode) const {
         const LowTriangle& t = mTriangles[s.triangle];
         const glm::vec3& w = s.barycentric;
         return SurfaceFrame{interpolateCorners(t.normal, w), interpolateCorners(t.tangent, w),
                             w.x * t.sign[0] + w.y * t.sign[1] + w.z * t.sign[2],
-                            interpolateCorners(t.bitangent, w)};
+                            mode == BitangentMode::kPerVertex ? interpolateCorners(t.bitangent, w)
+                                                              : glm::vec3(0.0f)};
     }
 
 private:

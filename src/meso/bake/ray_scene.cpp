@@ -178,10 +178,7 @@ bool RayScene::occluded(const BakeRay& ray) const {
 }
 
 glm::vec3 RayScene::shadingNormal(const BakeHit& hit) const {
-    const Mesh& m = *mMesh;
-    const uint32_t* i = &m.indices[3 * size_t(hit.triangle)];
-    const glm::vec3 n = hit.barycentric.x * m.normals[i[0]] + hit.barycentric.y * m.normals[i[1]] +
-                        hit.barycentric.z * m.normals[i[2]];
+    const glm::vec3 n = interpolatedNormal(hit);
     const float length = glm::length(n);
     return length > 0 ? n / length : faceNormal(hit.triangle);
 }

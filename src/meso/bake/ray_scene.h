@@ -80,8 +80,16 @@ public:
     // True if anything lies in [tNear, tFar] (for ambient occlusion). Thread-safe.
     bool occluded(const BakeRay& ray) const;
 
-    // The unit shading normal at a hit (interpolated vertex normals, normalized).
+    // The unit shading normal at a hit (interpolated vertex normals, normalized; the face
+    // normal where they cancel).
     glm::vec3 shadingNormal(const BakeHit& hit) const;
+    // The interpolated vertex normal at a hit, not normalized (may be zero).
+    glm::vec3 interpolatedNormal(const BakeHit& hit) const {
+        const Mesh& m = *mMesh;
+        const uint32_t* i = &m.indices[3 * size_t(hit.triangle)];
+        return hit.barycentric.x * m.normals[i[0]] + hit.barycentric.y * m.normals[i[1]] +
+               hit.barycentric.z * m.normals[i[2]];
+    }
     // The unit geometric normal of a high triangle (counter-clockwise front).
     glm::vec3 faceNormal(uint32_t triangle) const;
     glm::vec3 hitPosition(const BakeHit& hit) const;

@@ -7,6 +7,7 @@
 #include <meso/core/check.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -155,10 +156,14 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
                 const float w0 = plane.w0.x * qx[size_t(c)] + y0 + plane.w0.z;
                 const float w1 = plane.w1.x * qx[size_t(c)] + y1 + plane.w1.z;
                 const float w2 = 1.0f - w0 - w1;
-                const bool take = w0 >= 0 && w1 >= 0 && w2 >= 0 && own[c] == kNoTriangle;
-                own[c] = take ? t : own[c];
-                out0[c] = take ? w0 : out0[c];
-                out1[c] = take ? w1 : out1[c];
+                // Branch-free selects (bit masks), so the loop vectorizes.
+                const uint32_t take = uint32_t(0) - uint32_t((w0 >= 0) & (w1 >= 0) & (w2 >= 0) &
+                                                             (own[c] == kNoTriangle));
+                own[c] = (t & take) | (own[c] & ~take);
+                out0[c] = std::bit_cast<float>((std::bit_cast<uint32_t>(w0) & take) |
+                                               (std::bit_cast<uint32_t>(out0[c]) & ~take));
+                out1[c] = std::bit_cast<float>((std::bit_cast<uint32_t>(w1) & take) |
+                                               (std::bit_cast<uint32_t>(out1[c]) & ~take));
             }
         }
     }
@@ -168,14 +173,16 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
     for (int y = yBegin; y < yEnd; ++y)
         for (int x = xBegin; x < xEnd; ++x) {
             int insideCount = 0;
-            for (int k = 0; k < perTexel; ++k) {
-                const size_t i = size_t((y - yBegin) * g + k / g) * size_t(columns) +
-                                 size_t((x - xBegin) * g + k % g);
-                if (owner[i] == kNoTriangle) continue;
-                texel[size_t(k)] =
-                    TexelSample{x, y, owner[i],
-                                glm::vec3(weight0[i], weight1[i], 1.0f - weight0[i] - weight1[i])};
-                ++insideCount;
+            for (int j = 0, k = 0; j < g; ++j) {
+                const size_t row = size_t((y - yBegin) * g + j) * size_t(columns);
+                for (int i = 0; i < g; ++i, ++k) {
+                    const size_t at = row + size_t((x - xBegin) * g + i);
+                    if (owner[at] == kNoTriangle) continue;
+                    texel[size_t(k)] = TexelSample{
+                        x, y, owner[at],
+                        glm::vec3(weight0[at], weight1[at], 1.0f - weight0[at] - weight1[at])};
+                    ++insideCount;
+                }
             }
             if (insideCount < perTexel) {
                 // Some samples lie outside every triangle: the texel counts if a triangle
@@ -206,8 +213,9 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
             for (TexelSample& sample : texel) {
                 // Clamp rounding so weights are never negative and sum to one.
                 sample.barycentric = glm::max(sample.barycentric, glm::vec3(0.0f));
-                sample.barycentric /=
+                const float sum =
                     sample.barycentric.x + sample.barycentric.y + sample.barycentric.z;
+                if (sum != 1.0f) sample.barycentric *= 1.0f / sum;
                 out.push_back(sample);
             }
         }
