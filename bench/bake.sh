@@ -2,7 +2,8 @@
 # Whole-run timings of `meso bake` on the benchmark pair (bench_bake make-pair), the ray stage
 # against a bare Embree loop in the same run (bench_bake rays), and Blender's Cycles baker on
 # the same pair where `blender` is installed. Figures and commands: docs/PERFORMANCE.md (## Baker).
-# Usage: bench/bake.sh [BUILD_DIR]   (default build/)
+# Usage: bench/bake.sh [BUILD_DIR]   (default build/); SKIP_BLENDER=1 leaves Blender out (its
+# three bakes take minutes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
@@ -29,7 +30,9 @@ run "meso 4096² 1 spp" --size 4096 --samples 1 -o "$OUT/n4k.png"
 echo
 "$BUILD/bin/bench_bake" rays "$PAIR" 2048 1
 
-if command -v blender > /dev/null; then
+if [[ ${SKIP_BLENDER:-0} == 1 ]]; then
+    echo "blender: skipped (SKIP_BLENDER=1)"
+elif command -v blender > /dev/null; then
     echo
     for args in "2048 1" "2048 16" "4096 1"; do
         set -- $args
