@@ -81,7 +81,7 @@ std::string colorTag(png_structp png, png_infop info) {
 }
 
 // Returns false with d.error set when libpng refuses the file, or with d.error empty when
-// the size check refused it (d.width/height tell why).
+// meso's size limits refuse it (d.width/height tell which), before any pixel is decoded.
 bool decode(FILE* file, PngDecode& d) {
     d.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &d, onPngError, onPngWarning);
     if (!d.png) return d.error = "out of memory", false;
@@ -89,11 +89,12 @@ bool decode(FILE* file, PngDecode& d) {
     if (!d.info) return d.error = "out of memory", false;
     if (setjmp(png_jmpbuf(d.png))) return false;
     png_init_io(d.png, file);
-    png_set_user_limits(d.png, kMaxImageSide, kMaxImageSide);
+    png_set_user_limits(d.png, 0x7fffffff, 0x7fffffff); // meso's own limits follow
     png_read_info(d.png, d.info);
     d.width = int(png_get_image_width(d.png, d.info));
     d.height = int(png_get_image_height(d.png, d.info));
     d.fileBits = png_get_bit_depth(d.png, d.info);
+    if (d.width > kMaxImageSide || d.height > kMaxImageSide) return false;
     const int type = png_get_color_type(d.png, d.info);
     if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(d.png);
     if (type == PNG_COLOR_TYPE_GRAY && d.fileBits < 8) png_set_expand_gray_1_2_4_to_8(d.png);
@@ -253,6 +254,9 @@ Result<LoadedImage> readPngFile(const std::string& path) {
     PngDecode d;
     if (!decode(file.get(), d)) {
         if (!d.error.empty()) return inputError(path, "cannot read image: " + d.error);
+        if (d.width > kMaxImageSide || d.height > kMaxImageSide)
+            return inputError(path, "image is " + std::to_string(d.width) + "x" +
+                                        std::to_string(d.height) + ", larger than 32768 on a side");
         return inputError(path, "image is larger than 4 GiB decoded");
     }
     if (d.width <= 0 || d.height <= 0) return inputError(path, "image has no pixels");

@@ -165,6 +165,15 @@ TEST(PngFile, ExpandsTwoBitGreyToFullRange) {
     for (int x = 0; x < 4; ++x) EXPECT_FLOAT_EQ(back->image.at(x, 0, 0), float(x) / 3.0f);
 }
 
+TEST(PngFile, OversizedImageIsRefusedBeforeDecoding) {
+    ScratchDir dir("png-huge");
+    // The header claims 40000 x 2 pixels; the data is never reached.
+    writeHandmadePng(dir / "wide.png", 40000, 2, 8, 0, std::string(2 * 40001, '\0'));
+    const Result<LoadedImage> back = readPngFile(dir / "wide.png");
+    ASSERT_FALSE(back.ok());
+    EXPECT_EQ(back.error().problem, "image is 40000x2, larger than 32768 on a side");
+}
+
 TEST(PngFile, CorruptDataIsOneInputError) {
     ScratchDir dir("png-corrupt");
     const std::string path = dir / "bad.png";
