@@ -10,6 +10,7 @@
 #include <meso/bake/baker.h>
 
 #include <meso/bake/low_surface.h>
+#include <meso/bake/packet_shading.h>
 #include <meso/bake/texel_sampler.h>
 #include <meso/core/check.h>
 #include <meso/core/parallel.h>
@@ -41,9 +42,11 @@ namespace {
 
 // Builds the rays of samples [0, count) (count <= 16) into `packet` and traces them; hits[i]
 // and fronts[i] receive each sample's hit and `front` distance (height = front - t). Inactive
-// lanes repeat sample 0, so Embree never reads uninitialized lanes.
+// lanes repeat sample 0, so Embree never reads uninitialized lanes. A non-null `tangents`
+// receives each hit's tangent-space normal, shaded lane-parallel (packet_shading.h).
 void castPacket(const LowSurface& surface, const RayScene& high, const BakeOptions& options,
-                const TexelSample* samples, int count, BakeHit* hits, float* fronts) {
+                const TexelSample* samples, int count, BakeHit* hits, float* fronts,
+                glm::vec3* tangents) {
     alignas(64) RayPacket16 packet;
     alignas(64) int32_t valid[16];
     for (int i = 0; i < 16; ++i) {
@@ -60,6 +63,8 @@ void castPacket(const LowSurface& surface, const RayScene& high, const BakeOptio
     }
     high.intersect16(packet, valid);
     for (int i = 0; i < count; ++i) hits[i] = packet.hitOf(i);
+    if (tangents)
+        shadeTangentNormals(surface, high, packet, samples, count, options.bitangent, tangents);
 }
 
 uint32_t hash32(uint32_t x) {
@@ -144,6 +149,8 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
     const bool wantAo = wants(BakeMap::kAmbientOcclusion);
     const bool wantTangent = wants(BakeMap::kNormal);
     const bool wantObject = wants(BakeMap::kObjectNormal);
+    // The object-space map needs each hit's unit normal: that path shades sample by sample.
+    const bool packetTangents = wantTangent && !wantObject;
     std::vector<float> heights(wantHeight ? texels : 0, 0.0f);
     for (BakeMap map : options.maps)
         out.maps.emplace_back(options.width, options.height, channelCount(map));
@@ -156,13 +163,15 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
         thread_local std::vector<TexelSample> tileSamples;
         thread_local std::vector<float> fronts;
         thread_local std::vector<BakeHit> hits;
+        thread_local std::vector<glm::vec3> tangents;
         for (size_t tile = begin; tile < end; ++tile) {
             raster.sampleTile(tile, tileSamples);
             const size_t n = tileSamples.size();
-            fronts.resize(n), hits.resize(n);
+            fronts.resize(n), hits.resize(n), tangents.resize(packetTangents ? n : 0);
             for (size_t i = 0; i < n; i += 16)
                 castPacket(surface, high, options, &tileSamples[i],
-                           int(std::min<size_t>(16, n - i)), &hits[i], &fronts[i]);
+                           int(std::min<size_t>(16, n - i)), &hits[i], &fronts[i],
+                           packetTangents ? &tangents[i] : nullptr);
 
             BakeStats& stats = tileStats[tile];
             for (size_t first = 0; first < n; first += size_t(samples)) {
@@ -175,17 +184,21 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                     const BakeHit& hit = hits[i];
                     if (!hit.hit) continue;
                     ++hitCount;
+                    heightSum += fronts[i] - hit.t;
+                    if (packetTangents) {
+                        tangentSum += tangents[i];
+                        if (!wantAo) continue;
+                    }
                     // The tangent-space solve is scale-invariant: only the object-space map
                     // needs the unit normal.
                     glm::vec3 normal = high.interpolatedNormal(hit);
                     if (wantObject || !(glm::dot(normal, normal) > 0))
                         normal = high.shadingNormal(hit);
                     objectSum += normal;
-                    if (wantTangent)
+                    if (wantTangent && !packetTangents)
                         tangentSum += objectToTangentFast(
                             normal, surface.frame(tileSamples[i], options.bitangent),
                             options.bitangent);
-                    heightSum += fronts[i] - hit.t;
                     if (wantAo) {
                         const uint32_t seed =
                             hash32(uint32_t(texel) * 0x9e3779b9u + uint32_t(i - first));

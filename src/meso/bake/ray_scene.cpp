@@ -3,6 +3,8 @@
 // (Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2013).
 #include <meso/bake/ray_scene.h>
 
+#include <meso/core/huge_pages.h>
+
 #include <embree3/rtcore.h>
 
 #include <cmath>
@@ -47,6 +49,8 @@ Result<RayScene> RayScene::build(const Mesh& high, const std::string& path) {
 
     RayScene scene;
     scene.mMesh = mesh;
+    reserveHugePages(scene.mCornerNormals, mesh->indices.size());
+    for (uint32_t index : mesh->indices) scene.mCornerNormals.push_back(mesh->normals[index]);
     scene.mImpl = std::make_unique<Impl>();
     Impl& impl = *scene.mImpl;
     impl.device = rtcNewDevice(nullptr);

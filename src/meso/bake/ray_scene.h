@@ -85,10 +85,14 @@ public:
     glm::vec3 shadingNormal(const BakeHit& hit) const;
     // The interpolated vertex normal at a hit, not normalized (may be zero).
     glm::vec3 interpolatedNormal(const BakeHit& hit) const {
-        const Mesh& m = *mMesh;
-        const uint32_t* i = &m.indices[3 * size_t(hit.triangle)];
-        return hit.barycentric.x * m.normals[i[0]] + hit.barycentric.y * m.normals[i[1]] +
-               hit.barycentric.z * m.normals[i[2]];
+        const glm::vec3* n = cornerNormals(hit.triangle);
+        return hit.barycentric.x * n[0] + hit.barycentric.y * n[1] + hit.barycentric.z * n[2];
+    }
+    // The vertex normals of a high triangle's three corners, in corner order. Kept per triangle
+    // (a copy of the mesh's normals, 36 bytes a triangle) so that shading a hit reads one or two
+    // cache lines instead of the index row and three scattered vertices.
+    const glm::vec3* cornerNormals(uint32_t triangle) const {
+        return &mCornerNormals[3 * size_t(triangle)];
     }
     // The unit geometric normal of a high triangle (counter-clockwise front).
     glm::vec3 faceNormal(uint32_t triangle) const;
@@ -103,6 +107,7 @@ private:
     struct Impl;
     std::unique_ptr<Impl> mImpl;
     std::shared_ptr<const Mesh> mMesh;
+    std::vector<glm::vec3> mCornerNormals;
 };
 
 } // namespace meso
