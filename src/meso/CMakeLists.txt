@@ -9,10 +9,10 @@ target_include_directories(meso PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(meso SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_compile_options(meso PRIVATE ${MESO_WARNINGS})
 target_compile_definitions(meso PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
-# The baker's lane-parallel shading loops call sqrt; without errno the compiler turns them into
-# SIMD square roots (results are the same correctly rounded values).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bake/packet_shading.cpp
-  PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# The baker's lane-parallel ray and shading loops call sqrt; without errno the compiler turns
+# them into SIMD square roots (results are the same correctly rounded values).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bake/packet_rays.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bake/packet_shading.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 # Where the build tree keeps the OpenImageIO module (io/oiio_backend.h), for test and bench
 # programs that do not sit in bin/.
 target_compile_definitions(meso PRIVATE

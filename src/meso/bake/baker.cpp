@@ -10,6 +10,7 @@
 #include <meso/bake/baker.h>
 
 #include <meso/bake/low_surface.h>
+#include <meso/bake/packet_rays.h>
 #include <meso/bake/packet_shading.h>
 #include <meso/bake/texel_sampler.h>
 #include <meso/core/check.h>
@@ -49,18 +50,8 @@ void castPacket(const LowSurface& surface, const RayScene& high, const BakeOptio
                 glm::vec3* tangents) {
     alignas(64) RayPacket16 packet;
     alignas(64) int32_t valid[16];
-    for (int i = 0; i < 16; ++i) {
-        float front;
-        const BakeRay ray = sampleRay(surface, samples[i < count ? i : 0],
-                                      options.maxFrontMeshUnits, options.maxBackMeshUnits, front);
-        if (i < count) fronts[i] = front;
-        valid[i] = i < count ? -1 : 0;
-        packet.originX[i] = ray.origin.x, packet.originY[i] = ray.origin.y;
-        packet.originZ[i] = ray.origin.z;
-        packet.directionX[i] = ray.direction.x, packet.directionY[i] = ray.direction.y;
-        packet.directionZ[i] = ray.direction.z;
-        packet.tNear[i] = ray.tNear, packet.tFar[i] = ray.tFar;
-    }
+    setupPacketRays(surface, samples, count, options.maxFrontMeshUnits, options.maxBackMeshUnits,
+                    packet, fronts, valid);
     high.intersect16(packet, valid);
     for (int i = 0; i < count; ++i) hits[i] = packet.hitOf(i);
     if (tangents)
