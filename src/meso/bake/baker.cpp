@@ -164,7 +164,8 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                            int(std::min<size_t>(16, n - i)), &hits[i], &fronts[i],
                            packetTangents ? &tangents[i] : nullptr);
 
-            BakeStats& stats = tileStats[tile];
+            // Counted locally: neighbouring tiles' records share cache lines across threads.
+            BakeStats stats;
             for (size_t first = 0; first < n; first += size_t(samples)) {
                 const TexelSample& s0 = tileSamples[first];
                 const size_t texel = size_t(s0.y) * size_t(options.width) + size_t(s0.x);
@@ -234,6 +235,7 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                     }
                 }
             }
+            tileStats[tile] = stats;
             progress.advance(1);
         }
     });
