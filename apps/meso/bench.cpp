@@ -20,14 +20,8 @@ RunCommand addBenchCommand(CLI::App& parent, const GlobalOptions& global) {
     CLI::App* bench = parent.add_subcommand(
         "bench", "measure meso's techniques against their ground truth and baselines");
     bench->require_subcommand(1);
-    auto runs = std::make_shared<std::map<CLI::App*, RunCommand>>();
-    for (AddCommand add : kBenchSuites) {
-        if (!add) continue;
-        const size_t before = bench->get_subcommands([](CLI::App*) { return true; }).size();
-        RunCommand run = add(*bench, global);
-        const auto subs = bench->get_subcommands([](CLI::App*) { return true; });
-        if (subs.size() > before) (*runs)[subs.back()] = std::move(run);
-    }
+    auto runs = std::make_shared<std::map<CLI::App*, RunCommand>>(
+        addCommands(*bench, kBenchSuites, global));
     return [runs]() {
         for (auto& [suite, run] : *runs)
             if (suite->parsed()) return run();

@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,11 @@ struct GlobalOptions {
 
 using RunCommand = std::function<int()>;
 using AddCommand = RunCommand (*)(CLI::App& parent, const GlobalOptions& global);
+
+// Adds every command of `commands` as a subcommand of `parent` and returns, for each
+// subcommand it created, the function that runs it (main.cpp's table, `meso bench`'s suites).
+std::map<CLI::App*, RunCommand> addCommands(CLI::App& parent, std::span<const AddCommand> commands,
+                                            const GlobalOptions& global);
 
 // Prints "error: <message>" on one line to stderr and returns the error's exit code.
 int reportError(const Error& error);

@@ -25,6 +25,19 @@ bool gQuiet = false;
 
 } // namespace
 
+std::map<CLI::App*, RunCommand> addCommands(CLI::App& parent, std::span<const AddCommand> commands,
+                                            const GlobalOptions& global) {
+    std::map<CLI::App*, RunCommand> runs;
+    const auto all = [](CLI::App*) { return true; };
+    for (AddCommand add : commands) {
+        const size_t before = parent.get_subcommands(all).size();
+        RunCommand run = add(parent, global);
+        const auto subs = parent.get_subcommands(all);
+        if (subs.size() > before) runs[subs.back()] = std::move(run);
+    }
+    return runs;
+}
+
 int reportError(const Error& error) {
     std::fprintf(stderr, "error: %s\n", error.message().c_str());
     return int(error.code);
@@ -67,13 +80,7 @@ int main(int argc, char** argv) {
     app.add_option("--threads", global.threads, "worker threads (0: all cores)")
         ->check(CLI::NonNegativeNumber);
     app.add_flag("-q,--quiet", global.quiet, "no progress bars or warnings");
-    std::map<CLI::App*, RunCommand> runs;
-    for (AddCommand add : kCommands) {
-        const size_t before = app.get_subcommands([](CLI::App*) { return true; }).size();
-        RunCommand run = add(app, global);
-        const auto subs = app.get_subcommands([](CLI::App*) { return true; });
-        if (subs.size() > before) runs[subs.back()] = std::move(run);
-    }
+    std::map<CLI::App*, RunCommand> runs = addCommands(app, kCommands, global);
     // Subcommands take --threads and --quiet too, after their name.
     // So do the suites of `meso bench`, one level further down.
     const auto addShared = [&global](CLI::App* sub) {

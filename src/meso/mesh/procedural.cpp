@@ -37,6 +37,32 @@ Mesh makePlaneGrid(int nx, int ny, float size) {
     return mesh;
 }
 
+Mesh makeCentredPlane(int cells, float size) {
+    Mesh mesh = makePlaneGrid(cells, cells, size);
+    for (glm::vec3& p : mesh.positions) p -= glm::vec3(0.5f * size, 0.5f * size, 0.0f);
+    mesh.tangents.assign(mesh.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+    return mesh;
+}
+
+Mesh makeYUpUvSphere(int segments, int rings, float radius) {
+    Mesh m;
+    m.uvSets.resize(1);
+    for (int r = 0; r <= rings; ++r)
+        for (int s = 0; s <= segments; ++s) {
+            const float u = float(s) / float(segments), v = float(r) / float(rings);
+            const float phi = 2.0f * kPi * u;
+            const float lat = kPi * (v - 0.5f);
+            const glm::vec3 n(std::cos(lat) * std::sin(phi), std::sin(lat),
+                              std::cos(lat) * std::cos(phi));
+            m.positions.push_back(radius * n);
+            m.normals.push_back(n);
+            m.uvSets[0].push_back({u, v});
+            m.tangents.push_back({std::cos(phi), 0.0f, -std::sin(phi), 1.0f});
+        }
+    addGridTriangles(m, 0, segments, rings);
+    return m;
+}
+
 Mesh makeUvSphere(int rings, int segments) {
     Mesh mesh;
     mesh.uvSets.resize(1);

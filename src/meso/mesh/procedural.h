@@ -12,6 +12,16 @@ namespace meso {
 // uv = (x, y) / size (so ∂P/∂u = +X · size, w = +1).
 Mesh makePlaneGrid(int nx, int ny, float size = 1.0f);
 
+// makePlaneGrid(cells, cells, size) centred on the origin, [-size/2, size/2]², with tangents
+// +X, w = +1: the renderer's test and benchmark plane (one mesh unit per UV unit at size 1).
+Mesh makeCentredPlane(int cells, float size = 1.0f);
+
+// A Y-up UV sphere of `radius` about the origin, for rendering: u = longitude / 2π from +z
+// towards +x, v = latitude from the south pole (0) to the north pole (1). Exact normals;
+// tangent = ∂p/∂u normalized (w = +1: B = cross(N, T) = ∂p/∂v direction); the poles get a
+// tangent of (1, 0, 0). `segments` longitude steps, `rings` latitude bands.
+Mesh makeYUpUvSphere(int segments, int rings, float radius = 1.0f);
+
 // A unit-radius UV sphere: `rings` latitude bands, `segments` longitude steps, a seam at u = 0/1
 // (duplicated vertices), poles as fans. P(u, v) = (cos φ sin θ, sin φ sin θ, -cos θ) with φ = 2πu,
 // θ = πv: ∂P/∂u points east, normals are the exact unit positions.

@@ -2,9 +2,9 @@
 #include <meso/render/normal_filtering_comparison.h>
 
 #include <meso/filter/wave_normals.h>
+#include <meso/mesh/procedural.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/technique_registry.h>
-#include <meso/render/test_scenes.h>
 
 #include <fmt/format.h>
 
@@ -29,7 +29,7 @@ void setGlossyMaterial(LoadedScene& scene, float shininess) {
 // hundred at the far edge, a glint from a light ahead.
 LoadedScene planeScene(const NormalFilteringOptions& o) {
     LoadedScene s;
-    s.mesh = test::makePlane(32, 4.0f);
+    s.mesh = makeCentredPlane(32, 4.0f);
     s.description.width = o.planeWidth, s.description.height = o.planeHeight;
     s.description.camera.lookAt = true;
     s.description.camera.eye = {0.0f, -2.1f, 0.22f};
@@ -49,7 +49,7 @@ LoadedScene planeScene(const NormalFilteringOptions& o) {
 // A unit sphere at the distance that puts `across` texels of the map across the centre pixel.
 LoadedScene sphereScene(const NormalFilteringOptions& o, int across, const Image& map) {
     LoadedScene s;
-    s.mesh = test::makeUvSphere(128, 64);
+    s.mesh = makeYUpUvSphere(128, 64);
     s.description.width = s.description.height = o.sphereSize;
     // Texel spacing at the facing equator: 2π / map width; a pixel at distance d spans
     // 2 d tan(fov / 2) / size.

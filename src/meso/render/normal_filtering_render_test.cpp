@@ -28,14 +28,7 @@ Image renderWith(const LoadedScene& scene, const std::string& technique) {
     Result<OffscreenResult> r = renderOffscreen(scene, **t, *values);
     EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message());
     if (!r.ok()) return Image(kSize, kSize, 3);
-    if (const char* folder = std::getenv("MESO_TEST_DUMP")) {
-        ImageWriteOptions o;
-        o.space = ColorSpace::kSrgb;
-        const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
-        EXPECT_TRUE(writeImage(std::string(folder) + "/" + info->name() + "." + technique + ".png",
-                               r->image, o)
-                        .ok());
-    }
+    dumpForLooking(r->image, technique);
     return r->image;
 }
 
@@ -69,7 +62,7 @@ Image grooveMap(int size, float angle) {
 LoadedScene grooveScene(float angle, int mapSize) {
     Camera c;
     c.lookAt = true, c.eye = {0, 0, 3}, c.target = {0, 0, 0}, c.up = {0, 1, 0};
-    LoadedScene s = makeScene(makePlane(4, 1.0f), kSize, kSize, c, {0.2f, 0.1f, 3.0f});
+    LoadedScene s = makeScene(makeCentredPlane(4, 1.0f), kSize, kSize, c, {0.2f, 0.1f, 3.0f});
     s.description.material.shininess = 64;
     s.description.material.albedo = glm::vec3(0.1f); // keep the highlight below saturation
     s.description.material.specular = glm::vec3(0.6f);

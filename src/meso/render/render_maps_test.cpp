@@ -24,25 +24,13 @@ using namespace meso::render::test;
 constexpr int kSize = 160;
 constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
 
-void dump(const Image& image, const std::string& name) {
-    const char* folder = std::getenv("MESO_TEST_DUMP");
-    if (!folder) return;
-    const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
-    ImageWriteOptions o;
-    o.space = ColorSpace::kSrgb;
-    EXPECT_TRUE(writeImage(std::string(folder) + "/" + info->test_suite_name() + "." +
-                               info->name() + "." + name + ".png",
-                           image, o)
-                    .ok());
-}
-
 Image renderWith(const LoadedScene& scene, const std::string& technique) {
     Result<std::unique_ptr<Technique>> t = createTechnique(technique);
     EXPECT_TRUE(t.ok());
     Result<OffscreenResult> r = renderOffscreen(scene, **t, *techniqueValues((*t)->info(), {}));
     EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message());
     if (!r.ok()) return Image(scene.description.width, scene.description.height, 3);
-    dump(r->image, technique);
+    dumpForLooking(r->image, technique);
     return r->image;
 }
 
@@ -94,7 +82,7 @@ Image heightMap(int size, const Waves& waves) {
 LoadedScene planeScene() {
     Camera c;
     c.lookAt = true, c.eye = {0.15f, -0.2f, 1.45f}, c.target = {0, 0, 0}, c.up = {0, 1, 0};
-    LoadedScene s = makeScene(makePlane(8), kSize, kSize, c, {-0.6f, 0.5f, 0.8f});
+    LoadedScene s = makeScene(makeCentredPlane(8), kSize, kSize, c, {-0.6f, 0.5f, 0.8f});
     s.description.material.shininess = 32;
     s.description.material.albedo = glm::vec3(0.5f);
     s.description.material.specular = glm::vec3(0.25f);
@@ -104,7 +92,7 @@ LoadedScene planeScene() {
 LoadedScene sphereScene() {
     Camera c;
     c.yawDegrees = 20, c.pitchDegrees = 15, c.distance = 3.2f;
-    return makeScene(makeUvSphere(64, 32), kSize, kSize, c, {-2.0f, 3.0f, 4.0f});
+    return makeScene(makeYUpUvSphere(64, 32), kSize, kSize, c, {-2.0f, 3.0f, 4.0f});
 }
 
 constexpr float kStrength = 0.05f;
@@ -147,7 +135,7 @@ TEST(RenderNormal, PlaneMatchesAnalyticPerturbedNormals) {
         const glm::vec3 v = glm::normalize(glm::vec3(f.cameraWorld) - fr.position);
         return shadeCpu(n, toLight / d, v, glm::vec3(m.albedo), 1.0f, d, f, m);
     });
-    dump(cpu, "cpu");
+    dumpForLooking(cpu, "cpu");
     EXPECT_GE(shareWithin(gpu, cpu, 2), 0.99);
 }
 

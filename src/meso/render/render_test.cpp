@@ -20,18 +20,6 @@ using namespace meso::render::test;
 
 constexpr int kSize = 160;
 
-// With MESO_TEST_DUMP=<folder>, every rendered image is written there to be looked at.
-void dump(const Image& image, const std::string& name) {
-    const char* folder = std::getenv("MESO_TEST_DUMP");
-    if (!folder) return;
-    const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
-    ImageWriteOptions o;
-    o.space = ColorSpace::kSrgb;
-    const std::string path = std::string(folder) + "/" + info->test_suite_name() + "." +
-                             info->name() + "." + name + ".png";
-    EXPECT_TRUE(writeImage(path, image, o).ok());
-}
-
 // Share of pixels brighter than sRGB code 40 in green: guards comparisons against two black
 // images agreeing.
 double litShare(const Image& image) {
@@ -50,7 +38,7 @@ Image renderWith(const LoadedScene& scene, const std::string& technique,
     Result<OffscreenResult> r = renderOffscreen(scene, **t, *values);
     EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message());
     if (!r.ok()) return Image(scene.description.width, scene.description.height, 3);
-    dump(r->image, technique);
+    dumpForLooking(r->image, technique);
     return r->image;
 }
 
@@ -81,7 +69,7 @@ Image phongOnCpu(const LoadedScene& s) {
 }
 
 LoadedScene sphereScene(int segments, int rings) {
-    return makeScene(makeUvSphere(segments, rings), kSize, kSize, orbit(20, 15, 3.2f),
+    return makeScene(makeYUpUvSphere(segments, rings), kSize, kSize, orbit(20, 15, 3.2f),
                      {-2.0f, 3.0f, 4.0f});
 }
 
@@ -89,7 +77,7 @@ TEST(RenderPhong, MatchesCpuEvaluationPerPixel) {
     const LoadedScene s = sphereScene(48, 24);
     const Image gpu = renderWith(s, "phong");
     const Image cpu = phongOnCpu(s);
-    dump(cpu, "cpu");
+    dumpForLooking(cpu, "cpu");
     EXPECT_GT(litShare(gpu), 0.2);
     EXPECT_GE(shareWithin(gpu, cpu, 2), 0.99);
 }
@@ -110,7 +98,7 @@ TEST(RenderPhongFragment, EqualsPhong) {
 TEST(RenderGouraud, MissesHighlightInsideLargeTriangle) {
     Camera c;
     c.lookAt = true, c.eye = {0, 0, 1.5f}, c.target = {0, 0, 0}, c.up = {0, 1, 0};
-    LoadedScene s = makeScene(makePlane(1, 2.0f), kSize, kSize, c, {0, 0, 1.5f});
+    LoadedScene s = makeScene(makeCentredPlane(1, 2.0f), kSize, kSize, c, {0, 0, 1.5f});
     s.description.material.shininess = 64;
     const Image phong = renderWith(s, "phong");
     const Image gouraud = renderWith(s, "gouraud");

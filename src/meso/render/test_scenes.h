@@ -1,14 +1,18 @@
-// Test helpers for the renderer's tests (header-only, included by *_test.cpp only): analytic
-// meshes with exact normals, UVs and tangents, a CPU rasterizer that interpolates attributes
-// the way OpenGL does (perspective-correct, pixel centres), and image comparison in 8-bit sRGB.
+// Test helpers for the renderer's tests (header-only, included by *_test.cpp only; the meshes
+// are mesh/procedural.h's makeCentredPlane and makeYUpUvSphere): a CPU rasterizer that interpolates
+// attributes the way OpenGL does (perspective-correct, pixel centres), and image comparison in
+// 8-bit sRGB.
 #pragma once
 
 #include <meso/core/image.h>
+#include <meso/io/image_io.h>
 #include <meso/mesh/mesh.h>
+#include <meso/mesh/procedural.h>
 #include <meso/render/bindings.h>
 #include <meso/render/scene.h>
 
 #include <glm/glm.hpp>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,53 +25,17 @@ namespace meso::render::test {
 
 inline bool sanitized() { return std::getenv("MESO_SANITIZED") != nullptr; }
 
-// A UV sphere of `radius` about the origin: u = longitude / 2π from +z towards +x, v = latitude
-// from the south pole (0) to the north pole (1). Exact normals; tangent = ∂p/∂u normalized
-// (w = +1: B = cross(N, T) = ∂p/∂v direction). The poles get a tangent of (1, 0, 0).
-inline Mesh makeUvSphere(int segments, int rings, float radius = 1.0f) {
-    Mesh m;
-    m.uvSets.resize(1);
-    for (int r = 0; r <= rings; ++r)
-        for (int s = 0; s <= segments; ++s) {
-            const float u = float(s) / float(segments), v = float(r) / float(rings);
-            const float phi = 2.0f * std::numbers::pi_v<float> * u;
-            const float lat = std::numbers::pi_v<float> * (v - 0.5f);
-            const glm::vec3 n(std::cos(lat) * std::sin(phi), std::sin(lat),
-                              std::cos(lat) * std::cos(phi));
-            m.positions.push_back(radius * n);
-            m.normals.push_back(n);
-            m.uvSets[0].push_back({u, v});
-            m.tangents.push_back({std::cos(phi), 0.0f, -std::sin(phi), 1.0f});
-        }
-    const uint32_t row = uint32_t(segments + 1);
-    for (uint32_t r = 0; r < uint32_t(rings); ++r)
-        for (uint32_t s = 0; s < uint32_t(segments); ++s) {
-            const uint32_t a = r * row + s, b = a + 1, c = a + row, d = c + 1;
-            m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
-        }
-    return m;
-}
-
-// The square [-size/2, size/2]² in the z = 0 plane facing +z, `cells` × `cells` quads, uv =
-// (x / size + 1/2, y / size + 1/2), tangent +x, w = +1. One mesh unit per UV unit when size = 1.
-inline Mesh makePlane(int cells, float size = 1.0f) {
-    Mesh m;
-    m.uvSets.resize(1);
-    for (int j = 0; j <= cells; ++j)
-        for (int i = 0; i <= cells; ++i) {
-            const glm::vec2 uv(float(i) / float(cells), float(j) / float(cells));
-            m.positions.push_back({(uv.x - 0.5f) * size, (uv.y - 0.5f) * size, 0.0f});
-            m.normals.push_back({0, 0, 1});
-            m.uvSets[0].push_back(uv);
-            m.tangents.push_back({1, 0, 0, 1});
-        }
-    const uint32_t row = uint32_t(cells + 1);
-    for (uint32_t j = 0; j < uint32_t(cells); ++j)
-        for (uint32_t i = 0; i < uint32_t(cells); ++i) {
-            const uint32_t a = j * row + i, b = a + 1, c = a + row, d = c + 1;
-            m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
-        }
-    return m;
+// With MESO_TEST_DUMP=<folder>, writes `image` (linear colour, stored as sRGB) to
+// <folder>/<suite>.<test>.<name>.png so that a rendering test's pictures can be looked at.
+inline void dumpForLooking(const Image& image, const std::string& name) {
+    const char* folder = std::getenv("MESO_TEST_DUMP");
+    if (!folder) return;
+    const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
+    ImageWriteOptions o;
+    o.space = ColorSpace::kSrgb;
+    const std::string path = std::string(folder) + "/" + info->test_suite_name() + "." +
+                             info->name() + "." + name + ".png";
+    EXPECT_TRUE(writeImage(path, image, o).ok());
 }
 
 // A scene around `mesh` at width × height with the given camera and light; no maps.
