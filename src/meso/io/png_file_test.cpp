@@ -92,7 +92,7 @@ TEST(PngFile, RoundTripsEveryChannelCountAtBothDepthsExactly) {
 // flushes, the combined Adler-32) independently of meso's reader.
 TEST(PngFile, ManyStripImageDecodesInOpenImageIo) {
     ScratchDir dir("png-strips");
-    const Image image = pattern(640, 480, 3); // 2.7 MiB of 16-bit rows: eleven strips
+    const Image image = pattern(640, 480, 3); // 1.8 MB of 16-bit rows: eight strips of 68 rows
     const std::string path = dir / "strips.png";
     PngWriteOptions options;
     options.bits = 16;
