@@ -219,6 +219,14 @@ int rays(const std::string& dir, int size, int samples) {
 
     // Interleaved rounds, the fastest of each kind counts: other processes on a shared machine
     // slow single runs down by different amounts.
+    if (const char* loops = std::getenv("MESO_BENCH_BAKE_ONLY")) { // for perf record
+        for (int k = 0; k < std::atoi(loops); ++k) bakeMaps(*low, cage, *scene, options);
+        return 0;
+    }
+    if (const char* loops = std::getenv("MESO_BENCH_SAMPLE_ONLY")) { // for perf record
+        for (int k = 0; k < std::atoi(loops); ++k) sampleAll(raster, surface, false);
+        return 0;
+    }
     constexpr int kRounds = 3;
     Timing bake, bare, sampling, setup;
     BakeStats stats;

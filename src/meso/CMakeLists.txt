@@ -10,9 +10,11 @@ target_include_directories(meso SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_compile_options(meso PRIVATE ${MESO_WARNINGS})
 target_compile_definitions(meso PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
 # The baker's lane-parallel ray and shading loops call sqrt; without errno the compiler turns
-# them into SIMD square roots (results are the same correctly rounded values).
+# them into SIMD square roots (results are the same correctly rounded values). They are built
+# per vector width (core/simd_clones.h), with no fused multiply-adds so every width agrees.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bake/packet_rays.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bake/packet_shading.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+  ${CMAKE_CURRENT_SOURCE_DIR}/bake/packet_shading.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
 # Where the build tree keeps the OpenImageIO module (io/oiio_backend.h), for test and bench
 # programs that do not sit in bin/.
 target_compile_definitions(meso PRIVATE

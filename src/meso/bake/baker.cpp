@@ -41,19 +41,27 @@ int channelCount(BakeMap map) {
 
 namespace {
 
-// Builds the rays of samples [0, count) (count <= 16) into `packet` and traces them; hits[i]
-// and fronts[i] receive each sample's hit and `front` distance (height = front - t). Inactive
-// lanes repeat sample 0, so Embree never reads uninitialized lanes. A non-null `tangents`
-// receives each hit's tangent-space normal, shaded lane-parallel (packet_shading.h).
+// Builds the rays of samples [0, count) (count <= 16) into `packet` and traces them. Per sample:
+// hit[i] is 1 where the ray hit, height[i] its signed height front - t (0 on a miss), and a
+// non-null `hits` receives the hit itself (for the maps that shade it sample by sample). A
+// non-null `tangents` receives each hit's tangent-space normal, shaded lane-parallel
+// (packet_shading.h). Inactive lanes repeat sample 0, so Embree never reads uninitialized lanes.
 void castPacket(const LowSurface& surface, const RayScene& high, const BakeOptions& options,
-                const TexelSample* samples, int count, BakeHit* hits, float* fronts,
+                const TexelSample* samples, int count, uint8_t* hit, float* height, BakeHit* hits,
                 glm::vec3* tangents) {
     alignas(64) RayPacket16 packet;
     alignas(64) int32_t valid[16];
+    alignas(64) float fronts[16];
     setupPacketRays(surface, samples, count, options.maxFrontMeshUnits, options.maxBackMeshUnits,
                     packet, fronts, valid);
     high.intersect16(packet, valid);
-    for (int i = 0; i < count; ++i) hits[i] = packet.hitOf(i);
+    for (int i = 0; i < count; ++i) {
+        const bool h = packet.hit(i);
+        hit[i] = uint8_t(h);
+        height[i] = h ? fronts[i] - packet.tFar[i] : 0.0f;
+    }
+    if (hits)
+        for (int i = 0; i < count; ++i) hits[i] = packet.hitOf(i);
     if (tangents)
         shadeTangentNormals(surface, high, packet, samples, count, options.bitangent, tangents);
 }
@@ -147,25 +155,72 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
         out.maps.emplace_back(options.width, options.height, channelCount(map));
 
     const LowSurface surface(low, cage);
+    // What a texel's samples need beyond hit and height: BakeHit records for the maps shaded
+    // sample by sample (object normals, AO, and tangent normals where packets do not shade them).
+    const bool needHits = wantObject || wantAo || (wantTangent && !packetTangents);
+    // One sample per texel and only per-packet results: texels are written straight from them.
+    const bool singleSampleTexels = samples == 1 && !needHits;
+    struct MapTarget {
+        BakeMap kind;
+        float* data;
+        int channels;
+    };
+    std::vector<MapTarget> targets;
+    for (size_t m = 0; m < options.maps.size(); ++m)
+        targets.push_back({options.maps[m], out.maps[m].data(), out.maps[m].channels()});
     std::vector<BakeStats> tileStats(raster.tileCount());
     Progress progress("baking", raster.tileCount(), "tiles");
     parallelFor(raster.tileCount(), 1, [&](size_t begin, size_t end) {
         // Scratch reused across the tiles a thread runs (contents never carry over).
         thread_local std::vector<TexelSample> tileSamples;
-        thread_local std::vector<float> fronts;
+        thread_local std::vector<uint8_t> hitFlags;
+        thread_local std::vector<float> sampleHeights;
         thread_local std::vector<BakeHit> hits;
         thread_local std::vector<glm::vec3> tangents;
         for (size_t tile = begin; tile < end; ++tile) {
             raster.sampleTile(tile, tileSamples);
             const size_t n = tileSamples.size();
-            fronts.resize(n), hits.resize(n), tangents.resize(packetTangents ? n : 0);
+            hitFlags.resize(n), sampleHeights.resize(n);
+            hits.resize(needHits ? n : 0), tangents.resize(packetTangents ? n : 0);
             for (size_t i = 0; i < n; i += 16)
                 castPacket(surface, high, options, &tileSamples[i],
-                           int(std::min<size_t>(16, n - i)), &hits[i], &fronts[i],
-                           packetTangents ? &tangents[i] : nullptr);
+                           int(std::min<size_t>(16, n - i)), &hitFlags[i], &sampleHeights[i],
+                           needHits ? &hits[i] : nullptr, packetTangents ? &tangents[i] : nullptr);
 
             // Counted locally: neighbouring tiles' records share cache lines across threads.
             BakeStats stats;
+            if (singleSampleTexels) {
+                uint64_t hitCount = 0;
+                for (size_t i = 0; i < n; ++i) {
+                    const TexelSample& s = tileSamples[i];
+                    const size_t texel = size_t(s.y) * size_t(options.width) + size_t(s.x);
+                    const bool hit = hitFlags[i] != 0;
+                    hitCount += hit;
+                    out.coverage[texel] = uint8_t(1 + hit);
+                    const float height = sampleHeights[i];
+                    if (wantHeight) heights[texel] = height;
+                    const glm::vec3 tangentNormal =
+                        hit && packetTangents ? tangents[i] : glm::vec3(0, 0, 1);
+                    for (const MapTarget& target : targets) {
+                        float* px = target.data + texel * size_t(target.channels);
+                        switch (target.kind) {
+                        case BakeMap::kNormal:
+                            for (int c = 0; c < 3; ++c) px[c] = 0.5f * tangentNormal[c] + 0.5f;
+                            break;
+                        case BakeMap::kHeight: // normalized below, once the range is known
+                        case BakeMap::kDisplacement: px[0] = height; break;
+                        case BakeMap::kMissMask: px[0] = hit ? 0.0f : 1.0f; break;
+                        default: break; // object normals and AO take the general path
+                        }
+                    }
+                }
+                stats.rays = stats.coveredTexels = n;
+                stats.hits = hitCount;
+                stats.misses = n - hitCount;
+                tileStats[tile] = stats;
+                progress.advance(1);
+                continue;
+            }
             for (size_t first = 0; first < n; first += size_t(samples)) {
                 const TexelSample& s0 = tileSamples[first];
                 const size_t texel = size_t(s0.y) * size_t(options.width) + size_t(s0.x);
@@ -173,14 +228,12 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                 float heightSum = 0, aoSum = 0;
                 int hitCount = 0;
                 for (size_t i = first; i < first + size_t(samples); ++i) {
-                    const BakeHit& hit = hits[i];
-                    if (!hit.hit) continue;
+                    if (!hitFlags[i]) continue;
                     ++hitCount;
-                    heightSum += fronts[i] - hit.t;
-                    if (packetTangents) {
-                        tangentSum += tangents[i];
-                        if (!wantAo) continue;
-                    }
+                    heightSum += sampleHeights[i];
+                    if (packetTangents) tangentSum += tangents[i];
+                    if (!needHits) continue;
+                    const BakeHit& hit = hits[i];
                     // The tangent-space solve is scale-invariant: only the object-space map
                     // needs the unit normal.
                     glm::vec3 normal = high.interpolatedNormal(hit);
@@ -217,9 +270,9 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                 const float height = hitCount > 1 ? heightSum / float(hitCount) : heightSum;
                 const float ao = hitCount > 1 ? aoSum / float(hitCount) : (hitCount ? aoSum : 1.0f);
                 if (wantHeight) heights[texel] = height;
-                for (size_t m = 0; m < options.maps.size(); ++m) {
-                    float* px = out.maps[m].pixel(s0.x, s0.y);
-                    switch (options.maps[m]) {
+                for (const MapTarget& target : targets) {
+                    float* px = target.data + texel * size_t(target.channels);
+                    switch (target.kind) {
                     case BakeMap::kNormal:
                         for (int c = 0; c < 3; ++c) px[c] = 0.5f * tangentNormal[c] + 0.5f;
                         break;

@@ -1,5 +1,7 @@
 #include <meso/bake/packet_rays.h>
 
+#include <meso/core/simd_clones.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,9 +21,9 @@ void putRay(RayPacket16& packet, int lane, const BakeRay& ray) {
 
 } // namespace
 
-void setupPacketRays(const LowSurface& surface, const TexelSample* samples, int count,
-                     float maxFront, float maxBack, RayPacket16& packet, float* fronts,
-                     int32_t* valid) {
+MESO_SIMD_CLONES void setupPacketRays(const LowSurface& surface, const TexelSample* samples,
+                                      int count, float maxFront, float maxBack, RayPacket16& packet,
+                                      float* fronts, int32_t* valid) {
     for (int i = 0; i < kLanes; ++i) valid[i] = i < count ? -1 : 0;
     // Corner positions and cage points per lane: broadcast when every lane is inside one low
     // triangle (the usual packet), gathered lane by lane otherwise.

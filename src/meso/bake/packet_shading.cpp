@@ -1,5 +1,7 @@
 #include <meso/bake/packet_shading.h>
 
+#include <meso/core/simd_clones.h>
+
 #include <cmath>
 
 namespace meso {
@@ -97,9 +99,9 @@ void gatherLow(const LowSurface& surface, const TexelSample* samples, int count,
 
 } // namespace
 
-void shadeTangentNormals(const LowSurface& surface, const RayScene& high, const RayPacket16& packet,
-                         const TexelSample* samples, int count, BitangentMode mode,
-                         glm::vec3* tangents) {
+MESO_SIMD_CLONES void shadeTangentNormals(const LowSurface& surface, const RayScene& high,
+                                          const RayPacket16& packet, const TexelSample* samples,
+                                          int count, BitangentMode mode, glm::vec3* tangents) {
     Vec3Lanes h;
     highNormals(high, packet, count, h);
 

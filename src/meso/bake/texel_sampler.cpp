@@ -113,19 +113,26 @@ UvRasterizer::UvRasterizer(std::span<const glm::vec2> cornerUvs, int width, int 
 }
 
 void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const {
-    out.clear();
     const std::vector<uint32_t>& bin = mBins[tile];
-    if (bin.empty()) return;
+    if (bin.empty()) {
+        out.clear();
+        return;
+    }
     const int g = mGrid, perTexel = g * g;
     const int tx = int(tile % size_t(mTilesX)), ty = int(tile / size_t(mTilesX));
     const int xBegin = tx * kTileSize, yBegin = ty * kTileSize;
     const int xEnd = std::min(mWidth, xBegin + kTileSize);
     const int yEnd = std::min(mHeight, yBegin + kTileSize);
-    // The tile's samples as a grid of (xEnd - xBegin)·g × (yEnd - yBegin)·g points, row-major;
-    // sample (i, j) of texel (x, y) sits at column (x - xBegin)·g + i, row (y - yBegin)·g + j.
-    const int columns = (xEnd - xBegin) * g, rows = (yEnd - yBegin) * g;
+    const int tileWidth = xEnd - xBegin, tileHeight = yEnd - yBegin;
+    // The tile's samples as a grid of tileWidth·g × tileHeight·g points, row-major; sample
+    // (i, j) of texel (x, y) sits at column (x - xBegin)·g + i, row (y - yBegin)·g + j.
+    const int columns = tileWidth * g, rows = tileHeight * g;
     thread_local std::vector<float> qx, qy, weight0, weight1;
+    // owner: the bin position of the first triangle containing the sample, or kNoTriangle.
     thread_local std::vector<uint32_t> owner;
+    // near[texel]: some triangle's bounds (one texel wider) reach the texel; only such a texel
+    // can be partly covered, so only those are tested against the bin's triangles.
+    thread_local std::vector<uint8_t> near;
     qx.resize(size_t(columns)), qy.resize(size_t(rows));
     for (int c = 0; c < columns; ++c)
         qx[size_t(c)] = float(xBegin + c / g) + (float(c % g) + 0.5f) / float(g);
@@ -134,32 +141,37 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
     const size_t count = size_t(columns) * size_t(rows);
     owner.assign(count, kNoTriangle);
     weight0.resize(count), weight1.resize(count);
+    near.assign(size_t(tileWidth) * size_t(tileHeight), 0);
 
     // Triangle by triangle in index order over its bounds (one texel wider, for rounding): a
     // sample takes the first triangle that contains it, as testing the bin per sample would.
-    for (uint32_t t : bin) {
+    for (uint32_t b = 0; b < uint32_t(bin.size()); ++b) {
+        const uint32_t t = bin[b];
         const glm::vec2* p = &mCorners[3 * size_t(t)];
         const glm::vec2 lo = glm::min(p[0], glm::min(p[1], p[2]));
         const glm::vec2 hi = glm::max(p[0], glm::max(p[1], p[2]));
-        const int c0 = (std::max(xBegin, int(std::floor(lo.x)) - 1) - xBegin) * g;
-        const int c1 = (std::min(xEnd - 1, int(std::floor(hi.x)) + 1) - xBegin + 1) * g;
-        const int r0 = (std::max(yBegin, int(std::floor(lo.y)) - 1) - yBegin) * g;
-        const int r1 = (std::min(yEnd - 1, int(std::floor(hi.y)) + 1) - yBegin + 1) * g;
+        const int x0 = std::max(xBegin, int(std::floor(lo.x)) - 1) - xBegin;
+        const int x1 = std::min(xEnd - 1, int(std::floor(hi.x)) + 1) - xBegin + 1;
+        const int y0 = std::max(yBegin, int(std::floor(lo.y)) - 1) - yBegin;
+        const int y1 = std::min(yEnd - 1, int(std::floor(hi.y)) + 1) - yBegin + 1;
+        for (int y = y0; y < y1; ++y)
+            std::fill(&near[size_t(y * tileWidth + x0)], &near[size_t(y * tileWidth + x1)], 1);
+        const int c0 = x0 * g, c1 = x1 * g, r0 = y0 * g, r1 = y1 * g;
         const Plane& plane = mPlanes[t];
         for (int r = r0; r < r1; ++r) {
-            const float y0 = plane.w0.y * qy[size_t(r)], y1 = plane.w1.y * qy[size_t(r)];
+            const float w0y = plane.w0.y * qy[size_t(r)], w1y = plane.w1.y * qy[size_t(r)];
             const size_t row = size_t(r) * size_t(columns);
             uint32_t* own = owner.data() + row;
             float* out0 = weight0.data() + row;
             float* out1 = weight1.data() + row;
             for (int c = c0; c < c1; ++c) {
-                const float w0 = plane.w0.x * qx[size_t(c)] + y0 + plane.w0.z;
-                const float w1 = plane.w1.x * qx[size_t(c)] + y1 + plane.w1.z;
+                const float w0 = plane.w0.x * qx[size_t(c)] + w0y + plane.w0.z;
+                const float w1 = plane.w1.x * qx[size_t(c)] + w1y + plane.w1.z;
                 const float w2 = 1.0f - w0 - w1;
                 // Branch-free selects (bit masks), so the loop vectorizes.
                 const uint32_t take = uint32_t(0) - uint32_t((w0 >= 0) & (w1 >= 0) & (w2 >= 0) &
                                                              (own[c] == kNoTriangle));
-                own[c] = (t & take) | (own[c] & ~take);
+                own[c] = (b & take) | (own[c] & ~take);
                 out0[c] = std::bit_cast<float>((std::bit_cast<uint32_t>(w0) & take) |
                                                (std::bit_cast<uint32_t>(out0[c]) & ~take));
                 out1[c] = std::bit_cast<float>((std::bit_cast<uint32_t>(w1) & take) |
@@ -168,55 +180,101 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
         }
     }
 
+    // Each covered texel's group is the bin position of its first sample's triangle; texels are
+    // emitted group by group (a stable counting sort), so that a 16-sample packet usually lies
+    // in one low triangle and shares one set of corners across its lanes. Samples outside every
+    // triangle, in texels that edges only partly cover, are moved into the nearest overlapping
+    // triangle here and kept aside in `moved` (perTexel samples per such texel).
+    constexpr uint32_t kUncovered = ~0u;
+    constexpr uint32_t kMovedFlag = 1u << 31;
+    thread_local std::vector<uint32_t> texelGroup, texelMoved, groupStart;
+    thread_local std::vector<TexelSample> moved;
+    texelGroup.assign(size_t(tileWidth) * size_t(tileHeight), kUncovered);
+    texelMoved.resize(texelGroup.size());
+    groupStart.assign(bin.size() + 1, 0);
+    moved.clear();
     std::vector<uint32_t> overlapping;
-    std::vector<TexelSample> texel(static_cast<size_t>(perTexel));
-    for (int y = yBegin; y < yEnd; ++y)
-        for (int x = xBegin; x < xEnd; ++x) {
+    for (int y = 0; y < tileHeight; ++y)
+        for (int x = 0; x < tileWidth; ++x) {
+            const size_t texel = size_t(y * tileWidth + x);
             int insideCount = 0;
-            for (int j = 0, k = 0; j < g; ++j) {
-                const size_t row = size_t((y - yBegin) * g + j) * size_t(columns);
-                for (int i = 0; i < g; ++i, ++k) {
-                    const size_t at = row + size_t((x - xBegin) * g + i);
-                    if (owner[at] == kNoTriangle) continue;
-                    texel[size_t(k)] = TexelSample{
-                        x, y, owner[at],
-                        glm::vec3(weight0[at], weight1[at], 1.0f - weight0[at] - weight1[at])};
-                    ++insideCount;
-                }
+            for (int j = 0; j < g; ++j) {
+                const uint32_t* own =
+                    owner.data() + size_t(y * g + j) * size_t(columns) + size_t(x * g);
+                for (int i = 0; i < g; ++i) insideCount += own[i] != kNoTriangle;
             }
+            uint32_t group = owner[size_t(y * g) * size_t(columns) + size_t(x * g)];
             if (insideCount < perTexel) {
-                // Some samples lie outside every triangle: the texel counts if a triangle
-                // overlaps its square, and those samples move into the nearest one.
-                const glm::vec2 lo{float(x), float(y)};
+                if (!near[texel]) continue; // no triangle comes near: uncovered
+                // The texel counts if a triangle overlaps its square, and its outside samples
+                // move into the nearest one.
+                const glm::vec2 lo{float(xBegin + x), float(yBegin + y)};
                 overlapping.clear();
-                for (uint32_t t : bin)
-                    if (overlapsTexel(&mCorners[3 * size_t(t)], lo)) overlapping.push_back(t);
+                for (uint32_t b = 0; b < uint32_t(bin.size()); ++b)
+                    if (overlapsTexel(&mCorners[3 * size_t(bin[b])], lo)) overlapping.push_back(b);
                 if (overlapping.empty()) continue;
+                texelMoved[texel] = uint32_t(moved.size() / size_t(perTexel));
                 for (int k = 0; k < perTexel; ++k) {
-                    const size_t i = size_t((y - yBegin) * g + k / g) * size_t(columns) +
-                                     size_t((x - xBegin) * g + k % g);
-                    if (owner[i] != kNoTriangle) continue;
-                    const glm::vec2 q =
-                        lo + (glm::vec2(float(k % g), float(k / g)) + 0.5f) / float(g);
-                    TexelSample best{x, y, overlapping[0], glm::vec3(1, 0, 0)};
-                    float bestDistance2 = std::numeric_limits<float>::max();
-                    for (uint32_t t : overlapping) {
-                        float d2;
-                        const glm::vec3 w = closestBarycentric(&mCorners[3 * size_t(t)], q, d2);
-                        // `overlapping` is sorted by index, so strict < keeps the lowest on ties.
-                        if (d2 < bestDistance2)
-                            bestDistance2 = d2, best.triangle = t, best.barycentric = w;
+                    const size_t at =
+                        size_t(y * g + k / g) * size_t(columns) + size_t(x * g + k % g);
+                    TexelSample sample{xBegin + x, yBegin + y, 0, glm::vec3(1, 0, 0)};
+                    if (owner[at] != kNoTriangle) {
+                        sample.triangle = owner[at];
+                        sample.barycentric =
+                            glm::vec3(weight0[at], weight1[at], 1.0f - weight0[at] - weight1[at]);
+                    } else {
+                        const glm::vec2 q =
+                            lo + (glm::vec2(float(k % g), float(k / g)) + 0.5f) / float(g);
+                        float bestDistance2 = std::numeric_limits<float>::max();
+                        for (uint32_t b : overlapping) {
+                            float d2;
+                            const glm::vec3 w =
+                                closestBarycentric(&mCorners[3 * size_t(bin[b])], q, d2);
+                            // Ascending bin positions are ascending triangle indices, so strict
+                            // < keeps the lowest index on ties.
+                            if (d2 < bestDistance2)
+                                bestDistance2 = d2, sample.triangle = b, sample.barycentric = w;
+                        }
                     }
-                    texel[size_t(k)] = best;
+                    moved.push_back(sample); // .triangle holds the bin position for now
                 }
+                group = moved[size_t(texelMoved[texel]) * size_t(perTexel)].triangle;
+                texelMoved[texel] |= kMovedFlag;
+            } else
+                texelMoved[texel] = 0;
+            texelGroup[texel] = group;
+            ++groupStart[size_t(group) + 1];
+        }
+    for (size_t k = 1; k < groupStart.size(); ++k) groupStart[k] += groupStart[k - 1];
+
+    // Clamps rounding so weights are never negative and sum to one.
+    auto put = [&](TexelSample& to, int x, int y, uint32_t binPosition, glm::vec3 w) {
+        w = glm::max(w, glm::vec3(0.0f));
+        const float sum = w.x + w.y + w.z;
+        if (sum != 1.0f) w *= 1.0f / sum;
+        to = TexelSample{x, y, bin[binPosition], w};
+    };
+    out.resize(size_t(groupStart.back()) * size_t(perTexel)); // every element is written below
+    for (int y = 0; y < tileHeight; ++y)
+        for (int x = 0; x < tileWidth; ++x) {
+            const size_t texel = size_t(y * tileWidth + x);
+            const uint32_t group = texelGroup[texel];
+            if (group == kUncovered) continue;
+            TexelSample* to = &out[size_t(groupStart[group]++) * size_t(perTexel)];
+            if (texelMoved[texel] & kMovedFlag) {
+                const TexelSample* from =
+                    &moved[size_t(texelMoved[texel] & ~kMovedFlag) * size_t(perTexel)];
+                for (int k = 0; k < perTexel; ++k)
+                    put(to[k], from[k].x, from[k].y, from[k].triangle, from[k].barycentric);
+                continue;
             }
-            for (TexelSample& sample : texel) {
-                // Clamp rounding so weights are never negative and sum to one.
-                sample.barycentric = glm::max(sample.barycentric, glm::vec3(0.0f));
-                const float sum =
-                    sample.barycentric.x + sample.barycentric.y + sample.barycentric.z;
-                if (sum != 1.0f) sample.barycentric *= 1.0f / sum;
-                out.push_back(sample);
+            for (int j = 0, k = 0; j < g; ++j) {
+                const size_t row = size_t(y * g + j) * size_t(columns) + size_t(x * g);
+                for (int i = 0; i < g; ++i, ++k) {
+                    const size_t at = row + size_t(i);
+                    put(to[k], xBegin + x, yBegin + y, owner[at],
+                        glm::vec3(weight0[at], weight1[at], 1.0f - weight0[at] - weight1[at]));
+                }
             }
         }
 }

@@ -39,8 +39,10 @@ public:
     static constexpr int kTileSize = 32;
     size_t tileCount() const { return mBins.size(); }
 
-    // Appends the samples of tile `tile` to `out` (cleared first), texel by texel in row order,
-    // each covered texel's samples contiguous in sub-grid row order. Thread-safe.
+    // Appends the samples of tile `tile` to `out` (cleared first), texel by texel, each covered
+    // texel's samples contiguous in sub-grid row order. Texels are grouped by the triangle of
+    // their first sample, in increasing triangle index, and in row order within a group, so
+    // that consecutive samples (a ray packet) mostly share one triangle. Thread-safe.
     // A sample inside several triangles (overlapping UVs) takes the lowest triangle index.
     void sampleTile(size_t tile, std::vector<TexelSample>& out) const;
 

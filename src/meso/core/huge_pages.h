@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <new>
 #include <vector>
 
 namespace meso {
@@ -29,5 +30,37 @@ void assignHugePages(std::vector<T>& v, size_t count, const T& value) {
     reserveHugePages(v, count);
     v.assign(count, value);
 }
+
+// Memory that starts as zero without being written: big blocks come straight from the kernel
+// (fresh anonymous pages, huge where it agrees), small ones from calloc. Value-initializing
+// construction is therefore a no-op, so std::vector<T, ZeroedPageAllocator<T>>(n) costs no
+// serial fill: each page is zeroed by its first toucher, which in a parallel pass is the thread
+// that fills it. Only for trivial T whose zero bytes mean zero (float, integers), and only for
+// vectors sized once: shrinking then growing again would keep the old values.
+void* allocateZeroedPages(size_t bytes);
+void freeZeroedPages(void* data, size_t bytes);
+
+template <class T>
+struct ZeroedPageAllocator {
+    using value_type = T;
+    ZeroedPageAllocator() = default;
+    template <class U>
+    ZeroedPageAllocator(const ZeroedPageAllocator<U>&) {}
+    T* allocate(size_t n) {
+        if (n > size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+        return static_cast<T*>(allocateZeroedPages(n * sizeof(T)));
+    }
+    void deallocate(T* p, size_t n) { freeZeroedPages(p, n * sizeof(T)); }
+    template <class U>
+    void construct(U*) noexcept {} // already zero
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(static_cast<Args&&>(args)...);
+    }
+    template <class U>
+    bool operator==(const ZeroedPageAllocator<U>&) const {
+        return true;
+    }
+};
 
 } // namespace meso

@@ -12,9 +12,7 @@ Image::Image(int width, int height, int channels)
     : mWidth(width), mHeight(height), mChannels(channels) {
     MESO_CHECK(width > 0 && height > 0, "image size must be positive");
     MESO_CHECK(channels >= 1 && channels <= 4, "image channel count must be 1 to 4");
-    // Huge pages before the zero fill: a fresh 4096² RGB map is 192 MB, whose first touch in
-    // 4 KiB pages costs seconds on virtual machines (huge_pages.h).
-    assignHugePages(mPixels, size_t(width) * size_t(height) * size_t(channels), 0.0f);
+    mPixels.resize(size_t(width) * size_t(height) * size_t(channels)); // zero, nothing written
 }
 
 std::span<float> Image::row(int y) {

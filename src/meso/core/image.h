@@ -3,6 +3,8 @@
 // lives in this form while it is worked on; 8- and 16-bit forms exist only at file boundaries.
 #pragma once
 
+#include <meso/core/huge_pages.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -51,7 +53,9 @@ private:
     int mWidth = 0;
     int mHeight = 0;
     int mChannels = 0;
-    std::vector<float> mPixels;
+    // Zero without a serial fill (huge_pages.h): the pass that writes a fresh map touches its
+    // pages first, on all threads. Sized once, in the constructor.
+    std::vector<float, ZeroedPageAllocator<float>> mPixels;
 };
 
 // sRGB transfer function (IEC 61966-2-1), for colour data only: never apply to normal, height
