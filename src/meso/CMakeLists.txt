@@ -33,3 +33,7 @@ if(MESO_BUILD_TESTS)
   target_link_libraries(meso_unit_tests PRIVATE meso GTest::gtest_main PkgConfig::EPOXY ZLIB::ZLIB)
   gtest_discover_tests(meso_unit_tests DISCOVERY_TIMEOUT 60)
 endif()
+# The texel sampler's weight loops select and divide without branches; GCC vectorizes them only
+# when comparisons and divisions may not raise floating-point exceptions (values are unchanged).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bake/texel_sampler.cpp
+  PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

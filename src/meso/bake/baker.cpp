@@ -41,14 +41,20 @@ int channelCount(BakeMap map) {
 
 namespace {
 
+// Where a packet's tangent-space normals go: one array per component.
+struct TangentLanes {
+    float *x, *y, *z;
+};
+
 // Builds the rays of samples [0, count) (count <= 16) into `packet` and traces them. Per sample:
 // hit[i] is 1 where the ray hit, height[i] its signed height front - t (0 on a miss), and a
 // non-null `hits` receives the hit itself (for the maps that shade it sample by sample). A
-// non-null `tangents` receives each hit's tangent-space normal, shaded lane-parallel
-// (packet_shading.h). Inactive lanes repeat sample 0, so Embree never reads uninitialized lanes.
+// non-null `tangents` receives each hit's tangent-space normal (0 on a miss), shaded
+// lane-parallel (packet_shading.h), as structure of arrays. Inactive lanes repeat sample 0, so
+// Embree never reads uninitialized lanes.
 void castPacket(const LowSurface& surface, const RayScene& high, const BakeOptions& options,
                 const TexelSample* samples, int count, uint8_t* hit, float* height, BakeHit* hits,
-                glm::vec3* tangents) {
+                TangentLanes* tangents) {
     alignas(64) RayPacket16 packet;
     alignas(64) int32_t valid[16];
     alignas(64) float fronts[16];
@@ -63,7 +69,8 @@ void castPacket(const LowSurface& surface, const RayScene& high, const BakeOptio
     if (hits)
         for (int i = 0; i < count; ++i) hits[i] = packet.hitOf(i);
     if (tangents)
-        shadeTangentNormals(surface, high, packet, samples, count, options.bitangent, tangents);
+        shadeTangentNormals(surface, high, packet, samples, count, options.bitangent, tangents->x,
+                            tangents->y, tangents->z);
 }
 
 uint32_t hash32(uint32_t x) {
@@ -176,16 +183,22 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
         thread_local std::vector<uint8_t> hitFlags;
         thread_local std::vector<float> sampleHeights;
         thread_local std::vector<BakeHit> hits;
-        thread_local std::vector<glm::vec3> tangents;
+        thread_local std::vector<float> tangentX, tangentY, tangentZ;
         for (size_t tile = begin; tile < end; ++tile) {
             raster.sampleTile(tile, tileSamples);
             const size_t n = tileSamples.size();
             hitFlags.resize(n), sampleHeights.resize(n);
-            hits.resize(needHits ? n : 0), tangents.resize(packetTangents ? n : 0);
-            for (size_t i = 0; i < n; i += 16)
+            hits.resize(needHits ? n : 0);
+            for (auto* lanes : {&tangentX, &tangentY, &tangentZ})
+                lanes->resize(packetTangents ? n : 0);
+            for (size_t i = 0; i < n; i += 16) {
+                TangentLanes lanes{packetTangents ? &tangentX[i] : nullptr,
+                                   packetTangents ? &tangentY[i] : nullptr,
+                                   packetTangents ? &tangentZ[i] : nullptr};
                 castPacket(surface, high, options, &tileSamples[i],
                            int(std::min<size_t>(16, n - i)), &hitFlags[i], &sampleHeights[i],
-                           needHits ? &hits[i] : nullptr, packetTangents ? &tangents[i] : nullptr);
+                           needHits ? &hits[i] : nullptr, packetTangents ? &lanes : nullptr);
+            }
 
             // Counted locally: neighbouring tiles' records share cache lines across threads.
             BakeStats stats;
@@ -200,7 +213,8 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                     const float height = sampleHeights[i];
                     if (wantHeight) heights[texel] = height;
                     const glm::vec3 tangentNormal =
-                        hit && packetTangents ? tangents[i] : glm::vec3(0, 0, 1);
+                        hit && packetTangents ? glm::vec3(tangentX[i], tangentY[i], tangentZ[i])
+                                              : glm::vec3(0, 0, 1);
                     for (const MapTarget& target : targets) {
                         float* px = target.data + texel * size_t(target.channels);
                         switch (target.kind) {
@@ -227,12 +241,15 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                 glm::vec3 tangentSum(0.0f), objectSum(0.0f);
                 float heightSum = 0, aoSum = 0;
                 int hitCount = 0;
-                for (size_t i = first; i < first + size_t(samples); ++i) {
+                const size_t last = first + size_t(samples);
+                // Misses add zeros (height and tangent), which changes no sum.
+                for (size_t i = first; i < last; ++i) hitCount += hitFlags[i];
+                for (size_t i = first; i < last; ++i) heightSum += sampleHeights[i];
+                if (packetTangents)
+                    for (size_t i = first; i < last; ++i)
+                        tangentSum += glm::vec3(tangentX[i], tangentY[i], tangentZ[i]);
+                for (size_t i = first; i < last && needHits; ++i) {
                     if (!hitFlags[i]) continue;
-                    ++hitCount;
-                    heightSum += sampleHeights[i];
-                    if (packetTangents) tangentSum += tangents[i];
-                    if (!needHits) continue;
                     const BakeHit& hit = hits[i];
                     // The tangent-space solve is scale-invariant: only the object-space map
                     // needs the unit normal.

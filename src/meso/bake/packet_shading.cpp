@@ -101,7 +101,8 @@ void gatherLow(const LowSurface& surface, const TexelSample* samples, int count,
 
 MESO_SIMD_CLONES void shadeTangentNormals(const LowSurface& surface, const RayScene& high,
                                           const RayPacket16& packet, const TexelSample* samples,
-                                          int count, BitangentMode mode, glm::vec3* tangents) {
+                                          int count, BitangentMode mode, float* outX, float* outY,
+                                          float* outZ) {
     Vec3Lanes h;
     highNormals(high, packet, count, h);
 
@@ -165,16 +166,19 @@ MESO_SIMD_CLONES void shadeTangentNormals(const LowSurface& surface, const RaySc
     }
 
     for (int i = 0; i < count; ++i) {
-        if (!packet.hit(i)) continue;
-        if (fast[i]) {
-            tangents[i] = glm::vec3(r.x[i], r.y[i], r.z[i]);
-            continue;
-        }
+        const bool hit = packet.hit(i);
+        outX[i] = hit ? r.x[i] : 0.0f, outY[i] = hit ? r.y[i] : 0.0f;
+        outZ[i] = hit ? r.z[i] : 0.0f;
+    }
+    for (int i = 0; i < count; ++i) {
+        if (!packet.hit(i) || fast[i]) continue;
         // The rare lane the single-precision solve cannot hold, or a zero high normal.
         const BakeHit hit = packet.hitOf(i);
         glm::vec3 normal = high.interpolatedNormal(hit);
         if (!(glm::dot(normal, normal) > 0)) normal = high.shadingNormal(hit);
-        tangents[i] = objectToTangentFast(normal, surface.frame(samples[i], mode), mode);
+        const glm::vec3 tangent =
+            objectToTangentFast(normal, surface.frame(samples[i], mode), mode);
+        outX[i] = tangent.x, outY[i] = tangent.y, outZ[i] = tangent.z;
     }
 }
 

@@ -19,12 +19,12 @@
 namespace meso {
 
 // Writes the unit tangent-space normal of the hits of lanes [0, count) of a packet traced by
-// RayScene::intersect16 into tangents[lane] (count <= 16; samples[lane] is the lane's texel
-// sample). Lanes that missed are left untouched. Equals, bit for bit,
+// RayScene::intersect16 into (x[lane], y[lane], z[lane]) (count <= 16; samples[lane] is the
+// lane's texel sample), and 0 where a lane missed. Equals, bit for bit,
 // objectToTangentFast(normal, surface.frame(samples[lane], mode), mode) with normal the high
 // mesh's interpolated vertex normal at the hit (its shading normal where that is zero).
 void shadeTangentNormals(const LowSurface& surface, const RayScene& high, const RayPacket16& packet,
-                         const TexelSample* samples, int count, BitangentMode mode,
-                         glm::vec3* tangents);
+                         const TexelSample* samples, int count, BitangentMode mode, float* x,
+                         float* y, float* z);
 
 } // namespace meso

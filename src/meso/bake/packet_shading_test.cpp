@@ -61,12 +61,15 @@ int shadeAndCompare(const Fixture& f, const std::vector<TexelSample>& samples, B
         valid[i] = i < count ? -1 : 0;
     }
     f.high.intersect16(packet, valid);
-    std::vector<glm::vec3> got(size_t(count), glm::vec3(-7.0f));
-    shadeTangentNormals(surface, f.high, packet, samples.data(), count, mode, got.data());
+    std::vector<float> x(size_t(count), -7.0f), y = x, z = x;
+    shadeTangentNormals(surface, f.high, packet, samples.data(), count, mode, x.data(), y.data(),
+                        z.data());
+    std::vector<glm::vec3> got(static_cast<size_t>(count));
+    for (size_t i = 0; i < got.size(); ++i) got[i] = glm::vec3(x[i], y[i], z[i]);
     int hits = 0;
     for (int i = 0; i < count; ++i) {
         if (!packet.hit(i)) {
-            EXPECT_EQ(got[size_t(i)], glm::vec3(-7.0f)) << "a missed lane was written";
+            EXPECT_EQ(got[size_t(i)], glm::vec3(0.0f)) << "a missed lane is not zero";
             continue;
         }
         ++hits;

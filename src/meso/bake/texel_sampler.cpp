@@ -247,13 +247,33 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
         }
     for (size_t k = 1; k < groupStart.size(); ++k) groupStart[k] += groupStart[k - 1];
 
-    // Clamps rounding so weights are never negative and sum to one.
+    // Clamps rounding so weights are never negative and sum to one: w < 0 ? 0 : w as
+    // glm::max(w, 0) does (keeping -0), then a scale that is exactly 1 where the sum is.
+    auto normalized = [](float& w0, float& w1, float& w2) {
+        w0 = w0 < 0.0f ? 0.0f : w0, w1 = w1 < 0.0f ? 0.0f : w1, w2 = w2 < 0.0f ? 0.0f : w2;
+        const float sum = w0 + w1 + w2;
+        const float inverse = 1.0f / sum; // unconditional, so that the loop below vectorizes
+        const float scale = sum != 1.0f ? inverse : 1.0f;
+        w0 *= scale, w1 *= scale, w2 *= scale;
+    };
     auto put = [&](TexelSample& to, int x, int y, uint32_t binPosition, glm::vec3 w) {
-        w = glm::max(w, glm::vec3(0.0f));
-        const float sum = w.x + w.y + w.z;
-        if (sum != 1.0f) w *= 1.0f / sum;
+        normalized(w.x, w.y, w.z);
         to = TexelSample{x, y, bin[binPosition], w};
     };
+    // The inside samples' weights, normalized for the whole grid in one loop that vectorizes
+    // (garbage where no triangle owns a sample; those are never read).
+    thread_local std::vector<float> weight2;
+    weight2.resize(count);
+    {
+        float* __restrict n0 = weight0.data();
+        float* __restrict n1 = weight1.data();
+        float* __restrict n2 = weight2.data();
+        for (size_t i = 0; i < count; ++i) {
+            float w0 = n0[i], w1 = n1[i], w2 = 1.0f - w0 - w1;
+            normalized(w0, w1, w2);
+            n0[i] = w0, n1[i] = w1, n2[i] = w2;
+        }
+    }
     out.resize(size_t(groupStart.back()) * size_t(perTexel)); // every element is written below
     for (int y = 0; y < tileHeight; ++y)
         for (int x = 0; x < tileWidth; ++x) {
@@ -272,8 +292,8 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
                 const size_t row = size_t(y * g + j) * size_t(columns) + size_t(x * g);
                 for (int i = 0; i < g; ++i, ++k) {
                     const size_t at = row + size_t(i);
-                    put(to[k], xBegin + x, yBegin + y, owner[at],
-                        glm::vec3(weight0[at], weight1[at], 1.0f - weight0[at] - weight1[at]));
+                    to[k] = TexelSample{xBegin + x, yBegin + y, bin[owner[at]],
+                                        glm::vec3(weight0[at], weight1[at], weight2[at])};
                 }
             }
         }
