@@ -190,21 +190,23 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
     thread_local std::vector<uint32_t> texelGroup, texelMoved, groupStart;
     thread_local std::vector<TexelSample> moved;
     texelGroup.assign(size_t(tileWidth) * size_t(tileHeight), kUncovered);
-    texelMoved.resize(texelGroup.size());
+    texelMoved.resize(texelGroup.size()); // read only where texelGroup has kMovedFlag
     groupStart.assign(bin.size() + 1, 0);
     moved.clear();
+    // Texels of one group mostly follow one another: counts are kept per run, not per texel.
+    uint32_t runGroup = 0, runLength = 0;
     std::vector<uint32_t> overlapping;
     for (int y = 0; y < tileHeight; ++y)
         for (int x = 0; x < tileWidth; ++x) {
             const size_t texel = size_t(y * tileWidth + x);
-            int insideCount = 0;
-            for (int j = 0; j < g; ++j) {
-                const uint32_t* own =
-                    owner.data() + size_t(y * g + j) * size_t(columns) + size_t(x * g);
-                for (int i = 0; i < g; ++i) insideCount += own[i] != kNoTriangle;
+            const size_t firstSample = size_t(y * g) * size_t(columns) + size_t(x * g);
+            bool inside = owner[firstSample] != kNoTriangle;
+            for (int j = 0; j < g && inside && g > 1; ++j) {
+                const uint32_t* own = owner.data() + firstSample + size_t(j) * size_t(columns);
+                for (int i = 0; i < g; ++i) inside &= own[i] != kNoTriangle;
             }
-            uint32_t group = owner[size_t(y * g) * size_t(columns) + size_t(x * g)];
-            if (insideCount < perTexel) {
+            uint32_t group = owner[firstSample];
+            if (!inside) {
                 if (!near[texel]) continue; // no triangle comes near: uncovered
                 // The texel counts if a triangle overlaps its square, and its outside samples
                 // move into the nearest one.
@@ -239,12 +241,16 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
                     moved.push_back(sample); // .triangle holds the bin position for now
                 }
                 group = moved[size_t(texelMoved[texel]) * size_t(perTexel)].triangle;
-                texelMoved[texel] |= kMovedFlag;
+                texelGroup[texel] = group | kMovedFlag;
             } else
-                texelMoved[texel] = 0;
-            texelGroup[texel] = group;
-            ++groupStart[size_t(group) + 1];
+                texelGroup[texel] = group;
+            if (group != runGroup) {
+                groupStart[size_t(runGroup) + 1] += runLength;
+                runGroup = group, runLength = 0;
+            }
+            ++runLength;
         }
+    groupStart[size_t(runGroup) + 1] += runLength;
     for (size_t k = 1; k < groupStart.size(); ++k) groupStart[k] += groupStart[k - 1];
 
     // Clamps rounding so weights are never negative and sum to one: w < 0 ? 0 : w as
@@ -275,27 +281,38 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
         }
     }
     out.resize(size_t(groupStart.back()) * size_t(perTexel)); // every element is written below
+    // Written run by run: `to` walks the current group's slots, saved when the group changes.
+    uint32_t cursorGroup = 0;
+    TexelSample* to = out.data() + size_t(groupStart[0]) * size_t(perTexel);
     for (int y = 0; y < tileHeight; ++y)
         for (int x = 0; x < tileWidth; ++x) {
             const size_t texel = size_t(y * tileWidth + x);
-            const uint32_t group = texelGroup[texel];
-            if (group == kUncovered) continue;
-            TexelSample* to = &out[size_t(groupStart[group]++) * size_t(perTexel)];
-            if (texelMoved[texel] & kMovedFlag) {
-                const TexelSample* from =
-                    &moved[size_t(texelMoved[texel] & ~kMovedFlag) * size_t(perTexel)];
+            const uint32_t code = texelGroup[texel];
+            if (code == kUncovered) continue;
+            const uint32_t group = code & ~kMovedFlag;
+            if (group != cursorGroup) {
+                groupStart[cursorGroup] = uint32_t((to - out.data()) / perTexel);
+                cursorGroup = group;
+                to = out.data() + size_t(groupStart[group]) * size_t(perTexel);
+            }
+            if (code & kMovedFlag) {
+                const TexelSample* from = &moved[size_t(texelMoved[texel]) * size_t(perTexel)];
                 for (int k = 0; k < perTexel; ++k)
                     put(to[k], from[k].x, from[k].y, from[k].triangle, from[k].barycentric);
-                continue;
-            }
-            for (int j = 0, k = 0; j < g; ++j) {
-                const size_t row = size_t(y * g + j) * size_t(columns) + size_t(x * g);
-                for (int i = 0; i < g; ++i, ++k) {
-                    const size_t at = row + size_t(i);
-                    to[k] = TexelSample{xBegin + x, yBegin + y, bin[owner[at]],
-                                        glm::vec3(weight0[at], weight1[at], weight2[at])};
+            } else if (g == 1) {
+                const size_t at = size_t(y) * size_t(columns) + size_t(x);
+                to[0] = TexelSample{xBegin + x, yBegin + y, bin[owner[at]],
+                                    glm::vec3(weight0[at], weight1[at], weight2[at])};
+            } else
+                for (int j = 0, k = 0; j < g; ++j) {
+                    const size_t row = size_t(y * g + j) * size_t(columns) + size_t(x * g);
+                    for (int i = 0; i < g; ++i, ++k) {
+                        const size_t at = row + size_t(i);
+                        to[k] = TexelSample{xBegin + x, yBegin + y, bin[owner[at]],
+                                            glm::vec3(weight0[at], weight1[at], weight2[at])};
+                    }
                 }
-            }
+            to += perTexel;
         }
 }
 
