@@ -249,7 +249,7 @@ int runBake(const BakeCommandOptions& o) {
         if (maps[m] != BakeMap::kMissMask) padded.push_back(m);
     for (size_t m : padded) {
         std::vector<uint8_t> copy;
-        if (m != padded.back()) copy = baked.coverage;
+        if (m != padded.back()) copy.assign(baked.coverage.begin(), baked.coverage.end());
         padImage(baked.maps[m], m != padded.back() ? std::span<uint8_t>(copy) : baked.coverage,
                  padding, maps[m] == BakeMap::kNormal || maps[m] == BakeMap::kObjectNormal);
     }

@@ -146,7 +146,7 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
 
     BakeOutput out;
     const size_t texels = size_t(options.width) * size_t(options.height);
-    out.coverage.assign(texels, 0);
+    out.coverage.resize(texels); // zero, nothing written
     // Per-texel heights only where a height map needs its range; coverage 2 marks a hit.
     auto wants = [&](BakeMap m) {
         return std::find(options.maps.begin(), options.maps.end(), m) != options.maps.end();
@@ -157,7 +157,7 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
     const bool wantObject = wants(BakeMap::kObjectNormal);
     // The object-space map needs each hit's unit normal: that path shades sample by sample.
     const bool packetTangents = wantTangent && !wantObject;
-    std::vector<float> heights(wantHeight ? texels : 0, 0.0f);
+    std::vector<float, ZeroedPageAllocator<float>> heights(wantHeight ? texels : 0);
     for (BakeMap map : options.maps)
         out.maps.emplace_back(options.width, options.height, channelCount(map));
 

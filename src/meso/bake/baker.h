@@ -14,6 +14,7 @@
 
 #include <meso/bake/cage.h>
 #include <meso/bake/ray_scene.h>
+#include <meso/core/huge_pages.h>
 #include <meso/core/image.h>
 #include <meso/core/result.h>
 #include <meso/mesh/mesh.h>
@@ -58,10 +59,12 @@ struct BakeStats {
 };
 
 struct BakeOutput {
-    std::vector<Image> maps;       // in the order of BakeOptions::maps, width × height each
-    std::vector<uint8_t> coverage; // 0 empty, 1 island texel, 2 island texel with a hit; row-major
-    float heightMinMeshUnits = 0;  // the range the height map was normalized with (computed only
-    float heightMaxMeshUnits = 0;  // with a height or displacement map; 0 .. 0 otherwise)
+    std::vector<Image> maps; // in the order of BakeOptions::maps, width × height each
+    // 0 empty, 1 island texel, 2 island texel with a hit; row-major. Zero from the kernel, so
+    // that the ray stage's threads touch its pages first (core/huge_pages.h).
+    std::vector<uint8_t, ZeroedPageAllocator<uint8_t>> coverage;
+    float heightMinMeshUnits = 0; // the range the height map was normalized with (computed only
+    float heightMaxMeshUnits = 0; // with a height or displacement map; 0 .. 0 otherwise)
     BakeStats stats;
 };
 
