@@ -6,6 +6,8 @@
 //                              in one run: the baker's ray stage (bakeMaps) and a bare Embree
 //                              loop (rtcIntersect16 packets of the same rays, same scene, same
 //                              threads), one aligned line each with the ratio to the bare loop
+//   bench_bake repeat DIR SIZE SAMPLES N [bake|sampling]
+//                              only the ray stage (or texel sampling) N times, for perf record
 //   bench_bake compare-normals A B
 //                              angles between two tangent-space normal maps where A is not black
 // bench/bake.sh times whole `meso bake` runs (and Blender's, where installed) on the pair.
@@ -176,7 +178,7 @@ uint64_t bareLoop(const RayScene& scene, const std::vector<BakeRay>& all,
 uint64_t sampleAll(const UvRasterizer& raster, const LowSurface& surface, bool withRays) {
     std::atomic<uint64_t> sampled{0};
     parallelFor(raster.tileCount(), 1, [&](size_t begin, size_t end) {
-        std::vector<TexelSample> tileSamples;
+        thread_local std::vector<TexelSample> tileSamples; // reused, as bakeMaps does
         uint64_t local = 0;
         float sink = 0;
         for (size_t tile = begin; tile < end; ++tile) {
@@ -193,7 +195,9 @@ uint64_t sampleAll(const UvRasterizer& raster, const LowSurface& surface, bool w
     return sampled.load();
 }
 
-int rays(const std::string& dir, int size, int samples) {
+// repeat > 0: runs only the baker's ray stage (or texel sampling alone) that many times.
+int rays(const std::string& dir, int size, int samples, int repeat = 0,
+         bool repeatSampling = false) {
     Result<Mesh> lowRead = readMesh(dir + "/low.obj");
     Result<Mesh> high = readMesh(dir + "/high.obj");
     if (!lowRead || !high) {
@@ -219,12 +223,12 @@ int rays(const std::string& dir, int size, int samples) {
 
     // Interleaved rounds, the fastest of each kind counts: other processes on a shared machine
     // slow single runs down by different amounts.
-    if (const char* loops = std::getenv("MESO_BENCH_BAKE_ONLY")) { // for perf record
-        for (int k = 0; k < std::atoi(loops); ++k) bakeMaps(*low, cage, *scene, options);
-        return 0;
-    }
-    if (const char* loops = std::getenv("MESO_BENCH_SAMPLE_ONLY")) { // for perf record
-        for (int k = 0; k < std::atoi(loops); ++k) sampleAll(raster, surface, false);
+    if (repeat > 0) { // one stage only, for `perf record`: no timing, no bare loop
+        for (int k = 0; k < repeat; ++k)
+            if (repeatSampling)
+                sampleAll(raster, surface, false);
+            else
+                bakeMaps(*low, cage, *scene, options);
         return 0;
     }
     constexpr int kRounds = 3;
@@ -293,7 +297,11 @@ int main(int argc, char** argv) {
     if (job == "compare-normals" && argc > 3) return compareNormals(argv[2], argv[3]);
     if (job == "rays")
         return rays(dir, argc > 3 ? std::atoi(argv[3]) : 2048, argc > 4 ? std::atoi(argv[4]) : 1);
+    if (job == "repeat" && argc > 5)
+        return rays(dir, std::atoi(argv[3]), std::atoi(argv[4]), std::max(1, std::atoi(argv[5])),
+                    argc > 6 && std::string(argv[6]) == "sampling");
     std::fprintf(stderr, "usage: bench_bake make-pair DIR | rays DIR [SIZE] [SAMPLES] | "
+                         "repeat DIR SIZE SAMPLES N [bake|sampling] | "
                          "compare-normals A.png B.png\n");
     return 2;
 }
