@@ -23,6 +23,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 
 // Returns the CLI exit code of a failed Status from the enclosing command.
 #define MESO_TRY_CLI(expr)                                                                         \
@@ -49,6 +51,7 @@ struct BakeCommandOptions {
     float aoDistance = -1;
     bool json = false;
     bool allowMisses = false;
+    bool udim = false;
 };
 
 class Stopwatch {
@@ -78,13 +81,25 @@ bool isFloatExtension(const std::string& path) {
 }
 
 // OUT itself for one map; OUT's stem + "_<map>" for several (displacement in .exr where OUT's
-// format holds no floats).
-std::string outputPath(const BakeCommandOptions& o, BakeMap map) {
-    if (o.maps.size() == 1) return o.output;
+// format holds no floats). A UDIM tile replaces "<UDIM>" in the name, or goes before the
+// extension: low.png -> low.1001.png, low_normal.1001.png.
+std::string outputPath(const BakeCommandOptions& o, BakeMap map, int udimTile = -1) {
     std::filesystem::path p(o.output);
     std::string ext = p.extension().string();
-    if (map == BakeMap::kDisplacement && !isFloatExtension(o.output)) ext = ".exr";
-    return (p.parent_path() / (p.stem().string() + "_" + toString(map) + ext)).string();
+    if (o.maps.size() > 1 && map == BakeMap::kDisplacement && !isFloatExtension(o.output))
+        ext = ".exr";
+    std::string stem = p.stem().string();
+    if (o.maps.size() > 1) stem += std::string("_") + toString(map);
+    if (udimTile >= 0) {
+        const std::string tile = std::to_string(udimTile);
+        const size_t token = stem.find("<UDIM>");
+        if (token != std::string::npos)
+            stem.replace(token, 6, tile);
+        else
+            stem += "." + tile;
+    }
+    if (o.maps.size() == 1 && udimTile < 0) return o.output;
+    return (p.parent_path() / (stem + ext)).string();
 }
 
 Error usageError(std::string problem) {
@@ -136,11 +151,22 @@ int runBake(const BakeCommandOptions& o) {
             return reportError(usageError("--gltf needs the normal map as an 8- or 16-bit .png"));
     }
 
-    std::vector<std::string> outputs, inputs{o.high, o.low};
+    if (o.udim && !o.gltf.empty())
+        return reportError(usageError("--gltf binds one normal map, and glTF has no UDIM tiles: "
+                                      "leave out --udim or --gltf"));
+
+    std::vector<std::string> inputs{o.high, o.low};
     if (!o.cage.empty()) inputs.push_back(o.cage);
-    for (BakeMap m : maps) outputs.push_back(outputPath(o, m));
-    if (!o.gltf.empty()) outputs.push_back(o.gltf);
-    MESO_TRY_CLI(checkOutputs(outputs, inputs));
+    std::vector<int> tiles{-1}; // -1: the [0, 1]² atlas into one set of files
+    auto outputsOf = [&](const std::vector<int>& tileList) {
+        std::vector<std::string> paths;
+        for (int tile : tileList)
+            for (BakeMap m : maps) paths.push_back(outputPath(o, m, tile));
+        if (!o.gltf.empty()) paths.push_back(o.gltf);
+        return paths;
+    };
+    std::vector<std::string> outputs = outputsOf(tiles);
+    if (!o.udim) MESO_TRY_CLI(checkOutputs(outputs, inputs)); // UDIM names need the UVs first
 
     // Load.
     Result<Mesh> lowRead = readMesh(o.low);
@@ -149,19 +175,34 @@ int runBake(const BakeCommandOptions& o) {
         return reportError(inputError(o.low, "the low mesh has no UVs: a bake writes into its UV "
                                              "atlas, so unwrap it first (e.g. Blender's Smart UV "
                                              "Project) and export the UVs"));
+    if (o.udim) {
+        const UdimTiles found = findUdimTiles(*lowRead, 0);
+        if (found.tiles.empty())
+            return reportError(inputError(o.low, "no UV triangle lies in a UDIM tile (1001 to "
+                                                 "2000: u in [0, 10), v in [0, 100))"));
+        if (found.outsideTriangles > 0)
+            warn(fmt::format("{} UV triangles lie outside the UDIM tiles 1001 to 2000 (u < 0, "
+                             "u >= 10 or v < 0): they are not baked ('{}')",
+                             found.outsideTriangles, o.low));
+        tiles = found.tiles;
+        outputs = outputsOf(tiles);
+        MESO_TRY_CLI(checkOutputs(outputs, inputs));
+    }
     Result<Mesh> high = readMesh(o.high);
     if (!high) return reportError(high.error());
     Result<Mesh> low = withTangents(*lowRead, TangentMethod::kMikkTSpace, 0, o.low);
     if (!low) return reportError(low.error());
-    const UvStats uv = computeUvStats(*lowRead, 0, std::min(1024, std::max(width, height)));
-    if (uv.outsideShare > 0)
-        warn(fmt::format("{:.1f}% of the low mesh's UV area lies outside [0,1]²: those texels are "
-                         "not baked ('{}')",
-                         100 * uv.outsideShare, o.low));
-    if (uv.overlappedShare > 0)
-        warn(fmt::format("{:.2f}% of the UV square is covered by overlapping triangles: those "
-                         "texels show only the lowest-numbered triangle ('{}')",
-                         100 * uv.overlappedShare, o.low));
+    if (!o.udim) {
+        const UvStats uv = computeUvStats(*lowRead, 0, std::min(1024, std::max(width, height)));
+        if (uv.outsideShare > 0)
+            warn(fmt::format("{:.1f}% of the low mesh's UV area lies outside [0,1]²: those "
+                             "texels are not baked (--udim bakes every UDIM tile) ('{}')",
+                             100 * uv.outsideShare, o.low));
+        if (uv.overlappedShare > 0)
+            warn(fmt::format("{:.2f}% of the UV square is covered by overlapping triangles: "
+                             "those texels show only the lowest-numbered triangle ('{}')",
+                             100 * uv.overlappedShare, o.low));
+    }
     CageCorners cage;
     const Bounds lowBounds = computeBounds(*lowRead);
     const float diagonal = glm::length(lowBounds.extent());
@@ -191,11 +232,12 @@ int runBake(const BakeCommandOptions& o) {
     options.aoRays = o.aoRays;
     options.aoDistanceMeshUnits =
         o.aoDistance > 0 ? o.aoDistance : 0.1f * glm::length(computeBounds(*high).extent());
-    BakeOutput baked = bakeMaps(*low, cage, *scene, options);
-    const double raySeconds = clock.lap();
-    const BakeStats& stats = baked.stats;
 
-    auto summary = [&](double padSeconds, double writeSeconds) {
+    BakeStats stats;
+    float heightMin = 0, heightMax = 0;
+    bool heightSeen = false;
+    double raySeconds = 0, padSeconds = 0, writeSeconds = 0;
+    auto summary = [&]() {
         nlohmann::json j;
         j["texels"] = stats.coveredTexels;
         j["rays"] = stats.rays;
@@ -208,7 +250,8 @@ int runBake(const BakeCommandOptions& o) {
                         {"pad", padSeconds},
                         {"write", writeSeconds}};
         j["rays_per_second"] = raySeconds > 0 ? double(stats.rays + stats.aoRays) / raySeconds : 0;
-        j["height_range"] = {baked.heightMinMeshUnits, baked.heightMaxMeshUnits};
+        j["height_range"] = {heightMin, heightMax};
+        if (o.udim) j["udim_tiles"] = tiles;
         j["outputs"] = outputs;
         if (o.json) {
             std::printf("%s\n", j.dump().c_str());
@@ -217,74 +260,151 @@ int runBake(const BakeCommandOptions& o) {
                         (unsigned long long)stats.coveredTexels, (unsigned long long)stats.rays,
                         (unsigned long long)stats.hits, (unsigned long long)stats.misses,
                         stats.rays ? 100.0 * double(stats.misses) / double(stats.rays) : 0.0);
-            if (baked.heightMaxMeshUnits > baked.heightMinMeshUnits)
-                std::printf("height range %g .. %g mesh units\n", baked.heightMinMeshUnits,
-                            baked.heightMaxMeshUnits);
+            if (o.udim)
+                std::printf("%zu UDIM tiles, %d to %d\n", tiles.size(), tiles.front(),
+                            tiles.back());
+            if (heightMax > heightMin)
+                std::printf("height range %g .. %g mesh units\n", heightMin, heightMax);
             std::printf("seconds: load %.3f, bvh %.3f, rays %.3f, pad %.3f, write %.3f "
                         "(%.2f Mrays/s)\n",
                         loadSeconds, bvhSeconds, raySeconds, padSeconds, writeSeconds,
                         j["rays_per_second"].get<double>() * 1e-6);
         }
     };
-    if (stats.coveredTexels == 0) {
-        summary(0, 0);
-        return reportError(inputError(o.low, "no texel of the target lies inside the low mesh's "
-                                             "UV triangles (are its UVs inside [0,1]²?)"));
+    // The totals' verdict; nothing is committed before it.
+    auto refuse = [&]() -> std::optional<Error> {
+        if (stats.coveredTexels == 0)
+            return inputError(o.low, o.udim ? "no texel of the target lies inside the low mesh's "
+                                              "UV triangles in any UDIM tile"
+                                            : "no texel of the target lies inside the low mesh's "
+                                              "UV triangles (are its UVs inside [0,1]²? --udim "
+                                              "bakes UDIM tiles)");
+        if (stats.hits == 0 && !o.allowMisses) {
+            Error e = inputError(o.high, "every ray missed the high mesh (nothing written; check "
+                                         "--extrude, --max-front and --max-back, or pass "
+                                         "--allow-misses)");
+            e.code = ExitCode::kFailure;
+            return e;
+        }
+        return std::nullopt;
+    };
+
+    auto writeMap = [&](const std::string& path, BakeMap map, Image& image, float lo, float hi,
+                        std::vector<std::unique_ptr<AtomicFile>>& staged) -> Status {
+        if (map == BakeMap::kNormal && o.y == "dx")
+            for (size_t i = 0; i < image.pixelCount(); ++i)
+                image.data()[3 * i + 1] = 1.0f - image.data()[3 * i + 1];
+        ImageWriteOptions write;
+        write.bits = map == BakeMap::kDisplacement ? 32 : o.bits;
+        write.metadata["map"] = toString(map);
+        if (map == BakeMap::kNormal) {
+            write.metadata["green"] = o.y == "dx" ? "-y (DirectX)" : "+y (OpenGL)";
+            write.metadata["tangent_space"] = "mikktspace, bitangent " + o.bitangent;
+        }
+        if (map == BakeMap::kHeight || map == BakeMap::kDisplacement) {
+            write.metadata["height_min"] = fmt::format("{}", lo);
+            write.metadata["height_max"] = fmt::format("{}", hi);
+            write.metadata["units"] = map == BakeMap::kHeight ? "normalized to height_min .. "
+                                                                "height_max mesh units"
+                                                              : "mesh units";
+        }
+        if (write.bits == 8) ditherTo8BitInPlace(image);
+        if (tiles.size() == 1) return writeImage(path, image, write); // atomic already
+        // Several tiles: every file waits under its temporary name until all are written.
+        staged.push_back(std::make_unique<AtomicFile>(path));
+        return writeImage(staged.back()->temporaryPath().string(), image, write);
+    };
+
+    // Height maps of several UDIM tiles share one range: they wait for the last tile.
+    struct PendingHeight {
+        std::string path;
+        Image image;
+        std::vector<uint8_t> coverage;
+        float lo, hi; // the tile's own range, which bakeMaps normalized it with
+    };
+    std::vector<PendingHeight> pendingHeights;
+    std::vector<std::unique_ptr<AtomicFile>> staged;
+    for (int tile : tiles) {
+        options.udimTile = tile;
+        BakeOutput baked = bakeMaps(*low, cage, *scene, options);
+        raySeconds += clock.lap();
+        stats.coveredTexels += baked.stats.coveredTexels;
+        stats.rays += baked.stats.rays;
+        stats.hits += baked.stats.hits;
+        stats.misses += baked.stats.misses;
+        stats.aoRays += baked.stats.aoRays;
+        if (baked.stats.hits > 0) { // the shared range spans every tile's hits
+            heightMin = heightSeen ? std::min(heightMin, baked.heightMinMeshUnits)
+                                   : baked.heightMinMeshUnits;
+            heightMax = heightSeen ? std::max(heightMax, baked.heightMaxMeshUnits)
+                                   : baked.heightMaxMeshUnits;
+            heightSeen = true;
+        }
+        if (tiles.size() == 1)
+            if (std::optional<Error> e = refuse()) {
+                summary();
+                return reportError(*e);
+            }
+
+        // Each map pads from the bake's coverage; the last one may use it up.
+        std::vector<size_t> padded;
+        for (size_t m = 0; m < maps.size(); ++m)
+            if (maps[m] != BakeMap::kMissMask) padded.push_back(m);
+        for (size_t m = 0; m < maps.size(); ++m)
+            if (maps[m] == BakeMap::kHeight && tiles.size() > 1) {
+                pendingHeights.push_back(PendingHeight{
+                    outputPath(o, maps[m], tile), std::move(baked.maps[m]),
+                    std::vector<uint8_t>(baked.coverage.begin(), baked.coverage.end()),
+                    baked.heightMinMeshUnits, baked.heightMaxMeshUnits});
+                std::erase(padded, m);
+            }
+        for (size_t m : padded) {
+            std::vector<uint8_t> copy;
+            if (m != padded.back()) copy.assign(baked.coverage.begin(), baked.coverage.end());
+            padImage(baked.maps[m],
+                     m != padded.back() ? std::span<uint8_t>(copy)
+                                        : std::span<uint8_t>(baked.coverage),
+                     padding, maps[m] == BakeMap::kNormal || maps[m] == BakeMap::kObjectNormal);
+        }
+        padSeconds += clock.lap();
+        for (size_t m = 0; m < maps.size(); ++m) {
+            if (maps[m] == BakeMap::kHeight && tiles.size() > 1) continue;
+            MESO_TRY_CLI(writeMap(outputPath(o, maps[m], tile), maps[m], baked.maps[m],
+                                  baked.heightMinMeshUnits, baked.heightMaxMeshUnits, staged));
+        }
+        writeSeconds += clock.lap();
     }
-    if (stats.hits == 0 && !o.allowMisses) {
-        summary(0, 0);
-        Error e = inputError(o.high, "every ray missed the high mesh (nothing written; check "
-                                     "--extrude, --max-front and --max-back, or pass "
-                                     "--allow-misses)");
-        e.code = ExitCode::kFailure;
-        return reportError(e);
+    if (tiles.size() > 1) {
+        if (std::optional<Error> e = refuse()) {
+            summary();
+            return reportError(*e); // the staged files are removed
+        }
+        for (PendingHeight& h : pendingHeights) {
+            // From the tile's range to the shared one (a tile without a range holds 0.5).
+            float* values = h.image.data();
+            for (size_t t = 0; t < h.coverage.size(); ++t) {
+                if (!h.coverage[t]) continue;
+                const float meshUnits = h.hi > h.lo ? h.lo + values[t] * (h.hi - h.lo) : h.lo;
+                values[t] = heightMax > heightMin
+                                ? (meshUnits - heightMin) / (heightMax - heightMin)
+                                : 0.5f;
+            }
+            padImage(h.image, h.coverage, padding, false);
+            MESO_TRY_CLI(writeMap(h.path, BakeMap::kHeight, h.image, heightMin, heightMax, staged));
+        }
+        for (const auto& file : staged) MESO_TRY_CLI(file->commit());
+        writeSeconds += clock.lap();
     }
     if (stats.misses > 0)
         warn(fmt::format("{:.2f}% of the rays missed the high mesh (see --map misses)",
                          100.0 * double(stats.misses) / double(stats.rays)));
-
-    // Each map pads from the bake's coverage; the last one may use it up.
-    std::vector<size_t> padded;
-    for (size_t m = 0; m < maps.size(); ++m)
-        if (maps[m] != BakeMap::kMissMask) padded.push_back(m);
-    for (size_t m : padded) {
-        std::vector<uint8_t> copy;
-        if (m != padded.back()) copy.assign(baked.coverage.begin(), baked.coverage.end());
-        padImage(baked.maps[m], m != padded.back() ? std::span<uint8_t>(copy) : baked.coverage,
-                 padding, maps[m] == BakeMap::kNormal || maps[m] == BakeMap::kObjectNormal);
-    }
-    const double padSeconds = clock.lap();
-
-    for (size_t m = 0; m < maps.size(); ++m) {
-        Image& image = baked.maps[m];
-        if (maps[m] == BakeMap::kNormal && o.y == "dx")
-            for (size_t i = 0; i < image.pixelCount(); ++i)
-                image.data()[3 * i + 1] = 1.0f - image.data()[3 * i + 1];
-        ImageWriteOptions write;
-        write.bits = maps[m] == BakeMap::kDisplacement ? 32 : o.bits;
-        write.metadata["map"] = toString(maps[m]);
-        if (maps[m] == BakeMap::kNormal) {
-            write.metadata["green"] = o.y == "dx" ? "-y (DirectX)" : "+y (OpenGL)";
-            write.metadata["tangent_space"] = "mikktspace, bitangent " + o.bitangent;
-        }
-        if (maps[m] == BakeMap::kHeight || maps[m] == BakeMap::kDisplacement) {
-            write.metadata["height_min"] = fmt::format("{}", baked.heightMinMeshUnits);
-            write.metadata["height_max"] = fmt::format("{}", baked.heightMaxMeshUnits);
-            write.metadata["units"] = maps[m] == BakeMap::kHeight ? "normalized to height_min .. "
-                                                                    "height_max mesh units"
-                                                                  : "mesh units";
-        }
-        if (write.bits == 8) ditherTo8BitInPlace(image);
-        const std::string path = outputPath(o, maps[m]);
-        MESO_TRY_CLI(writeImage(path, image, write));
-    }
     if (!o.gltf.empty()) {
         GltfWriteOptions gltf;
         gltf.normalTexturePath = outputPath(o, BakeMap::kNormal);
         MESO_TRY_CLI(writeGltf(o.gltf, *low, gltf));
+        writeSeconds += clock.lap();
     }
-    const double writeSeconds = clock.lap();
-    summary(padSeconds, writeSeconds);
+    summary();
     return 0;
 }
 
@@ -336,6 +456,9 @@ RunCommand addBakeCommand(CLI::App& parent, const GlobalOptions&) {
                     "also write the low mesh (.gltf/.glb) with its tangents and the normal map");
     sub->add_flag("--json", o->json, "print a one-line JSON summary");
     sub->add_flag("--allow-misses", o->allowMisses, "exit 0 even when every ray misses");
+    sub->add_flag("--udim", o->udim,
+                  "bake every UDIM tile the UVs use (1001 + u + 10·v) into its own files: "
+                  "OUT's name + .<tile>, or <UDIM> in OUT replaced");
     return [o] { return runBake(*o); };
 }
 

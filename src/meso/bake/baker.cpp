@@ -121,23 +121,57 @@ glm::vec3 safeNormalize(glm::vec3 v, glm::vec3 fallback) {
 void checkInputs(const Mesh& low, const CageCorners& cage, const BakeOptions& options) {
     MESO_CHECK(low.hasNormals() && low.hasTangents(), "the low mesh needs normals and tangents");
     MESO_CHECK(options.uvSet >= 0 && options.uvSet < int(low.uvSets.size()), "no such UV set");
+    MESO_CHECK(options.udimTile < 0 || (options.udimTile >= 1001 && options.udimTile <= 2000),
+               "UDIM tiles are 1001 to 2000");
     MESO_CHECK(cage.positions.size() == low.indices.size() &&
                    cage.smoothNormals.size() == low.indices.size(),
                "the cage needs one entry per corner");
 }
 
-std::vector<glm::vec2> cornerUvs(const Mesh& low, int uvSet) {
+// One UV per corner. With a UDIM tile, the tile's triangles are shifted into [0, 1]² and every
+// other triangle collapses to a point outside it, which the rasterizer skips (zero area): a
+// triangle that reaches over a tile border is baked into its centroid's tile only.
+std::vector<glm::vec2> cornerUvs(const Mesh& low, int uvSet, int udimTile) {
     std::vector<glm::vec2> uvs(low.indices.size());
     for (size_t c = 0; c < uvs.size(); ++c) uvs[c] = low.uvSets[size_t(uvSet)][low.indices[c]];
+    if (udimTile < 0) return uvs;
+    const glm::vec2 origin(float((udimTile - 1001) % 10), float((udimTile - 1001) / 10));
+    for (size_t c = 0; c < uvs.size(); c += 3) {
+        const bool inside = udimTileOf(uvs[c], uvs[c + 1], uvs[c + 2]) == udimTile;
+        for (size_t k = c; k < c + 3; ++k) uvs[k] = inside ? uvs[k] - origin : glm::vec2(-1.0f);
+    }
     return uvs;
 }
 
 } // namespace
 
+int udimTileOf(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+    const glm::vec2 centroid = (a + b + c) / 3.0f;
+    if (!(centroid.x >= 0 && centroid.x < 10 && centroid.y >= 0 && centroid.y < 100)) return -1;
+    return 1001 + int(std::floor(centroid.x)) + 10 * int(std::floor(centroid.y));
+}
+
+UdimTiles findUdimTiles(const Mesh& low, int uvSet) {
+    UdimTiles found;
+    std::vector<bool> used(1000, false);
+    const std::vector<glm::vec2>& uv = low.uvSets[size_t(uvSet)];
+    for (size_t c = 0; c + 2 < low.indices.size(); c += 3) {
+        const int tile =
+            udimTileOf(uv[low.indices[c]], uv[low.indices[c + 1]], uv[low.indices[c + 2]]);
+        if (tile < 0)
+            ++found.outsideTriangles;
+        else
+            used[size_t(tile - 1001)] = true;
+    }
+    for (int t = 0; t < 1000; ++t)
+        if (used[size_t(t)]) found.tiles.push_back(1001 + t);
+    return found;
+}
+
 BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& high,
                     const BakeOptions& options) {
     checkInputs(low, cage, options);
-    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet);
+    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet, options.udimTile);
     const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
     const int samples = raster.samplesPerTexel();
     const Bounds bounds = computeBounds(high.mesh());
@@ -341,7 +375,7 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
 std::vector<BakeRay> bakeRays(const Mesh& low, const CageCorners& cage,
                               const BakeOptions& options) {
     checkInputs(low, cage, options);
-    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet);
+    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet, options.udimTile);
     const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
     const LowSurface surface(low, cage);
     std::vector<std::vector<BakeRay>> perTile(raster.tileCount());

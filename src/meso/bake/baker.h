@@ -48,7 +48,22 @@ struct BakeOptions {
     int aoRays = 16;
     float aoDistanceMeshUnits = 1; // occluders farther than this do not count
     int uvSet = 0;
+    // UDIM tile to bake, or -1 for the whole [0, 1]² atlas. Tile 1001 + u + 10·v covers UVs
+    // [u, u + 1) × [v, v + 1) (u in 0..9): only the triangles whose UV centroid lies in it are
+    // baked, shifted into [0, 1]².
+    int udimTile = -1;
 };
+
+// The UDIM tile of a triangle's UV centroid (1001 + u + 10·v), or -1 when the centroid lies
+// outside tiles 1001..2000 (u outside [0, 10) or v outside [0, 100)).
+int udimTileOf(glm::vec2 a, glm::vec2 b, glm::vec2 c);
+// The UDIM tiles the triangles of UV set `uvSet` fall in (sorted), and how many triangles fall
+// in none.
+struct UdimTiles {
+    std::vector<int> tiles;
+    size_t outsideTriangles = 0;
+};
+UdimTiles findUdimTiles(const Mesh& low, int uvSet);
 
 struct BakeStats {
     uint64_t coveredTexels = 0;

@@ -216,6 +216,80 @@ TEST(BakeHeightField, ObjectNormalsEqualTheFieldNormals) {
     EXPECT_LT(worst, 0.1f);
 }
 
+Mesh flatGrid(int n) {
+    return test::makeHeightGrid(
+        n, 0, 0, 1, 1, [](float, float) { return 0.0f; },
+        [](float, float) { return glm::vec2(0.0f); });
+}
+
+// Two planes side by side: plane A (x in [0, 1], one quad) in UDIM tile 1001, its UVs reaching
+// an eighth of a tile into 1002 (u up to 1.125), and plane B (x in [1.5, 2.5], 4 × 4 quads)
+// with u in [0.25, 1], moved by bShift. Every UV is a multiple of 1/64, so shifts by whole tiles
+// are exact. withPlaneA false leaves plane A out.
+Mesh twoTilePlanes(glm::vec2 bShift, bool withPlaneA = true) {
+    Mesh both;
+    both.uvSets.resize(1);
+    auto add = [&](const Mesh& m, glm::vec3 offset, glm::vec2 uvScale, glm::vec2 uvOffset) {
+        const uint32_t base = uint32_t(both.positions.size());
+        for (size_t v = 0; v < m.positions.size(); ++v) {
+            both.positions.push_back(m.positions[v] + offset);
+            both.normals.push_back(m.normals[v]);
+            both.uvSets[0].push_back(m.uvSets[0][v] * uvScale + uvOffset);
+        }
+        for (uint32_t i : m.indices) both.indices.push_back(base + i);
+    };
+    if (withPlaneA) add(flatGrid(1), glm::vec3(0.0f), {1.125f, 1.0f}, {0.0f, 0.0f});
+    add(flatGrid(4), glm::vec3(1.5f, 0, 0), {0.75f, 1.0f}, glm::vec2(0.25f, 0.0f) + bShift);
+    return withMikkTangents(both);
+}
+
+TEST(BakeUdim, TilesAreFoundFromTriangleCentroids) {
+    EXPECT_EQ(udimTileOf({0, 0}, {1, 0}, {0, 1}), 1001);
+    EXPECT_EQ(udimTileOf({1, 0}, {2, 0}, {1, 1}), 1002); // on the tile's lower-left edges
+    EXPECT_EQ(udimTileOf({3.2f, 2.1f}, {3.4f, 2.1f}, {3.2f, 2.3f}), 1024);
+    EXPECT_EQ(udimTileOf({-0.5f, 0}, {-0.1f, 0}, {-0.5f, 0.5f}), -1);
+    EXPECT_EQ(udimTileOf({10.1f, 0}, {10.5f, 0}, {10.1f, 0.5f}), -1);
+    const UdimTiles tiles = findUdimTiles(twoTilePlanes({2, 1}), 0); // B in 1013
+    EXPECT_EQ(tiles.tiles, (std::vector<int>{1001, 1013}));
+    EXPECT_EQ(tiles.outsideTriangles, 0u);
+}
+
+// A tile's bake is the bake of its triangles alone with their UVs moved back into [0, 1]², bit
+// for bit: a triangle of another tile that reaches over the border leaves no texel in it.
+TEST(BakeUdim, ATileBakesOnlyItsTrianglesShiftedIntoTheUnitSquare) {
+    const Mesh high = test::makeHeightGrid(64, -0.2f, -0.2f, 2.7f, 1.2f, field, fieldGradient);
+    Result<RayScene> scene = RayScene::build(high, "high");
+    ASSERT_TRUE(scene.ok());
+    BakeOptions options;
+    options.width = options.height = 32;
+    options.maps = {BakeMap::kNormal, BakeMap::kDisplacement};
+    options.maxBackMeshUnits = 0.1f;
+    const Mesh low = twoTilePlanes({1, 0});
+    const CageCorners cage = extrudedCage(low, 0.1f);
+
+    options.udimTile = 1002;
+    const BakeOutput tile = bakeMaps(low, cage, *scene, options);
+    const Mesh planeB = twoTilePlanes({0, 0}, false);
+    options.udimTile = -1;
+    const BakeOutput alone = bakeMaps(planeB, extrudedCage(planeB, 0.1f), *scene, options);
+    EXPECT_EQ(alone.stats.coveredTexels, 32u * 24u); // u in [0.25, 1]: 24 columns
+    EXPECT_EQ(tile.stats.coveredTexels, alone.stats.coveredTexels);
+    EXPECT_TRUE(tile.coverage == alone.coverage);
+    for (size_t m = 0; m < tile.maps.size(); ++m) EXPECT_TRUE(tile.maps[m] == alone.maps[m]) << m;
+
+    // Tile 1001 holds plane A only: its displacement is the field at x = u / 1.125.
+    options.udimTile = 1001;
+    const BakeOutput first = bakeMaps(low, cage, *scene, options);
+    EXPECT_EQ(first.stats.coveredTexels, 32u * 32u);
+    float worst = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+            const float u = (float(x) + 0.5f) / 32.0f, v = 1 - (float(y) + 0.5f) / 32.0f;
+            worst = std::max(worst, std::abs(first.maps[1].at(x, y, 0) - field(u / 1.125f, v)));
+        }
+    EXPECT_LT(worst, 0.05f * kAmplitude); // the coarse high grid interpolates the field
+}
+
 TEST(BakeMisses, MissingGeometryShowsInTheMask) {
     // High geometry only over x < 0.5.
     const Mesh high = test::makeHeightGrid(

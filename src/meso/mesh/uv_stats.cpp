@@ -24,12 +24,19 @@ UvStats computeUvStats(const Mesh& mesh, int uvSet, int resolution) {
         totalArea += std::abs(area2) * 0.5;
         const glm::vec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
         if (lo.x < 0 || lo.y < 0 || hi.x > 1 || hi.y > 1) outsideArea += std::abs(area2) * 0.5;
-        // Texel centres inside the triangle (top-left rule not needed for statistics).
+        // Texel centres inside the triangle. A centre on an edge belongs to one side only (a
+        // top-left style rule on the edge's direction in counter-clockwise order), so that the
+        // shared edges of neighbouring triangles do not count as overlap.
         const int x0 = std::max(0, int(std::floor(lo.x * resolution - 0.5f)));
         const int x1 = std::min(resolution - 1, int(std::ceil(hi.x * resolution - 0.5f)));
         const int y0 = std::max(0, int(std::floor(lo.y * resolution - 0.5f)));
         const int y1 = std::min(resolution - 1, int(std::ceil(hi.y * resolution - 0.5f)));
         const float sign = area2 > 0 ? 1.0f : -1.0f;
+        // Of the two triangles on an edge (opposite directions), exactly one owns its points.
+        auto owns = [sign](glm::vec2 edge) {
+            edge *= sign;
+            return edge.y > 0 || (edge.y == 0 && edge.x < 0);
+        };
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
                 const glm::vec2 p((x + 0.5f) / resolution, (y + 0.5f) / resolution);
@@ -37,6 +44,9 @@ UvStats computeUvStats(const Mesh& mesh, int uvSet, int resolution) {
                 const float w1 = sign * ((c.x - p.x) * (a.y - p.y) - (a.x - p.x) * (c.y - p.y));
                 const float w2 = sign * ((a.x - p.x) * (b.y - p.y) - (b.x - p.x) * (a.y - p.y));
                 if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+                if ((w0 == 0 && !owns(c - b)) || (w1 == 0 && !owns(a - c)) ||
+                    (w2 == 0 && !owns(b - a)))
+                    continue;
                 uint8_t& h = hits[size_t(y) * size_t(resolution) + size_t(x)];
                 if (h < 2) ++h;
             }
