@@ -5,9 +5,11 @@
 #include <meso/bake/bake_test_meshes.h>
 #include <meso/io/image_io.h>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -217,6 +219,97 @@ TEST(BakeCommand, OverlappingUvsAreWarnedAbout) {
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("warning: "), std::string::npos);
     EXPECT_NE(r.err.find("overlapping"), std::string::npos) << r.err;
+}
+
+// The pair's low sphere with every triangle on its own corners and the triangles of the
+// sphere's eastern half (UV centroid u > 0.5) moved one tile right, into UDIM 1002.
+void writeTwoTileSphere(const std::string& path) {
+    const Mesh sphere = makeUvSphere(24, 12, 1.0f);
+    Mesh split;
+    split.uvSets.resize(1);
+    for (size_t t = 0; t < sphere.triangleCount(); ++t) {
+        float u = 0;
+        for (int k = 0; k < 3; ++k) u += sphere.uvSets[0][sphere.indices[3 * t + size_t(k)]].x;
+        const glm::vec2 shift(u / 3 > 0.5f ? 1.0f : 0.0f, 0.0f);
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t v = sphere.indices[3 * t + size_t(k)];
+            split.indices.push_back(uint32_t(split.positions.size()));
+            split.positions.push_back(sphere.positions[v]);
+            split.normals.push_back(sphere.normals[v]);
+            split.uvSets[0].push_back(sphere.uvSets[0][v] + shift);
+        }
+    }
+    writeObj(path, split);
+}
+
+TEST(BakeCommand, UdimWritesOneFileSetPerTileOnOneHeightRange) {
+    const Pair pair("bake_cmd_udim");
+    writeTwoTileSphere(pair.low);
+    const CommandResult plain = runMeso(pair.args("-o '" + (pair.dir / "plain.png") + "'"));
+    EXPECT_EQ(plain.exitCode, 0) << plain.err;
+    EXPECT_NE(plain.err.find("outside [0,1]"), std::string::npos) << plain.err;
+    EXPECT_NE(plain.err.find("--udim"), std::string::npos) << plain.err;
+
+    const CommandResult r = runMeso(
+        pair.args("--udim -o '" + (pair.dir / "m.png") + "' --map normal --map height --json -q"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["udim_tiles"], nlohmann::json({1001, 1002}));
+    EXPECT_EQ(j["outputs"].size(), 4u);
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj m_height.1001.png m_height.1002.png "
+                                          "m_normal.1001.png m_normal.1002.png plain.png");
+    // Each tile holds its half of the sphere: about half of the texels of its square.
+    Result<LoadedImage> west = readImage(pair.dir / "m_height.1001.png");
+    Result<LoadedImage> east = readImage(pair.dir / "m_height.1002.png");
+    ASSERT_TRUE(west.ok() && east.ok());
+    const auto range = j["height_range"];
+    for (const LoadedImage* tile : {&*west, &*east}) {
+        EXPECT_EQ(tile->info.metadata.at("height_min"), fmt::format("{}", range[0].get<float>()));
+        EXPECT_EQ(tile->info.metadata.at("height_max"), fmt::format("{}", range[1].get<float>()));
+    }
+
+    const CommandResult named =
+        runMeso(pair.args("--udim -o '" + (pair.dir / "tile_<UDIM>_n.png") + "' -q"));
+    EXPECT_EQ(named.exitCode, 0) << named.err;
+    EXPECT_TRUE(std::filesystem::exists(pair.dir / "tile_1001_n.png"));
+    EXPECT_TRUE(std::filesystem::exists(pair.dir / "tile_1002_n.png"));
+}
+
+// The western tile is baked from the same triangles, rays and frames as the plain bake of the
+// [0, 1]² square: the same bytes.
+TEST(BakeCommand, UdimTile1001EqualsThePlainBake) {
+    const Pair pair("bake_cmd_udim_same");
+    writeTwoTileSphere(pair.low);
+    ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "plain.png") + "' -q")).exitCode, 0);
+    ASSERT_EQ(runMeso(pair.args("--udim -o '" + (pair.dir / "u.png") + "' -q")).exitCode, 0);
+    EXPECT_EQ(readBytes(pair.dir / "plain.png"), readBytes(pair.dir / "u.1001.png"));
+    EXPECT_NE(readBytes(pair.dir / "u.1001.png"), readBytes(pair.dir / "u.1002.png"));
+}
+
+// Several tiles are written under temporary names and committed together: when every ray of
+// every tile misses, no tile's file is left behind.
+TEST(BakeCommand, UdimTilesThatAllMissWriteNothing) {
+    const Pair pair("bake_cmd_udim_miss");
+    writeTwoTileSphere(pair.low);
+    Mesh far = makeUvSphere(16, 8, 1.0f);
+    for (glm::vec3& p : far.positions) p += glm::vec3(10, 0, 0);
+    far.uvSets.clear();
+    writeObj(pair.high, far);
+    const CommandResult r =
+        runMeso(pair.args("--udim -o '" + (pair.dir / "n.png") + "' --map normal --map height"));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("every ray missed"), std::string::npos) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
+}
+
+TEST(BakeCommand, UdimWithGltfIsAUsageError) {
+    const Pair pair("bake_cmd_udim_gltf");
+    writeTwoTileSphere(pair.low);
+    const CommandResult r = runMeso(pair.args("--udim -o '" + (pair.dir / "n.png") + "' --gltf '" +
+                                              (pair.dir / "low.glb") + "'"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("UDIM"), std::string::npos) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
 }
 
 TEST(BakeCommand, NeverOverwritesAnInput) {
