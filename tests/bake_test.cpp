@@ -223,7 +223,7 @@ TEST(BakeCommand, OverlappingUvsAreWarnedAbout) {
 
 // The pair's low sphere with every triangle on its own corners and the triangles of the
 // sphere's eastern half (UV centroid u > 0.5) moved one tile right, into UDIM 1002.
-void writeTwoTileSphere(const std::string& path) {
+void writeTwoTileSphere(const std::string& path, bool doubleEast = false) {
     const Mesh sphere = makeUvSphere(24, 12, 1.0f);
     Mesh split;
     split.uvSets.resize(1);
@@ -239,6 +239,16 @@ void writeTwoTileSphere(const std::string& path) {
             split.uvSets[0].push_back(sphere.uvSets[0][v] + shift);
         }
     }
+    if (doubleEast) // a second copy of the eastern half, on the same UVs in tile 1002
+        for (size_t c = 0, n = split.indices.size(); c < n; c += 3)
+            if (split.uvSets[0][split.indices[c]].x >= 1.0f)
+                for (size_t k = c; k < c + 3; ++k) {
+                    const uint32_t v = split.indices[k];
+                    split.indices.push_back(uint32_t(split.positions.size()));
+                    split.positions.push_back(split.positions[v] * 1.001f);
+                    split.normals.push_back(split.normals[v]);
+                    split.uvSets[0].push_back(split.uvSets[0][v]);
+                }
     writeObj(path, split);
 }
 
@@ -300,6 +310,17 @@ TEST(BakeCommand, UdimTilesThatAllMissWriteNothing) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("every ray missed"), std::string::npos) << r.err;
     EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
+}
+
+TEST(BakeCommand, UdimWarnsAboutOverlapInsideATile) {
+    const Pair pair("bake_cmd_udim_overlap");
+    writeTwoTileSphere(pair.low, true);
+    const CommandResult r = runMeso(pair.args("--udim -o '" + (pair.dir / "n.png") + "'"));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("of UDIM tile 1002 is covered by overlapping triangles"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.err.find("tile 1001 is covered"), std::string::npos) << r.err;
 }
 
 TEST(BakeCommand, UdimWithGltfIsAUsageError) {

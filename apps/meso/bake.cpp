@@ -102,6 +102,22 @@ std::string outputPath(const BakeCommandOptions& o, BakeMap map, int udimTile = 
     return (p.parent_path() / (stem + ext)).string();
 }
 
+// The triangles of UDIM tile `tile`, their UVs moved into [0, 1]² (for the UV statistics).
+Mesh trianglesOfTile(const Mesh& mesh, int tile) {
+    Mesh part;
+    part.positions = mesh.positions;
+    const glm::vec2 origin(float((tile - 1001) % 10), float((tile - 1001) / 10));
+    part.uvSets.push_back(mesh.uvSets[0]);
+    for (glm::vec2& uv : part.uvSets[0]) uv -= origin;
+    const std::vector<glm::vec2>& uv = mesh.uvSets[0];
+    for (size_t c = 0; c + 2 < mesh.indices.size(); c += 3)
+        if (udimTileOf(uv[mesh.indices[c]], uv[mesh.indices[c + 1]], uv[mesh.indices[c + 2]]) ==
+            tile)
+            part.indices.insert(part.indices.end(), mesh.indices.begin() + std::ptrdiff_t(c),
+                                mesh.indices.begin() + std::ptrdiff_t(c + 3));
+    return part;
+}
+
 Error usageError(std::string problem) {
     Error e;
     e.problem = std::move(problem);
@@ -192,8 +208,9 @@ int runBake(const BakeCommandOptions& o) {
     if (!high) return reportError(high.error());
     Result<Mesh> low = withTangents(*lowRead, TangentMethod::kMikkTSpace, 0, o.low);
     if (!low) return reportError(low.error());
+    const int statsResolution = std::min(1024, std::max(width, height));
     if (!o.udim) {
-        const UvStats uv = computeUvStats(*lowRead, 0, std::min(1024, std::max(width, height)));
+        const UvStats uv = computeUvStats(*lowRead, 0, statsResolution);
         if (uv.outsideShare > 0)
             warn(fmt::format("{:.1f}% of the low mesh's UV area lies outside [0,1]²: those "
                              "texels are not baked (--udim bakes every UDIM tile) ('{}')",
@@ -202,7 +219,14 @@ int runBake(const BakeCommandOptions& o) {
             warn(fmt::format("{:.2f}% of the UV square is covered by overlapping triangles: "
                              "those texels show only the lowest-numbered triangle ('{}')",
                              100 * uv.overlappedShare, o.low));
-    }
+    } else
+        for (int tile : tiles) {
+            const UvStats uv = computeUvStats(trianglesOfTile(*lowRead, tile), 0, statsResolution);
+            if (uv.overlappedShare > 0)
+                warn(fmt::format("{:.2f}% of UDIM tile {} is covered by overlapping triangles: "
+                                 "those texels show only the lowest-numbered triangle ('{}')",
+                                 100 * uv.overlappedShare, tile, o.low));
+        }
     CageCorners cage;
     const Bounds lowBounds = computeBounds(*lowRead);
     const float diagonal = glm::length(lowBounds.extent());
