@@ -6,13 +6,13 @@
 
 #include <meso/bake/baker.h>
 #include <meso/bake/cage.h>
-#include <meso/bake/dither.h>
 #include <meso/bake/padding.h>
 #include <meso/bake/ray_scene.h>
 #include <meso/core/atomic_file.h>
 #include <meso/io/gltf_writer.h>
 #include <meso/io/image_io.h>
 #include <meso/io/mesh_io.h>
+#include <meso/maps/dither.h>
 #include <meso/mesh/uv_stats.h>
 #include <meso/tangent/tangent_space.h>
 
@@ -332,7 +332,7 @@ int runBake(const BakeCommandOptions& o) {
                                                                 "height_max mesh units"
                                                               : "mesh units";
         }
-        if (write.bits == 8) ditherTo8BitInPlace(image);
+        if (write.bits == 8) image = ditheredTo8Bit(std::move(image), Dither::kOrdered);
         if (tiles.size() == 1) return writeImage(path, image, write); // atomic already
         // Several tiles: every file waits under its temporary name until all are written.
         staged.push_back(std::make_unique<AtomicFile>(path));

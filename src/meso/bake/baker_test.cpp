@@ -5,7 +5,7 @@
 #include <meso/bake/baker.h>
 
 #include <meso/bake/bake_test_meshes.h>
-#include <meso/bake/dither.h>
+#include <meso/maps/dither.h>
 #include <meso/bake/texel_sampler.h>
 #include <meso/core/parallel.h>
 #include <meso/tangent/tangent_space.h>
@@ -126,7 +126,7 @@ TEST(BakeSphere, FloatNormalsMatchTheAnalyticSphere) {
 
 TEST(BakeSphere, EightBitNormalsMatchWithinOneDegree) {
     const SphereBake bake;
-    const std::vector<float> e = bake.errors(ditherTo8Bit(bake.out.maps[0]));
+    const std::vector<float> e = bake.errors(ditheredTo8Bit(bake.out.maps[0], Dither::kOrdered));
     EXPECT_LT(quantile(e, 0.99), 1.0f);
 }
 

@@ -1,6 +1,9 @@
 // Ordered (Bayer 1973) and blue-noise (Ulichney 1993, void-and-cluster) dither thresholds.
 #include <meso/maps/dither.h>
 
+#include <meso/core/parallel.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -164,6 +167,30 @@ const char* toString(Dither dither) {
     case Dither::kNone: break;
     }
     return "none";
+}
+
+Image ditheredTo8Bit(Image image, Dither dither) {
+    // Every pattern tiles with a period dividing 64: one row of thresholds per channel.
+    constexpr int kPeriod = 64;
+    static_assert(kPeriod % kBlueNoiseSize == 0 && kPeriod % 8 == 0);
+    const int width = image.width(), channels = image.channels();
+    parallelFor(size_t(image.height()), 16, [&](size_t begin, size_t end) {
+        std::vector<float> thresholds(size_t(kPeriod * channels));
+        for (int y = int(begin); y < int(end); ++y) {
+            for (int x = 0; x < kPeriod; ++x)
+                for (int c = 0; c < channels; ++c)
+                    thresholds[size_t(x * channels + c)] = ditherThreshold(dither, x, y, c);
+            float* row = image.pixel(0, y);
+            for (int x = 0; x < width; ++x) {
+                const float* t = &thresholds[size_t((x % kPeriod) * channels)];
+                for (int c = 0; c < channels; ++c) {
+                    float& v = row[size_t(x * channels + c)];
+                    v = std::clamp(std::floor(v * 255.0f + t[c]), 0.0f, 255.0f) / 255.0f;
+                }
+            }
+        }
+    });
+    return image;
 }
 
 } // namespace meso

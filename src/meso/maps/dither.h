@@ -9,6 +9,8 @@
 // generation", SPIE 1913, 1993), generated in code, deterministically, on first use.
 #pragma once
 
+#include <meso/core/image.h>
+
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -30,6 +32,12 @@ float ditherThreshold(Dither dither, int x, int y, int channel);
 // The 64×64 blue-noise mask: a permutation of 0 .. 4095 (rank of each texel), row-major.
 std::span<const uint16_t> blueNoiseRanks();
 inline constexpr int kBlueNoiseSize = 64;
+
+// `image` with every value replaced by code / 255, code = clamp(floor(v · 255 + t), 0, 255) with
+// t = ditherThreshold(dither, x, y, channel): writing the result as 8 bits stores exactly those
+// codes. For any map in [0, 1] (the baker's normal, height and AO maps); it works in place
+// (pass the image by std::move), in parallel over rows.
+Image ditheredTo8Bit(Image image, Dither dither);
 
 std::optional<Dither> parseDither(std::string_view name);
 const char* toString(Dither dither);
