@@ -7,6 +7,7 @@
 #include "bench_suites.h"
 
 #include <meso/core/atomic_file.h>
+#include <meso/core/markdown_section.h>
 #include <meso/io/image_io.h>
 #include <meso/render/normal_filtering_comparison.h>
 
@@ -170,22 +171,12 @@ Result<std::string> readDocs(const std::string& root) {
     return text;
 }
 
-// Replaces the generated block of the section (or appends it at the section's end), and writes
-// the strips.
+// Replaces the generated block of the section (core/markdown_section.h), and writes the strips.
 Status writeDocs(const render::NormalFilteringReport& report, const std::string& root,
                  const std::string& text, const std::string& command) {
     const std::filesystem::path images = std::filesystem::path(root) / "docs" / "images";
-    const size_t section = text.find(kSection);
-    const std::string block = markdown(report, command);
-    const size_t begin = text.find(kBegin, section), end = text.find(kEnd, section);
-    std::string updated;
-    if (begin != std::string::npos && end != std::string::npos && end > begin) {
-        updated = text.substr(0, begin) + block + text.substr(end + std::string(kEnd).size());
-    } else {
-        size_t next = text.find("\n## ", section + 1);
-        if (next == std::string::npos) next = text.size();
-        updated = text.substr(0, next) + "\n" + block + "\n" + text.substr(next);
-    }
+    const std::string updated =
+        replaceMarkedBlock(text, kSection, kBegin, kEnd, markdown(report, command));
     ImageWriteOptions o;
     o.space = ColorSpace::kSrgb;
     for (size_t i = 0; i < report.scenes.size(); ++i) {

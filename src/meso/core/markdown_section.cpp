@@ -41,6 +41,25 @@ std::string replaceMarkdownSection(const std::string& doc, const std::string& he
     return out;
 }
 
+std::string replaceMarkedBlock(const std::string& doc, const std::string& heading,
+                               const std::string& begin, const std::string& end,
+                               const std::string& block) {
+    const size_t start = findLine(doc, heading);
+    if (start == std::string::npos)
+        return replaceMarkdownSection(doc, heading, heading + "\n\n" + block + "\n");
+    size_t sectionEnd = doc.find("\n## ", start + heading.size());
+    sectionEnd = sectionEnd == std::string::npos ? doc.size() : sectionEnd + 1;
+    const size_t from = findLine(doc, begin, start);
+    const size_t to = from == std::string::npos ? std::string::npos : findLine(doc, end, from);
+    if (from != std::string::npos && to != std::string::npos && to < sectionEnd)
+        return doc.substr(0, from) + block + doc.substr(to + end.size());
+    // No block yet: at the end of the section, after one blank line.
+    std::string head = doc.substr(0, sectionEnd);
+    while (!head.empty() && head.back() == '\n') head.pop_back();
+    return head + "\n\n" + block + "\n" +
+           (sectionEnd < doc.size() ? "\n" + doc.substr(sectionEnd) : "");
+}
+
 Status replaceMarkdownSectionInFile(const std::string& path, const std::string& heading,
                                     const std::string& section) {
     std::string doc = "# Performance\n";
