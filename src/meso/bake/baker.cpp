@@ -209,6 +209,27 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
     std::vector<MapTarget> targets;
     for (size_t m = 0; m < options.maps.size(); ++m)
         targets.push_back({options.maps[m], out.maps[m].data(), out.maps[m].channels()});
+    // A covered texel's values into every map (heights are normalized below, once the range
+    // is known) and into the height scratch.
+    auto writeTexel = [&](size_t texel, glm::vec3 tangentNormal, glm::vec3 objectNormal,
+                          float height, float ao, float missShare) {
+        if (wantHeight) heights[texel] = height;
+        for (const MapTarget& target : targets) {
+            float* px = target.data + texel * size_t(target.channels);
+            switch (target.kind) {
+            case BakeMap::kNormal:
+                for (int c = 0; c < 3; ++c) px[c] = 0.5f * tangentNormal[c] + 0.5f;
+                break;
+            case BakeMap::kObjectNormal:
+                for (int c = 0; c < 3; ++c) px[c] = 0.5f * objectNormal[c] + 0.5f;
+                break;
+            case BakeMap::kHeight:
+            case BakeMap::kDisplacement: px[0] = height; break;
+            case BakeMap::kAmbientOcclusion: px[0] = ao; break;
+            case BakeMap::kMissMask: px[0] = missShare; break;
+            }
+        }
+    };
     std::vector<BakeStats> tileStats(raster.tileCount());
     Progress progress("baking", raster.tileCount(), "tiles");
     parallelFor(raster.tileCount(), 1, [&](size_t begin, size_t end) {
@@ -244,23 +265,12 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                     const bool hit = hitFlags[i] != 0;
                     hitCount += hit;
                     out.coverage[texel] = uint8_t(1 + hit);
-                    const float height = sampleHeights[i];
-                    if (wantHeight) heights[texel] = height;
                     const glm::vec3 tangentNormal =
                         hit && packetTangents ? glm::vec3(tangentX[i], tangentY[i], tangentZ[i])
                                               : glm::vec3(0, 0, 1);
-                    for (const MapTarget& target : targets) {
-                        float* px = target.data + texel * size_t(target.channels);
-                        switch (target.kind) {
-                        case BakeMap::kNormal:
-                            for (int c = 0; c < 3; ++c) px[c] = 0.5f * tangentNormal[c] + 0.5f;
-                            break;
-                        case BakeMap::kHeight: // normalized below, once the range is known
-                        case BakeMap::kDisplacement: px[0] = height; break;
-                        case BakeMap::kMissMask: px[0] = hit ? 0.0f : 1.0f; break;
-                        default: break; // object normals and AO take the general path
-                        }
-                    }
+                    // No object-normal or AO map takes this path.
+                    writeTexel(texel, tangentNormal, glm::vec3(0.0f), sampleHeights[i], 1.0f,
+                               hit ? 0.0f : 1.0f);
                 }
                 stats.rays = stats.coveredTexels = n;
                 stats.hits = hitCount;
@@ -320,24 +330,8 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                 }
                 const float height = hitCount > 1 ? heightSum / float(hitCount) : heightSum;
                 const float ao = hitCount > 1 ? aoSum / float(hitCount) : (hitCount ? aoSum : 1.0f);
-                if (wantHeight) heights[texel] = height;
-                for (const MapTarget& target : targets) {
-                    float* px = target.data + texel * size_t(target.channels);
-                    switch (target.kind) {
-                    case BakeMap::kNormal:
-                        for (int c = 0; c < 3; ++c) px[c] = 0.5f * tangentNormal[c] + 0.5f;
-                        break;
-                    case BakeMap::kObjectNormal:
-                        for (int c = 0; c < 3; ++c) px[c] = 0.5f * objectNormal[c] + 0.5f;
-                        break;
-                    case BakeMap::kHeight: // normalized below, once the range is known
-                    case BakeMap::kDisplacement: px[0] = height; break;
-                    case BakeMap::kAmbientOcclusion: px[0] = ao; break;
-                    case BakeMap::kMissMask:
-                        px[0] = float(samples - hitCount) / float(samples);
-                        break;
-                    }
-                }
+                writeTexel(texel, tangentNormal, objectNormal, height, ao,
+                           float(samples - hitCount) / float(samples));
             }
             tileStats[tile] = stats;
             progress.advance(1);

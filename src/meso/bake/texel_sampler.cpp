@@ -180,11 +180,39 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
         }
     }
 
+    // Clamps rounding so weights are never negative and sum to one: w < 0 ? 0 : w as
+    // glm::max(w, 0) does (keeping -0), then a scale that is exactly 1 where the sum is.
+    auto normalized = [](float& w0, float& w1, float& w2) {
+        w0 = w0 < 0.0f ? 0.0f : w0, w1 = w1 < 0.0f ? 0.0f : w1, w2 = w2 < 0.0f ? 0.0f : w2;
+        const float sum = w0 + w1 + w2;
+        const float inverse = 1.0f / sum; // unconditional, so that the loop below vectorizes
+        const float scale = sum != 1.0f ? inverse : 1.0f;
+        w0 *= scale, w1 *= scale, w2 *= scale;
+    };
+    // Every sample's weights, normalized for the whole grid in one loop that vectorizes
+    // (garbage where no triangle owns a sample; those are never read).
+    thread_local std::vector<float> weight2;
+    weight2.resize(count);
+    {
+        float* __restrict n0 = weight0.data();
+        float* __restrict n1 = weight1.data();
+        float* __restrict n2 = weight2.data();
+        for (size_t i = 0; i < count; ++i) {
+            float w0 = n0[i], w1 = n1[i], w2 = 1.0f - w0 - w1;
+            normalized(w0, w1, w2);
+            n0[i] = w0, n1[i] = w1, n2[i] = w2;
+        }
+    }
+    auto insideSample = [&](int x, int y, size_t at) {
+        return TexelSample{xBegin + x, yBegin + y, bin[owner[at]],
+                           glm::vec3(weight0[at], weight1[at], weight2[at])};
+    };
+
     // Each covered texel's group is the bin position of its first sample's triangle; texels are
     // emitted group by group (a stable counting sort), so that a 16-sample packet usually lies
     // in one low triangle and shares one set of corners across its lanes. Samples outside every
     // triangle, in texels that edges only partly cover, are moved into the nearest overlapping
-    // triangle here and kept aside in `moved` (perTexel samples per such texel).
+    // triangle here; such texels' samples are kept whole in `moved` (perTexel per texel).
     constexpr uint32_t kUncovered = ~0u;
     constexpr uint32_t kMovedFlag = 1u << 31;
     thread_local std::vector<uint32_t> texelGroup, texelMoved, groupStart;
@@ -201,7 +229,7 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
             const size_t texel = size_t(y * tileWidth + x);
             const size_t firstSample = size_t(y * g) * size_t(columns) + size_t(x * g);
             bool inside = owner[firstSample] != kNoTriangle;
-            for (int j = 0; j < g && inside && g > 1; ++j) {
+            for (int j = 0; j < g && inside && g > 1; ++j) { // one sample: checked already
                 const uint32_t* own = owner.data() + firstSample + size_t(j) * size_t(columns);
                 for (int i = 0; i < g; ++i) inside &= own[i] != kNoTriangle;
             }
@@ -219,28 +247,27 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
                 for (int k = 0; k < perTexel; ++k) {
                     const size_t at =
                         size_t(y * g + k / g) * size_t(columns) + size_t(x * g + k % g);
-                    TexelSample sample{xBegin + x, yBegin + y, 0, glm::vec3(1, 0, 0)};
                     if (owner[at] != kNoTriangle) {
-                        sample.triangle = owner[at];
-                        sample.barycentric =
-                            glm::vec3(weight0[at], weight1[at], 1.0f - weight0[at] - weight1[at]);
-                    } else {
-                        const glm::vec2 q =
-                            lo + (glm::vec2(float(k % g), float(k / g)) + 0.5f) / float(g);
-                        float bestDistance2 = std::numeric_limits<float>::max();
-                        for (uint32_t b : overlapping) {
-                            float d2;
-                            const glm::vec3 w =
-                                closestBarycentric(&mCorners[3 * size_t(bin[b])], q, d2);
-                            // Ascending bin positions are ascending triangle indices, so strict
-                            // < keeps the lowest index on ties.
-                            if (d2 < bestDistance2)
-                                bestDistance2 = d2, sample.triangle = b, sample.barycentric = w;
-                        }
+                        moved.push_back(insideSample(x, y, at));
+                        continue;
                     }
-                    moved.push_back(sample); // .triangle holds the bin position for now
+                    const glm::vec2 q =
+                        lo + (glm::vec2(float(k % g), float(k / g)) + 0.5f) / float(g);
+                    uint32_t nearest = overlapping[0];
+                    glm::vec3 w(1, 0, 0);
+                    float bestDistance2 = std::numeric_limits<float>::max();
+                    for (uint32_t b : overlapping) {
+                        float d2;
+                        const glm::vec3 c =
+                            closestBarycentric(&mCorners[3 * size_t(bin[b])], q, d2);
+                        // Ascending bin positions are ascending triangle indices, so strict <
+                        // keeps the lowest index on ties.
+                        if (d2 < bestDistance2) bestDistance2 = d2, nearest = b, w = c;
+                    }
+                    normalized(w.x, w.y, w.z);
+                    moved.push_back(TexelSample{xBegin + x, yBegin + y, bin[nearest], w});
+                    if (k == 0) group = nearest;
                 }
-                group = moved[size_t(texelMoved[texel]) * size_t(perTexel)].triangle;
                 texelGroup[texel] = group | kMovedFlag;
             } else
                 texelGroup[texel] = group;
@@ -253,33 +280,6 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
     groupStart[size_t(runGroup) + 1] += runLength;
     for (size_t k = 1; k < groupStart.size(); ++k) groupStart[k] += groupStart[k - 1];
 
-    // Clamps rounding so weights are never negative and sum to one: w < 0 ? 0 : w as
-    // glm::max(w, 0) does (keeping -0), then a scale that is exactly 1 where the sum is.
-    auto normalized = [](float& w0, float& w1, float& w2) {
-        w0 = w0 < 0.0f ? 0.0f : w0, w1 = w1 < 0.0f ? 0.0f : w1, w2 = w2 < 0.0f ? 0.0f : w2;
-        const float sum = w0 + w1 + w2;
-        const float inverse = 1.0f / sum; // unconditional, so that the loop below vectorizes
-        const float scale = sum != 1.0f ? inverse : 1.0f;
-        w0 *= scale, w1 *= scale, w2 *= scale;
-    };
-    auto put = [&](TexelSample& to, int x, int y, uint32_t binPosition, glm::vec3 w) {
-        normalized(w.x, w.y, w.z);
-        to = TexelSample{x, y, bin[binPosition], w};
-    };
-    // The inside samples' weights, normalized for the whole grid in one loop that vectorizes
-    // (garbage where no triangle owns a sample; those are never read).
-    thread_local std::vector<float> weight2;
-    weight2.resize(count);
-    {
-        float* __restrict n0 = weight0.data();
-        float* __restrict n1 = weight1.data();
-        float* __restrict n2 = weight2.data();
-        for (size_t i = 0; i < count; ++i) {
-            float w0 = n0[i], w1 = n1[i], w2 = 1.0f - w0 - w1;
-            normalized(w0, w1, w2);
-            n0[i] = w0, n1[i] = w1, n2[i] = w2;
-        }
-    }
     out.resize(size_t(groupStart.back()) * size_t(perTexel)); // every element is written below
     // Written run by run: `to` walks the current group's slots, saved when the group changes.
     uint32_t cursorGroup = 0;
@@ -295,22 +295,14 @@ void UvRasterizer::sampleTile(size_t tile, std::vector<TexelSample>& out) const 
                 cursorGroup = group;
                 to = out.data() + size_t(groupStart[group]) * size_t(perTexel);
             }
-            if (code & kMovedFlag) {
-                const TexelSample* from = &moved[size_t(texelMoved[texel]) * size_t(perTexel)];
-                for (int k = 0; k < perTexel; ++k)
-                    put(to[k], from[k].x, from[k].y, from[k].triangle, from[k].barycentric);
-            } else if (g == 1) {
-                const size_t at = size_t(y) * size_t(columns) + size_t(x);
-                to[0] = TexelSample{xBegin + x, yBegin + y, bin[owner[at]],
-                                    glm::vec3(weight0[at], weight1[at], weight2[at])};
-            } else
+            if (code & kMovedFlag)
+                std::copy_n(&moved[size_t(texelMoved[texel]) * size_t(perTexel)], perTexel, to);
+            else if (g == 1) // the common case, without the sub-grid loops
+                to[0] = insideSample(x, y, size_t(y) * size_t(columns) + size_t(x));
+            else
                 for (int j = 0, k = 0; j < g; ++j) {
                     const size_t row = size_t(y * g + j) * size_t(columns) + size_t(x * g);
-                    for (int i = 0; i < g; ++i, ++k) {
-                        const size_t at = row + size_t(i);
-                        to[k] = TexelSample{xBegin + x, yBegin + y, bin[owner[at]],
-                                            glm::vec3(weight0[at], weight1[at], weight2[at])};
-                    }
+                    for (int i = 0; i < g; ++i, ++k) to[k] = insideSample(x, y, row + size_t(i));
                 }
             to += perTexel;
         }
