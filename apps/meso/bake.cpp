@@ -106,7 +106,7 @@ std::string outputPath(const BakeCommandOptions& o, BakeMap map, int udimTile = 
 Mesh trianglesOfTile(const Mesh& mesh, int tile) {
     Mesh part;
     part.positions = mesh.positions;
-    const glm::vec2 origin(float((tile - 1001) % 10), float((tile - 1001) / 10));
+    const glm::vec2 origin = udimTileOrigin(tile);
     part.uvSets.push_back(mesh.uvSets[0]);
     for (glm::vec2& uv : part.uvSets[0]) uv -= origin;
     const std::vector<glm::vec2>& uv = mesh.uvSets[0];

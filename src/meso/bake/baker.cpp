@@ -135,7 +135,7 @@ std::vector<glm::vec2> cornerUvs(const Mesh& low, int uvSet, int udimTile) {
     std::vector<glm::vec2> uvs(low.indices.size());
     for (size_t c = 0; c < uvs.size(); ++c) uvs[c] = low.uvSets[size_t(uvSet)][low.indices[c]];
     if (udimTile < 0) return uvs;
-    const glm::vec2 origin(float((udimTile - 1001) % 10), float((udimTile - 1001) / 10));
+    const glm::vec2 origin = udimTileOrigin(udimTile);
     for (size_t c = 0; c < uvs.size(); c += 3) {
         const bool inside = udimTileOf(uvs[c], uvs[c + 1], uvs[c + 2]) == udimTile;
         for (size_t k = c; k < c + 3; ++k) uvs[k] = inside ? uvs[k] - origin : glm::vec2(-1.0f);

@@ -57,6 +57,10 @@ struct BakeOptions {
 // The UDIM tile of a triangle's UV centroid (1001 + u + 10·v), or -1 when the centroid lies
 // outside tiles 1001..2000 (u outside [0, 10) or v outside [0, 100)).
 int udimTileOf(glm::vec2 a, glm::vec2 b, glm::vec2 c);
+// The lower-left UV corner (u, v) of UDIM tile `tile` (1001..2000).
+inline glm::vec2 udimTileOrigin(int tile) {
+    return glm::vec2(float((tile - 1001) % 10), float((tile - 1001) / 10));
+}
 // The UDIM tiles the triangles of UV set `uvSet` fall in (sorted), and how many triangles fall
 // in none.
 struct UdimTiles {

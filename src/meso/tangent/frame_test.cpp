@@ -25,6 +25,17 @@ SurfaceFrame orthonormalFrame(float sign) {
     return f;
 }
 
+// An unnormalized, non-orthogonal frame near the identity, as interpolation produces, with a
+// random handedness.
+SurfaceFrame skewedFrame(std::mt19937& random, std::uniform_real_distribution<float>& u) {
+    SurfaceFrame f;
+    f.normal = glm::vec3(0.2f * u(random), 0.2f * u(random), 0.7f + 0.3f * u(random));
+    f.tangent = glm::vec3(0.8f + 0.3f * u(random), 0.3f * u(random), 0.3f * u(random));
+    f.sign = u(random) < 0 ? -1.0f : 1.0f;
+    f.bitangent = glm::vec3(0.3f * u(random), f.sign * (0.8f + 0.2f * u(random)), 0.2f * u(random));
+    return f;
+}
+
 TEST(TangentFrame, AxesMapToTheFrame) {
     const SurfaceFrame f = orthonormalFrame(1.0f);
     expectNear(tangentToObject({0, 0, 1}, f), {0, 0, 1}, 1e-7f);
@@ -44,12 +55,7 @@ TEST(TangentFrame, RoundTripThroughSkewedFrames) {
     std::mt19937 random(5);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     for (int i = 0; i < 1000; ++i) {
-        SurfaceFrame f;
-        f.normal = glm::vec3(0.2f * u(random), 0.2f * u(random), 0.7f + 0.3f * u(random));
-        f.tangent = glm::vec3(0.8f + 0.3f * u(random), 0.3f * u(random), 0.3f * u(random));
-        f.sign = u(random) < 0 ? -1.0f : 1.0f;
-        f.bitangent =
-            glm::vec3(0.3f * u(random), f.sign * (0.8f + 0.2f * u(random)), 0.2f * u(random));
+        const SurfaceFrame f = skewedFrame(random, u);
         const glm::vec3 n = glm::normalize(glm::vec3(0.6f * u(random), 0.6f * u(random), 1.0f));
         for (const BitangentMode mode : {BitangentMode::kPerPixel, BitangentMode::kPerVertex}) {
             const glm::vec3 object = tangentToObject(n, f, mode);
@@ -92,12 +98,7 @@ TEST(TangentFrame, FastInverseAgreesWithTheDoubleOne) {
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     float worst = 0;
     for (int i = 0; i < 10000; ++i) {
-        SurfaceFrame f;
-        f.normal = glm::vec3(0.2f * u(random), 0.2f * u(random), 0.7f + 0.3f * u(random));
-        f.tangent = glm::vec3(0.8f + 0.3f * u(random), 0.3f * u(random), 0.3f * u(random));
-        f.sign = u(random) < 0 ? -1.0f : 1.0f;
-        f.bitangent =
-            glm::vec3(0.3f * u(random), f.sign * (0.8f + 0.2f * u(random)), 0.2f * u(random));
+        const SurfaceFrame f = skewedFrame(random, u);
         const glm::vec3 object = glm::normalize(glm::vec3(u(random), u(random), u(random) + 1.5f));
         for (const BitangentMode mode : {BitangentMode::kPerPixel, BitangentMode::kPerVertex}) {
             const glm::vec3 d =
