@@ -1,5 +1,5 @@
 // Tangent frames on a generated one-million-triangle mesh with 8 UV islands (half of them
-// mirrored): meso's MikkTSpace and lecture methods at 1 and 2 threads, and the MikkTSpace
+// mirrored): meso's MikkTSpace and Lengyel methods at 1 and 2 threads, and the MikkTSpace
 // reference (npm `mikktspace`, WebAssembly, run by node on the same corners) as the baseline,
 // all in one run. Prints one line per case: wall and CPU time of the fastest run, each with its
 // ratio to the reference's (CPU time is the steadier figure on a shared machine). Also checks that
@@ -8,7 +8,7 @@
 // Usage: bench_tangents [--triangles N] [--runs R] [--no-reference]
 #include <meso/core/parallel.h>
 #include <meso/mesh/procedural.h>
-#include <meso/tangent/reference_runner.h>
+#include <meso_support/tangent/reference_runner.h>
 #include <meso/tangent/tangent_agreement.h>
 #include <meso/tangent/tangent_space.h>
 
@@ -119,9 +119,9 @@ int main(int argc, char** argv) {
                     [&] { out = computeCornerTangents(view, TangentMethod::kMikkTSpace).value(); }),
             shown);
         printLine(
-            "meso lecture", n, threads,
+            "meso lengyel", n, threads,
             fastest(runs,
-                    [&] { (void)computeCornerTangents(view, TangentMethod::kLecture).value(); }),
+                    [&] { (void)computeCornerTangents(view, TangentMethod::kLengyel).value(); }),
             shown);
         printLine(
             "meso withTangents (mikk + weld)", n, threads,

@@ -2,6 +2,7 @@
 // bad input the issue names (message, exit code, nothing written).
 #include "support/test_support.h"
 
+#include <meso/bake/bake_job.h>
 #include <meso/bake/bake_test_meshes.h>
 #include <meso/io/image_io.h>
 
@@ -34,13 +35,6 @@ void writeObj(const std::string& path, const Mesh& mesh) {
         }
         out << '\n';
     }
-}
-
-std::string readBytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 // A scratch folder with low.obj (coarse UV sphere) and high.obj (dense sphere, 2% larger).
@@ -342,4 +336,131 @@ TEST(BakeCommand, NeverOverwritesAnInput) {
 }
 
 } // namespace
+} // namespace meso::test
+
+namespace meso::test {
+
+TEST(BakeJobFile, ASavedPresetReplaysTheBakeByteForByte) {
+    const Pair pair("bake_job_replay");
+    const std::string preset = pair.dir / "preset.json";
+    ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "a.png") +
+                                "' --map normal --map height --map ao --ao-rays 4 --samples 4 "
+                                "--padding 3 --y dx --bits 16 --save-job '" +
+                                preset + "' -q"))
+                  .exitCode,
+              0);
+    const nlohmann::json saved = nlohmann::json::parse(readBytes(preset));
+    EXPECT_EQ(saved["high"], "high.obj"); // relative to the preset's folder
+    EXPECT_EQ(saved["map"], nlohmann::json::array({"normal", "height", "ao"}));
+    EXPECT_EQ(saved["y"], "dx");
+    EXPECT_EQ(saved["samples"], 4);
+
+    // Replayed from another folder, with only the output changed by a flag.
+    const CommandResult r =
+        runMeso("bake --job '" + preset + "' -o '" + (pair.dir / "b.png") + "' -q");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* map : {"normal", "height", "ao"}) {
+        const std::string a = readBytes(pair.dir / (std::string("a_") + map + ".png"));
+        EXPECT_FALSE(a.empty()) << map;
+        EXPECT_EQ(a, readBytes(pair.dir / (std::string("b_") + map + ".png"))) << map;
+    }
+}
+
+TEST(BakeJobFile, FlagsOverrideThePreset) {
+    const Pair pair("bake_job_override");
+    const std::string preset = pair.dir / "p.json";
+    writeFile(preset, "{\"high\": \"high.obj\", \"low\": \"low.obj\", \"output\": \"p.png\", "
+                      "\"size\": 64, \"extrude\": 0.1}");
+    const CommandResult r =
+        runMeso("bake --job '" + preset + "' --size 32 -o '" + (pair.dir / "q.png") + "' -q");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj p.json q.png");
+    Result<LoadedImage> image = readImage(pair.dir / "q.png");
+    ASSERT_TRUE(image.ok());
+    EXPECT_EQ(image->image.width(), 32);
+}
+
+TEST(BakeJobFile, BadPresetsGetOneUsageLineNamingTheFile) {
+    const Pair pair("bake_job_bad");
+    const std::string preset = pair.dir / "bad.json";
+    writeFile(preset, "{\"high\": \"high.obj\", \"low\": \"low.obj\", \"output\": \"x.png\", "
+                      "\"sampels\": 4}");
+    CommandResult r = runMeso("bake --job '" + preset + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("unknown option 'sampels'; did you mean 'samples'?"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+    writeFile(preset, "{\"high\": ");
+    r = runMeso("bake --job '" + preset + "'");
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_NE(r.err.find("is not valid JSON"), std::string::npos) << r.err;
+    writeFile(preset, "{\"high\": \"high.obj\", \"low\": \"low.obj\", \"output\": \"x.png\", "
+                      "\"map\": [\"normal\", \"curvy\"]}");
+    r = runMeso("bake --job '" + preset + "'");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("'curvy' is not one of"), std::string::npos) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "bad.json high.obj low.obj");
+}
+
+TEST(BakeJobApi, AnInMemoryBakeGivesTheFloatsOfA32BitFile) {
+    const Pair pair("bake_job_memory");
+    ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "f.exr") +
+                                "' --map normal --map height --bits 32 --samples 4 -q"))
+                  .exitCode,
+              0);
+    BakeJob job;
+    job.high = pair.high, job.low = pair.low, job.output = pair.dir / "unused.exr";
+    job.map = {"normal", "height"};
+    job.extrude = 0.1f, job.size = 64, job.samples = 4, job.bits = 32;
+    RunBakeOptions run;
+    run.writeFiles = false;
+    run.keepImages = true;
+    Result<BakeJobResult> result = runBakeJob(job, run);
+    ASSERT_TRUE(result.ok()) << result.error().message();
+    EXPECT_TRUE(result->outputs.empty());
+    EXPECT_EQ(listFiles(pair.dir.path()), "f_height.exr f_normal.exr high.obj low.obj");
+    ASSERT_EQ(result->images.size(), 2u);
+    for (const BakedImage& baked : result->images) {
+        Result<LoadedImage> file =
+            readImage(pair.dir / (std::string("f_") + toString(baked.map) + ".exr"));
+        ASSERT_TRUE(file.ok());
+        ASSERT_EQ(file->image.values().size(), baked.image.values().size());
+        EXPECT_TRUE(std::equal(baked.image.values().begin(), baked.image.values().end(),
+                               file->image.values().begin()))
+            << toString(baked.map);
+    }
+}
+
+TEST(BakeJobApi, BadValuesAreUsageErrorsBeforeAnyFileIsRead) {
+    BakeJob job;
+    job.high = "missing-high.obj", job.low = "missing-low.obj", job.output = "x.png";
+    job.samples = 3;
+    Result<BakeJobResult> r = runBakeJob(job);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ExitCode::kUsage);
+    job.samples = 4;
+    job.y = "directx";
+    r = runBakeJob(job);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().problem.find("'directx' is not one of gl|dx"), std::string::npos);
+    job.y = "gl";
+    job.output.clear();
+    r = runBakeJob(job);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().problem.find("needs --output"), std::string::npos) << r.error().problem;
+}
+
+TEST(BakeJobApi, OutputNamesFollowTheMapsAndTiles) {
+    BakeJob job;
+    job.output = "out/low.png";
+    EXPECT_EQ(bakeOutputPath(job, BakeMap::kNormal), "out/low.png");
+    job.map = {"normal", "displacement"};
+    EXPECT_EQ(bakeOutputPath(job, BakeMap::kNormal), "out/low_normal.png");
+    EXPECT_EQ(bakeOutputPath(job, BakeMap::kDisplacement), "out/low_displacement.exr");
+    EXPECT_EQ(bakeOutputPath(job, BakeMap::kNormal, 1002), "out/low_normal.1002.png");
+    job.output = "out/<UDIM>_low.png";
+    job.map = {"normal"};
+    EXPECT_EQ(bakeOutputPath(job, BakeMap::kNormal, 1011), "out/1011_low.png");
+}
+
 } // namespace meso::test

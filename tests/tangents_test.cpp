@@ -40,8 +40,6 @@ ValidatorReport validate(const std::string& file, const ScratchDir& dir) {
     return r;
 }
 
-void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
-
 // A unit quad in two triangles without UVs.
 const char* kQuadWithoutUvs = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\n"
                               "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\n";
@@ -102,11 +100,11 @@ TEST(TangentsCommand, InfoReportsAgreementWithMikkTSpace) {
     EXPECT_NE(text.out.find("vs MikkTSpace (UV set 0): agrees"), std::string::npos) << text.out;
 }
 
-TEST(TangentsCommand, InfoReportsLectureTangentsAsDifferent) {
-    ScratchDir dir("tangents-info-lecture");
+TEST(TangentsCommand, InfoReportsLengyelTangentsAsDifferent) {
+    ScratchDir dir("tangents-info-lengyel");
     const std::string out = dir / "sphere.gltf";
     ASSERT_EQ(runMeso("tangents '" + sourcePath("data/sample/sphere.obj") + "' -o '" + out +
-                      "' --method lecture")
+                      "' --method lengyel")
                   .exitCode,
               0);
     const nlohmann::json j = infoJson(out);
@@ -122,16 +120,16 @@ TEST(TangentsCommand, NoUvsIsAnInputErrorWithAHint) {
         runMeso("tangents '" + (dir / "quad.obj") + "' -o '" + (dir / "q.glb") + "'");
     EXPECT_EQ(r.exitCode, 3);
     EXPECT_NE(r.err.find("error: mesh has no UVs"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("--method lecture"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--method lengyel"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("quad.obj"), std::string::npos) << r.err;
     EXPECT_EQ(listFiles(dir.path()), "quad.obj");
 }
 
-TEST(TangentsCommand, NoUvsWithLectureWarnsAndWrites) {
-    ScratchDir dir("tangents-no-uvs-lecture");
+TEST(TangentsCommand, NoUvsWithLengyelWarnsAndWrites) {
+    ScratchDir dir("tangents-no-uvs-lengyel");
     writeFile(dir / "quad.obj", kQuadWithoutUvs);
     const CommandResult r = runMeso("tangents '" + (dir / "quad.obj") + "' -o '" + (dir / "q.glb") +
-                                    "' --method lecture");
+                                    "' --method lengyel");
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("warning:"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("fallback frame"), std::string::npos) << r.err;
@@ -197,6 +195,18 @@ TEST(TangentsCommand, NeverOverwritesItsInput) {
     const CommandResult r = runMeso("tangents '" + file + "' -o '" + file + "'");
     EXPECT_EQ(r.exitCode, 4);
     EXPECT_EQ(std::filesystem::file_size(file), before);
+}
+
+TEST(TangentsCommand, OldLectureNameIsAcceptedWithANotice) {
+    ScratchDir dir("tangents-lecture-name");
+    const std::string old = dir / "old.glb", renamed = dir / "new.glb";
+    const std::string sphere = sourcePath("data/sample/sphere.obj");
+    const CommandResult r = runMeso("tangents '" + sphere + "' -o '" + old + "' --method lecture");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("now called lengyel"), std::string::npos) << r.err;
+    ASSERT_EQ(runMeso("tangents '" + sphere + "' -o '" + renamed + "' --method lengyel").exitCode,
+              0);
+    EXPECT_EQ(readBytes(old), readBytes(renamed));
 }
 
 } // namespace

@@ -4,7 +4,7 @@
 // "## Inverse displacement" and the image grid into DIR/docs/images/.
 #include "bench_suites.h"
 
-#include <meso/core/markdown_section.h>
+#include <meso_support/core/markdown_section.h>
 #include <meso/core/text.h>
 #include <meso/displace/test_height_maps.h>
 #include <meso/io/image_io.h>

@@ -7,7 +7,7 @@
 #include "bench_suites.h"
 
 #include <meso/core/atomic_file.h>
-#include <meso/core/markdown_section.h>
+#include <meso_support/core/markdown_section.h>
 #include <meso/io/image_io.h>
 #include <meso/render/normal_filtering_comparison.h>
 

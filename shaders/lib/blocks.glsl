@@ -1,5 +1,5 @@
 // The uniform blocks, member for member as src/meso/render/bindings.h declares them (std140);
-// bindings_test checks every offset against the C++ side.
+// The Bindings tests (src/meso/render/shader_test.cpp) check every offset against the C++ side.
 layout(std140, binding = MESO_BLOCK_FRAME) uniform FrameBlock {
     mat4 model;            // object -> world
     mat4 view;             // world -> camera

@@ -1,39 +1,79 @@
-# libmeso: every capability, one static library. Each module is a folder; a new algorithm is
-# a new .cpp in its module (picked up by the glob), its unit tests a *_test.cpp beside it.
-file(GLOB_RECURSE MESO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER MESO_SOURCES EXCLUDE REGEX "_test\\.cpp$")
-file(GLOB_RECURSE MESO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# libmeso: one static library per module (src/meso/<module>/), each linking only the modules
+# under it in the README's graph, and the umbrella target `meso` that the front ends link.
+# A new algorithm is a new .cpp in its module (picked up by the glob), its unit tests a
+# *_test.cpp beside it. tests/cli/module_includes.sh checks every #include <meso/...> against
+# the graph written here (build/module_graph.txt), so a new include cannot break the layering.
 
-add_library(meso STATIC ${MESO_SOURCES})
-target_include_directories(meso PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_include_directories(meso SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
-target_compile_options(meso PRIVATE ${MESO_WARNINGS})
-target_compile_definitions(meso PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
+set(MESO_MODULES "" CACHE INTERNAL "")
+
+# meso_module(NAME DEPS <modules> PRIVATE_LIBS <targets> PUBLIC_LIBS <targets>)
+# Builds meso_<NAME> from <NAME>/*.cpp (tests excluded). Module dependencies are PUBLIC since
+# the modules' headers include each other's; outside libraries are PRIVATE unless listed public.
+function(meso_module name)
+  cmake_parse_arguments(M "" "" "DEPS;PRIVATE_LIBS;PUBLIC_LIBS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "_test\\.cpp$")
+  add_library(meso_${name} STATIC ${sources})
+  target_include_directories(meso_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(meso_${name} PRIVATE ${MESO_WARNINGS})
+  target_compile_definitions(meso_${name} PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
+  list(TRANSFORM M_DEPS PREPEND meso_ OUTPUT_VARIABLE dep_targets)
+  target_link_libraries(meso_${name} PUBLIC ${dep_targets} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})
+  set(MESO_MODULES ${MESO_MODULES} ${name} CACHE INTERNAL "")
+  set(MESO_MODULE_DEPS_${name} ${M_DEPS} CACHE INTERNAL "")
+endfunction()
+
+meso_module(core PUBLIC_LIBS glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)
+meso_module(mesh DEPS core)
+meso_module(tangent DEPS mesh core)
+meso_module(maps DEPS tangent mesh core PRIVATE_LIBS PkgConfig::FFTW3F)
+meso_module(filter DEPS core)
+meso_module(displace DEPS mesh core)
+meso_module(io DEPS maps filter mesh core
+  PRIVATE_LIBS PNG::PNG ZLIB::ZLIB ${CMAKE_DL_LIBS} assimp::assimp tinyobjloader::tinyobjloader)
+meso_module(bake DEPS io maps tangent mesh core PRIVATE_LIBS embree)
+meso_module(jobs DEPS bake io maps filter tangent mesh core)
+meso_module(render DEPS io maps filter displace tangent mesh core
+  PRIVATE_LIBS PkgConfig::EPOXY glfw meso_shaders)
+
+target_include_directories(meso_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+# Where the build tree keeps the OpenImageIO module (io/oiio_backend.h), for test and bench
+# programs that do not sit in bin/.
+target_compile_definitions(meso_io PRIVATE
+  MESO_OIIO_MODULE_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso_oiio.so")
+# Every program that links the io module may load it.
+add_dependencies(meso_io meso_oiio)
 # The baker's lane-parallel ray and shading loops call sqrt; without errno the compiler turns
 # them into SIMD square roots (results are the same correctly rounded values). They are built
 # per vector width (core/simd_clones.h), with no fused multiply-adds so every width agrees.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bake/packet_rays.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/packet_shading.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
-# Where the build tree keeps the OpenImageIO module (io/oiio_backend.h), for test and bench
-# programs that do not sit in bin/.
-target_compile_definitions(meso PRIVATE
-  MESO_OIIO_MODULE_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso_oiio.so")
-target_link_libraries(meso
-  PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
-  PRIVATE PNG::PNG ZLIB::ZLIB ${CMAKE_DL_LIBS} assimp::assimp tinyobjloader::tinyobjloader embree
-          PkgConfig::EPOXY PkgConfig::FFTW3F glfw meso_shaders)
-
-if(MESO_BUILD_TESTS)
-  add_executable(meso_unit_tests ${MESO_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/test_environment.cpp
-    ${PROJECT_SOURCE_DIR}/tests/support/test_support.cpp)
-  target_include_directories(meso_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(meso_unit_tests PRIVATE ${MESO_TEST_PATHS})
-  target_compile_options(meso_unit_tests PRIVATE ${MESO_WARNINGS})
-  target_link_libraries(meso_unit_tests PRIVATE meso GTest::gtest_main PkgConfig::EPOXY ZLIB::ZLIB)
-  gtest_discover_tests(meso_unit_tests DISCOVERY_TIMEOUT 60)
-endif()
 # The texel sampler's weight loops select and divide without branches; GCC vectorizes them only
 # when comparisons and divisions may not raise floating-point exceptions (values are unchanged).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bake/texel_sampler.cpp
   PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+
+# The umbrella: every module, for the command line, the viewer and the Python module.
+add_library(meso INTERFACE)
+list(TRANSFORM MESO_MODULES PREPEND meso_ OUTPUT_VARIABLE _all_modules)
+target_link_libraries(meso INTERFACE ${_all_modules})
+
+# The graph as the include check reads it: one line per module, "name: deps...".
+set(_graph "")
+foreach(m ${MESO_MODULES})
+  string(REPLACE ";" " " _deps "${MESO_MODULE_DEPS_${m}}")
+  string(APPEND _graph "${m}: ${_deps}\n")
+endforeach()
+file(WRITE ${PROJECT_BINARY_DIR}/module_graph.txt "${_graph}")
+
+if(MESO_BUILD_TESTS)
+  file(GLOB_RECURSE MESO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/meso_support/*_test.cpp)
+  add_executable(meso_unit_tests ${MESO_TEST_SOURCES})
+  target_include_directories(meso_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(meso_unit_tests PRIVATE ${MESO_WARNINGS})
+  target_link_libraries(meso_unit_tests PRIVATE meso meso_support meso_test_support GTest::gtest_main
+    PkgConfig::EPOXY ZLIB::ZLIB)
+  gtest_discover_tests(meso_unit_tests DISCOVERY_TIMEOUT 60)
+endif()

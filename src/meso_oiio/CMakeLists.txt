@@ -14,5 +14,3 @@ target_compile_options(meso_oiio PRIVATE ${MESO_WARNINGS})
 target_compile_definitions(meso_oiio PRIVATE GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
 target_link_libraries(meso_oiio PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
   fmt::fmt glm::glm)
-# Every program that links libmeso may load it.
-add_dependencies(meso meso_oiio)

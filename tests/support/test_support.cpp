@@ -64,6 +64,17 @@ std::string sourcePath(const std::string& relative) {
     return (std::filesystem::path(env("MESO_SOURCE_DIR", ".")) / relative).string();
 }
 
+void writeFile(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string readBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
 std::string listFiles(const std::filesystem::path& dir) {
     std::vector<std::string> names;
     for (const auto& entry : std::filesystem::directory_iterator(dir))

@@ -30,6 +30,12 @@ private:
 // $MESO_SOURCE_DIR/<relative>.
 std::string sourcePath(const std::string& relative);
 
+// Writes `text` to `path`, replacing the file.
+void writeFile(const std::string& path, const std::string& text);
+
+// The whole file as bytes (empty if it cannot be read).
+std::string readBytes(const std::string& path);
+
 // Files in `dir` (names only, sorted), so tests can assert that nothing was written.
 std::string listFiles(const std::filesystem::path& dir);
 

@@ -17,4 +17,12 @@ Error outputError(std::string file, std::string problem) {
     return Error{std::move(file), {}, std::move(problem), ExitCode::kOutput};
 }
 
+Error usageError(std::string problem, std::string file) {
+    return Error{std::move(file), {}, std::move(problem), ExitCode::kUsage};
+}
+
+Error failure(ExitCode code, std::string problem, std::string file) {
+    return Error{std::move(file), {}, std::move(problem), code};
+}
+
 } // namespace meso

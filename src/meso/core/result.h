@@ -31,6 +31,11 @@ struct Error {
 
 Error inputError(std::string file, std::string problem, std::string place = {});
 Error outputError(std::string file, std::string problem);
+// A bad option or option value (exit code 2); `file` names the job or scene file it came from,
+// if any.
+Error usageError(std::string problem, std::string file = {});
+// Any other class of failure, for example ExitCode::kMissingFeature.
+Error failure(ExitCode code, std::string problem, std::string file = {});
 
 template <class T>
 class [[nodiscard]] Result {

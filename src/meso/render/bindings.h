@@ -1,8 +1,8 @@
 // Every binding point, uniform block layout and vertex attribute location the shaders use, in
 // one place. The GLSL side never spells a number: the shader library (shader_library.h) puts
 // glslPreamble()'s #defines after each stage's #version line, and shaders/lib/blocks.glsl
-// declares the blocks below member for member. bindings_test.cpp links every technique and
-// checks the driver's view (block sizes, member offsets, attribute locations, sampler units)
+// declares the blocks below member for member. shader_test.cpp (Bindings.*) links every technique
+// and checks the driver's view (block sizes, member offsets, attribute locations, sampler units)
 // against these declarations.
 #pragma once
 
@@ -88,7 +88,7 @@ struct TechniqueBlock {
     glm::vec4 values[4];
 };
 
-// One member of a block as the C++ side lays it out; for bindings_test.
+// One member of a block as the C++ side lays it out; for the Bindings tests (shader_test.cpp).
 struct BlockMember {
     std::string_view name; // GLSL member name, as glGetProgramResourceIndex sees it
     size_t offset;         // bytes from the block's start

@@ -5,7 +5,7 @@
 #include <meso/io/image_io.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/technique_registry.h>
-#include <meso/render/test_scenes.h>
+#include "support/test_scenes.h"
 
 #include <gtest/gtest.h>
 

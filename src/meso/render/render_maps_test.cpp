@@ -9,7 +9,7 @@
 #include <meso/render/offscreen.h>
 #include <meso/render/scene_renderer.h>
 #include <meso/render/technique_registry.h>
-#include <meso/render/test_scenes.h>
+#include "support/test_scenes.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // once per suite); each test checks one mesh: every corner's direction within 1e-4 rad, every
 // sign equal, and prints its worst corner.
 #include <meso/mesh/procedural.h>
-#include <meso/tangent/reference_runner.h>
+#include <meso_support/tangent/reference_runner.h>
 #include <meso/tangent/tangent_agreement.h>
 #include <meso/tangent/tangent_space.h>
 

@@ -3,7 +3,7 @@
 #include <meso/core/check.h>
 #include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
-#include <meso/tangent/lecture_tangents.h>
+#include <meso/tangent/lengyel_tangents.h>
 #include <meso/tangent/mikk_tangent_frames.h>
 
 #include <cmath>
@@ -12,7 +12,7 @@
 namespace meso {
 
 const char* toString(TangentMethod method) {
-    return method == TangentMethod::kMikkTSpace ? "mikktspace" : "lecture";
+    return method == TangentMethod::kMikkTSpace ? "mikktspace" : "lengyel";
 }
 
 namespace {
@@ -67,7 +67,7 @@ Result<std::vector<glm::vec4>> computeCornerTangents(const TangentMeshView& mesh
 
     if (method == TangentMethod::kMikkTSpace && mesh.uvs.empty())
         return inputError({}, "mesh has no UVs, which MikkTSpace needs; add UVs or use "
-                              "--method lecture (a fallback frame without UVs)");
+                              "--method lengyel (a fallback frame without UVs)");
     if (size_t bad = firstNonFinite(mesh.positions); bad < mesh.positions.size())
         return inputError({}, "NaN or infinite position", "vertex " + std::to_string(bad));
     if (size_t bad = firstNonFinite(mesh.normals); bad < mesh.normals.size())
@@ -98,14 +98,14 @@ Result<std::vector<glm::vec4>> computeCornerTangents(const TangentMeshView& mesh
     }
 
     std::vector<glm::vec4> tangents =
-        method == TangentMethod::kMikkTSpace ? mikkTSpaceTangents(view) : lectureTangents(view);
+        method == TangentMethod::kMikkTSpace ? mikkTSpaceTangents(view) : lengyelTangents(view);
     // The reference can leave a tangent at zero (∂P/∂s parallel to N in the whole group);
     // glTF needs a unit tangent, so those corners get the fallback frame and keep their sign.
     for (size_t i = 0; i < tangents.size(); ++i) {
         const glm::vec3 t(tangents[i]);
         if (!(glm::dot(t, t) > 0.0f))
             tangents[i] =
-                glm::vec4(lectureFallbackTangent(view.normals[mesh.indices[i]]), tangents[i].w);
+                glm::vec4(lengyelFallbackTangent(view.normals[mesh.indices[i]]), tangents[i].w);
     }
     return tangents;
 }
@@ -168,10 +168,10 @@ Result<Mesh> withTangents(const Mesh& mesh, TangentMethod method, int uvSet,
     MESO_TRY(validateMesh(mesh, path));
     const bool noUvsAtAll = mesh.uvSets.empty();
     if (uvSet < 0 ||
-        (uvSet >= int(mesh.uvSets.size()) && !(noUvsAtAll && method == TangentMethod::kLecture))) {
+        (uvSet >= int(mesh.uvSets.size()) && !(noUvsAtAll && method == TangentMethod::kLengyel))) {
         if (noUvsAtAll && method == TangentMethod::kMikkTSpace)
             return inputError(path, "mesh has no UVs, which MikkTSpace needs; add UVs or use "
-                                    "--method lecture (a fallback frame without UVs)");
+                                    "--method lengyel (a fallback frame without UVs)");
         return inputError(path, "UV set " + std::to_string(uvSet) +
                                     " does not exist (the mesh has " +
                                     std::to_string(mesh.uvSets.size()) + ")");

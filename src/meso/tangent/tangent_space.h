@@ -1,6 +1,6 @@
 // Tangent frames for normal mapping. The default, MikkTSpace, is the industry's contract (glTF
 // 2.0 requires it for meshes without tangents): a map baked with these frames decodes correctly
-// in any MikkTSpace renderer. The lecture method builds frames from first principles.
+// in any MikkTSpace renderer. Lengyel's method builds frames from first principles.
 //
 // Output convention (MikkTSpace, glTF): per corner, xyz = unit tangent, w = ±1 handedness, and
 // the renderer rebuilds bitangent = w · cross(N, T) per pixel from unnormalized interpolated
@@ -23,10 +23,10 @@ namespace meso {
 enum class TangentMethod {
     kMikkTSpace, // Mikkelsen 2008, the reference implementation's results
                  // (tangent/mikk_tangent_frames.h)
-    kLecture,    // per-triangle 2×2 solve, Gram–Schmidt, per-vertex average, handedness
+    kLengyel,    // per-triangle 2×2 solve, Gram–Schmidt, per-vertex average, handedness
 };
 
-// "mikktspace" / "lecture".
+// "mikktspace" / "lengyel".
 const char* toString(TangentMethod method);
 
 // A mesh seen per corner. Face f has faceSizes[f] corners (3 or 4; an empty faceSizes means
@@ -44,9 +44,9 @@ struct TangentMeshView {
 // normalized first (MikkTSpace assumes unit normals).
 //
 // Errors (as Result, file left empty; withTangents fills it in): no UVs for MikkTSpace (with a
-// hint to use the lecture method or add UVs), a NaN or infinite position, normal or UV, a
-// zero-length normal. The lecture method without UVs uses the fallback frame
-// (lectureFallbackTangent) at every corner; callers should warn. Degenerate triangles get
+// hint to use --method lengyel or add UVs), a NaN or infinite position, normal or UV, a
+// zero-length normal. Lengyel's method without UVs uses the fallback frame
+// (lengyelFallbackTangent) at every corner; callers should warn. Degenerate triangles get
 // their neighbours' frames (see the methods' headers); nothing returned is ever NaN.
 // Programmer errors (MESO_CHECK): indices out of range, a normals array of the wrong length,
 // a face size other than 3 or 4, faceSizes not summing to indices.size().
@@ -59,7 +59,7 @@ Result<std::vector<glm::vec4>> computeCornerTangents(const TangentMeshView& mesh
 // normals by the area-weighted normal of the vertex (the returned mesh carries the normals
 // the tangents were built with). `path` names the mesh in errors: a UV set that does not exist
 // (an error for both methods, unless the mesh has no UV sets at all and the method is
-// lecture), NaN attributes, no UVs for MikkTSpace.
+// lengyel), NaN attributes, no UVs for MikkTSpace.
 Result<Mesh> withTangents(const Mesh& mesh, TangentMethod method, int uvSet = 0,
                           const std::string& path = {});
 

@@ -4,7 +4,7 @@
 // and bad input.
 #include <meso/core/parallel.h>
 #include <meso/mesh/procedural.h>
-#include <meso/tangent/lecture_tangents.h>
+#include <meso/tangent/lengyel_tangents.h>
 #include <meso/tangent/tangent_agreement.h>
 #include <meso/tangent/tangent_space.h>
 
@@ -63,11 +63,11 @@ glm::vec3 torusDu(const Mesh& mesh, uint32_t v) {
     return glm::vec3(-std::sin(a), std::cos(a), 0.0f);
 }
 
-// ---- lecture method ------------------------------------------------------------------------
+// ---- Lengyel's method -----------------------------------------------------------------------
 
 TEST(LectureTangents, PlaneGivesPlusXAndPositiveSign) {
     const Mesh mesh = makePlaneGrid(5, 4, 2.0f);
-    const std::vector<glm::vec4> t = tangentsOf(mesh, TangentMethod::kLecture);
+    const std::vector<glm::vec4> t = tangentsOf(mesh, TangentMethod::kLengyel);
     for (const glm::vec4& v : t) {
         EXPECT_LT(angleBetween(glm::vec3(v), glm::vec3(1, 0, 0)), 1e-6);
         EXPECT_EQ(v.w, 1.0f);
@@ -76,7 +76,7 @@ TEST(LectureTangents, PlaneGivesPlusXAndPositiveSign) {
 
 TEST(LectureTangents, FramesAreOrthonormalOnTorus) {
     const Mesh mesh = makeTorus(1.0f, 0.35f, 40, 24);
-    const std::vector<glm::vec4> t = tangentsOf(mesh, TangentMethod::kLecture);
+    const std::vector<glm::vec4> t = tangentsOf(mesh, TangentMethod::kLengyel);
     for (size_t c = 0; c < t.size(); ++c) {
         const glm::vec3 n = mesh.normals[mesh.indices[c]], tt(t[c]);
         EXPECT_NEAR(glm::length(tt), 1.0f, 1e-6f);
@@ -109,18 +109,18 @@ double torusError(TangentMethod method, int segments) {
 // the chord's turning angle: the error is first order in the grid spacing, so halving the
 // spacing must halve it (ratio ≤ 0.6), and at 32 rings it is a few hundredths of a radian.
 TEST(LectureTangents, SphereTangentFollowsDuAndConverges) {
-    const double coarse = sphereError(TangentMethod::kLecture, 16);
-    const double fine = sphereError(TangentMethod::kLecture, 32);
-    std::printf("lecture sphere: worst angle to dP/du %.3g rad (16 rings), %.3g rad (32 rings)\n",
+    const double coarse = sphereError(TangentMethod::kLengyel, 16);
+    const double fine = sphereError(TangentMethod::kLengyel, 32);
+    std::printf("lengyel sphere: worst angle to dP/du %.3g rad (16 rings), %.3g rad (32 rings)\n",
                 coarse, fine);
     EXPECT_LT(fine, 0.06);
     EXPECT_LT(fine, 0.6 * coarse);
 }
 
 TEST(LectureTangents, TorusTangentFollowsDuAndConverges) {
-    const double coarse = torusError(TangentMethod::kLecture, 16);
-    const double fine = torusError(TangentMethod::kLecture, 32);
-    std::printf("lecture torus: worst angle to dP/du %.3g rad (16), %.3g rad (32 segments)\n",
+    const double coarse = torusError(TangentMethod::kLengyel, 16);
+    const double fine = torusError(TangentMethod::kLengyel, 32);
+    std::printf("lengyel torus: worst angle to dP/du %.3g rad (16), %.3g rad (32 segments)\n",
                 coarse, fine);
     EXPECT_LT(fine, 0.06);
     EXPECT_LT(fine, 0.6 * coarse);
@@ -139,13 +139,13 @@ void expectCylinderSigns(const std::vector<glm::vec4>& t, int segments, int ring
 
 TEST(LectureTangents, SignFlipsExactlyOnMirroredHalf) {
     const Mesh mesh = makeCylinder(16, 3, true);
-    expectCylinderSigns(tangentsOf(mesh, TangentMethod::kLecture), 16, 3);
+    expectCylinderSigns(tangentsOf(mesh, TangentMethod::kLengyel), 16, 3);
 }
 
 TEST(LectureTangents, NoUvsGiveTheFallbackFrame) {
     Mesh mesh = makeUvSphere(8, 16);
     mesh.uvSets.clear();
-    const std::vector<glm::vec4> t = tangentsOf(mesh, TangentMethod::kLecture);
+    const std::vector<glm::vec4> t = tangentsOf(mesh, TangentMethod::kLengyel);
     for (size_t c = 0; c < t.size(); ++c) {
         const glm::vec3 n = mesh.normals[mesh.indices[c]];
         EXPECT_NEAR(glm::length(glm::vec3(t[c])), 1.0f, 1e-6f);
@@ -158,7 +158,7 @@ TEST(LectureTangents, FallbackIsNeverColinear) {
     for (const glm::vec3 n :
          {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, -1),
           glm::normalize(glm::vec3(1, 1, 1)), glm::normalize(glm::vec3(0, 1, 1))}) {
-        const glm::vec3 t = lectureFallbackTangent(n);
+        const glm::vec3 t = lengyelFallbackTangent(n);
         EXPECT_NEAR(glm::length(t), 1.0f, 1e-6f);
         EXPECT_NEAR(glm::dot(t, n), 0.0f, 1e-6f);
     }
@@ -327,7 +327,7 @@ TEST(WithTangents, AgreementWithMikkTSpaceOfItsOwnOutputIsExact) {
 }
 
 TEST(WithTangents, LectureDisagreesWithMikkTSpaceMeasurably) {
-    const Result<Mesh> out = withTangents(makeNoisyIslandMesh(5000, 3, 1), TangentMethod::kLecture);
+    const Result<Mesh> out = withTangents(makeNoisyIslandMesh(5000, 3, 1), TangentMethod::kLengyel);
     ASSERT_TRUE(out.ok());
     const Result<TangentAgreement> a = agreementWithMikkTSpace(*out);
     ASSERT_TRUE(a.ok());
@@ -344,7 +344,7 @@ TEST(TangentBadInput, NoUvsIsAnErrorForMikkTSpaceWithAHint) {
     const Result<Mesh> out = withTangents(mesh, TangentMethod::kMikkTSpace, 0, "ball.obj");
     ASSERT_FALSE(out.ok());
     EXPECT_NE(out.error().problem.find("no UVs"), std::string::npos);
-    EXPECT_NE(out.error().problem.find("--method lecture"), std::string::npos);
+    EXPECT_NE(out.error().problem.find("--method lengyel"), std::string::npos);
     EXPECT_EQ(out.error().file, "ball.obj");
     EXPECT_EQ(out.error().code, ExitCode::kInput);
 }
@@ -352,13 +352,13 @@ TEST(TangentBadInput, NoUvsIsAnErrorForMikkTSpaceWithAHint) {
 TEST(TangentBadInput, NoUvsWithLectureUsesTheFallback) {
     Mesh mesh = makeUvSphere(4, 8);
     mesh.uvSets.clear();
-    const Result<Mesh> out = withTangents(mesh, TangentMethod::kLecture);
+    const Result<Mesh> out = withTangents(mesh, TangentMethod::kLengyel);
     ASSERT_TRUE(out.ok());
     for (const glm::vec4& t : out->tangents) EXPECT_NEAR(glm::length(glm::vec3(t)), 1.0f, 1e-6f);
 }
 
 TEST(TangentBadInput, MissingUvSetIsAnError) {
-    const Result<Mesh> out = withTangents(makePlaneGrid(2, 2), TangentMethod::kLecture, 2, "p.obj");
+    const Result<Mesh> out = withTangents(makePlaneGrid(2, 2), TangentMethod::kLengyel, 2, "p.obj");
     ASSERT_FALSE(out.ok());
     EXPECT_NE(out.error().problem.find("UV set 2 does not exist"), std::string::npos);
 }
@@ -378,7 +378,7 @@ TEST(TangentBadInput, NanUvIsAnError) {
     Mesh mesh = makePlaneGrid(2, 2);
     mesh.uvSets[0][1].x = std::numeric_limits<float>::infinity();
     const Result<std::vector<glm::vec4>> r =
-        computeCornerTangents(viewOf(mesh), TangentMethod::kLecture);
+        computeCornerTangents(viewOf(mesh), TangentMethod::kLengyel);
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().problem.find("UV"), std::string::npos);
     EXPECT_EQ(r.error().place, "vertex 1");
@@ -396,7 +396,7 @@ TEST(TangentBadInput, ZeroLengthNormalIsAnErrorInTheCornerApi) {
 TEST(TangentBadInput, ZeroLengthNormalIsReplacedByWithTangents) {
     Mesh mesh = makePlaneGrid(2, 2);
     mesh.normals[4] = glm::vec3(0.0f);
-    for (const TangentMethod method : {TangentMethod::kMikkTSpace, TangentMethod::kLecture}) {
+    for (const TangentMethod method : {TangentMethod::kMikkTSpace, TangentMethod::kLengyel}) {
         const Result<Mesh> out = withTangents(mesh, method);
         ASSERT_TRUE(out.ok());
         for (size_t v = 0; v < out->vertexCount(); ++v) {

@@ -2,7 +2,7 @@
 // the 2×2 solve of the edge vectors against the UV deltas, Gram–Schmidt against N, per-vertex
 // sums and the handedness test. Sums are kept per (vertex, UV orientation) so mirrored islands
 // that share vertices on the mirror line do not cancel each other's tangents.
-#include <meso/tangent/lecture_tangents.h>
+#include <meso/tangent/lengyel_tangents.h>
 
 #include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
@@ -12,7 +12,7 @@
 
 namespace meso {
 
-glm::vec3 lectureFallbackTangent(const glm::vec3& normal) {
+glm::vec3 lengyelFallbackTangent(const glm::vec3& normal) {
     const glm::vec3 a = glm::abs(normal);
     const glm::vec3 axis = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0)
                            : a.y <= a.z             ? glm::vec3(0, 1, 0)
@@ -31,7 +31,7 @@ struct TriangleFrame {
 
 } // namespace
 
-std::vector<glm::vec4> lectureTangents(const TangentMeshView& mesh) {
+std::vector<glm::vec4> lengyelTangents(const TangentMeshView& mesh) {
     const size_t cornerCount = mesh.indices.size();
     std::vector<glm::vec4> out;
     assignHugePages(out, cornerCount, glm::vec4(0.0f));
@@ -51,7 +51,7 @@ std::vector<glm::vec4> lectureTangents(const TangentMeshView& mesh) {
     }
     if (mesh.uvs.empty()) {
         for (size_t i = 0; i < cornerCount; ++i)
-            out[i] = glm::vec4(lectureFallbackTangent(mesh.normals[mesh.indices[i]]), 1.0f);
+            out[i] = glm::vec4(lengyelFallbackTangent(mesh.normals[mesh.indices[i]]), 1.0f);
         return out;
     }
     const size_t triangleCount = corners.size() / 3;
@@ -121,7 +121,7 @@ std::vector<glm::vec4> lectureTangents(const TangentMeshView& mesh) {
             glm::vec3 t = sumT[key] - glm::dot(n, sumT[key]) * n;
             const float len = glm::length(t);
             if (!(len > 1e-20f) || !std::isfinite(len)) {
-                out[i] = glm::vec4(lectureFallbackTangent(n), 1.0f);
+                out[i] = glm::vec4(lengyelFallbackTangent(n), 1.0f);
                 continue;
             }
             t /= len;

@@ -1,4 +1,4 @@
-#include <meso/maps/map_file.h>
+#include <meso/io/normal_map_file.h>
 
 #include <meso/core/text.h>
 
@@ -7,8 +7,6 @@
 #include <filesystem>
 
 namespace meso {
-
-namespace {} // namespace
 
 Result<Encoding> detectEncoding(const LoadedImage& loaded, const std::string& path) {
     const auto stated = loaded.info.metadata.find("encoding");

@@ -1,4 +1,4 @@
-#include <meso/core/markdown_section.h>
+#include <meso_support/core/markdown_section.h>
 
 #include <gtest/gtest.h>
 

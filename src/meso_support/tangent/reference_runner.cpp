@@ -1,4 +1,4 @@
-#include <meso/tangent/reference_runner.h>
+#include <meso_support/tangent/reference_runner.h>
 
 #include <meso/core/check.h>
 

@@ -13,7 +13,7 @@
 
 namespace meso {
 
-// Per-corner lecture tangents (same order as mesh.indices; quads split 0-1-2, 0-2-3). The
+// Per-corner Lengyel tangents (same order as mesh.indices; quads split 0-1-2, 0-2-3). The
 // view's normals must be unit and finite, its UVs finite (computeCornerTangents checks).
 //
 // Per triangle with UV determinant d = Δu1·Δv2 − Δu2·Δv1: T = (Δv2·e1 − Δv1·e2) / d,
@@ -24,13 +24,13 @@ namespace meso {
 //
 // Edge cases: triangles with zero UV determinant, zero area, or T' = 0 contribute nothing; a
 // corner whose sums stay zero, and every corner when the view has no UVs, gets
-// lectureFallbackTangent(N) with w = +1.
-std::vector<glm::vec4> lectureTangents(const TangentMeshView& mesh);
+// lengyelFallbackTangent(N) with w = +1.
+std::vector<glm::vec4> lengyelTangents(const TangentMeshView& mesh);
 
 // The frame of last resort for a unit normal N: the coordinate axis least aligned with N
 // (never colinear with it), a = e_i with |N_i| smallest, gives T = normalize((N × a) × N),
 // a unit vector orthogonal to N. Deterministic and continuous wherever the chosen axis does
 // not change.
-glm::vec3 lectureFallbackTangent(const glm::vec3& normal);
+glm::vec3 lengyelFallbackTangent(const glm::vec3& normal);
 
 } // namespace meso

@@ -1,0 +1,92 @@
+// A subcommand's options from its job's field table (core/job_fields.h): one flag per field,
+// `--job FILE` to start from a saved job (flags given as well override it) and `--save-job
+// FILE` to write the job that runs. The flags and the JSON keys are the same table, so they
+// cannot drift apart.
+#pragma once
+
+#include "command.h"
+
+#include <meso/core/job_fields.h>
+#include <meso/jobs/job.h>
+
+#include <cstdio>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <variant>
+
+namespace meso::cli {
+
+template <class Job>
+class JobOptions {
+public:
+    // Adds the fields' flags and --job / --save-job to `sub`.
+    JobOptions(CLI::App& sub, JobFields<Job> fields) : mFields(fields) {
+        for (const JobField<Job>& f : fields) {
+            std::string name = f.positional ? std::string(f.key) : "--" + std::string(f.key);
+            if (f.shortFlag) name = std::string(f.shortFlag) + "," + name;
+            CLI::Option* option = std::visit(
+                [&](auto member) -> CLI::Option* {
+                    using T = std::remove_cvref_t<decltype(mFlags.*member)>;
+                    if constexpr (std::is_same_v<T, bool>)
+                        return sub.add_flag(name, mFlags.*member, f.help);
+                    else if constexpr (std::is_same_v<T, std::string>) {
+                        if (!f.choices.empty())
+                            return addChoice(sub, name, mFlags.*member, f.choices, f.help);
+                        return sub.add_option(name, mFlags.*member, f.help);
+                    } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+                        CLI::Option* o = sub.add_option(name, mFlags.*member, f.help);
+                        if (!f.choices.empty()) o->check(CLI::IsMember(f.choices));
+                        return o;
+                    } else
+                        return sub.add_option(name, mFlags.*member, f.help);
+                },
+                f.member);
+            if (!std::holds_alternative<bool Job::*>(f.member)) option->capture_default_str();
+            mOptions[f.key] = option;
+        }
+        sub.add_option("--job", mJobFile,
+                       "start from this saved job (JSON; flags given as well "
+                       "override it)");
+        sub.add_option("--save-job", mSaveFile,
+                       "write the job that runs as JSON (paths relative to that file)");
+    }
+
+    // The job: the --job file's (else the defaults), with every flag given on the command line
+    // applied over it; written to --save-job if given.
+    Result<Job> job() const {
+        Job job;
+        if (!mJobFile.empty())
+            if (Status s = readJobFile(job, mJobFile, mFields); !s) return s.error();
+        for (const JobField<Job>& f : mFields)
+            if (mOptions.at(f.key)->count() > 0)
+                std::visit([&](auto member) { job.*member = mFlags.*member; }, f.member);
+        if (!mSaveFile.empty())
+            if (Status s = writeJobFile(job, mSaveFile, mFields); !s) return s.error();
+        return job;
+    }
+
+private:
+    JobFields<Job> mFields;
+    Job mFlags; // the values the flags parse into
+    std::map<std::string, CLI::Option*> mOptions;
+    std::string mJobFile, mSaveFile;
+};
+
+// A subcommand that adds `fields` as flags and runs `run(job, hooks)` (a jobs/ call): reports
+// its error, or prints its report.
+template <class Job, class Run>
+RunCommand addJobCommand(CLI::App& sub, JobFields<Job> fields, Run run) {
+    auto options = std::make_shared<JobOptions<Job>>(sub, fields);
+    return [options, run] {
+        Result<Job> job = options->job();
+        if (!job) return reportError(job.error());
+        Result<JobResult> result = run(*job, JobHooks{warn});
+        if (!result) return reportError(result.error());
+        if (!result->report.empty()) std::printf("%s\n", result->report.c_str());
+        return 0;
+    };
+}
+
+} // namespace meso::cli

@@ -1,0 +1,526 @@
+#include <meso/bake/bake_job.h>
+
+#include <meso/bake/cage.h>
+#include <meso/bake/padding.h>
+#include <meso/bake/ray_scene.h>
+#include <meso/core/atomic_file.h>
+#include <meso/core/text.h>
+#include <meso/io/gltf_writer.h>
+#include <meso/io/image_io.h>
+#include <meso/io/mesh_io.h>
+#include <meso/maps/dither.h>
+#include <meso/mesh/uv_stats.h>
+#include <meso/tangent/tangent_space.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+namespace meso {
+
+namespace {
+
+constexpr BakeMap kAllMaps[] = {BakeMap::kNormal,           BakeMap::kObjectNormal,
+                                BakeMap::kHeight,           BakeMap::kDisplacement,
+                                BakeMap::kAmbientOcclusion, BakeMap::kMissMask};
+
+const JobField<BakeJob> kBakeJobFields[] = {
+    {"high", &BakeJob::high, "the fine mesh whose detail is baked", {}, true},
+    {"low", &BakeJob::low, "the coarse mesh with UVs the maps belong to", {}, true},
+    {"output",
+     &BakeJob::output,
+     "output image (several maps: OUT's name + _<map> per map)",
+     {},
+     true,
+     false,
+     "-o"},
+    {"map", &BakeJob::map, "maps to bake, several allowed", bakeMapNames()},
+    {"size", &BakeJob::size, "square target size in texels"},
+    {"width", &BakeJob::width, "target width (overrides --size)"},
+    {"height", &BakeJob::height, "target height (overrides --size)"},
+    {"samples", &BakeJob::samples, "stratified samples per texel (a square: 1, 4, 16, 64)"},
+    {"cage", &BakeJob::cage, "cage mesh with the low mesh's topology", {}, true},
+    {"extrude", &BakeJob::extrude,
+     "cage distance along averaged normals, mesh units (default 1% of the low mesh's "
+     "diagonal)"},
+    {"max-front", &BakeJob::maxFront,
+     "farthest hit outside the low surface, mesh units (default: the cage)"},
+    {"max-back", &BakeJob::maxBack,
+     "farthest hit inside the low surface, mesh units (default: the cage distance)"},
+    {"padding", &BakeJob::padding, "texels of padding around islands, or 'full'"},
+    {"y", &BakeJob::y, "green channel: +Y (OpenGL) or -Y (DirectX)", {"gl", "dx"}},
+    {"bits", &BakeJob::bits, "8 (dithered), 16, or 32 (float, .exr/.tif)"},
+    {"bitangent",
+     &BakeJob::bitangent,
+     "how the renderer rebuilds the bitangent",
+     {"per-pixel", "per-vertex"}},
+    {"ao-rays", &BakeJob::aoRays, "occlusion rays per sample"},
+    {"ao-distance", &BakeJob::aoDistance,
+     "occluders within this distance count, mesh units (default 10% of the high mesh's "
+     "diagonal)"},
+    {"gltf",
+     &BakeJob::gltf,
+     "also write the low mesh (.gltf/.glb) with its tangents and the normal map",
+     {},
+     true},
+    {"allow-misses", &BakeJob::allowMisses, "exit 0 even when every ray misses"},
+    {"udim", &BakeJob::udim,
+     "bake every UDIM tile the UVs use (1001 + u + 10·v) into its own files: OUT's name + "
+     ".<tile>, or <UDIM> in OUT replaced"},
+};
+
+BakeMap parseMap(const std::string& name) {
+    for (BakeMap m : kAllMaps)
+        if (name == toString(m)) return m;
+    return BakeMap::kNormal;
+}
+
+bool isFloatExtension(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    return ext == ".exr" || ext == ".tif" || ext == ".tiff";
+}
+
+// The maps of the job, each once, in the order first named.
+std::vector<BakeMap> mapsOf(const BakeJob& job) {
+    std::vector<BakeMap> maps;
+    for (const std::string& m : job.map) {
+        const BakeMap map = parseMap(m);
+        if (std::find(maps.begin(), maps.end(), map) == maps.end()) maps.push_back(map);
+    }
+    return maps;
+}
+
+// The triangles of UDIM tile `tile`, their UVs moved into [0, 1]² (for the UV statistics).
+Mesh trianglesOfTile(const Mesh& mesh, int tile) {
+    Mesh part;
+    part.positions = mesh.positions;
+    const glm::vec2 origin = udimTileOrigin(tile);
+    part.uvSets.push_back(mesh.uvSets[0]);
+    for (glm::vec2& uv : part.uvSets[0]) uv -= origin;
+    const std::vector<glm::vec2>& uv = mesh.uvSets[0];
+    for (size_t c = 0; c + 2 < mesh.indices.size(); c += 3)
+        if (udimTileOf(uv[mesh.indices[c]], uv[mesh.indices[c + 1]], uv[mesh.indices[c + 2]]) ==
+            tile)
+            part.indices.insert(part.indices.end(), mesh.indices.begin() + std::ptrdiff_t(c),
+                                mesh.indices.begin() + std::ptrdiff_t(c + 3));
+    return part;
+}
+
+class Stopwatch {
+public:
+    double lap() {
+        const auto now = std::chrono::steady_clock::now();
+        const double s = std::chrono::duration<double>(now - mLast).count();
+        mLast = now;
+        return s;
+    }
+
+private:
+    std::chrono::steady_clock::time_point mLast = std::chrono::steady_clock::now();
+};
+
+int paddingTexels(const BakeJob& job) {
+    return job.padding == "full" ? kPadFull : std::stoi(job.padding);
+}
+
+// Every output of the job for `tiles` (-1: the atlas), the glTF last.
+std::vector<std::string> outputsOf(const BakeJob& job, const std::vector<BakeMap>& maps,
+                                   const std::vector<int>& tiles) {
+    std::vector<std::string> paths;
+    for (int tile : tiles)
+        for (BakeMap m : maps) paths.push_back(bakeOutputPath(job, m, tile));
+    if (!job.gltf.empty()) paths.push_back(job.gltf);
+    return paths;
+}
+
+// Loads the low mesh and warns about its UVs; the UDIM tiles it uses (or {-1}).
+struct LowMeshes {
+    Mesh read;    // as the file holds it
+    Mesh tangent; // with MikkTSpace tangents
+    std::vector<int> tiles;
+};
+
+Result<LowMeshes> loadLow(const BakeJob& job, int statsResolution,
+                          const std::function<void(const std::string&)>& warn) {
+    Result<Mesh> read = readMesh(job.low);
+    if (!read) return read.error();
+    if (!read->hasUvs())
+        return inputError(job.low, "the low mesh has no UVs: a bake writes into its UV atlas, so "
+                                   "unwrap it first (e.g. Blender's Smart UV Project) and export "
+                                   "the UVs");
+    LowMeshes low;
+    low.tiles = {-1};
+    if (job.udim) {
+        const UdimTiles found = findUdimTiles(*read, 0);
+        if (found.tiles.empty())
+            return inputError(job.low, "no UV triangle lies in a UDIM tile (1001 to 2000: u in "
+                                       "[0, 10), v in [0, 100))");
+        if (found.outsideTriangles > 0)
+            warn(fmt::format("{} UV triangles lie outside the UDIM tiles 1001 to 2000 (u < 0, "
+                             "u >= 10 or v < 0): they are not baked ('{}')",
+                             found.outsideTriangles, job.low));
+        low.tiles = found.tiles;
+    }
+    Result<Mesh> withFrames = withTangents(*read, TangentMethod::kMikkTSpace, 0, job.low);
+    if (!withFrames) return withFrames.error();
+    if (!job.udim) {
+        const UvStats uv = computeUvStats(*read, 0, statsResolution);
+        if (uv.outsideShare > 0)
+            warn(fmt::format("{:.1f}% of the low mesh's UV area lies outside [0,1]²: those "
+                             "texels are not baked (--udim bakes every UDIM tile) ('{}')",
+                             100 * uv.outsideShare, job.low));
+        if (uv.overlappedShare > 0)
+            warn(fmt::format("{:.2f}% of the UV square is covered by overlapping triangles: "
+                             "those texels show only the lowest-numbered triangle ('{}')",
+                             100 * uv.overlappedShare, job.low));
+    } else
+        for (int tile : low.tiles) {
+            const UvStats uv = computeUvStats(trianglesOfTile(*read, tile), 0, statsResolution);
+            if (uv.overlappedShare > 0)
+                warn(fmt::format("{:.2f}% of UDIM tile {} is covered by overlapping triangles: "
+                                 "those texels show only the lowest-numbered triangle ('{}')",
+                                 100 * uv.overlappedShare, tile, job.low));
+        }
+    low.read = std::move(*read);
+    low.tangent = std::move(*withFrames);
+    return low;
+}
+
+Result<CageCorners> buildCage(const BakeJob& job, const Mesh& low) {
+    if (!job.cage.empty()) {
+        Result<Mesh> cageMesh = readMesh(job.cage);
+        if (!cageMesh) return cageMesh.error();
+        return explicitCage(low, *cageMesh, job.cage);
+    }
+    const float diagonal = glm::length(computeBounds(low).extent());
+    return extrudedCage(low, job.extrude >= 0 ? job.extrude : 0.01f * diagonal);
+}
+
+// Normal-map metadata, green flip, quantization and the write of one map.
+class MapWriter {
+public:
+    MapWriter(const BakeJob& job, const RunBakeOptions& run, bool staged, BakeJobResult& result)
+        : mJob(job), mRun(run), mStaged(staged), mResult(result) {}
+
+    Status write(const std::string& path, BakeMap map, int tile, Image& image, float lo, float hi) {
+        if (map == BakeMap::kNormal && mJob.y == "dx")
+            for (size_t i = 0; i < image.pixelCount(); ++i)
+                image.data()[3 * i + 1] = 1.0f - image.data()[3 * i + 1];
+        if (mRun.keepImages) mResult.images.push_back({map, tile, path, image});
+        if (!mRun.writeFiles) return {};
+        ImageWriteOptions write;
+        write.bits = map == BakeMap::kDisplacement ? 32 : mJob.bits;
+        write.metadata["map"] = toString(map);
+        if (map == BakeMap::kNormal) {
+            write.metadata["green"] = mJob.y == "dx" ? "-y (DirectX)" : "+y (OpenGL)";
+            write.metadata["tangent_space"] = "mikktspace, bitangent " + mJob.bitangent;
+        }
+        if (map == BakeMap::kHeight || map == BakeMap::kDisplacement) {
+            write.metadata["height_min"] = fmt::format("{}", lo);
+            write.metadata["height_max"] = fmt::format("{}", hi);
+            write.metadata["units"] = map == BakeMap::kHeight ? "normalized to height_min .. "
+                                                                "height_max mesh units"
+                                                              : "mesh units";
+        }
+        if (write.bits == 8) image = ditheredTo8Bit(std::move(image), Dither::kOrdered);
+        if (!mStaged) return writeImage(path, image, write); // atomic already
+        // Several tiles: every file waits under its temporary name until all are written.
+        mFiles.push_back(std::make_unique<AtomicFile>(path));
+        return writeImage(mFiles.back()->temporaryPath().string(), image, write);
+    }
+
+    Status commit() {
+        for (const auto& file : mFiles)
+            if (Status s = file->commit(); !s) return s;
+        return {};
+    }
+
+private:
+    const BakeJob& mJob;
+    const RunBakeOptions& mRun;
+    bool mStaged;
+    BakeJobResult& mResult;
+    std::vector<std::unique_ptr<AtomicFile>> mFiles; // removed unless committed
+};
+
+nlohmann::json summaryJson(const BakeJobResult& r, const double (&seconds)[5], bool udim) {
+    nlohmann::json j;
+    j["texels"] = r.stats.coveredTexels;
+    j["rays"] = r.stats.rays;
+    j["hits"] = r.stats.hits;
+    j["misses"] = r.stats.misses;
+    j["ao_rays"] = r.stats.aoRays;
+    j["seconds"] = {{"load", seconds[0]},
+                    {"bvh", seconds[1]},
+                    {"rays", seconds[2]},
+                    {"pad", seconds[3]},
+                    {"write", seconds[4]}};
+    j["rays_per_second"] = seconds[2] > 0 ? double(r.stats.rays + r.stats.aoRays) / seconds[2] : 0;
+    j["height_range"] = {r.heightMinMeshUnits, r.heightMaxMeshUnits};
+    if (udim) j["udim_tiles"] = r.udimTiles;
+    j["outputs"] = r.outputs;
+    return j;
+}
+
+} // namespace
+
+JobFields<BakeJob> bakeJobFields() { return kBakeJobFields; }
+
+std::vector<std::string> bakeMapNames() {
+    std::vector<std::string> names;
+    for (BakeMap m : kAllMaps) names.push_back(toString(m));
+    return names;
+}
+
+std::string bakeOutputPath(const BakeJob& job, BakeMap map, int udimTile) {
+    const size_t mapCount = mapsOf(job).size();
+    std::filesystem::path p(job.output);
+    std::string ext = p.extension().string();
+    if (mapCount > 1 && map == BakeMap::kDisplacement && !isFloatExtension(job.output))
+        ext = ".exr";
+    std::string stem = p.stem().string();
+    if (mapCount > 1) stem += std::string("_") + toString(map);
+    if (udimTile >= 0) {
+        const std::string tile = std::to_string(udimTile);
+        const size_t token = stem.find("<UDIM>");
+        if (token != std::string::npos)
+            stem.replace(token, 6, tile);
+        else
+            stem += "." + tile;
+    }
+    if (mapCount == 1 && udimTile < 0) return job.output;
+    return (p.parent_path() / (stem + ext)).string();
+}
+
+Status validateBakeJob(const BakeJob& job, const std::string& source) {
+    if (Status s = checkJobChoices(job, bakeJobFields(), source); !s) return s;
+    const std::pair<const char*, const std::string*> required[] = {
+        {"high", &job.high}, {"low", &job.low}, {"output", &job.output}};
+    for (const auto& [key, value] : required)
+        if (value->empty())
+            return usageError(fmt::format("the bake needs --{} (or \"{}\" in the job)", key, key),
+                              source);
+    const int width = job.width > 0 ? job.width : job.size;
+    const int height = job.height > 0 ? job.height : job.size;
+    if (width > kMaxImageSide || height > kMaxImageSide || width <= 0 || height <= 0)
+        return usageError(fmt::format("the target size {} x {} is outside 1 .. {} texels per side",
+                                      width, height, kMaxImageSide),
+                          source);
+    const int grid = int(std::lround(std::sqrt(double(job.samples))));
+    if (job.samples < 1 || grid * grid != job.samples)
+        return usageError(fmt::format("--samples {} is not a square number (use 1, 4, 9, 16, 25, "
+                                      "36, 49 or 64)",
+                                      job.samples),
+                          source);
+    if (job.padding != "full") {
+        size_t used = 0;
+        int texels = -1;
+        try {
+            texels = std::stoi(job.padding, &used);
+        } catch (const std::exception&) {
+        }
+        if (texels < 0 || used != job.padding.size())
+            return usageError("--padding takes a texel count or 'full', not '" + job.padding + "'",
+                              source);
+    }
+    if (job.bits != 8 && job.bits != 16 && job.bits != 32)
+        return usageError(fmt::format("--bits {} is not 8, 16 or 32", job.bits), source);
+    if (job.aoRays < 0) return usageError("--ao-rays must not be negative", source);
+    if (job.map.empty()) return usageError("the bake needs at least one --map", source);
+    const std::vector<BakeMap> maps = mapsOf(job);
+    if (job.bits == 32 && !isFloatExtension(job.output))
+        return usageError("--bits 32 writes floats: name an .exr or .tif output", source);
+    if (maps.size() == 1 && maps[0] == BakeMap::kDisplacement && !isFloatExtension(job.output))
+        return usageError(
+            "a displacement map holds mesh units as floats: name an .exr or .tif output", source);
+    if (!job.gltf.empty()) {
+        if (std::find(maps.begin(), maps.end(), BakeMap::kNormal) == maps.end())
+            return usageError("--gltf binds the normal map: add --map normal", source);
+        if (lowerExtension(bakeOutputPath(job, BakeMap::kNormal)) != ".png" || job.bits == 32)
+            return usageError("--gltf needs the normal map as an 8- or 16-bit .png", source);
+        if (job.udim)
+            return usageError("--gltf binds one normal map, and glTF has no UDIM tiles: leave "
+                              "out --udim or --gltf",
+                              source);
+    }
+    return {};
+}
+
+Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) {
+    if (Status s = validateBakeJob(job); !s) return s.error();
+    const auto warn = [&run](const std::string& message) {
+        if (run.warning) run.warning(message);
+    };
+    Stopwatch clock;
+    double seconds[5] = {}; // load, bvh, rays, pad, write
+    const int width = job.width > 0 ? job.width : job.size;
+    const int height = job.height > 0 ? job.height : job.size;
+    const int padding = paddingTexels(job);
+    const std::vector<BakeMap> maps = mapsOf(job);
+
+    std::vector<std::string> inputs{job.high, job.low};
+    if (!job.cage.empty()) inputs.push_back(job.cage);
+    BakeJobResult result;
+    // UDIM names need the UVs first.
+    if (!job.udim && run.writeFiles)
+        if (Status s = checkOutputs(outputsOf(job, maps, {-1}), inputs); !s) return s.error();
+
+    const int statsResolution = std::min(1024, std::max(width, height));
+    Result<LowMeshes> low = loadLow(job, statsResolution, warn);
+    if (!low) return low.error();
+    const std::vector<int>& tiles = low->tiles;
+    if (job.udim) result.udimTiles = tiles;
+    result.outputs = outputsOf(job, maps, tiles);
+    if (job.udim && run.writeFiles)
+        if (Status s = checkOutputs(result.outputs, inputs); !s) return s.error();
+    Result<Mesh> high = readMesh(job.high);
+    if (!high) return high.error();
+    Result<CageCorners> cage = buildCage(job, low->read);
+    if (!cage) return cage.error();
+    seconds[0] = clock.lap();
+
+    Result<RayScene> scene = RayScene::build(*high, job.high);
+    if (!scene) return scene.error();
+    seconds[1] = clock.lap();
+
+    BakeOptions options;
+    options.width = width, options.height = height;
+    options.samplesPerTexel = job.samples;
+    options.maps = maps;
+    options.maxFrontMeshUnits = job.maxFront;
+    options.maxBackMeshUnits = job.maxBack;
+    options.bitangent =
+        job.bitangent == "per-vertex" ? BitangentMode::kPerVertex : BitangentMode::kPerPixel;
+    options.aoRays = job.aoRays;
+    options.aoDistanceMeshUnits =
+        job.aoDistance > 0 ? job.aoDistance : 0.1f * glm::length(computeBounds(*high).extent());
+
+    bool heightSeen = false;
+    const auto reportSummary = [&] {
+        result.summary = summaryJson(result, seconds, job.udim);
+        if (run.summary) run.summary(result.summary);
+    };
+    // The totals' verdict; nothing is committed before it.
+    const auto refusal = [&]() -> std::optional<Error> {
+        if (result.stats.coveredTexels == 0)
+            return inputError(job.low, job.udim ? "no texel of the target lies inside the low "
+                                                  "mesh's UV triangles in any UDIM tile"
+                                                : "no texel of the target lies inside the low "
+                                                  "mesh's UV triangles (are its UVs inside "
+                                                  "[0,1]²? --udim bakes UDIM tiles)");
+        if (result.stats.hits == 0 && !job.allowMisses)
+            return failure(ExitCode::kFailure,
+                           "every ray missed the high mesh (nothing written; check --extrude, "
+                           "--max-front and --max-back, or pass --allow-misses)",
+                           job.high);
+        return std::nullopt;
+    };
+
+    // Height maps of several UDIM tiles share one range: they wait for the last tile.
+    struct PendingHeight {
+        std::string path;
+        int tile;
+        Image image;
+        std::vector<uint8_t> coverage;
+        float lo, hi; // the tile's own range, which bakeMaps normalized it with
+    };
+    std::vector<PendingHeight> pendingHeights;
+    const bool shareHeightRange = tiles.size() > 1;
+    MapWriter writer(job, run, shareHeightRange, result);
+    for (int tile : tiles) {
+        options.udimTile = tile;
+        BakeOutput baked = bakeMaps(low->tangent, *cage, *scene, options);
+        seconds[2] += clock.lap();
+        BakeStats& stats = result.stats;
+        stats.coveredTexels += baked.stats.coveredTexels;
+        stats.rays += baked.stats.rays;
+        stats.hits += baked.stats.hits;
+        stats.misses += baked.stats.misses;
+        stats.aoRays += baked.stats.aoRays;
+        if (baked.stats.hits > 0) { // the shared range spans every tile's hits
+            result.heightMinMeshUnits =
+                heightSeen ? std::min(result.heightMinMeshUnits, baked.heightMinMeshUnits)
+                           : baked.heightMinMeshUnits;
+            result.heightMaxMeshUnits =
+                heightSeen ? std::max(result.heightMaxMeshUnits, baked.heightMaxMeshUnits)
+                           : baked.heightMaxMeshUnits;
+            heightSeen = true;
+        }
+        if (!shareHeightRange)
+            if (std::optional<Error> e = refusal()) {
+                reportSummary();
+                return *e;
+            }
+
+        // Each map pads from the bake's coverage; the last one may use it up.
+        std::vector<size_t> padded;
+        for (size_t m = 0; m < maps.size(); ++m)
+            if (maps[m] != BakeMap::kMissMask) padded.push_back(m);
+        for (size_t m = 0; m < maps.size(); ++m)
+            if (maps[m] == BakeMap::kHeight && shareHeightRange) {
+                pendingHeights.push_back(PendingHeight{
+                    bakeOutputPath(job, maps[m], tile), tile, std::move(baked.maps[m]),
+                    std::vector<uint8_t>(baked.coverage.begin(), baked.coverage.end()),
+                    baked.heightMinMeshUnits, baked.heightMaxMeshUnits});
+                std::erase(padded, m);
+            }
+        for (size_t m : padded) {
+            std::vector<uint8_t> copy;
+            if (m != padded.back()) copy.assign(baked.coverage.begin(), baked.coverage.end());
+            padImage(baked.maps[m],
+                     m != padded.back() ? std::span<uint8_t>(copy)
+                                        : std::span<uint8_t>(baked.coverage),
+                     padding, maps[m] == BakeMap::kNormal || maps[m] == BakeMap::kObjectNormal);
+        }
+        seconds[3] += clock.lap();
+        for (size_t m = 0; m < maps.size(); ++m) {
+            if (maps[m] == BakeMap::kHeight && shareHeightRange) continue;
+            if (Status s =
+                    writer.write(bakeOutputPath(job, maps[m], tile), maps[m], tile, baked.maps[m],
+                                 baked.heightMinMeshUnits, baked.heightMaxMeshUnits);
+                !s)
+                return s.error();
+        }
+        seconds[4] += clock.lap();
+    }
+    if (shareHeightRange) {
+        if (std::optional<Error> e = refusal()) {
+            reportSummary();
+            return *e; // the staged files are removed
+        }
+        const float lo = result.heightMinMeshUnits, hi = result.heightMaxMeshUnits;
+        for (PendingHeight& h : pendingHeights) {
+            // From the tile's range to the shared one (a tile without a range holds 0.5).
+            float* values = h.image.data();
+            for (size_t t = 0; t < h.coverage.size(); ++t) {
+                if (!h.coverage[t]) continue;
+                const float meshUnits = h.hi > h.lo ? h.lo + values[t] * (h.hi - h.lo) : h.lo;
+                values[t] = hi > lo ? (meshUnits - lo) / (hi - lo) : 0.5f;
+            }
+            padImage(h.image, h.coverage, padding, false);
+            if (Status s = writer.write(h.path, BakeMap::kHeight, h.tile, h.image, lo, hi); !s)
+                return s.error();
+        }
+        if (Status s = writer.commit(); !s) return s.error();
+        seconds[4] += clock.lap();
+    }
+    if (result.stats.misses > 0)
+        warn(fmt::format("{:.2f}% of the rays missed the high mesh (see --map misses)",
+                         100.0 * double(result.stats.misses) / double(result.stats.rays)));
+    if (!job.gltf.empty() && run.writeFiles) {
+        GltfWriteOptions gltf;
+        gltf.normalTexturePath = bakeOutputPath(job, BakeMap::kNormal);
+        if (Status s = writeGltf(job.gltf, low->tangent, gltf); !s) return s.error();
+        seconds[4] += clock.lap();
+    }
+    if (!run.writeFiles) result.outputs.clear();
+    reportSummary();
+    return result;
+}
+
+} // namespace meso

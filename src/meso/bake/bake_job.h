@@ -1,0 +1,83 @@
+// A whole bake as one library call: everything `meso bake` does, for every front end (the
+// command line, batch manifests, the Python module). runBakeJob reads the meshes, builds
+// MikkTSpace tangents, the cage and the ray scene, bakes every UDIM tile asked for, gives the
+// height maps of all tiles one range, pads, encodes (8-bit dithered, 16, 32), writes metadata,
+// and commits the files only once every one of them is written.
+//
+// A BakeJob reads and writes JSON with the keys of `meso bake`'s long flags (bakeJobFields),
+// so a bake saved as a preset replays byte for byte: `meso bake --job preset.json`.
+#pragma once
+
+#include <meso/bake/baker.h>
+#include <meso/core/image.h>
+#include <meso/core/job_fields.h>
+#include <meso/core/result.h>
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace meso {
+
+struct BakeJob {
+    std::string high, low, output, cage, gltf;
+    std::vector<std::string> map{"normal"};
+    int size = 1024, width = 0, height = 0; // width / height 0: size
+    int samples = 1;                        // a perfect square
+    float extrude = -1;                     // < 0: 1% of the low mesh's diagonal
+    float maxFront = -1, maxBack = -1;      // < 0: the cage distance
+    std::string padding = "16";             // texels, or "full"
+    std::string y = "gl";                   // green convention of normal maps: gl or dx
+    int bits = 8;                           // 8 (dithered), 16, 32 (float: .exr / .tif)
+    std::string bitangent = "per-pixel";
+    int aoRays = 16;
+    float aoDistance = -1; // < 0: 10% of the high mesh's diagonal
+    bool allowMisses = false;
+    bool udim = false;
+};
+
+// The table behind the JSON form and the command line's flags.
+JobFields<BakeJob> bakeJobFields();
+// The names --map takes: "normal", "object-normal", "height", "displacement", "ao", "misses".
+std::vector<std::string> bakeMapNames();
+
+struct BakedImage {
+    BakeMap map;
+    int udimTile; // -1: the [0, 1]² atlas
+    std::string path;
+    Image image; // as written before quantization: padded, green flipped for dx
+};
+
+struct BakeJobResult {
+    BakeStats stats;
+    std::vector<int> udimTiles;                           // empty unless the job set udim
+    float heightMinMeshUnits = 0, heightMaxMeshUnits = 0; // the range height maps share
+    std::vector<std::string> outputs;                     // every file written
+    std::vector<BakedImage> images; // filled when RunBakeOptions::keepImages is set
+    nlohmann::json summary;         // what `meso bake --json` prints
+};
+
+struct RunBakeOptions {
+    bool writeFiles = true;  // false: bake in memory only (keepImages gives the maps)
+    bool keepImages = false; // return each map's float image in BakeJobResult::images
+    std::function<void(const std::string&)> warning; // each warning, one line; may be empty
+    // Called once the totals are known, also when the bake is then refused (every ray missed).
+    std::function<void(const nlohmann::json&)> summary;
+};
+
+// Checks the job's values without touching any file (usage errors naming `source`).
+Status validateBakeJob(const BakeJob& job, const std::string& source = {});
+
+// Runs the bake. Errors: usage (bad values), input (unreadable meshes, no UVs, no texel covered),
+// output (cannot write, or would overwrite an input), failure (every ray missed, unless
+// allowMisses). Nothing is written unless the whole bake succeeds.
+Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& options = {});
+
+// The file each map of the job goes to: `output` itself for one map, its stem + "_<map>" for
+// several (displacement in .exr where the output's format holds no floats); a UDIM tile
+// replaces "<UDIM>" in the name or goes before the extension (low.1001.png).
+std::string bakeOutputPath(const BakeJob& job, BakeMap map, int udimTile = -1);
+
+} // namespace meso

@@ -1,0 +1,157 @@
+#include <meso/jobs/convert_job.h>
+
+#include <meso/core/atomic_file.h>
+#include <meso/core/progress.h>
+#include <meso/io/mesh_io.h>
+#include <meso/io/normal_map_file.h>
+#include <meso/maps/green_flip.h>
+#include <meso/maps/space_conversion.h>
+#include <meso/tangent/tangent_space.h>
+
+#include <fmt/format.h>
+
+namespace meso {
+
+namespace {
+
+std::vector<std::string> withFirst(std::string first, std::vector<std::string> rest) {
+    rest.insert(rest.begin(), std::move(first));
+    return rest;
+}
+
+const JobField<ConvertJob> kFields[] = {
+    {"input", &ConvertJob::input, "normal map", {}, true, true},
+    {"output", &ConvertJob::output, "output normal map", {}, true, false, "-o"},
+    {"encoding", &ConvertJob::encoding, "output encoding (same: the input's)",
+     withFirst("same", encodingNames())},
+    {"input-encoding", &ConvertJob::inputEncoding,
+     "input encoding (auto: meso:encoding metadata, else by channels and depth)",
+     withFirst("auto", encodingNames())},
+    {"y",
+     &ConvertJob::y,
+     "output green convention; differs from the input's: green is flipped",
+     {"same", "gl", "dx"}},
+    {"input-y",
+     &ConvertJob::inputY,
+     "input green convention (auto: meso:green metadata, else guessed)",
+     {"auto", "gl", "dx"}},
+    {"dither",
+     &ConvertJob::dither,
+     "dithering of 8-bit encodings",
+     {"none", "ordered", "blue-noise"}},
+    {"space",
+     &ConvertJob::space,
+     "output space (needs --mesh): tangent (from an object-space map) or object",
+     {"", "object", "tangent"}},
+    {"mesh", &ConvertJob::mesh, "mesh whose MikkTSpace frames define tangent space", {}, true},
+    {"force", &ConvertJob::force, "convert maps that do not look like the expected space"},
+};
+
+// space: object-space map → tangent-space map for the mesh's MikkTSpace frames, or back.
+Result<JobResult> convertSpace(const ConvertJob& job, NormalMapFile& file, Encoding encoding,
+                               const JobHooks& hooks) {
+    const bool toTangent = job.space == "tangent";
+    const NormalMapKind expected =
+        toTangent ? NormalMapKind::kObjectSpace : NormalMapKind::kTangentSpace;
+    if (file.guess.kind != expected && !job.force)
+        return inputError(job.input, std::string("looks like ") + toString(file.guess.kind) +
+                                         "; --space " + job.space + " converts " +
+                                         (toTangent ? "an object-space" : "a tangent-space") +
+                                         " map (--force to convert anyway)");
+    Result<Mesh> mesh = readMesh(job.mesh);
+    if (!mesh) return mesh.error();
+    if (!mesh->hasUvs()) return inputError(job.mesh, "mesh has no UVs");
+    Result<Mesh> framed = withTangents(*mesh, TangentMethod::kMikkTSpace, 0, job.mesh);
+    if (!framed) return framed.error();
+    Progress progress("convert", 3, "steps");
+    const Image& in = file.normals;
+    const TexelCoverage coverage = rasterizeUvTexels(*framed, 0, in.width(), in.height());
+    if (coverage.coveredCount() == 0)
+        return inputError(job.mesh, "its UVs cover no texel of the map");
+    progress.advance(1);
+    GreenConvention green = GreenConvention::kUnknown;
+    Image out;
+    if (toTangent) {
+        green = job.y == "dx" ? GreenConvention::kDirectX : GreenConvention::kOpenGl;
+        out = objectToTangentSpace(in, *framed, coverage);
+        if (green == GreenConvention::kDirectX) flipGreen(out);
+    } else {
+        GreenConvention from = job.inputY != "auto" ? *parseGreen(job.inputY) : file.green;
+        if (from == GreenConvention::kUnknown) {
+            hooks.warn("'" + job.input +
+                       "': green convention unknown, assuming gl (set --input-y)");
+            from = GreenConvention::kOpenGl;
+        }
+        Image tangent = in;
+        if (from == GreenConvention::kDirectX) flipGreen(tangent);
+        out = tangentToObjectSpace(tangent, *framed, coverage);
+    }
+    progress.advance(1);
+    const Image codes = encodeNormalMap(out, encoding, *parseDither(job.dither));
+    const double share = double(coverage.coveredCount()) / double(coverage.triangle.size());
+    if (Status s = writeNormalMapFile(job.output, codes, encoding, green,
+                                      {{"space", toTangent ? "tangent" : "object"},
+                                       {"uv_coverage", fmt::format("{:.4f}", share)}});
+        !s)
+        return s.error();
+    progress.advance(1);
+    if (share < 1.0)
+        hooks.warn(fmt::format(
+            "the mesh's UVs cover {:.1f}% of the map; the rest is written flat (+Z)", 100 * share));
+    return JobResult{{job.output}, {}};
+}
+
+} // namespace
+
+JobFields<ConvertJob> convertJobFields() { return kFields; }
+
+Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
+    if (Status s = checkJobChoices(job, convertJobFields()); !s) return s.error();
+    if (job.input.empty() || job.output.empty())
+        return usageError("convert needs an input and --output");
+    std::vector<std::string> inputs = {job.input};
+    if (!job.mesh.empty()) inputs.push_back(job.mesh);
+    const std::string outputs[] = {job.output};
+    if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
+    if (job.space.empty() != job.mesh.empty()) return usageError("--space and --mesh go together");
+    Result<NormalMapFile> file = readNormalMapFile(
+        job.input, job.inputEncoding == "auto" ? std::nullopt : parseEncoding(job.inputEncoding));
+    if (!file) return file.error();
+    const Encoding encoding =
+        job.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(job.encoding);
+    if (Status s = checkEncodingFile(job.output, encoding); !s) return s.error();
+
+    if (!job.space.empty()) return convertSpace(job, *file, encoding, hooks);
+    GreenConvention from = GreenConvention::kUnknown;
+    if (job.inputY != "auto") {
+        from = *parseGreen(job.inputY);
+    } else if (file->green != GreenConvention::kUnknown) {
+        from = file->green;
+        if (!file->greenStated && job.y != "same")
+            hooks.warn(fmt::format("'{}': green convention guessed as {} (confidence {:.2f}); set "
+                                   "--input-y to override",
+                                   job.input, toString(from), file->guess.greenConfidence));
+    } else if (job.y != "same") {
+        return inputError(job.input, "green convention unknown (no meso:green metadata, no "
+                                     "confident guess): set --input-y");
+    }
+    const GreenConvention to = job.y == "same" ? from : *parseGreen(job.y);
+
+    Progress progress("convert", 2, "steps");
+    const bool flip = from != GreenConvention::kUnknown && to != from;
+    Image codes;
+    if (encoding == decodingEncoding(file->encoding) && !file->codes.empty()) {
+        // Same encoding: work on the codes, so that an unchanged map keeps its bits exactly.
+        codes = std::move(file->codes);
+        if (flip) flipGreenCodes(codes, encoding);
+    } else {
+        if (flip) flipGreen(file->normals);
+        codes = encodeNormalMap(file->normals, encoding, *parseDither(job.dither));
+    }
+    progress.advance(1);
+    if (Status s = writeNormalMapFile(job.output, codes, encoding, to); !s) return s.error();
+    progress.advance(1);
+    return JobResult{{job.output}, {}};
+}
+
+} // namespace meso

@@ -1,0 +1,191 @@
+#include <meso/jobs/mips_job.h>
+
+#include <meso/core/atomic_file.h>
+#include <meso/core/text.h>
+#include <meso/filter/mip_pyramid.h>
+#include <meso/filter/normal_mips.h>
+#include <meso/io/image_io.h>
+#include <meso/io/mip_chain_io.h>
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+namespace meso {
+
+namespace {
+
+const JobField<MipsJob> kFields[] = {
+    {"input", &MipsJob::input, "tangent-space normal map (n = 2c - 1)", {}, true, true},
+    {"output",
+     &MipsJob::output,
+     "output: .exr/.tif hold every level, other formats one file per level (<stem>_mip<L>)",
+     {},
+     true,
+     false,
+     "-o"},
+    {"method",
+     &MipsJob::method,
+     "box: average and renormalize; toksvig: keep the average's length; lean: slope moments "
+     "(two textures); vmf: von Mises-Fisher lobes",
+     {"box", "toksvig", "lean", "vmf"}},
+    {"lobes", &MipsJob::lobes, "vmf lobes per texel (1 to 4), fitted by EM when > 1"},
+    {"iterations", &MipsJob::iterations, "EM steps per texel (vmf with --lobes > 1; 1 to 200)"},
+    {"roughness",
+     &MipsJob::roughness,
+     "also write a chain of perceptual roughness with the normals' variance folded in",
+     {},
+     true},
+    {"base-roughness", &MipsJob::baseRoughness,
+     "the material's perceptual roughness at level 0 (for --roughness; 0 to 1)"},
+    {"bits", &MipsJob::bits, "8, 16 or 32 bits per channel (default 0: by format)"},
+};
+
+int defaultBits(const std::string& ext, bool signedValues) {
+    if (ext == ".exr" || ext == ".hdr") return 32;
+    if (ext == ".tif" || ext == ".tiff") return signedValues ? 32 : 16;
+    if (ext == ".tga") return 8;
+    return 16;
+}
+
+bool isFloatFile(const std::string& ext, int bits) {
+    return ext == ".exr" || ext == ".hdr" || ((ext == ".tif" || ext == ".tiff") && bits == 32);
+}
+
+// Whether `path` can hold a texture of `channels` channels (signed or not) at `bits`.
+Status checkFormatHolds(const std::string& path, const std::string& what, int channels,
+                        bool signedValues, int bits) {
+    const std::string ext = lowerExtension(path);
+    Error error = usageError({}, path);
+    if (!isWritableImageExtension(path)) {
+        error.problem = "unknown image extension (use .exr, .tif, .png, .tga or .hdr)";
+        return error;
+    }
+    if (signedValues && (!isFloatFile(ext, bits) || ext == ".hdr")) {
+        error.problem = what + " holds signed, unbounded values that " + ext +
+                        (isFloatFile(ext, bits) ? "" : fmt::format(" at {} bits", bits)) +
+                        " cannot store; write .exr, or .tif with --bits 32";
+        return error;
+    }
+    if (ext == ".hdr" && channels != 3) {
+        error.problem = fmt::format("{} needs {} channel{}; Radiance HDR holds exactly 3 "
+                                    "(write .exr, .tif or .png)",
+                                    what, channels, channels == 1 ? "" : "s");
+        return error;
+    }
+    return {};
+}
+
+} // namespace
+
+JobFields<MipsJob> mipsJobFields() { return kFields; }
+
+Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
+    if (Status s = checkJobChoices(o, mipsJobFields()); !s) return s.error();
+    if (o.input.empty() || o.output.empty()) return usageError("mips needs an input and --output");
+    if (o.lobes < 1 || o.lobes > 4) return usageError("--lobes takes 1 to 4");
+    if (o.iterations < 1 || o.iterations > 200) return usageError("--iterations takes 1 to 200");
+    if (o.baseRoughness < 0 || o.baseRoughness > 1)
+        return usageError("--base-roughness takes 0 to 1");
+    if (o.bits != 0 && o.bits != 8 && o.bits != 16 && o.bits != 32)
+        return usageError("--bits takes 8, 16 or 32");
+    const MipMethod method = *parseMipMethod(o.method);
+    if (o.lobes > 1 && method != MipMethod::kVmf)
+        return usageError("--lobes applies to --method vmf only");
+
+    Result<LoadedImage> loaded = readImage(o.input);
+    if (!loaded) return loaded.error();
+    Result<DecodedNormals> normals = decodeNormalMap(loaded->image, o.input);
+    if (!normals) return normals.error();
+    const int levelCount = mipLevelCount(normals->width, normals->height);
+
+    // Plan every file and refuse bad combinations before any work.
+    NormalMipOptions options;
+    options.method = method;
+    options.lobes = o.lobes;
+    options.emIterations = o.iterations;
+    options.baseRoughness = o.baseRoughness;
+    const bool signedValues = method == MipMethod::kLean;
+    const int channels = method == MipMethod::kBox || method == MipMethod::kToksvig ? 3 : 4;
+    const int bits = o.bits ? o.bits : defaultBits(lowerExtension(o.output), signedValues);
+    const std::string what = method == MipMethod::kLean  ? "lean (slope moments)"
+                             : method == MipMethod::kVmf ? "vmf (lobe RGB + weight)"
+                                                         : o.method;
+    if (Status s = checkFormatHolds(o.output, what, channels, signedValues, bits); !s)
+        return s.error();
+    const int roughnessBits = o.bits ? o.bits : defaultBits(lowerExtension(o.roughness), false);
+    if (!o.roughness.empty())
+        if (Status s =
+                checkFormatHolds(o.roughness, "the roughness chain", 1, false, roughnessBits);
+            !s)
+            return s.error();
+    std::vector<std::string> outputs;
+    const std::vector<std::string> suffixes =
+        method == MipMethod::kLean ? std::vector<std::string>{"", "_moments_xy"}
+        : method == MipMethod::kVmf
+            ? [&] {
+                  std::vector<std::string> s{""};
+                  for (int j = 1; j < o.lobes; ++j) s.push_back("_lobe" + std::to_string(j));
+                  return s;
+              }()
+            : std::vector<std::string>{""};
+    for (const std::string& suffix : suffixes)
+        for (const std::string& f : mipChainFiles(withStemSuffix(o.output, suffix), levelCount))
+            outputs.push_back(suffix.empty() && holdsMipLevels(o.output) ? o.output : f);
+    if (!o.roughness.empty())
+        for (const std::string& f : mipChainFiles(o.roughness, levelCount)) outputs.push_back(f);
+    const std::vector<std::string> inputs{o.input};
+    if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
+    for (size_t i = 0; i < outputs.size(); ++i)
+        for (size_t j = i + 1; j < outputs.size(); ++j)
+            if (std::filesystem::path(outputs[i]).lexically_normal() ==
+                std::filesystem::path(outputs[j]).lexically_normal())
+                return outputError(outputs[i], "two outputs name the same file");
+
+    if (normals->offSphere > 0)
+        hooks.warn(fmt::format(
+            "'{}': {:.1f}% of texels ({} of {}) are off the unit sphere "
+            "(|2c - 1| outside 1 +- {}){}; renormalized them",
+            o.input, 100.0 * normals->offSphereShare(), normals->offSphere, normals->normals.size(),
+            kUnitTolerance,
+            normals->zeroLength ? fmt::format(", {} of zero length set to +Z", normals->zeroLength)
+                                : std::string()));
+
+    const NormalMipChain chain = buildNormalMips(*normals, options);
+    std::vector<MipChainOutput> chains;
+    for (const MipTexture& texture : chain.textures) {
+        MipChainOutput out;
+        out.path = withStemSuffix(o.output, texture.suffix);
+        out.levels = texture.levels;
+        out.options.bits = bits;
+        out.options.metadata = {{"mip_method", o.method},
+                                {"layout", texture.layout},
+                                {"source", std::filesystem::path(o.input).filename().string()}};
+        if (method == MipMethod::kVmf) out.options.metadata["lobes"] = std::to_string(o.lobes);
+        chains.push_back(std::move(out));
+    }
+    if (!o.roughness.empty()) {
+        MipChainOutput out;
+        out.path = o.roughness;
+        out.levels = chain.roughness;
+        out.options.bits = roughnessBits;
+        out.options.metadata = {
+            {"mip_method", o.method},
+            {"layout", "R = perceptual roughness (glTF), alpha = R^2, alpha^2 = alpha0^2 + 2 "
+                       "sigma^2 of the texel's normals"},
+            {"base_roughness", fmt::format("{}", o.baseRoughness)}};
+        chains.push_back(std::move(out));
+    }
+    if (Status s = writeMipChains(chains); !s) return s.error();
+    const LevelSize last = mipLevelSize(normals->width, normals->height, levelCount - 1);
+    std::string report = fmt::format(
+        "{}: {} levels ({}x{} .. {}x{}), method {}{}, {} file{}:", o.input, levelCount,
+        normals->width, normals->height, last.width, last.height, o.method,
+        method == MipMethod::kVmf ? fmt::format(" ({} lobe{})", o.lobes, o.lobes > 1 ? "s" : "")
+                                  : "",
+        outputs.size(), outputs.size() == 1 ? "" : "s");
+    for (const std::string& f : outputs) report += "\n  " + f;
+    return JobResult{outputs, report};
+}
+
+} // namespace meso

@@ -1,0 +1,29 @@
+// meso mips as a library call: the full mip chain of a tangent-space normal map file that keeps
+// each texel's distribution of normals (filter/normal_mips.h), written as one file holding
+// every level (.exr, .tif) or one file per level, plus an optional roughness chain.
+#pragma once
+
+#include <meso/core/job_fields.h>
+#include <meso/core/result.h>
+#include <meso/jobs/job.h>
+
+#include <string>
+
+namespace meso {
+
+struct MipsJob {
+    std::string input, output;
+    std::string method = "box"; // box, toksvig, lean, vmf
+    int lobes = 1;              // vmf lobes per texel (1..4), fitted by EM when > 1
+    int iterations = 12;        // EM steps per texel (1..200)
+    std::string roughness;      // also write a perceptual-roughness chain here
+    double baseRoughness = 0;   // the material's perceptual roughness at level 0
+    int bits = 0;               // 8, 16, 32; 0: by format
+};
+
+JobFields<MipsJob> mipsJobFields();
+
+// The report lists the levels and every file written.
+Result<JobResult> runMipsJob(const MipsJob& job, const JobHooks& hooks = {});
+
+} // namespace meso
