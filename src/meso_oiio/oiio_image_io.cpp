@@ -97,7 +97,12 @@ OIIO::ImageSpec specFor(const Image& image, const OiioWriteRequest& request, int
     for (const auto& [key, value] : metadata) spec.attribute("meso:" + key, value);
     if (!metadata.empty())
         spec.attribute("ImageDescription", kDescriptionPrefix + nlohmann::json(metadata).dump());
-    if (ext == ".exr") spec.attribute("compression", "zip");
+    if (ext == ".exr") {
+        spec.attribute("compression", "zip");
+        // OpenImageIO stamps EXR headers with the current time unless a date is given, which
+        // would make two runs of the same job differ in bytes: meso writes the Unix epoch.
+        spec.attribute("DateTime", "1970:01:01 00:00:00");
+    }
     const bool holdsLevels = ext == ".exr" || ext == ".tif" || ext == ".tiff";
     if (holdsLevels && request.levelCount > 1) {
         // Tiled storage is what OpenEXR requires for levels; TIFF takes it too.
