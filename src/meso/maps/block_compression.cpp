@@ -1,0 +1,222 @@
+#include <meso/maps/block_compression.h>
+
+#include <meso/core/check.h>
+#include <meso/core/parallel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace meso {
+
+namespace {
+
+constexpr BlockFormatInfo kInfos[] = {
+    {"bc4", 8, 1},
+    {"bc5", 16, 2},
+    {"bc7", 16, 4},
+};
+
+// The 4×4 texels of block (bx, by) as RGBA, edges clamped into the image: grey fills RGB,
+// grey + alpha keeps its alpha, a missing alpha is 1.
+void gatherBlock(const Image& image, int bx, int by, int channels, float* out) {
+    const int c = image.channels();
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) {
+            const float* p = image.pixel(std::min(bx * 4 + x, image.width() - 1),
+                                         std::min(by * 4 + y, image.height() - 1));
+            float* o = out + (y * 4 + x) * channels;
+            for (int k = 0; k < channels; ++k)
+                o[k] = k < 3 ? p[c < 3 ? 0 : k] : c == 4 ? p[3] : c == 2 ? p[1] : 1.0f;
+        }
+}
+
+void encodeOne(const Image& image, BlockFormat format, BlockContent content, int bx, int by,
+               uint8_t* out) {
+    static const float kOnes[16] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+    switch (format) {
+    case BlockFormat::kBc4: {
+        float v[16];
+        for (int y = 0; y < 4; ++y)
+            for (int x = 0; x < 4; ++x)
+                v[y * 4 + x] = image.at(std::min(bx * 4 + x, image.width() - 1),
+                                        std::min(by * 4 + y, image.height() - 1), 0);
+        encodeBc4Block(v, kOnes, out);
+        break;
+    }
+    case BlockFormat::kBc5: {
+        float x[16], y[16];
+        const int second = std::min(1, image.channels() - 1);
+        for (int ty = 0; ty < 4; ++ty)
+            for (int tx = 0; tx < 4; ++tx) {
+                const float* p = image.pixel(std::min(bx * 4 + tx, image.width() - 1),
+                                             std::min(by * 4 + ty, image.height() - 1));
+                x[ty * 4 + tx] = p[0], y[ty * 4 + tx] = p[second];
+            }
+        if (content == BlockContent::kTangentNormal) {
+            encodeBc5NormalBlock(x, y, out);
+        } else {
+            encodeBc4Block(x, kOnes, out);
+            encodeBc4Block(y, kOnes, out + 8);
+        }
+        break;
+    }
+    case BlockFormat::kBc7: {
+        float rgba[64];
+        gatherBlock(image, bx, by, 4, rgba);
+        encodeBc7Block(rgba, out);
+        break;
+    }
+    }
+}
+
+} // namespace
+
+const BlockFormatInfo& blockFormatInfo(BlockFormat format) { return kInfos[int(format)]; }
+
+std::optional<BlockFormat> parseBlockFormat(std::string_view name) {
+    for (int i = 0; i < int(std::size(kInfos)); ++i)
+        if (name == kInfos[i].name) return BlockFormat(i);
+    return std::nullopt;
+}
+
+std::vector<std::string> blockFormatNames() {
+    std::vector<std::string> names;
+    for (const BlockFormatInfo& info : kInfos) names.emplace_back(info.name);
+    return names;
+}
+
+size_t blockLevelBytes(BlockFormat format, int width, int height) {
+    return size_t((width + 3) / 4) * size_t((height + 3) / 4) *
+           size_t(blockFormatInfo(format).bytesPerBlock);
+}
+
+BlockImage encodeBlocks(const Image& image, BlockFormat format, BlockContent content) {
+    MESO_CHECK(!image.empty(), "encodeBlocks needs an image");
+    BlockImage blocks;
+    blocks.format = format;
+    blocks.width = image.width();
+    blocks.height = image.height();
+    blocks.bytes.resize(blockLevelBytes(format, image.width(), image.height()));
+    const size_t blockBytes = size_t(blockFormatInfo(format).bytesPerBlock);
+    const int wide = blocks.blocksWide();
+    parallelFor(size_t(blocks.blocksHigh()), 4, [&](size_t begin, size_t end) {
+        for (size_t by = begin; by < end; ++by)
+            for (int bx = 0; bx < wide; ++bx)
+                encodeOne(image, format, content, bx, int(by),
+                          blocks.bytes.data() + (by * size_t(wide) + size_t(bx)) * blockBytes);
+    });
+    return blocks;
+}
+
+Result<Image> decodeBlocks(const BlockImage& blocks, const std::string& path) {
+    const BlockFormatInfo& info = blockFormatInfo(blocks.format);
+    if (blocks.width <= 0 || blocks.height <= 0)
+        return inputError(path, "block image has no texels");
+    if (blocks.bytes.size() != blockLevelBytes(blocks.format, blocks.width, blocks.height))
+        return inputError(
+            path, std::string(info.name) + " level of " + std::to_string(blocks.width) + " x " +
+                      std::to_string(blocks.height) + " needs " +
+                      std::to_string(blockLevelBytes(blocks.format, blocks.width, blocks.height)) +
+                      " bytes, has " + std::to_string(blocks.bytes.size()));
+    Image image(blocks.width, blocks.height, info.channels);
+    const int wide = blocks.blocksWide();
+    const size_t blockBytes = size_t(info.bytesPerBlock);
+    std::vector<int> badBlock(chunkCount(size_t(blocks.blocksHigh()), 8), -1);
+    parallelFor(size_t(blocks.blocksHigh()), 8, [&](size_t begin, size_t end) {
+        for (size_t by = begin; by < end; ++by)
+            for (int bx = 0; bx < wide; ++bx) {
+                const uint8_t* block =
+                    blocks.bytes.data() + (by * size_t(wide) + size_t(bx)) * blockBytes;
+                float texels[64];
+                if (blocks.format == BlockFormat::kBc4) {
+                    decodeBc4Block(block, texels);
+                } else if (blocks.format == BlockFormat::kBc5) {
+                    float x[16], y[16];
+                    decodeBc4Block(block, x);
+                    decodeBc4Block(block + 8, y);
+                    for (int i = 0; i < 16; ++i) texels[2 * i] = x[i], texels[2 * i + 1] = y[i];
+                } else if (!decodeBc7Block(block, texels)) {
+                    int& bad = badBlock[begin / 8];
+                    if (bad < 0) bad = int(by) * wide + bx;
+                    continue;
+                }
+                for (int ty = 0; ty < 4; ++ty)
+                    for (int tx = 0; tx < 4; ++tx) {
+                        const int x = bx * 4 + tx, y = int(by) * 4 + ty;
+                        if (x >= blocks.width || y >= blocks.height) continue;
+                        std::memcpy(image.pixel(x, y), texels + (ty * 4 + tx) * info.channels,
+                                    sizeof(float) * size_t(info.channels));
+                    }
+            }
+    });
+    for (const int bad : badBlock)
+        if (bad >= 0) {
+            const uint8_t* block = blocks.bytes.data() + size_t(bad) * blockBytes;
+            const int mode = bc7BlockMode(block);
+            return inputError(path,
+                              mode < 0 ? std::string("bc7 block with the reserved mode byte 0")
+                                       : "bc7 mode " + std::to_string(mode) +
+                                             " block (meso decodes bc7 mode 6 only)",
+                              "block " + std::to_string(bad));
+        }
+    return image;
+}
+
+Image normalsFromBc5(const Image& decoded) {
+    MESO_CHECK(decoded.channels() >= 2, "normalsFromBc5 takes two channels");
+    Image normals(decoded.width(), decoded.height(), 3);
+    const size_t count = decoded.pixelCount();
+    const size_t c = size_t(decoded.channels());
+    parallelFor(count, 1 << 14, [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            const float x = decoded.data()[i * c] * 2.0f - 1.0f;
+            const float y = decoded.data()[i * c + 1] * 2.0f - 1.0f;
+            const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
+            const float length = std::sqrt(x * x + y * y + z * z);
+            float* n = normals.data() + 3 * i;
+            n[0] = x / length, n[1] = y / length, n[2] = z / length;
+        }
+    });
+    return normals;
+}
+
+Image rgbCodesFromBc5(const Image& decoded) {
+    Image codes = normalsFromBc5(decoded);
+    for (float& v : codes.values()) v = v * 0.5f + 0.5f;
+    return codes;
+}
+
+Result<BlockImage> flippedVertically(const BlockImage& blocks, const std::string& path) {
+    const int h = blocks.height;
+    if (h > 4 && h % 4 != 0)
+        return inputError(path, "a level of height " + std::to_string(h) +
+                                    " (over 4, not a multiple of 4) cannot be flipped block by "
+                                    "block");
+    int rowOf[4] = {3, 2, 1, 0};
+    if (h < 4)
+        for (int r = 0; r < 4; ++r) rowOf[r] = r < h ? h - 1 - r : r;
+    BlockImage flipped = blocks;
+    const size_t blockBytes = size_t(blockFormatInfo(blocks.format).bytesPerBlock);
+    const size_t rowBytes = size_t(blocks.blocksWide()) * blockBytes;
+    const int high = blocks.blocksHigh();
+    for (int by = 0; by < high; ++by) {
+        uint8_t* row = flipped.bytes.data() + size_t(high - 1 - by) * rowBytes;
+        std::memcpy(row, blocks.bytes.data() + size_t(by) * rowBytes, rowBytes);
+        for (size_t b = 0; b < rowBytes; b += blockBytes) {
+            uint8_t* block = row + b;
+            if (blocks.format == BlockFormat::kBc4) {
+                permuteBc4Rows(block, rowOf);
+            } else if (blocks.format == BlockFormat::kBc5) {
+                permuteBc4Rows(block, rowOf);
+                permuteBc4Rows(block + 8, rowOf);
+            } else if (!permuteBc7Rows(block, rowOf)) {
+                return inputError(path, "bc7 mode " + std::to_string(bc7BlockMode(block)) +
+                                            " block cannot be flipped (mode 6 only)");
+            }
+        }
+    }
+    return flipped;
+}
+
+} // namespace meso

@@ -1,0 +1,190 @@
+#include <meso/maps/block_compression.h>
+
+#include <meso/core/parallel.h>
+#include <meso/maps/height_to_normal.h>
+#include <meso/maps/test_fields.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace meso {
+
+namespace {
+
+double psnr(const Image& a, const Image& b, int channels) {
+    double sum = 0;
+    size_t count = 0;
+    for (size_t i = 0; i < a.pixelCount(); ++i)
+        for (int c = 0; c < channels; ++c) {
+            const double d = double(a.data()[i * size_t(a.channels()) + size_t(c)]) -
+                             b.data()[i * size_t(b.channels()) + size_t(c)];
+            sum += d * d, ++count;
+        }
+    return 10 * std::log10(1.0 / std::max(sum / double(count), 1e-20));
+}
+
+double angleDegrees(const float* a, const float* b) {
+    const double d = double(a[0]) * b[0] + double(a[1]) * b[1] + double(a[2]) * b[2];
+    return std::acos(std::clamp(d, -1.0, 1.0)) * 180 / std::numbers::pi;
+}
+
+struct AngleStats {
+    double mean = 0, max = 0;
+};
+
+AngleStats angularError(const Image& normals, const Image& decodedBc5) {
+    const Image rebuilt = normalsFromBc5(decodedBc5);
+    AngleStats s;
+    for (size_t i = 0; i < normals.pixelCount(); ++i) {
+        const double a = angleDegrees(normals.data() + 3 * i, rebuilt.data() + 3 * i);
+        s.mean += a, s.max = std::max(s.max, a);
+    }
+    s.mean /= double(normals.pixelCount());
+    return s;
+}
+
+// A bumpy tangent-space map: unit normals of sin·sin heights, strong enough to tilt 60°.
+Image bumpyNormals(int size) {
+    HeightToNormalSettings settings;
+    settings.heightScaleTexels = 1.0;
+    return heightToNormals(test::sampleHeight(test::sinSin(6.0, size, size, 3, 5), size, size, 1.0),
+                           settings);
+}
+
+Image normalCodes(const Image& normals) {
+    Image codes(normals.width(), normals.height(), 3);
+    for (size_t i = 0; i < normals.values().size(); ++i)
+        codes.values()[i] = normals.values()[i] * 0.5f + 0.5f;
+    return codes;
+}
+
+Image colourField(int w, int h) {
+    Image image(w, h, 4);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float* p = image.pixel(x, y);
+            p[0] = 0.5f + 0.5f * std::sin(x * 0.11f + y * 0.05f);
+            p[1] = 0.5f + 0.4f * std::cos(y * 0.13f);
+            p[2] = float(x) / float(w);
+            p[3] = 1.0f;
+        }
+    return image;
+}
+
+Image decoded(const BlockImage& blocks) { return *decodeBlocks(blocks); }
+
+} // namespace
+
+TEST(BlockCompression, Bc4SmoothHeightsKeepOver45Db) {
+    Image height(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            height.at(x, y, 0) = 0.5f + 0.45f * std::sin(x * 0.2f) * std::cos(y * 0.15f);
+    const BlockImage blocks = encodeBlocks(height, BlockFormat::kBc4);
+    EXPECT_EQ(blocks.bytes.size(), 16u * 16u * 8u);
+    EXPECT_GT(psnr(height, decoded(blocks), 1), 45.0);
+}
+
+TEST(BlockCompression, Bc4ConstantAndExtremeBlocksAreExact) {
+    Image image(4, 8, 1);
+    for (int x = 0; x < 4; ++x)
+        for (int y = 0; y < 4; ++y) image.at(x, y, 0) = 100.0f / 255.0f;
+    for (int x = 0; x < 4; ++x)
+        for (int y = 4; y < 8; ++y) image.at(x, y, 0) = (x + y) % 2 ? 1.0f : 0.0f;
+    const Image out = decoded(encodeBlocks(image, BlockFormat::kBc4));
+    for (size_t i = 0; i < image.values().size(); ++i)
+        EXPECT_NEAR(out.values()[i], image.values()[i], 1e-6f) << i;
+}
+
+TEST(BlockCompression, Bc5NormalsWithinOneDegreeMeanAndAngularBeatsPerChannel) {
+    const Image normals = bumpyNormals(128);
+    const Image codes = normalCodes(normals);
+    const AngleStats angular = angularError(
+        normals, decoded(encodeBlocks(codes, BlockFormat::kBc5, BlockContent::kTangentNormal)));
+    const AngleStats perChannel =
+        angularError(normals, decoded(encodeBlocks(codes, BlockFormat::kBc5, BlockContent::kData)));
+    EXPECT_LT(angular.mean, 1.0);
+    EXPECT_LT(angular.max, 6.0);
+    EXPECT_LE(angular.mean, perChannel.mean);
+}
+
+TEST(BlockCompression, Bc7ColourKeepsOver40Db) {
+    const Image colour = colourField(64, 48);
+    const BlockImage blocks = encodeBlocks(colour, BlockFormat::kBc7);
+    EXPECT_EQ(blocks.bytes.size(), 16u * 12u * 16u);
+    for (size_t b = 0; b < blocks.bytes.size(); b += 16)
+        ASSERT_EQ(bc7BlockMode(&blocks.bytes[b]), 6);
+    EXPECT_GT(psnr(colour, decoded(blocks), 4), 40.0);
+}
+
+TEST(BlockCompression, SizesNotMultiplesOfFourArePaddedAndKeepTheirSize) {
+    const Image colour = colourField(5, 3);
+    for (BlockFormat format : {BlockFormat::kBc4, BlockFormat::kBc7}) {
+        const BlockImage blocks = encodeBlocks(colour, format);
+        EXPECT_EQ(blocks.blocksWide(), 2);
+        EXPECT_EQ(blocks.blocksHigh(), 1);
+        const Image out = decoded(blocks);
+        EXPECT_EQ(out.width(), 5);
+        EXPECT_EQ(out.height(), 3);
+        EXPECT_GT(psnr(colour, out, blockFormatInfo(format).channels), 38.0);
+    }
+}
+
+TEST(BlockCompression, SameBytesAtAnyThreadCount) {
+    const Image codes = normalCodes(bumpyNormals(96));
+    BlockImage one, all;
+    {
+        ThreadLimit limit(1);
+        one = encodeBlocks(codes, BlockFormat::kBc5, BlockContent::kTangentNormal);
+    }
+    all = encodeBlocks(codes, BlockFormat::kBc5, BlockContent::kTangentNormal);
+    EXPECT_EQ(one, all);
+}
+
+TEST(BlockCompression, VerticalFlipIsExactForEveryFormat) {
+    const Image colour = colourField(8, 8);
+    for (BlockFormat format : {BlockFormat::kBc4, BlockFormat::kBc5, BlockFormat::kBc7})
+        for (int height : {8, 2, 1}) {
+            Image part(8, height, 4);
+            for (int y = 0; y < height; ++y)
+                for (int x = 0; x < 8; ++x)
+                    for (int c = 0; c < 4; ++c) part.at(x, y, c) = colour.at(x, y, c);
+            const BlockImage blocks = encodeBlocks(part, format);
+            const Image before = decoded(blocks);
+            const Image after = decoded(*flippedVertically(blocks));
+            for (int y = 0; y < height; ++y)
+                for (int x = 0; x < 8; ++x)
+                    for (int c = 0; c < before.channels(); ++c)
+                        ASSERT_EQ(after.at(x, y, c), before.at(x, height - 1 - y, c))
+                            << blockFormatInfo(format).name << " height " << height;
+        }
+}
+
+TEST(BlockCompression, FlipRefusesHeightsThatSplitBlocks) {
+    const BlockImage blocks = encodeBlocks(colourField(8, 6), BlockFormat::kBc4);
+    const Result<BlockImage> flipped = flippedVertically(blocks, "x.ktx2");
+    ASSERT_FALSE(flipped);
+    EXPECT_NE(flipped.error().message().find("height 6"), std::string::npos);
+}
+
+TEST(BlockCompression, Bc7OtherModesAreAnInputError) {
+    BlockImage blocks;
+    blocks.format = BlockFormat::kBc7;
+    blocks.width = blocks.height = 4;
+    blocks.bytes.assign(16, 0);
+    blocks.bytes[0] = 0x01; // mode 0
+    const Result<Image> out = decodeBlocks(blocks, "other.dds");
+    ASSERT_FALSE(out);
+    EXPECT_NE(out.error().message().find("bc7 mode 0"), std::string::npos);
+    EXPECT_NE(out.error().message().find("other.dds"), std::string::npos);
+}
+
+TEST(BlockCompression, TruncatedLevelIsAnInputError) {
+    BlockImage blocks = encodeBlocks(colourField(8, 8), BlockFormat::kBc4);
+    blocks.bytes.pop_back();
+    EXPECT_FALSE(decodeBlocks(blocks, "t.ktx2"));
+}
+
+} // namespace meso
