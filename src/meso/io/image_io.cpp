@@ -3,6 +3,7 @@
 #include <meso/core/atomic_file.h>
 #include <meso/core/check.h>
 #include <meso/core/text.h>
+#include <meso/io/block_texture.h>
 #include <meso/io/oiio_backend.h>
 #include <meso/io/png_file.h>
 
@@ -42,10 +43,32 @@ Status checkPngStructure(const std::string& path) {
     return inputError(path, "truncated PNG (no IEND chunk)");
 }
 
+// A DDS or KTX2 file as its decoded level 0.
+Result<LoadedImage> readBlockTextureImage(const std::string& path) {
+    Result<BlockTexture> texture = readBlockTexture(path);
+    if (!texture) return texture.error();
+    const BlockTexture first{texture->format, texture->srgb, {texture->levels[0]}, {}};
+    Result<std::vector<Image>> levels = decodeBlockTexture(first, path);
+    if (!levels) return levels.error();
+    LoadedImage loaded;
+    loaded.image = std::move(levels->front());
+    loaded.info.format = hasKtx2Signature(path) ? "ktx2" : "dds";
+    // bc4 and bc5 palettes fall between 8-bit codes: readers must not snap them to 8 bits.
+    loaded.info.bitsPerChannel = texture->format == BlockFormat::kBc7 ? 8 : 16;
+    loaded.info.colorSpaceTag = texture->srgb ? "sRGB" : "";
+    loaded.info.metadata = std::move(texture->metadata);
+    // bc5's x, y became rgb codes with z rebuilt: the "rg" encoding is consumed here.
+    loaded.info.metadata.erase("encoding");
+    loaded.info.blockFormat = blockFormatInfo(texture->format).name;
+    loaded.info.mipLevels = int(texture->levels.size());
+    return loaded;
+}
+
 } // namespace
 
 bool isWritableImageExtension(const std::string& path) {
-    static const char* kExtensions[] = {".png", ".tga", ".tif", ".tiff", ".exr", ".hdr"};
+    static const char* kExtensions[] = {".png", ".tga", ".tif", ".tiff",
+                                        ".exr", ".hdr", ".dds", ".ktx2"};
     const std::string ext = lowerExtension(path);
     return std::any_of(std::begin(kExtensions), std::end(kExtensions),
                        [&](const char* e) { return ext == e; });
@@ -60,6 +83,7 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
             MESO_TRY(checkPngStructure(path));
             return readPngFile(path);
         }
+        if (hasBlockTextureSignature(path)) return readBlockTextureImage(path);
         const Result<const OiioBackend*> backend = oiioBackend(path);
         if (!backend) return backend.error();
         return (*backend)->readImage(path);
@@ -75,7 +99,8 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
 
 Status writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options) {
     if (!isWritableImageExtension(path))
-        return outputError(path, "unknown image extension (use .png, .tga, .tif, .exr or .hdr)");
+        return outputError(path, "unknown image extension (use .png, .tga, .tif, .exr, .hdr, .dds "
+                                 "or .ktx2)");
     if (image.empty()) return outputError(path, "image is empty");
     const std::string ext = lowerExtension(path);
     if (ext == ".hdr" && image.channels() != 3)
@@ -98,6 +123,14 @@ Status writeImageFile(const std::string& temporaryPath, const std::string& repor
     if (encodeSrgb)
         for (const Image& level : levels) encoded.push_back(srgbEncoded(level));
     const std::span<const Image> source = encodeSrgb ? std::span<const Image>(encoded) : levels;
+    if (isBlockTextureExtension(reportedPath)) {
+        const BlockFormat format =
+            options.blockFormat.value_or(defaultBlockFormat(levels[0], options.metadata));
+        Result<BlockTexture> texture =
+            encodeBlockTexture(source, format, encodeSrgb, options.metadata, reportedPath);
+        if (!texture) return texture.error();
+        return writeBlockTexture(temporaryPath, reportedPath, *texture);
+    }
     if (ext == ".png") {
         MESO_CHECK(source.size() == 1, "a PNG file holds one level");
         PngWriteOptions png;

@@ -3,12 +3,17 @@
 // (oiio_backend.h). Pixels arrive as linear float32; colour data (albedo) is read with
 // ColorSpace::kSrgb, which undoes the sRGB curve on the first three channels of integer files.
 // Normal, height and displacement maps are data and are read and written as-is (kLinear).
+// DDS and KTX2 hold block-compressed mip chains (block_texture.h): written by extension in the
+// block format ImageWriteOptions names (else defaultBlockFormat's choice for the map), read as
+// their decoded level 0 (readMipLevels in mip_chain_io.h gives every level).
 #pragma once
 
 #include <meso/core/image.h>
 #include <meso/core/result.h>
+#include <meso/maps/block_compression.h>
 
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -26,6 +31,8 @@ struct ImageFileInfo {
     bool isFloat = false;
     std::string colorSpaceTag;                   // the file's "oiio:ColorSpace" where it states one
     std::map<std::string, std::string> metadata; // what meso wrote: "meso:*" attributes, unprefixed
+    std::string blockFormat; // DDS / KTX2: "bc4", "bc5" or "bc7"; empty for other files
+    int mipLevels = 1;       // levels the file holds (DDS / KTX2; 1 for other files)
 };
 
 struct LoadedImage {
@@ -39,11 +46,15 @@ struct ImageWriteOptions {
     int bits = 8; // 8 or 16 (integer formats), 16 (half) or 32 (float)
     ColorSpace space = ColorSpace::kLinear;
     std::map<std::string, std::string> metadata; // stored as "meso:<key>" where the format allows
+    // .dds / .ktx2: the block format; unset, defaultBlockFormat (block_texture.h) picks one by
+    // the map's kind (bc5 tangent-space normals, bc4 one channel, bc7 colour). `bits` is unused.
+    std::optional<BlockFormat> blockFormat;
 };
 
 // Writes atomically (temporary file beside the target, then rename). The format follows the
 // extension. Integer formats round to nearest and clamp to [0, 1]; dithering is the caller's
-// business (maps/encoding.h).
+// business (maps/encoding.h). A bc5 request for a map that is not a tangent-space normal map is
+// a usage error.
 Status writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options);
 
 // writeImage's encoder without the atomic rename, for writers that manage their own temporary

@@ -4,6 +4,7 @@
 
 #include <meso/core/atomic_file.h>
 
+#include <meso/io/block_texture.h>
 #include <meso/io/oiio_backend.h>
 
 #include <algorithm>
@@ -16,7 +17,7 @@ namespace meso {
 namespace {
 
 bool extensionHoldsLevels(const std::string& ext) {
-    return ext == ".exr" || ext == ".tif" || ext == ".tiff";
+    return ext == ".exr" || ext == ".tif" || ext == ".tiff" || ext == ".dds" || ext == ".ktx2";
 }
 
 } // namespace
@@ -41,7 +42,8 @@ Status writeMipChains(std::span<const MipChainOutput> chains) {
     for (const MipChainOutput& chain : chains) {
         if (!isWritableImageExtension(chain.path))
             return outputError(chain.path,
-                               "unknown image extension (use .png, .tga, .tif, .exr or .hdr)");
+                               "unknown image extension (use .png, .tga, .tif, .exr, .hdr, .dds "
+                               "or .ktx2)");
         if (chain.levels.empty() || chain.levels[0].empty())
             return outputError(chain.path, "mip chain is empty");
         const Image& base = chain.levels[0];
@@ -77,6 +79,11 @@ Status writeMipChains(std::span<const MipChainOutput> chains) {
 Result<std::vector<Image>> readMipLevels(const std::string& path) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return inputError(path, "file not found");
+    if (hasBlockTextureSignature(path)) {
+        Result<BlockTexture> texture = readBlockTexture(path);
+        if (!texture) return texture.error();
+        return decodeBlockTexture(*texture, path);
+    }
     if (!holdsMipLevels(path)) {
         Result<LoadedImage> image = readImage(path);
         if (!image) return image.error();

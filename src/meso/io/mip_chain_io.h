@@ -1,7 +1,8 @@
-// Mip chains on disk. OpenEXR (tiled, MIPMAP_LEVELS, ROUND_DOWN) and TIFF (reduced-resolution
-// subimages) hold every level in one file, which texture tools and OpenImageIO's texture system
-// read as a mip-mapped texture; other formats get one file per level, `<stem>_mip<L><ext>`.
-// Pixel types, sRGB handling and "meso:<key>" metadata follow writeImage (image_io.h).
+// Mip chains on disk. OpenEXR (tiled, MIPMAP_LEVELS, ROUND_DOWN), TIFF (reduced-resolution
+// subimages), DDS and KTX2 (block-compressed, block_texture.h) hold every level in one file, which
+// texture tools and OpenImageIO's texture system read as a mip-mapped texture; other formats get
+// one file per level, `<stem>_mip<L><ext>`. Pixel types, sRGB handling and "meso:<key>" metadata
+// follow writeImage (image_io.h).
 #pragma once
 
 #include <meso/core/image.h>
@@ -14,7 +15,7 @@
 
 namespace meso {
 
-// True for the extensions that hold every level in one file (.exr, .tif, .tiff).
+// True for the extensions that hold every level in one file (.exr, .tif, .tiff, .dds, .ktx2).
 bool holdsMipLevels(const std::string& path);
 
 // The files a chain of `levelCount` levels written to `path` occupies, level 0 first (one name
@@ -38,8 +39,8 @@ struct MipChainOutput {
 // levels whose sizes do not halve as mipLevelSize says, or a writer failure.
 Status writeMipChains(std::span<const MipChainOutput> chains);
 
-// Every level stored in one file (.exr or .tif with levels; any other image gives one level),
-// as linear float32.
+// Every level stored in one file (.exr or .tif with levels, .dds and .ktx2 decoded as
+// decodeBlockTexture gives them; any other image gives one level), as linear float32.
 Result<std::vector<Image>> readMipLevels(const std::string& path);
 
 } // namespace meso

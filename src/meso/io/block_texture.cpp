@@ -1,0 +1,155 @@
+#include <meso/io/block_texture.h>
+
+#include <meso/core/text.h>
+#include <meso/io/image_io.h>
+#include <meso/io/dds_file.h>
+#include <meso/io/ktx2_file.h>
+#include <meso/maps/normal_map_detect.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace meso {
+
+namespace {
+
+bool isTangentNormalMetadata(const std::map<std::string, std::string>& metadata) {
+    const auto map = metadata.find("map");
+    if (map != metadata.end()) return map->second == "normal";
+    const auto space = metadata.find("space");
+    if (space != metadata.end() && space->second == "object") return false;
+    const auto encoding = metadata.find("encoding");
+    return encoding != metadata.end() && encoding->second != "float32";
+}
+
+bool statesKind(const std::map<std::string, std::string>& metadata) {
+    return metadata.count("map") || metadata.count("encoding") || metadata.count("mip_method");
+}
+
+Result<std::vector<uint8_t>> readWholeFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in) return inputError(path, "cannot open file");
+    const std::streamoff size = in.tellg();
+    if (size < 0) return inputError(path, "cannot read file");
+    if (uint64_t(size) > kMaxImageBytes) return inputError(path, "file is larger than 4 GiB");
+    std::vector<uint8_t> bytes(static_cast<size_t>(size));
+    in.seekg(0);
+    in.read(reinterpret_cast<char*>(bytes.data()), size);
+    if (!in) return inputError(path, "cannot read file");
+    return bytes;
+}
+
+} // namespace
+
+int maxMipLevels(int width, int height) {
+    int levels = 1;
+    for (int side = std::max(width, height); side > 1; side >>= 1) ++levels;
+    return levels;
+}
+
+bool isBlockTextureExtension(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    return ext == ".dds" || ext == ".ktx2";
+}
+
+BlockFormat defaultBlockFormat(const Image& image,
+                               const std::map<std::string, std::string>& metadata) {
+    const auto map = metadata.find("map");
+    if (image.channels() == 1) return BlockFormat::kBc4;
+    if (map != metadata.end() &&
+        (map->second == "height" || map->second == "ao" || map->second == "misses"))
+        return BlockFormat::kBc4;
+    if (isTangentNormalMetadata(metadata)) return BlockFormat::kBc5;
+    return BlockFormat::kBc7;
+}
+
+Result<BlockTexture> encodeBlockTexture(std::span<const Image> levels, BlockFormat format,
+                                        bool srgb, std::map<std::string, std::string> metadata,
+                                        const std::string& path) {
+    if (format == BlockFormat::kBc5) {
+        const bool normal = statesKind(metadata)
+                                ? isTangentNormalMetadata(metadata)
+                                : levels[0].channels() >= 3 && guessNormalMap(levels[0]).kind ==
+                                                                   NormalMapKind::kTangentSpace;
+        if (!normal) {
+            Error error = outputError(
+                path, "bc5 holds tangent-space normal maps (x, y; z rebuilt) and this map is "
+                      "not one: use --format bc7 for colour, bc4 for one channel");
+            error.code = ExitCode::kUsage;
+            return error;
+        }
+        metadata["encoding"] = "rg";
+    }
+    BlockTexture texture;
+    texture.format = format;
+    texture.srgb = srgb && format == BlockFormat::kBc7;
+    metadata["format"] = blockFormatInfo(format).name;
+    texture.metadata = std::move(metadata);
+    const BlockContent content =
+        format == BlockFormat::kBc5 ? BlockContent::kTangentNormal : BlockContent::kData;
+    for (const Image& level : levels)
+        texture.levels.push_back(encodeBlocks(level, format, content));
+    return texture;
+}
+
+Result<std::vector<Image>> decodeBlockTexture(const BlockTexture& texture,
+                                              const std::string& path) {
+    std::vector<Image> images;
+    for (size_t l = 0; l < texture.levels.size(); ++l) {
+        Result<Image> decoded = decodeBlocks(texture.levels[l], path);
+        if (!decoded) {
+            Error error = decoded.error();
+            error.place =
+                "mip level " + std::to_string(l) + (error.place.empty() ? "" : ", " + error.place);
+            return error;
+        }
+        images.push_back(texture.format == BlockFormat::kBc5 ? rgbCodesFromBc5(*decoded)
+                                                             : std::move(*decoded));
+    }
+    return images;
+}
+
+namespace {
+
+std::vector<uint8_t> fileHead(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::vector<uint8_t> head(12);
+    in.read(reinterpret_cast<char*>(head.data()), 12);
+    head.resize(size_t(std::max<std::streamsize>(0, in.gcount())));
+    return head;
+}
+
+} // namespace
+
+bool hasBlockTextureSignature(const std::string& path) {
+    const std::vector<uint8_t> head = fileHead(path);
+    return hasDdsSignature(head) || hasKtx2Signature(head);
+}
+
+bool hasKtx2Signature(const std::string& path) { return hasKtx2Signature(fileHead(path)); }
+
+Result<BlockTexture> readBlockTexture(const std::string& path) {
+    Result<std::vector<uint8_t>> bytes = readWholeFile(path);
+    if (!bytes) return bytes.error();
+    if (hasDdsSignature(*bytes)) return parseDdsFile(*bytes, path);
+    if (hasKtx2Signature(*bytes)) return parseKtx2File(*bytes, path);
+    return inputError(path, lowerExtension(path) == ".dds"
+                                ? "not a DDS file (no 'DDS ' signature)"
+                                : "not a KTX2 file (no KTX 20 identifier)");
+}
+
+Status writeBlockTexture(const std::string& temporaryPath, const std::string& reportedPath,
+                         const BlockTexture& texture) {
+    const std::vector<uint8_t> bytes =
+        lowerExtension(reportedPath) == ".dds" ? ddsFileBytes(texture) : ktx2FileBytes(texture);
+    std::ofstream out(temporaryPath, std::ios::binary | std::ios::trunc);
+    if (!out) return outputError(reportedPath, "cannot create file");
+    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    out.close();
+    if (!out) return outputError(reportedPath, "cannot write file (disk full?)");
+    return {};
+}
+
+} // namespace meso

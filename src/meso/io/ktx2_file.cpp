@@ -1,0 +1,210 @@
+#include <meso/io/ktx2_file.h>
+
+#include <meso/io/image_io.h>
+#include <meso/io/little_endian.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace meso {
+
+namespace {
+
+constexpr uint8_t kIdentifier[12] = {0xAB, 'K',  'T',  'X',  ' ',  '2',
+                                     '0',  0xBB, '\r', '\n', 0x1A, '\n'};
+constexpr size_t kHeaderBytes = 12 + 9 * 4 + 4 * 4 + 2 * 8; // identifier, header, index: 80
+
+struct VkFormat {
+    uint32_t vk;
+    BlockFormat format;
+    bool srgb;
+    uint32_t colorModel; // Khronos Data Format: KHR_DF_MODEL_BC4 / BC5 / BC7
+};
+constexpr VkFormat kVkFormats[] = {
+    {139, BlockFormat::kBc4, false, 131},
+    {141, BlockFormat::kBc5, false, 132},
+    {145, BlockFormat::kBc7, false, 134},
+    {146, BlockFormat::kBc7, true, 134},
+};
+
+std::string vkName(uint32_t vk) {
+    if (vk >= 131 && vk <= 134) return "BC1";
+    if (vk == 135 || vk == 136) return "BC2";
+    if (vk == 137 || vk == 138) return "BC3";
+    if (vk == 140) return "BC4_SNORM";
+    if (vk == 142) return "BC5_SNORM";
+    if (vk == 143 || vk == 144) return "BC6H";
+    if (vk >= 157 && vk <= 184) return "ASTC";
+    if (vk >= 147 && vk <= 156) return "ETC2/EAC";
+    return "";
+}
+
+// The basic data format descriptor block (Khronos Data Format Specification 1.3, section 5):
+// one sample per 64-bit channel group: bc4 R, bc5 R then G, bc7 one 128-bit colour sample.
+std::vector<uint8_t> dataFormatDescriptor(const VkFormat& vk) {
+    const int samples = vk.format == BlockFormat::kBc5 ? 2 : 1;
+    const uint32_t blockSize = 24 + 16 * uint32_t(samples);
+    std::vector<uint8_t> dfd;
+    putU32(dfd, 4 + blockSize);                            // dfdTotalSize
+    putU32(dfd, 0);                                        // vendor Khronos, descriptor type basic
+    putU32(dfd, 2u | blockSize << 16);                     // version 1.3, block size
+    const uint32_t transfer = vk.srgb ? 2 : 1;             // KHR_DF_TRANSFER_SRGB / LINEAR
+    putU32(dfd, vk.colorModel | 1u << 8 | transfer << 16); // primaries BT.709, straight alpha
+    putU32(dfd, 3u | 3u << 8); // 4 × 4 × 1 × 1 texel block (value − 1)
+    putU32(dfd, uint32_t(blockFormatInfo(vk.format).bytesPerBlock)); // bytesPlane0
+    putU32(dfd, 0);
+    const uint32_t bits = vk.format == BlockFormat::kBc7 ? 128 : 64;
+    for (int s = 0; s < samples; ++s) {
+        putU32(dfd, uint32_t(s) * 64u | (bits - 1) << 16 | uint32_t(s) << 24); // channel R, G
+        putU32(dfd, 0);                                                        // position
+        putU32(dfd, 0);                                                        // lower
+        putU32(dfd, 0xFFFFFFFFu);                                              // upper
+    }
+    return dfd;
+}
+
+void putKeyValue(std::vector<uint8_t>& out, const std::string& key, const std::string& value) {
+    putU32(out, uint32_t(key.size() + 1 + value.size() + 1));
+    out.insert(out.end(), key.begin(), key.end());
+    out.push_back(0);
+    out.insert(out.end(), value.begin(), value.end());
+    out.push_back(0);
+    padTo(out, 4);
+}
+
+} // namespace
+
+bool hasKtx2Signature(std::span<const uint8_t> bytes) {
+    return bytes.size() >= 12 && std::memcmp(bytes.data(), kIdentifier, 12) == 0;
+}
+
+std::vector<uint8_t> ktx2FileBytes(const BlockTexture& texture) {
+    const VkFormat& vk = *std::find_if(std::begin(kVkFormats), std::end(kVkFormats), [&](auto& f) {
+        return f.format == texture.format &&
+               f.srgb == (texture.srgb && f.format == BlockFormat::kBc7);
+    });
+    const BlockImage& base = texture.levels.at(0);
+    const size_t levels = texture.levels.size();
+    const std::vector<uint8_t> dfd = dataFormatDescriptor(vk);
+    std::map<std::string, std::string> keys = {{"KTXorientation", "rd"},
+                                               {"KTXwriter", "meso " MESO_VERSION}};
+    for (const auto& [key, value] : texture.metadata) keys["meso:" + key] = value;
+    std::vector<uint8_t> kvd;
+    for (const auto& [key, value] : keys) putKeyValue(kvd, key, value); // std::map: sorted
+
+    std::vector<uint8_t> out(kIdentifier, kIdentifier + 12);
+    putU32(out, vk.vk);
+    putU32(out, 1); // typeSize: 1 for block-compressed formats
+    putU32(out, uint32_t(base.width));
+    putU32(out, uint32_t(base.height));
+    putU32(out, 0); // pixelDepth
+    putU32(out, 0); // layerCount: not an array
+    putU32(out, 1); // faceCount
+    putU32(out, uint32_t(levels));
+    putU32(out, 0); // no supercompression
+    const size_t dfdOffset = kHeaderBytes + 24 * levels;
+    const size_t kvdOffset = dfdOffset + dfd.size();
+    putU32(out, uint32_t(dfdOffset));
+    putU32(out, uint32_t(dfd.size()));
+    putU32(out, uint32_t(kvdOffset));
+    putU32(out, uint32_t(kvd.size()));
+    putU64(out, 0); // no supercompression global data
+    putU64(out, 0);
+    const size_t indexOffset = out.size();
+    out.resize(out.size() + 24 * levels);
+    out.insert(out.end(), dfd.begin(), dfd.end());
+    out.insert(out.end(), kvd.begin(), kvd.end());
+    // Levels smallest first, each aligned to lcm(block size, 4) = the block size.
+    const size_t alignment = size_t(blockFormatInfo(texture.format).bytesPerBlock);
+    for (size_t l = levels; l-- > 0;) {
+        padTo(out, alignment);
+        const std::vector<uint8_t>& bytes = texture.levels[l].bytes;
+        setU64(out, indexOffset + 24 * l, out.size());
+        setU64(out, indexOffset + 24 * l + 8, bytes.size());
+        setU64(out, indexOffset + 24 * l + 16, bytes.size());
+        out.insert(out.end(), bytes.begin(), bytes.end());
+    }
+    return out;
+}
+
+Result<BlockTexture> parseKtx2File(std::span<const uint8_t> bytes, const std::string& path) {
+    if (!hasKtx2Signature(bytes)) return inputError(path, "not a KTX2 file (no KTX 20 identifier)");
+    if (bytes.size() < kHeaderBytes) return inputError(path, "truncated KTX2 header");
+    const uint32_t vkFormat = getU32(bytes, 12);
+    const auto known = std::find_if(std::begin(kVkFormats), std::end(kVkFormats),
+                                    [&](auto& f) { return f.vk == vkFormat; });
+    if (known == std::end(kVkFormats)) {
+        const std::string name = vkName(vkFormat);
+        return inputError(path, "unsupported KTX2 vkFormat " + std::to_string(vkFormat) +
+                                    (name.empty() ? "" : " (" + name + ")") +
+                                    " (meso reads BC4_UNORM, BC5_UNORM and BC7_UNORM/SRGB blocks)");
+    }
+    const uint32_t width = getU32(bytes, 20), height = getU32(bytes, 24);
+    if (getU32(bytes, 28) != 0) return inputError(path, "KTX2 volume textures are not supported");
+    if (getU32(bytes, 32) > 1) return inputError(path, "KTX2 texture arrays are not supported");
+    if (getU32(bytes, 36) != 1) return inputError(path, "KTX2 cube maps are not supported");
+    if (getU32(bytes, 44) != 0)
+        return inputError(path, "KTX2 supercompression scheme " +
+                                    std::to_string(getU32(bytes, 44)) + " is not supported");
+    if (width < 1 || height < 1 || width > uint32_t(kMaxImageSide) ||
+        height > uint32_t(kMaxImageSide))
+        return inputError(path, "KTX2 size " + std::to_string(width) + " x " +
+                                    std::to_string(height) + " is outside 1 .. " +
+                                    std::to_string(kMaxImageSide));
+    const uint32_t stated = getU32(bytes, 40);
+    const int levelCount = int(std::max<uint32_t>(1, std::min<uint32_t>(stated, 64)));
+    if (levelCount > maxMipLevels(int(width), int(height)))
+        return inputError(path, "KTX2 states " + std::to_string(stated) + " mip levels; a " +
+                                    std::to_string(width) + " x " + std::to_string(height) +
+                                    " texture has at most " +
+                                    std::to_string(maxMipLevels(int(width), int(height))));
+    if (bytes.size() < kHeaderBytes + 24 * size_t(levelCount))
+        return inputError(path, "truncated KTX2 level index");
+    BlockTexture texture;
+    texture.format = known->format;
+    texture.srgb = known->srgb;
+    for (int l = 0; l < levelCount; ++l) {
+        BlockImage level;
+        level.format = texture.format;
+        level.width = std::max(1, int(width) >> l);
+        level.height = std::max(1, int(height) >> l);
+        const size_t entry = kHeaderBytes + 24 * size_t(l);
+        const uint64_t offset = getU64(bytes, entry), length = getU64(bytes, entry + 8);
+        const size_t size = blockLevelBytes(texture.format, level.width, level.height);
+        if (length != size)
+            return inputError(
+                path, "mip level " + std::to_string(l) + " holds " + std::to_string(length) +
+                          " bytes; " + std::to_string(level.width) + " x " +
+                          std::to_string(level.height) + " needs " + std::to_string(size));
+        if (offset > bytes.size() || bytes.size() - offset < length)
+            return inputError(path, "truncated mip level " + std::to_string(l) + " (needs " +
+                                        std::to_string(length) + " bytes at offset " +
+                                        std::to_string(offset) + ", the file has " +
+                                        std::to_string(bytes.size()) + ")");
+        level.bytes.assign(bytes.begin() + std::ptrdiff_t(offset),
+                           bytes.begin() + std::ptrdiff_t(offset + length));
+        texture.levels.push_back(std::move(level));
+    }
+    // Key/value data: keep meso's entries.
+    const uint64_t kvdOffset = getU32(bytes, 56), kvdLength = getU32(bytes, 60);
+    if (kvdOffset + kvdLength > bytes.size())
+        return inputError(path, "truncated KTX2 key/value data");
+    for (uint64_t at = kvdOffset; at + 4 <= kvdOffset + kvdLength;) {
+        const uint32_t length = getU32(bytes, size_t(at));
+        if (length == 0 || at + 4 + length > kvdOffset + kvdLength)
+            return inputError(path, "invalid KTX2 key/value entry", "byte " + std::to_string(at));
+        const char* entry = reinterpret_cast<const char*>(bytes.data() + at + 4);
+        const std::string pair(entry, length);
+        const size_t nul = pair.find('\0');
+        if (nul != std::string::npos && pair.rfind("meso:", 0) == 0) {
+            std::string value = pair.substr(nul + 1);
+            while (!value.empty() && value.back() == '\0') value.pop_back();
+            texture.metadata[pair.substr(5, nul - 5)] = value;
+        }
+        at += 4 + (uint64_t(length) + 3) / 4 * 4;
+    }
+    texture.metadata["format"] = blockFormatInfo(texture.format).name;
+    return texture;
+}
+
+} // namespace meso

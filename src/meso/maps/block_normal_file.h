@@ -1,0 +1,24 @@
+// Normal maps into block-compressed files (.dds, .ktx2): the form convert and height2normal
+// write when their output names one of those containers.
+#pragma once
+
+#include <meso/core/image.h>
+#include <meso/core/result.h>
+#include <meso/maps/block_compression.h>
+#include <meso/maps/normal_map_detect.h>
+
+#include <map>
+#include <optional>
+#include <string>
+
+namespace meso {
+
+// Writes unit `normals` (three channels) to `path` as codes c = n/2 + 1/2, block-compressed:
+// bc5 (the default) stores x and y of a tangent-space map, bc7 the three codes (object-space
+// maps; metadata "encoding" = "rgb8", which its 8-bit palettes hold exactly). bc4 holds one
+// channel and is a usage error here. Metadata: "green" (unless unknown) plus `extra`. Atomic.
+Status writeBlockNormalMap(const std::string& path, const Image& normals,
+                           std::optional<BlockFormat> format, GreenConvention green,
+                           std::map<std::string, std::string> extra = {});
+
+} // namespace meso
