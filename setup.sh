@@ -12,6 +12,7 @@ PACKAGES=(
   libembree-dev libfftw3-dev
   libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev
   glslang-tools xvfb xauth
+  libnvtt-bin python3
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()

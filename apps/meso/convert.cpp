@@ -4,7 +4,9 @@
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
 #include <meso/maps/green_flip.h>
+#include <meso/io/block_texture.h>
 #include <meso/io/mesh_io.h>
+#include <meso/maps/block_normal_file.h>
 #include <meso/maps/map_file.h>
 #include <meso/maps/space_conversion.h>
 #include <meso/tangent/tangent_space.h>
@@ -24,8 +26,14 @@ struct ConvertOptions {
     std::string dither = "none";
     std::string space;
     std::string mesh;
+    std::string format = "auto";
     bool force = false;
 };
+
+// --format for .dds / .ktx2 outputs (auto: by the map's space).
+std::optional<BlockFormat> blockFormatOption(const ConvertOptions& o) {
+    return o.format == "auto" ? std::nullopt : parseBlockFormat(o.format);
+}
 
 // --space: object-space map → tangent-space map for the mesh's MikkTSpace frames, or back.
 int runSpaceConversion(const ConvertOptions& o, NormalMapFile& file, Encoding encoding) {
@@ -66,11 +74,14 @@ int runSpaceConversion(const ConvertOptions& o, NormalMapFile& file, Encoding en
         out = tangentToObjectSpace(tangent, *framed, coverage);
     }
     progress.advance(1);
-    const Image codes = encodeNormalMap(out, encoding, *parseDither(o.dither));
     const double share = double(coverage.coveredCount()) / double(coverage.triangle.size());
-    if (Status s = writeNormalMapFile(o.output, codes, encoding, green,
-                                      {{"space", toTangent ? "tangent" : "object"},
-                                       {"uv_coverage", fmt::format("{:.4f}", share)}});
+    const std::map<std::string, std::string> metadata = {
+        {"space", toTangent ? "tangent" : "object"}, {"uv_coverage", fmt::format("{:.4f}", share)}};
+    if (Status s = isBlockTextureExtension(o.output)
+                       ? writeBlockNormalMap(o.output, out, blockFormatOption(o), green, metadata)
+                       : writeNormalMapFile(o.output,
+                                            encodeNormalMap(out, encoding, *parseDither(o.dither)),
+                                            encoding, green, metadata);
         !s)
         return reportError(s.error());
     progress.advance(1);
@@ -92,7 +103,25 @@ int runConvert(const ConvertOptions& o) {
     if (!file) return reportError(file.error());
     const Encoding encoding =
         o.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(o.encoding);
-    if (Status s = checkEncodingFile(o.output, encoding); !s) return reportError(s.error());
+    const bool blockOutput = isBlockTextureExtension(o.output);
+    if (o.format != "auto" && !blockOutput)
+        return reportError({o.output,
+                            {},
+                            "--format " + o.format + " needs a .dds or .ktx2 output",
+                            ExitCode::kUsage});
+    if (!blockOutput)
+        if (Status s = checkEncodingFile(o.output, encoding); !s) return reportError(s.error());
+    const bool tangentOut =
+        o.space.empty() ? file->guess.kind == NormalMapKind::kTangentSpace : o.space == "tangent";
+    if (blockOutput && (o.format == "bc5" || (o.format == "auto" && o.space.empty())) &&
+        !tangentOut && !o.force)
+        return reportError({o.input,
+                            {},
+                            std::string("bc5 holds tangent-space normal maps, and this map is "
+                                        "not one (it looks like: ") +
+                                toString(file->guess.kind) +
+                                "); use --format bc7, or --force to store its x and y anyway",
+                            ExitCode::kUsage});
 
     if (!o.space.empty()) return runSpaceConversion(o, *file, encoding);
     GreenConvention from = GreenConvention::kUnknown;
@@ -112,6 +141,14 @@ int runConvert(const ConvertOptions& o) {
 
     Progress progress("convert", 2, "steps");
     const bool flip = from != GreenConvention::kUnknown && to != from;
+    if (blockOutput) {
+        if (flip) flipGreen(file->normals);
+        progress.advance(1);
+        if (Status s = writeBlockNormalMap(o.output, file->normals, blockFormatOption(o), to); !s)
+            return reportError(s.error());
+        progress.advance(1);
+        return 0;
+    }
     Image codes;
     if (encoding == decodingEncoding(file->encoding) && !file->codes.empty()) {
         // Same encoding: work on the codes, so that an unchanged map keeps its bits exactly.
@@ -151,6 +188,11 @@ RunCommand addConvertCommand(CLI::App& parent, const GlobalOptions&) {
     addChoice(*sub, "--space", o->space, {"object", "tangent"},
               "output space (needs --mesh): tangent (from an object-space map) or object");
     sub->add_option("--mesh", o->mesh, "mesh whose MikkTSpace frames define tangent space");
+    std::vector<std::string> formats = blockFormatNames();
+    formats.insert(formats.begin(), "auto");
+    addChoice(*sub, "--format", o->format, formats,
+              "block format of a .dds / .ktx2 output (auto: bc5 for tangent space, bc7 for "
+              "object space)");
     sub->add_flag("--force", o->force, "convert maps that do not look like the expected space");
     return [o] { return runConvert(*o); };
 }

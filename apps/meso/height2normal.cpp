@@ -3,7 +3,9 @@
 
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
+#include <meso/io/block_texture.h>
 #include <meso/io/image_io.h>
+#include <meso/maps/block_normal_file.h>
 #include <meso/maps/height_to_normal.h>
 #include <meso/maps/map_file.h>
 
@@ -22,6 +24,7 @@ struct Height2NormalOptions {
     std::string green = "gl";
     std::string encoding = "rgb8";
     std::string dither = "none";
+    std::string format = "auto";
     double heightScaleTexels = 4.0;
     double heightMeshUnits = 0, texelSizeMeshUnits = 0;
     bool derivative = false;
@@ -33,7 +36,19 @@ int runHeight2Normal(const Height2NormalOptions& o) {
     const std::string outputs[] = {o.output};
     if (Status s = checkOutputs(outputs, inputs); !s) return reportError(s.error());
     const Encoding encoding = o.derivative ? Encoding::kFloat32 : *parseEncoding(o.encoding);
-    if (Status s = checkEncodingFile(o.output, encoding); !s) return reportError(s.error());
+    const bool blockOutput = isBlockTextureExtension(o.output);
+    if (o.format != "auto" && !blockOutput)
+        return reportError({o.output,
+                            {},
+                            "--format " + o.format + " needs a .dds or .ktx2 output",
+                            ExitCode::kUsage});
+    if (blockOutput && o.derivative)
+        return reportError({o.output,
+                            {},
+                            "a derivative map holds signed values: write .exr or .tif",
+                            ExitCode::kUsage});
+    if (!blockOutput)
+        if (Status s = checkEncodingFile(o.output, encoding); !s) return reportError(s.error());
     if ((o.heightMeshUnits > 0) != (o.texelSizeMeshUnits > 0))
         return reportError(
             {{}, {}, "--height-mesh and --texel-size go together", ExitCode::kUsage});
@@ -69,6 +84,12 @@ int runHeight2Normal(const Height2NormalOptions& o) {
         options.bits = 32;
         options.metadata = metadata;
         written = writeImage(o.output, derivatives, options);
+    } else if (blockOutput) {
+        const Image normals = heightToNormals(height, settings);
+        progress.advance(1);
+        written = writeBlockNormalMap(
+            o.output, normals, o.format == "auto" ? std::nullopt : parseBlockFormat(o.format),
+            settings.green, metadata);
     } else {
         const Image codes =
             heightToEncodedNormals(height, settings, encoding, *parseDither(o.dither));
@@ -95,6 +116,10 @@ RunCommand addHeight2NormalCommand(CLI::App& parent, const GlobalOptions&) {
     addChoice(*sub, "--encoding", o->encoding, encodingNames(), "output encoding");
     addChoice(*sub, "--dither", o->dither, {"none", "ordered", "blue-noise"},
               "dithering of 8-bit encodings");
+    std::vector<std::string> formats = blockFormatNames();
+    formats.insert(formats.begin(), "auto");
+    addChoice(*sub, "--format", o->format, formats,
+              "block format of a .dds / .ktx2 output (auto: bc5)");
     auto* scale = sub->add_option("--height-scale", o->heightScaleTexels,
                                   "height of a texel value 1, in texels")
                       ->capture_default_str()

@@ -103,6 +103,10 @@ nlohmann::json describeImage(const LoadedImage& loaded) {
     j["bits_per_channel"] = loaded.info.bitsPerChannel;
     j["float"] = loaded.info.isFloat;
     j["color_space"] = loaded.info.colorSpaceTag.empty() ? "unstated" : loaded.info.colorSpaceTag;
+    if (!loaded.info.blockFormat.empty()) {
+        j["block_format"] = loaded.info.blockFormat;
+        j["mip_levels"] = loaded.info.mipLevels;
+    }
     nlohmann::json ranges = nlohmann::json::array();
     for (int c = 0; c < image.channels(); ++c) {
         float lo = 1e30f, hi = -1e30f;
@@ -129,6 +133,10 @@ void printImage(const std::string& path, const nlohmann::json& j) {
     std::printf("  bit depth   %d%s\n", j["bits_per_channel"].get<int>(),
                 j["float"].get<bool>() ? " (float)" : "");
     std::printf("  colour space %s\n", j["color_space"].get<std::string>().c_str());
+    if (j.contains("block_format"))
+        std::printf("  blocks      %s, %d mip level%s (level 0 described below)\n",
+                    j["block_format"].get<std::string>().c_str(), j["mip_levels"].get<int>(),
+                    j["mip_levels"].get<int>() == 1 ? "" : "s");
     static const char* kNames[] = {"R", "G", "B", "A"};
     for (size_t c = 0; c < j["range"].size(); ++c)
         std::printf("  %s range     %.4f .. %.4f\n", kNames[c], j["range"][c][0].get<double>(),

@@ -9,10 +9,12 @@
 #include <meso/core/atomic_file.h>
 #include <meso/filter/mip_pyramid.h>
 #include <meso/filter/normal_mips.h>
+#include <meso/io/block_texture.h>
 #include <meso/io/image_io.h>
 #include <meso/io/mip_chain_io.h>
 
 #include <fmt/format.h>
+#include <glm/glm.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -32,7 +34,32 @@ struct MipsOptions {
     std::string roughness;
     double baseRoughness = 0;
     int bits = 0; // 0: by format
+    std::string format = "auto";
 };
+
+// The block format of a .dds / .ktx2 normal chain: --format, else bc5 for box (unit normals)
+// and bc7 for toksvig and vmf (their lengths and weights need all four channels).
+BlockFormat chainBlockFormat(const MipsOptions& o, MipMethod method) {
+    if (o.format != "auto") return *parseBlockFormat(o.format);
+    return method == MipMethod::kBox ? BlockFormat::kBc5 : BlockFormat::kBc7;
+}
+
+// bc5 keeps a texel's direction only: toksvig's average and vmf's lobe axis, renormalized,
+// as codes (the spread they held goes to the roughness chain).
+std::vector<Image> unitDirectionCodes(const std::vector<Image>& levels) {
+    std::vector<Image> out;
+    for (const Image& level : levels) {
+        Image codes(level.width(), level.height(), 3);
+        for (size_t i = 0; i < level.pixelCount(); ++i) {
+            const float* c = level.data() + i * size_t(level.channels());
+            glm::vec3 n(c[0] * 2 - 1, c[1] * 2 - 1, c[2] * 2 - 1);
+            n = glm::length(n) > 1e-6f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+            for (int k = 0; k < 3; ++k) codes.data()[3 * i + size_t(k)] = n[k] * 0.5f + 0.5f;
+        }
+        out.push_back(std::move(codes));
+    }
+    return out;
+}
 
 int defaultBits(const std::string& ext, bool signedValues) {
     if (ext == ".exr" || ext == ".hdr") return 32;
@@ -94,6 +121,18 @@ int runMips(const MipsOptions& o) {
                                                          : o.method;
     if (Status s = checkFormatHolds(o.output, what, channels, signedValues, bits); !s)
         return reportError(s.error());
+    const bool blockOutput = isBlockTextureExtension(o.output);
+    if (o.format != "auto" && !blockOutput)
+        return reportError({o.output,
+                            {},
+                            "--format " + o.format + " needs a .dds or .ktx2 output",
+                            ExitCode::kUsage});
+    const BlockFormat blockFormat = chainBlockFormat(o, method);
+    if (blockOutput && blockFormat == BlockFormat::kBc4)
+        return reportError({o.output,
+                            {},
+                            "bc4 holds one channel; a normal chain needs bc5 or bc7",
+                            ExitCode::kUsage});
     const int roughnessBits = o.bits ? o.bits : defaultBits(lowerExtension(o.roughness), false);
     if (!o.roughness.empty())
         if (Status s =
@@ -143,6 +182,18 @@ int runMips(const MipsOptions& o) {
                                 {"layout", texture.layout},
                                 {"source", std::filesystem::path(o.input).filename().string()}};
         if (method == MipMethod::kVmf) out.options.metadata["lobes"] = std::to_string(o.lobes);
+        if (blockOutput) {
+            out.options.blockFormat = blockFormat;
+            if (blockFormat == BlockFormat::kBc5) {
+                if (method != MipMethod::kBox) {
+                    out.levels = unitDirectionCodes(texture.levels);
+                    out.options.metadata["layout"] =
+                        "RG = x, y of the unit direction of: " + texture.layout +
+                        " (the spread is in the roughness chain)";
+                }
+                out.options.metadata["map"] = "normal";
+            }
+        }
         chains.push_back(std::move(out));
     }
     if (!o.roughness.empty()) {
@@ -178,8 +229,8 @@ RunCommand addMipsCommand(CLI::App& parent, const GlobalOptions&) {
         "mips", "mip chain of a normal map that keeps each texel's distribution of normals");
     sub->add_option("input", o->input, "tangent-space normal map (n = 2c - 1)")->required();
     sub->add_option("-o,--output", o->output,
-                    "output: .exr/.tif hold every level, other formats one file per level "
-                    "(<stem>_mip<L>)")
+                    "output: .exr/.tif/.dds/.ktx2 hold every level, other formats one file per "
+                    "level (<stem>_mip<L>)")
         ->required();
     addChoice(*sub, "--method", o->method, {"box", "toksvig", "lean", "vmf"},
               "box: average and renormalize; toksvig: keep the average's length; lean: slope "
@@ -199,6 +250,11 @@ RunCommand addMipsCommand(CLI::App& parent, const GlobalOptions&) {
         ->capture_default_str();
     sub->add_option("--bits", o->bits, "8, 16 or 32 bits per channel (default: by format)")
         ->check(CLI::IsMember({8, 16, 32}));
+    std::vector<std::string> formats = blockFormatNames();
+    formats.insert(formats.begin(), "auto");
+    addChoice(*sub, "--format", o->format, formats,
+              "block format of a .dds / .ktx2 chain (auto: bc5 for box, bc7 for toksvig and vmf; "
+              "bc5 keeps the direction only); a .dds / .ktx2 roughness chain is bc4");
     return [o] { return runMips(*o); };
 }
 
