@@ -11,8 +11,17 @@ vec3 albedoAt(vec2 uv) { return material.albedo.rgb * texture(uAlbedoMap, uv).rg
 
 float glossAt(vec2 uv) { return texture(uGlossMap, uv).r; }
 
-// The unit tangent-space normal: decoded n = 2c - 1 (+Y green), then normalized.
-vec3 normalTangentAt(vec2 uv) { return normalize(texture(uNormalMap, uv).xyz * 2.0 - 1.0); }
+// A normal-map texel decoded: n = 2c - 1 (+Y green), normalized. Two-channel maps (BC5, rg
+// encodings) read blue 0, a z of -1 no tangent-space map holds: their z is rebuilt from x and y,
+// z = sqrt(1 - x^2 - y^2), as meso's rg decode does.
+vec3 tangentNormalFromTexel(vec3 c) {
+    vec3 n = c * 2.0 - 1.0;
+    if (c.z == 0.0) n.z = sqrt(max(0.0, 1.0 - dot(n.xy, n.xy)));
+    return normalize(n);
+}
+
+// The unit tangent-space normal at uv.
+vec3 normalTangentAt(vec2 uv) { return tangentNormalFromTexel(texture(uNormalMap, uv).xyz); }
 
 // (dh/du, dh/dv) of the height map in height units per UV unit: central differences one texel
 // apart on the base level (bilinear, so the derivative is continuous between texel centres).

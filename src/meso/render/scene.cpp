@@ -3,6 +3,7 @@
 #include <meso/io/image_io.h>
 #include <meso/io/mesh_io.h>
 #include <meso/maps/normal_map_detect.h>
+#include <meso/render/compressed_texture.h>
 #include <meso/tangent/tangent_space.h>
 
 #include <fmt/format.h>
@@ -201,6 +202,16 @@ Result<LoadedScene> loadScene(const SceneDescription& description, const SceneNe
                 scene.warnings.push_back(fmt::format(
                     "'{}' does not look like a tangent-space normal map ({}; {:.0f}% unit vectors)",
                     path, toString(guess.kind), 100 * guess.unitShare));
+        }
+        if (!image->info.blockFormat.empty()) {
+            Result<BlockTexture> blocks = readBlockTexture(path);
+            if (!blocks) return blocks.error();
+            Result<BlockTexture> flipped = flippedForUpload(*blocks, path);
+            if (flipped)
+                scene.blockMaps[s] = std::move(*flipped);
+            else
+                scene.warnings.push_back(flipped.error().message() +
+                                         ": uploading its decoded texels instead");
         }
         scene.maps[s] = std::move(image->image);
     }

@@ -6,6 +6,7 @@
 
 #include <meso/core/image.h>
 #include <meso/core/result.h>
+#include <meso/io/block_texture.h>
 #include <meso/mesh/mesh.h>
 #include <meso/render/camera.h>
 
@@ -69,6 +70,9 @@ struct LoadedScene {
     Mesh mesh;
     float radius = 1; // bounding-sphere radius about the camera target's box centre
     std::optional<Image> maps[kMapSlotCount];
+    // Maps read from DDS / KTX2 files, every level flipped for upload (compressed_texture.h):
+    // the renderer uploads these blocks instead of `maps` (which holds their decoded level 0).
+    std::optional<BlockTexture> blockMaps[kMapSlotCount];
     std::vector<std::string> warnings;
     bool normalsComputed = false; // the mesh file had none: loadScene computed vertex normals
 };

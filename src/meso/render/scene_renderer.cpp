@@ -1,5 +1,7 @@
 #include <meso/render/scene_renderer.h>
 
+#include <meso/render/compressed_texture.h>
+
 #include <epoxy/gl.h>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -57,7 +59,10 @@ MaterialBlock makeMaterialBlock(const Material& material) {
 
 SceneRenderer::SceneRenderer(const LoadedScene& scene) : mMesh(scene.mesh), mGpuMesh(scene.mesh) {
     for (int s = 0; s < kMapSlotCount; ++s) {
-        if (scene.maps[s]) mMaps[s].emplace(*scene.maps[s], kSlotKinds[s]);
+        if (scene.blockMaps[s])
+            mMaps[s].emplace(uploadBlockTexture(*scene.blockMaps[s], s == int(MapSlot::kAlbedo)));
+        else if (scene.maps[s])
+            mMaps[s].emplace(*scene.maps[s], kSlotKinds[s]);
         mDefaults[s].emplace(defaultMapImage(kSlotKinds[s]), kSlotKinds[s]);
     }
     glCreateBuffers(3, mBuffers);

@@ -20,6 +20,8 @@ enum class TextureKind {
 class Texture {
 public:
     Texture(const Image& image, TextureKind kind);
+    // Takes ownership of an existing texture object (compressed_texture.h's uploads).
+    explicit Texture(unsigned adoptedId) : mId(adoptedId) {}
     ~Texture();
     Texture(Texture&& other) noexcept : mId(other.mId) { other.mId = 0; }
     Texture& operator=(Texture&& other) noexcept;

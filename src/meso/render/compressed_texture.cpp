@@ -1,0 +1,60 @@
+#include <meso/render/compressed_texture.h>
+
+#include <epoxy/gl.h>
+
+namespace meso::render {
+
+namespace {
+
+GLenum internalFormat(const BlockTexture& texture) {
+    switch (texture.format) {
+    case BlockFormat::kBc4: return GL_COMPRESSED_RED_RGTC1;
+    case BlockFormat::kBc5: return GL_COMPRESSED_RG_RGTC2;
+    case BlockFormat::kBc7:
+        return texture.srgb ? GL_COMPRESSED_SRGB_ALPHA_BPTC_UNORM : GL_COMPRESSED_RGBA_BPTC_UNORM;
+    }
+    return GL_COMPRESSED_RED_RGTC1;
+}
+
+} // namespace
+
+Result<BlockTexture> flippedForUpload(const BlockTexture& texture, const std::string& path) {
+    BlockTexture flipped = texture;
+    for (size_t l = 0; l < texture.levels.size(); ++l) {
+        Result<BlockImage> level = flippedVertically(texture.levels[l], path);
+        if (!level) {
+            Error error = level.error();
+            error.place = "mip level " + std::to_string(l);
+            return error;
+        }
+        flipped.levels[l] = std::move(*level);
+    }
+    return flipped;
+}
+
+unsigned uploadBlockTexture(const BlockTexture& flipped, bool greyColour) {
+    const BlockImage& base = flipped.levels.at(0);
+    const int levels = int(flipped.levels.size());
+    const GLenum internal = internalFormat(flipped);
+    GLuint id = 0;
+    glCreateTextures(GL_TEXTURE_2D, 1, &id);
+    glTextureStorage2D(id, levels, internal, base.width, base.height);
+    for (int l = 0; l < levels; ++l) {
+        const BlockImage& level = flipped.levels[size_t(l)];
+        glCompressedTextureSubImage2D(id, l, 0, 0, level.width, level.height, internal,
+                                      GLsizei(level.bytes.size()), level.bytes.data());
+    }
+    glTextureParameteri(id, GL_TEXTURE_MAX_LEVEL, levels - 1);
+    glTextureParameteri(id, GL_TEXTURE_MIN_FILTER,
+                        levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    if (greyColour && flipped.format == BlockFormat::kBc4) {
+        glTextureParameteri(id, GL_TEXTURE_SWIZZLE_G, GL_RED);
+        glTextureParameteri(id, GL_TEXTURE_SWIZZLE_B, GL_RED);
+    }
+    return id;
+}
+
+} // namespace meso::render
