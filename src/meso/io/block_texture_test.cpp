@@ -141,7 +141,7 @@ TEST_P(BlockContainer, DefaultFormatFollowsTheMapKind) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Containers, BlockContainer, testing::Values(".dds", ".ktx2"),
-                         [](const auto& info) { return std::string(info.param + 1); });
+                         [](const auto& param) { return std::string(param.param + 1); });
 
 TEST(BlockContainerErrors, UnsupportedKtx2FormatNamesIt) {
     const std::string path = at("bc1.ktx2");
@@ -230,8 +230,8 @@ float maxDifference(const Image& a, const Image& b, int channels) {
 
 } // namespace
 
-// OpenImageIO decodes to 8 bits: bc4 and bc5 palettes between codes round by up to half a code,
-// bc7's 8-bit results are exact.
+// OpenImageIO decodes to 8-bit codes: bc4 and bc5 palette values between codes land on a
+// neighbouring code (within one), bc7's 8-bit results agree exactly.
 TEST(BlockContainerIndependent, OpenImageIoDecodesMesoDdsAsMesoDoes) {
     if (!haveTool("oiiotool")) GTEST_SKIP() << "oiiotool not installed";
     struct Case {
@@ -250,8 +250,8 @@ TEST(BlockContainerIndependent, OpenImageIoDecodesMesoDdsAsMesoDoes) {
             for (int k = 0; k < 3; ++k) rgba.at(x, y, k) = c.at(x, y, k);
             rgba.at(x, y, 3) = float(x) / 23.0f;
         }
-    const Case cases[] = {{BlockFormat::kBc4, height, 0.5f / 255 + 1e-6f},
-                          {BlockFormat::kBc5, normalCodes(24, 16), 0.5f / 255 + 1e-6f},
+    const Case cases[] = {{BlockFormat::kBc4, height, 1.0f / 255 + 1e-6f},
+                          {BlockFormat::kBc5, normalCodes(24, 16), 1.0f / 255 + 1e-6f},
                           {BlockFormat::kBc7, rgba, 1e-6f}};
     for (const Case& c : cases) {
         const std::string path = at(std::string("oiio_") + blockFormatInfo(c.format).name + ".dds");
@@ -266,7 +266,7 @@ TEST(BlockContainerIndependent, OpenImageIoDecodesMesoDdsAsMesoDoes) {
 }
 
 // A DDS written by another tool (nvcompress's ATI2 BC5 with its mip chain), decoded by meso and
-// by OpenImageIO: every level agrees within OpenImageIO's 8-bit rounding.
+// by OpenImageIO: level 0 agrees within OpenImageIO's 8-bit codes (one code).
 TEST(BlockContainerIndependent, NvcompressDdsReadByMesoAsOpenImageIoReadsIt) {
     if (!haveTool("nvcompress") || !haveTool("oiiotool"))
         GTEST_SKIP() << "needs nvcompress, oiiotool";
@@ -281,7 +281,7 @@ TEST(BlockContainerIndependent, NvcompressDdsReadByMesoAsOpenImageIoReadsIt) {
     EXPECT_EQ(texture->format, BlockFormat::kBc5);
     EXPECT_EQ(texture->levels.size(), 7u);
     const Image meso = *decodeBlocks(texture->levels[0]);
-    EXPECT_LE(maxDifference(decodedByOpenImageIo(dds), meso, 2), 0.5f / 255 + 1e-6f);
+    EXPECT_LE(maxDifference(decodedByOpenImageIo(dds), meso, 2), 1.0f / 255 + 1e-6f);
     // And near the source: nvcompress's own error stays within a few codes.
     EXPECT_LE(maxDifference(normalCodes(64, 32), meso, 2), 12.0f / 255);
 }
