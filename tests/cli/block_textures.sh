@@ -37,6 +37,15 @@ run "$meso" mips "$out/n.png" -o "$out/chain7.dds" --method vmf
 [[ "$(json "$out/chain7.dds" "j['block_format'], j['mip_levels']")" == "bc7 9" ]] ||
     fail "mips vmf default: $(json "$out/chain7.dds" j)"
 
+# meso bake writes through writeImage: by extension, BC5 for the normal map and BC4 for AO.
+sphere="$src/data/sample/sphere.obj"
+run "$meso" bake --high "$sphere" --low "$sphere" -o "$out/low.ktx2" --map normal --map ao --size 64 \
+    --extrude 0.05 --quiet
+[[ "$(json "$out/low_normal.ktx2" "j['block_format'], j['metadata']['map']")" == "bc5 normal" ]] ||
+    fail "bake normal .ktx2: $(json "$out/low_normal.ktx2" j)"
+[[ "$(json "$out/low_ao.ktx2" "j['block_format'], j['metadata']['map']")" == "bc4 ao" ]] ||
+    fail "bake ao .ktx2: $(json "$out/low_ao.ktx2" j)"
+
 # ktx-parse reads every file as meso wrote it.
 check() { # check FILE VKFORMAT MODEL LEVELS
     node "$reference/ktx2_check.js" "$1" >"$out/ktx" || fail "ktx-parse on $1: $(cat "$out/ktx")"
@@ -54,6 +63,7 @@ PY
 check "$out/chain.ktx2" 141 132 9
 check "$out/rough.ktx2" 139 131 9
 check "$out/n7.ktx2" 145 134 1
+check "$out/low_normal.ktx2" 141 132 1
 python3 -c "import json; j=json.load(open('$out/ktx')); assert j['keyValue']['meso:green']=='gl'" ||
     fail "meso:green missing from the KTX2 key/value data"
 
