@@ -62,8 +62,8 @@ PY
 }
 check "$out/chain.ktx2" 141 132 9
 check "$out/rough.ktx2" 139 131 9
-check "$out/n7.ktx2" 145 134 1
 check "$out/low_normal.ktx2" 141 132 1
+check "$out/n7.ktx2" 145 134 1
 python3 -c "import json; j=json.load(open('$out/ktx')); assert j['keyValue']['meso:green']=='gl'" ||
     fail "meso:green missing from the KTX2 key/value data"
 
