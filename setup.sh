@@ -6,12 +6,13 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config clang-format
+  build-essential cmake ninja-build pkg-config clang-format ccache
   libglm-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libpng-dev zlib1g-dev libopenimageio-dev openimageio-tools libassimp-dev libtinyobjloader-dev libtinygltf-dev
   libembree-dev libfftw3-dev
   libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev
   glslang-tools xvfb xauth
+  libnvtt-bin python3
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()
@@ -30,6 +31,9 @@ if ! command -v npm >/dev/null; then
 fi
 (cd tests/reference && npm ci --no-audit --no-fund --loglevel=error)
 
+# ccache (when installed) keys objects by paths relative to the checkout, so a fresh clone
+# reuses what any other checkout of meso on this machine compiled.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 JOBS=${MESO_JOBS:-$(nproc)}
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$JOBS"

@@ -5,6 +5,9 @@
 #        extra arguments go to ctest (for example -R Tangent)
 set -euo pipefail
 cd "$(dirname "$0")"
+# ccache (when installed) keys objects by paths relative to the checkout, so a fresh clone
+# reuses what any other checkout of meso on this machine compiled.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 BUILD=build
 if [[ "${1:-}" == "--sanitize" ]]; then
   shift

@@ -5,6 +5,7 @@
 #include <meso/bake/ray_scene.h>
 #include <meso/core/atomic_file.h>
 #include <meso/core/text.h>
+#include <meso/io/block_texture.h>
 #include <meso/io/gltf_writer.h>
 #include <meso/io/image_io.h>
 #include <meso/io/mesh_io.h>
@@ -55,6 +56,10 @@ const JobField<BakeJob> kBakeJobFields[] = {
     {"padding", &BakeJob::padding, "texels of padding around islands, or 'full'"},
     {"y", &BakeJob::y, "green channel: +Y (OpenGL) or -Y (DirectX)", {"gl", "dx"}},
     {"bits", &BakeJob::bits, "8 (dithered), 16, or 32 (float, .exr/.tif)"},
+    {"format", &BakeJob::format,
+     "block format of .dds / .ktx2 outputs (auto: bc5 for tangent normals, bc4 for one "
+     "channel, bc7 for colour)",
+     withFirstChoice("auto", blockFormatNames())},
     {"bitangent",
      &BakeJob::bitangent,
      "how the renderer rebuilds the bitangent",
@@ -215,6 +220,7 @@ public:
         if (!mRun.writeFiles) return {};
         ImageWriteOptions write;
         write.bits = map == BakeMap::kDisplacement ? 32 : mJob.bits;
+        if (mJob.format != "auto") write.blockFormat = parseBlockFormat(mJob.format);
         write.metadata["map"] = toString(map);
         if (map == BakeMap::kNormal) {
             write.metadata["green"] = mJob.y == "dx" ? "-y (DirectX)" : "+y (OpenGL)";
@@ -333,6 +339,8 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
     if (job.aoRays < 0) return usageError("--ao-rays must not be negative", source);
     if (job.map.empty()) return usageError("the bake needs at least one --map", source);
     const std::vector<BakeMap> maps = mapsOf(job);
+    if (job.format != "auto" && !isBlockTextureExtension(job.output))
+        return usageError("--format " + job.format + " needs a .dds or .ktx2 output", source);
     if (job.bits == 32 && !isFloatExtension(job.output))
         return usageError("--bits 32 writes floats: name an .exr or .tif output", source);
     if (maps.size() == 1 && maps[0] == BakeMap::kDisplacement && !isFloatExtension(job.output))

@@ -31,6 +31,7 @@ struct BakeJob {
     std::string padding = "16";             // texels, or "full"
     std::string y = "gl";                   // green convention of normal maps: gl or dx
     int bits = 8;                           // 8 (dithered), 16, 32 (float: .exr / .tif)
+    std::string format = "auto"; // block format of .dds / .ktx2 outputs; auto: by map kind
     std::string bitangent = "per-pixel";
     int aoRays = 16;
     float aoDistance = -1; // < 0: 10% of the high mesh's diagonal

@@ -33,6 +33,13 @@ struct JobField {
 template <class Job>
 using JobFields = std::span<const JobField<Job>>;
 
+// `choices` with `first` in front, e.g. "auto" before a list of formats.
+inline std::vector<std::string> withFirstChoice(std::string first,
+                                                std::vector<std::string> choices) {
+    choices.insert(choices.begin(), std::move(first));
+    return choices;
+}
+
 // The job as JSON, every field written (defaults too), paths relative to `baseDir` where it
 // is not empty (so the file can move with its inputs).
 template <class Job>

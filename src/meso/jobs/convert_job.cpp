@@ -2,6 +2,8 @@
 
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
+#include <meso/io/block_normal_file.h>
+#include <meso/io/block_texture.h>
 #include <meso/io/mesh_io.h>
 #include <meso/io/normal_map_file.h>
 #include <meso/maps/green_flip.h>
@@ -14,19 +16,14 @@ namespace meso {
 
 namespace {
 
-std::vector<std::string> withFirst(std::string first, std::vector<std::string> rest) {
-    rest.insert(rest.begin(), std::move(first));
-    return rest;
-}
-
 const JobField<ConvertJob> kFields[] = {
     {"input", &ConvertJob::input, "normal map", {}, true, true},
     {"output", &ConvertJob::output, "output normal map", {}, true, false, "-o"},
     {"encoding", &ConvertJob::encoding, "output encoding (same: the input's)",
-     withFirst("same", encodingNames())},
+     withFirstChoice("same", encodingNames())},
     {"input-encoding", &ConvertJob::inputEncoding,
      "input encoding (auto: meso:encoding metadata, else by channels and depth)",
-     withFirst("auto", encodingNames())},
+     withFirstChoice("auto", encodingNames())},
     {"y",
      &ConvertJob::y,
      "output green convention; differs from the input's: green is flipped",
@@ -44,8 +41,16 @@ const JobField<ConvertJob> kFields[] = {
      "output space (needs --mesh): tangent (from an object-space map) or object",
      {"", "object", "tangent"}},
     {"mesh", &ConvertJob::mesh, "mesh whose MikkTSpace frames define tangent space", {}, true},
+    {"format", &ConvertJob::format,
+     "block format of a .dds / .ktx2 output (auto: bc5 for tangent space, bc7 for object space)",
+     withFirstChoice("auto", blockFormatNames())},
     {"force", &ConvertJob::force, "convert maps that do not look like the expected space"},
 };
+
+// --format for .dds / .ktx2 outputs (auto: by the map's space).
+std::optional<BlockFormat> blockFormatOption(const ConvertJob& job) {
+    return job.format == "auto" ? std::nullopt : parseBlockFormat(job.format);
+}
 
 // space: object-space map → tangent-space map for the mesh's MikkTSpace frames, or back.
 Result<JobResult> convertSpace(const ConvertJob& job, NormalMapFile& file, Encoding encoding,
@@ -87,11 +92,15 @@ Result<JobResult> convertSpace(const ConvertJob& job, NormalMapFile& file, Encod
         out = tangentToObjectSpace(tangent, *framed, coverage);
     }
     progress.advance(1);
-    const Image codes = encodeNormalMap(out, encoding, *parseDither(job.dither));
     const double share = double(coverage.coveredCount()) / double(coverage.triangle.size());
-    if (Status s = writeNormalMapFile(job.output, codes, encoding, green,
-                                      {{"space", toTangent ? "tangent" : "object"},
-                                       {"uv_coverage", fmt::format("{:.4f}", share)}});
+    const std::map<std::string, std::string> metadata = {
+        {"space", toTangent ? "tangent" : "object"}, {"uv_coverage", fmt::format("{:.4f}", share)}};
+    if (Status s =
+            isBlockTextureExtension(job.output)
+                ? writeBlockNormalMap(job.output, out, blockFormatOption(job), green, metadata)
+                : writeNormalMapFile(job.output,
+                                     encodeNormalMap(out, encoding, *parseDither(job.dither)),
+                                     encoding, green, metadata);
         !s)
         return s.error();
     progress.advance(1);
@@ -119,7 +128,20 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
     if (!file) return file.error();
     const Encoding encoding =
         job.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(job.encoding);
-    if (Status s = checkEncodingFile(job.output, encoding); !s) return s.error();
+    const bool blockOutput = isBlockTextureExtension(job.output);
+    if (job.format != "auto" && !blockOutput)
+        return usageError("--format " + job.format + " needs a .dds or .ktx2 output", job.output);
+    if (!blockOutput)
+        if (Status s = checkEncodingFile(job.output, encoding); !s) return s.error();
+    const bool tangentOut = job.space.empty() ? file->guess.kind == NormalMapKind::kTangentSpace
+                                              : job.space == "tangent";
+    if (blockOutput && (job.format == "bc5" || (job.format == "auto" && job.space.empty())) &&
+        !tangentOut && !job.force)
+        return usageError(std::string("bc5 holds tangent-space normal maps, and this map is not "
+                                      "one (it looks like: ") +
+                              toString(file->guess.kind) +
+                              "); use --format bc7, or --force to store its x and y anyway",
+                          job.input);
 
     if (!job.space.empty()) return convertSpace(job, *file, encoding, hooks);
     GreenConvention from = GreenConvention::kUnknown;
@@ -139,6 +161,15 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
 
     Progress progress("convert", 2, "steps");
     const bool flip = from != GreenConvention::kUnknown && to != from;
+    if (blockOutput) {
+        if (flip) flipGreen(file->normals);
+        progress.advance(1);
+        if (Status s = writeBlockNormalMap(job.output, file->normals, blockFormatOption(job), to);
+            !s)
+            return s.error();
+        progress.advance(1);
+        return JobResult{{job.output}, {}};
+    }
     Image codes;
     if (encoding == decodingEncoding(file->encoding) && !file->codes.empty()) {
         // Same encoding: work on the codes, so that an unchanged map keeps its bits exactly.

@@ -2,6 +2,8 @@
 
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
+#include <meso/io/block_normal_file.h>
+#include <meso/io/block_texture.h>
 #include <meso/io/image_io.h>
 #include <meso/io/normal_map_file.h>
 #include <meso/maps/height_to_normal.h>
@@ -28,6 +30,8 @@ const JobField<HeightToNormalJob> kFields[] = {
      &HeightToNormalJob::dither,
      "dithering of 8-bit encodings",
      {"none", "ordered", "blue-noise"}},
+    {"format", &HeightToNormalJob::format, "block format of a .dds / .ktx2 output (auto: bc5)",
+     withFirstChoice("auto", blockFormatNames())},
     {"height-scale", &HeightToNormalJob::heightScale, "height of a texel value 1, in texels"},
     {"height-mesh", &HeightToNormalJob::heightMesh,
      "height of a texel value 1, in mesh units (with --texel-size; replaces --height-scale)"},
@@ -53,7 +57,13 @@ Result<JobResult> runHeightToNormalJob(const HeightToNormalJob& job, const JobHo
     const std::string outputs[] = {job.output};
     if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
     const Encoding encoding = job.derivative ? Encoding::kFloat32 : *parseEncoding(job.encoding);
-    if (Status s = checkEncodingFile(job.output, encoding); !s) return s.error();
+    const bool blockOutput = isBlockTextureExtension(job.output);
+    if (job.format != "auto" && !blockOutput)
+        return usageError("--format " + job.format + " needs a .dds or .ktx2 output", job.output);
+    if (blockOutput && job.derivative)
+        return usageError("a derivative map holds signed values: write .exr or .tif", job.output);
+    if (!blockOutput)
+        if (Status s = checkEncodingFile(job.output, encoding); !s) return s.error();
 
     Result<LoadedImage> loaded = readImage(job.input);
     if (!loaded) return loaded.error();
@@ -85,6 +95,12 @@ Result<JobResult> runHeightToNormalJob(const HeightToNormalJob& job, const JobHo
         options.bits = 32;
         options.metadata = metadata;
         written = writeImage(job.output, derivatives, options);
+    } else if (blockOutput) {
+        const Image normals = heightToNormals(height, settings);
+        progress.advance(1);
+        written = writeBlockNormalMap(
+            job.output, normals, job.format == "auto" ? std::nullopt : parseBlockFormat(job.format),
+            settings.green, metadata);
     } else {
         const Image codes =
             heightToEncodedNormals(height, settings, encoding, *parseDither(job.dither));

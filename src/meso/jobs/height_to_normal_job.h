@@ -17,6 +17,7 @@ struct HeightToNormalJob {
     std::string y = "gl";           // green convention written
     std::string encoding = "rgb8";
     std::string dither = "none";
+    std::string format = "auto";          // block format of a .dds / .ktx2 output
     double heightScale = 4.0;             // texels of height per value 1
     double heightMesh = 0, texelSize = 0; // mesh units; both > 0 replace heightScale
     bool derivative = false;              // a float derivative map instead

@@ -4,10 +4,12 @@
 #include <meso/core/text.h>
 #include <meso/filter/mip_pyramid.h>
 #include <meso/filter/normal_mips.h>
+#include <meso/io/block_texture.h>
 #include <meso/io/image_io.h>
 #include <meso/io/mip_chain_io.h>
 
 #include <fmt/format.h>
+#include <glm/glm.hpp>
 
 #include <filesystem>
 
@@ -39,7 +41,35 @@ const JobField<MipsJob> kFields[] = {
     {"base-roughness", &MipsJob::baseRoughness,
      "the material's perceptual roughness at level 0 (for --roughness; 0 to 1)"},
     {"bits", &MipsJob::bits, "8, 16 or 32 bits per channel (default 0: by format)"},
+    {"format", &MipsJob::format,
+     "block format of a .dds / .ktx2 chain (auto: bc5 for box, bc7 for toksvig and vmf; bc5 "
+     "keeps the direction only); a .dds / .ktx2 roughness chain is bc4",
+     withFirstChoice("auto", blockFormatNames())},
 };
+
+// The block format of a .dds / .ktx2 normal chain: format, else bc5 for box (unit normals)
+// and bc7 for toksvig and vmf (their lengths and weights need all four channels).
+BlockFormat chainBlockFormat(const MipsJob& job, MipMethod method) {
+    if (job.format != "auto") return *parseBlockFormat(job.format);
+    return method == MipMethod::kBox ? BlockFormat::kBc5 : BlockFormat::kBc7;
+}
+
+// bc5 keeps a texel's direction only: toksvig's average and vmf's lobe axis, renormalized,
+// as codes (the spread they held goes to the roughness chain).
+std::vector<Image> unitDirectionCodes(const std::vector<Image>& levels) {
+    std::vector<Image> out;
+    for (const Image& level : levels) {
+        Image codes(level.width(), level.height(), 3);
+        for (size_t i = 0; i < level.pixelCount(); ++i) {
+            const float* c = level.data() + i * size_t(level.channels());
+            glm::vec3 n(c[0] * 2 - 1, c[1] * 2 - 1, c[2] * 2 - 1);
+            n = glm::length(n) > 1e-6f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+            for (int k = 0; k < 3; ++k) codes.data()[3 * i + size_t(k)] = n[k] * 0.5f + 0.5f;
+        }
+        out.push_back(std::move(codes));
+    }
+    return out;
+}
 
 int defaultBits(const std::string& ext, bool signedValues) {
     if (ext == ".exr" || ext == ".hdr") return 32;
@@ -113,6 +143,12 @@ Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
                                                          : o.method;
     if (Status s = checkFormatHolds(o.output, what, channels, signedValues, bits); !s)
         return s.error();
+    const bool blockOutput = isBlockTextureExtension(o.output);
+    if (o.format != "auto" && !blockOutput)
+        return usageError("--format " + o.format + " needs a .dds or .ktx2 output", o.output);
+    const BlockFormat blockFormat = chainBlockFormat(o, method);
+    if (blockOutput && blockFormat == BlockFormat::kBc4)
+        return usageError("bc4 holds one channel; a normal chain needs bc5 or bc7", o.output);
     const int roughnessBits = o.bits ? o.bits : defaultBits(lowerExtension(o.roughness), false);
     if (!o.roughness.empty())
         if (Status s =
@@ -162,6 +198,18 @@ Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
                                 {"layout", texture.layout},
                                 {"source", std::filesystem::path(o.input).filename().string()}};
         if (method == MipMethod::kVmf) out.options.metadata["lobes"] = std::to_string(o.lobes);
+        if (blockOutput) {
+            out.options.blockFormat = blockFormat;
+            if (blockFormat == BlockFormat::kBc5) {
+                if (method != MipMethod::kBox) {
+                    out.levels = unitDirectionCodes(texture.levels);
+                    out.options.metadata["layout"] =
+                        "RG = x, y of the unit direction of: " + texture.layout +
+                        " (the spread is in the roughness chain)";
+                }
+                out.options.metadata["map"] = "normal";
+            }
+        }
         chains.push_back(std::move(out));
     }
     if (!o.roughness.empty()) {

@@ -15,11 +15,6 @@ namespace meso {
 
 namespace {
 
-std::vector<std::string> withFirst(std::string first, std::vector<std::string> rest) {
-    rest.insert(rest.begin(), std::move(first));
-    return rest;
-}
-
 const JobField<NormalToHeightJob> kFields[] = {
     {"input", &NormalToHeightJob::input, "tangent-space normal map", {}, true, true},
     {"output",
@@ -38,7 +33,7 @@ const JobField<NormalToHeightJob> kFields[] = {
      "green convention of the input (auto: metadata, else guessed)",
      {"auto", "gl", "dx"}},
     {"encoding", &NormalToHeightJob::encoding, "encoding of the input",
-     withFirst("auto", encodingNames())},
+     withFirstChoice("auto", encodingNames())},
     {"height-scale", &NormalToHeightJob::heightScale,
      "texels per output value 1 (default 0: fit the range to [0, 1])"},
     {"force", &NormalToHeightJob::force, "integrate maps that do not look tangent-space"},
