@@ -1,10 +1,16 @@
 // Mesh import speed: a generated one-million-triangle OBJ (about 100 MB, positions, UVs and
-// normals) read end to end into meso's Mesh through tinyobjloader (meso's OBJ path) and through
-// Assimp (the path every other format takes), each in a child process so that its peak memory is
-// its own. Prints one line per path with the ratio to the tinyobjloader path.
+// normals) and the same mesh as binary PLY and GLB, each read end to end into meso's Mesh by
+// meso's own readers, by tinyobjloader (the OBJ path meso had before its own reader: the
+// baseline) and by Assimp. Each read runs in a child process so that its peak memory is its
+// own. Prints one aligned line per case with its ratio to the tinyobjloader read of the OBJ.
 //
 //   ./build/bin/bench_mesh_load [triangles=1000000] [repeats=3]
+#include <meso/io/assimp_reader.h>
+#include <meso/io/gltf_reader.h>
+#include <meso/io/gltf_writer.h>
 #include <meso/io/mesh_io.h>
+#include <meso/io/obj_reader.h>
+#include <meso/io/ply_reader.h>
 
 #include <fmt/format.h>
 
@@ -12,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -43,25 +50,57 @@ std::string makeObj(size_t triangles) {
     return path;
 }
 
+// The OBJ's mesh as binary little-endian PLY: x y z nx ny nz s t, triangles as uchar/int lists.
+std::string makePly(const meso::Mesh& mesh, const std::string& objPath) {
+    const std::string path = std::filesystem::path(objPath).replace_extension(".ply").string();
+    if (std::filesystem::exists(path)) return path;
+    std::FILE* f = std::fopen((path + ".part").c_str(), "wb");
+    std::fprintf(f, "ply\nformat binary_little_endian 1.0\nelement vertex %zu\n", mesh.vertexCount());
+    for (const char* p : {"x", "y", "z", "nx", "ny", "nz", "s", "t"}) std::fprintf(f, "property float %s\n", p);
+    std::fprintf(f, "element face %zu\nproperty list uchar int vertex_indices\nend_header\n",
+                 mesh.triangleCount());
+    for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+        const float record[8] = {mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z,
+                                 mesh.normals[v].x,   mesh.normals[v].y,   mesh.normals[v].z,
+                                 mesh.uvSets[0][v].x, mesh.uvSets[0][v].y};
+        std::fwrite(record, sizeof record, 1, f);
+    }
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const unsigned char three = 3;
+        std::fwrite(&three, 1, 1, f);
+        std::fwrite(&mesh.indices[3 * t], 4, 3, f);
+    }
+    std::fclose(f);
+    std::filesystem::rename(path + ".part", path);
+    return path;
+}
+
+std::string makeGlb(const meso::Mesh& mesh, const std::string& objPath) {
+    const std::string path = std::filesystem::path(objPath).replace_extension(".glb").string();
+    if (!std::filesystem::exists(path)) (void)meso::writeGltf(path, mesh);
+    return path;
+}
+
 struct Measurement {
     double seconds = 0;
     double peakMiB = 0;
-    double cpuSeconds =
-        0; // user + system time of the child: robust when other work shares the cores
+    double cpuSeconds = 0; // user + system time of the child: robust when other work shares the cores
     size_t triangles = 0;
 };
 
+using Reader = std::function<meso::Result<meso::Mesh>(const std::string&)>;
+
 // Runs one load in a forked child; the child reports its time and triangle count through a pipe,
 // the parent reads the child's peak resident memory from wait4.
-Measurement measure(bool assimp, const std::string& path) {
+Measurement measure(const Reader& reader, const std::string& path) {
     int fds[2];
     if (pipe(fds) != 0) return {};
+    std::fflush(stdout); // the child must not print the parent's buffered lines again
     const pid_t pid = fork();
     if (pid == 0) {
         close(fds[0]);
         const auto start = std::chrono::steady_clock::now();
-        meso::Result<meso::Mesh> mesh =
-            assimp ? meso::readMeshAssimp(path) : meso::readObjTinyObj(path);
+        meso::Result<meso::Mesh> mesh = reader(path);
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const Measurement m{seconds, 0, 0, mesh.ok() ? mesh->triangleCount() : 0};
@@ -86,22 +125,47 @@ Measurement measure(bool assimp, const std::string& path) {
 int main(int argc, char** argv) {
     const size_t triangles = argc > 1 ? std::stoul(argv[1]) : 1000000;
     const int repeats = argc > 2 ? std::stoi(argv[2]) : 3;
-    const std::string path = makeObj(triangles);
-    const double mb = double(std::filesystem::file_size(path)) / 1e6;
-    std::printf("mesh_load: %s (%.1f MB), best of %d, cores %ld\n", path.c_str(), mb, repeats,
-                sysconf(_SC_NPROCESSORS_ONLN));
-    Measurement best[2];
-    for (int which = 0; which < 2; ++which)
+    const std::string obj = makeObj(triangles);
+    meso::Result<meso::Mesh> mesh = meso::readObj(obj);
+    if (!mesh) {
+        std::fprintf(stderr, "error: %s\n", mesh.error().message().c_str());
+        return 1;
+    }
+    const std::string ply = makePly(*mesh, obj), glb = makeGlb(*mesh, obj);
+    struct Case {
+        const char* name;
+        std::string path;
+        Reader reader;
+    };
+    const Case cases[] = {
+        {"obj via tinyobjloader (old)", obj, meso::readObjTinyObj},
+        {"obj via meso", obj, meso::readObj},
+        {"obj via Assimp", obj, meso::readMeshAssimp},
+        {"ply binary via meso", ply, meso::readPly},
+        {"ply binary via Assimp", ply, meso::readMeshAssimp},
+        {"glb via meso", glb, meso::readGltf},
+        {"glb via Assimp", glb, meso::readMeshAssimp},
+        {"glb via Assimp, isolated", glb, [](const std::string& p) { return meso::readMeshAssimpIsolated(p); }},
+    };
+    std::printf("mesh_load: %zu triangles, best of %d, cores %ld, load %.2f\n", mesh->triangleCount(),
+                repeats, sysconf(_SC_NPROCESSORS_ONLN), [] {
+                    double load[1] = {0};
+                    return getloadavg(load, 1) == 1 ? load[0] : 0.0;
+                }());
+    std::printf("%-28s %8s %9s %9s %9s %9s %8s %8s\n", "case", "MB", "tris", "s", "cpu s",
+                "MB/s", "peak MiB", "ratio");
+    double baseline = 0;
+    for (const Case& c : cases) {
+        Measurement best;
         for (int r = 0; r < repeats; ++r) {
-            const Measurement m = measure(which == 1, path);
-            if (r == 0 || m.seconds < best[which].seconds) best[which] = m;
+            const Measurement m = measure(c.reader, c.path);
+            if (r == 0 || m.seconds < best.seconds) best = m;
         }
-    const char* names[2] = {"obj via tinyobjloader (meso)", "obj via Assimp"};
-    for (int which = 0; which < 2; ++which)
-        std::printf("%-30s %9zu tris %8.3f s (cpu %6.3f s) %7.1f MB/s  peak %6.0f MiB  "
-                    "ratio %.2fx\n",
-                    names[which], best[which].triangles, best[which].seconds,
-                    best[which].cpuSeconds, mb / best[which].seconds, best[which].peakMiB,
-                    best[which].seconds / best[0].seconds);
-    return best[0].triangles > 0 ? 0 : 1;
+        if (baseline == 0) baseline = best.seconds;
+        const double mb = double(std::filesystem::file_size(c.path)) / 1e6;
+        std::printf("%-28s %8.1f %9zu %9.3f %9.3f %9.1f %8.0f %7.2fx\n", c.name, mb,
+                    best.triangles, best.seconds, best.cpuSeconds, mb / best.seconds,
+                    best.peakMiB, best.seconds / baseline);
+    }
+    return 0;
 }

@@ -42,6 +42,42 @@ nlohmann::json describeMesh(const Mesh& mesh) {
                         {"zero_uv_area_triangles", stats.zeroUvAreaTriangles}});
     }
     j["uv"] = sets;
+    // Parts, materials and colour sets only where the file has them, so that the object of a
+    // plain mesh stays as it was.
+    const auto trianglesPer = [&](const std::vector<uint32_t>& ids, size_t names) {
+        std::vector<size_t> counts(names, 0);
+        for (const uint32_t id : ids) ++counts[id];
+        return counts;
+    };
+    if (mesh.hasParts()) {
+        const std::vector<size_t> counts = trianglesPer(mesh.trianglePart, mesh.partNames.size());
+        nlohmann::json parts = nlohmann::json::array();
+        for (size_t p = 0; p < mesh.partNames.size(); ++p)
+            parts.push_back({{"name", mesh.partNames[p]}, {"triangles", counts[p]}});
+        j["parts"] = parts;
+    }
+    if (mesh.hasMaterials()) {
+        const std::vector<size_t> counts = trianglesPer(mesh.triangleMaterial, mesh.materials.size());
+        nlohmann::json materials = nlohmann::json::array();
+        for (size_t m = 0; m < mesh.materials.size(); ++m) {
+            const Material& material = mesh.materials[m];
+            const glm::vec4& f = material.baseColorFactor;
+            materials.push_back({{"name", material.name},
+                                 {"triangles", counts[m]},
+                                 {"base_color_factor", {f.x, f.y, f.z, f.w}},
+                                 {"base_color_texture", material.baseColorTexture}});
+        }
+        j["materials"] = materials;
+    }
+    if (!mesh.colorSets.empty()) {
+        nlohmann::json colorSets = nlohmann::json::array();
+        for (const auto& set : mesh.colorSets) {
+            glm::vec4 lo(1e30f), hi(-1e30f);
+            for (const glm::vec4& c : set) lo = glm::min(lo, c), hi = glm::max(hi, c);
+            colorSets.push_back({{"min", {lo.x, lo.y, lo.z, lo.w}}, {"max", {hi.x, hi.y, hi.z, hi.w}}});
+        }
+        j["color_sets"] = colorSets;
+    }
     if (mesh.hasTangents() && mesh.hasNormals() && mesh.hasUvs()) {
         // Whether the file's tangents are MikkTSpace's for its own normals and first UV set.
         const Result<TangentAgreement> a = agreementWithMikkTSpace(mesh, 0);
@@ -89,6 +125,34 @@ void printMesh(const std::string& path, const nlohmann::json& j) {
                     s, 100 * u["covered"].get<double>(), 100 * u["overlapped"].get<double>(),
                     100 * u["outside_unit_square"].get<double>(),
                     u["zero_uv_area_triangles"].get<size_t>());
+    }
+    if (j.contains("parts")) {
+        std::printf("  parts      %zu\n", j["parts"].size());
+        for (const auto& p : j["parts"])
+            std::printf("    %s: %zu triangles\n", p["name"].get<std::string>().c_str(),
+                        p["triangles"].get<size_t>());
+    }
+    if (j.contains("materials")) {
+        std::printf("  materials  %zu\n", j["materials"].size());
+        for (const auto& m : j["materials"]) {
+            const auto& f = m["base_color_factor"];
+            std::printf("    %s: %zu triangles, base colour (%.3g, %.3g, %.3g, %.3g)%s%s\n",
+                        m["name"].get<std::string>().c_str(), m["triangles"].get<size_t>(),
+                        f[0].get<double>(), f[1].get<double>(), f[2].get<double>(),
+                        f[3].get<double>(), m["base_color_texture"] == "" ? "" : " × ",
+                        m["base_color_texture"].get<std::string>().c_str());
+        }
+    }
+    if (j.contains("color_sets")) {
+        std::printf("  colour sets %zu\n", j["color_sets"].size());
+        for (size_t s = 0; s < j["color_sets"].size(); ++s) {
+            const auto& c = j["color_sets"][s];
+            std::printf("    set %zu: RGBA %.3g .. %.3g, %.3g .. %.3g, %.3g .. %.3g, %.3g .. %.3g\n", s,
+                        c["min"][0].get<double>(), c["max"][0].get<double>(),
+                        c["min"][1].get<double>(), c["max"][1].get<double>(),
+                        c["min"][2].get<double>(), c["max"][2].get<double>(),
+                        c["min"][3].get<double>(), c["max"][3].get<double>());
+        }
     }
 }
 

@@ -2,43 +2,27 @@
 
 #include <meso/core/huge_pages.h>
 #include <meso/core/text.h>
+#include <meso/io/assimp_reader.h>
+#include <meso/io/gltf_reader.h>
+#include <meso/io/mapped_file.h>
+#include <meso/io/obj_reader.h>
+#include <meso/io/ply_reader.h>
+#include <meso/io/stl_reader.h>
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 
 namespace meso {
 
 namespace {
 
-Status checkReadable(const std::string& path) {
-    std::error_code error;
-    if (!std::filesystem::exists(path, error)) return inputError(path, "file not found");
-    if (std::filesystem::is_directory(path, error)) return inputError(path, "is a directory");
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) return inputError(path, "cannot open file");
-    return {};
-}
-
-} // namespace
-
-bool isReadableMeshExtension(const std::string& path) {
-    static const char* kExtensions[] = {".obj", ".ply", ".fbx", ".gltf", ".glb", ".stl"};
-    const std::string ext = lowerExtension(path);
-    return std::any_of(std::begin(kExtensions), std::end(kExtensions),
-                       [&](const char* e) { return ext == e; });
-}
-
 // tinyobjloader reads "nan" or "1.#INF" as 0 without a word; meso refuses such files. Vertex
 // lines may hold only numbers, so any letter other than an exponent marks a bad coordinate.
 // Streams the file in blocks with a small state machine, so it costs one pass over the bytes.
+// Only the reference path needs this check; meso's own reader parses numbers strictly.
 Status checkObjCoordinates(const std::string& path) {
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (!file) return inputError(path, "cannot open file");
@@ -84,8 +68,10 @@ Status checkObjCoordinates(const std::string& path) {
     return {};
 }
 
+} // namespace
+
 Result<Mesh> readObjTinyObj(const std::string& path) {
-    MESO_TRY(checkReadable(path));
+    MESO_TRY(checkReadableFile(path));
     MESO_TRY(checkObjCoordinates(path));
     // tinyobjloader's own polygon splitting is off: meso fan-triangulates below.
     tinyobj::ObjReaderConfig config;
@@ -200,76 +186,22 @@ Result<Mesh> readObjTinyObj(const std::string& path) {
     return mesh;
 }
 
-Result<Mesh> readMeshAssimp(const std::string& path) {
-    MESO_TRY(checkReadable(path));
-    Assimp::Importer importer;
-    // Keep the file's triangulation and vertex order: no joining, no optimisation, only the
-    // node transforms baked in so that a scene becomes one mesh.
-    const aiScene* scene = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
-    if (!scene || !scene->mRootNode) {
-        std::string why = importer.GetErrorString();
-        std::replace(why.begin(), why.end(), '\n', ' ');
-        return inputError(path, "cannot read mesh" + (why.empty() ? "" : ": " + why));
-    }
-    Mesh mesh;
-    bool allNormals = true, allTangents = true;
-    unsigned uvSetCount = AI_MAX_NUMBER_OF_TEXTURECOORDS;
-    size_t triangleMeshes = 0;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        const aiMesh* am = scene->mMeshes[m];
-        if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-        ++triangleMeshes;
-        allNormals &= am->HasNormals();
-        allTangents &= am->HasTangentsAndBitangents();
-        unsigned sets = 0;
-        while (sets < AI_MAX_NUMBER_OF_TEXTURECOORDS && am->HasTextureCoords(sets)) ++sets;
-        uvSetCount = std::min(uvSetCount, sets);
-    }
-    if (triangleMeshes == 0) return inputError(path, "mesh has no triangles");
-    mesh.uvSets.resize(uvSetCount);
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        const aiMesh* am = scene->mMeshes[m];
-        if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-        const uint32_t base = uint32_t(mesh.positions.size());
-        for (unsigned v = 0; v < am->mNumVertices; ++v) {
-            const aiVector3D& p = am->mVertices[v];
-            mesh.positions.emplace_back(p.x, p.y, p.z);
-            if (allNormals) {
-                const aiVector3D& n = am->mNormals[v];
-                mesh.normals.emplace_back(n.x, n.y, n.z);
-            }
-            for (unsigned s = 0; s < uvSetCount; ++s) {
-                const aiVector3D& t = am->mTextureCoords[s][v];
-                mesh.uvSets[s].emplace_back(t.x, t.y);
-            }
-            if (allTangents && allNormals) {
-                const aiVector3D& t = am->mTangents[v];
-                const aiVector3D& b = am->mBitangents[v];
-                const glm::vec3 tangent(t.x, t.y, t.z), bitangent(b.x, b.y, b.z);
-                // Assimp stores a bitangent, not glTF's sign: recover w = sign((N × T) · B).
-                const float w =
-                    glm::dot(glm::cross(mesh.normals.back(), tangent), bitangent) < 0 ? -1.f : 1.f;
-                mesh.tangents.emplace_back(tangent, w);
-            }
-        }
-        for (unsigned f = 0; f < am->mNumFaces; ++f) {
-            const aiFace& face = am->mFaces[f];
-            if (face.mNumIndices != 3) continue;
-            for (int k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
-        }
-    }
-    if (!(allTangents && allNormals)) mesh.tangents.clear();
-    MESO_TRY(validateMesh(mesh, path));
-    return mesh;
+bool isReadableMeshExtension(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    for (const char* own : {".obj", ".ply", ".stl", ".gltf", ".glb"})
+        if (ext == own) return true;
+    return isAssimpExtension(ext);
 }
 
 Result<Mesh> readMesh(const std::string& path) {
-    if (!isReadableMeshExtension(path))
-        return inputError(path,
-                          "unknown mesh extension (use .obj, .ply, .fbx, .gltf, .glb or .stl)");
-    if (lowerExtension(path) == ".obj") return readObjTinyObj(path);
-    return readMeshAssimp(path);
+    const std::string ext = lowerExtension(path);
+    if (ext == ".obj") return readObj(path);
+    if (ext == ".ply") return readPly(path);
+    if (ext == ".stl") return readStl(path);
+    if (ext == ".gltf" || ext == ".glb") return readGltf(path);
+    if (isAssimpExtension(ext)) return readMeshAssimpIsolated(path);
+    return inputError(path, "unknown mesh extension (use .obj, .ply, .stl, .gltf, .glb, .fbx, "
+                            ".dae, .3ds or another format Assimp reads)");
 }
 
 } // namespace meso

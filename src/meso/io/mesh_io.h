@@ -1,6 +1,8 @@
-// Mesh import: OBJ through tinyobjloader (fast: see README's notes on dependencies), PLY, FBX,
-// glTF/GLB and STL through Assimp. Every reader returns a validated Mesh (mesh/mesh.h) or an
-// Error naming the file and the problem.
+// Mesh import by extension. meso reads OBJ (obj_reader.h, parallel), PLY (ply_reader.h), STL
+// (stl_reader.h) and glTF / GLB (gltf_reader.h) itself; every other format Assimp reads (FBX,
+// DAE, 3DS, Blender, ...) goes through Assimp in a child process (assimp_reader.h), so that a
+// file that crashes Assimp gives an Error, not a crash. Every reader returns a validated Mesh
+// (mesh/mesh.h) or an Error naming the file and the problem.
 #pragma once
 
 #include <meso/core/result.h>
@@ -12,9 +14,9 @@ namespace meso {
 
 Result<Mesh> readMesh(const std::string& path);
 
-// The two paths, exposed for the benchmark and tests.
+// The OBJ path meso had before its own reader: tinyobjloader, one thread. Kept as the reference
+// the parallel reader is tested against (the same Mesh) and measured against (bench_mesh_load).
 Result<Mesh> readObjTinyObj(const std::string& path);
-Result<Mesh> readMeshAssimp(const std::string& path);
 
 bool isReadableMeshExtension(const std::string& path);
 

@@ -168,7 +168,8 @@ TEST(MeshIo, BadInputIsNamedPrecisely) {
 
 TEST(MeshIo, UnknownExtensionAndMissingFile) {
     EXPECT_EQ(readMesh("model.xyz").error().message(),
-              "unknown mesh extension (use .obj, .ply, .fbx, .gltf, .glb or .stl) 'model.xyz'");
+              "unknown mesh extension (use .obj, .ply, .stl, .gltf, .glb, .fbx, .dae, .3ds or "
+              "another format Assimp reads) 'model.xyz'");
     EXPECT_EQ(readMesh("/nonexistent/a.obj").error().message(),
               "file not found '/nonexistent/a.obj'");
 }

@@ -43,6 +43,21 @@ Status validateMesh(const Mesh& mesh, const std::string& path) {
         return inputError(path, "tangent count differs from vertex count");
     for (const auto& uvs : mesh.uvSets)
         if (uvs.size() != n) return inputError(path, "UV count differs from vertex count");
+    for (const auto& colors : mesh.colorSets)
+        if (colors.size() != n) return inputError(path, "colour count differs from vertex count");
+    const auto checkPerTriangle = [&](const std::vector<uint32_t>& ids, size_t names,
+                                      const char* what) -> Status {
+        if (ids.empty() && names == 0) return {};
+        if (ids.size() != mesh.triangleCount())
+            return inputError(path, std::string(what) + " count differs from triangle count");
+        for (size_t t = 0; t < ids.size(); ++t)
+            if (ids[t] >= names)
+                return inputError(path, std::string(what) + " index out of range",
+                                  "triangle " + std::to_string(t));
+        return {};
+    };
+    MESO_TRY(checkPerTriangle(mesh.trianglePart, mesh.partNames.size(), "part"));
+    MESO_TRY(checkPerTriangle(mesh.triangleMaterial, mesh.materials.size(), "material"));
     size_t bad = 0;
     if (!allFinite(mesh.positions, bad))
         return inputError(path, "NaN or infinite position", "vertex " + std::to_string(bad));

@@ -1,0 +1,115 @@
+#include <meso/io/mesh_stream.h>
+
+#include <cstring>
+
+namespace meso {
+
+namespace {
+
+constexpr uint64_t kMagic = 0x3168736d6f73656dull; // "mesomsh1"
+
+class Writer {
+public:
+    explicit Writer(std::vector<char>& out) : mOut(out) {}
+    void raw(const void* data, size_t size) {
+        if (size == 0) return;
+        const size_t at = mOut.size();
+        mOut.resize(at + size);
+        std::memcpy(mOut.data() + at, data, size);
+    }
+    void count(uint64_t n) { raw(&n, sizeof n); }
+    template <class T>
+    void array(const std::vector<T>& v) {
+        count(v.size());
+        if (!v.empty()) raw(v.data(), v.size() * sizeof(T));
+    }
+    void string(const std::string& s) {
+        count(s.size());
+        raw(s.data(), s.size());
+    }
+
+private:
+    std::vector<char>& mOut;
+};
+
+class Reader {
+public:
+    explicit Reader(std::span<const char> in) : mIn(in) {}
+    bool raw(void* data, size_t size) {
+        if (size > mIn.size() - mPos) return false;
+        if (size) std::memcpy(data, mIn.data() + mPos, size);
+        mPos += size;
+        return true;
+    }
+    bool count(uint64_t& n) { return raw(&n, sizeof n); }
+    template <class T>
+    bool array(std::vector<T>& v) {
+        uint64_t n = 0;
+        if (!count(n) || n > (mIn.size() - mPos) / sizeof(T)) return false;
+        v.resize(n);
+        return raw(v.data(), n * sizeof(T));
+    }
+    bool string(std::string& s) {
+        uint64_t n = 0;
+        if (!count(n) || n > mIn.size() - mPos) return false;
+        s.resize(n);
+        return raw(s.data(), n);
+    }
+    bool done() const { return mPos == mIn.size(); }
+
+private:
+    std::span<const char> mIn;
+    size_t mPos = 0;
+};
+
+} // namespace
+
+std::vector<char> encodeMesh(const Mesh& mesh) {
+    std::vector<char> out;
+    Writer w(out);
+    w.count(kMagic);
+    w.array(mesh.positions);
+    w.array(mesh.normals);
+    w.count(mesh.uvSets.size());
+    for (const auto& set : mesh.uvSets) w.array(set);
+    w.array(mesh.tangents);
+    w.array(mesh.indices);
+    w.count(mesh.partNames.size());
+    for (const std::string& name : mesh.partNames) w.string(name);
+    w.array(mesh.trianglePart);
+    w.count(mesh.materials.size());
+    for (const Material& m : mesh.materials) {
+        w.string(m.name);
+        w.raw(&m.baseColorFactor, sizeof m.baseColorFactor);
+        w.string(m.baseColorTexture);
+    }
+    w.array(mesh.triangleMaterial);
+    w.count(mesh.colorSets.size());
+    for (const auto& set : mesh.colorSets) w.array(set);
+    return out;
+}
+
+Result<Mesh> decodeMesh(std::span<const char> bytes, const std::string& path) {
+    Reader r(bytes);
+    Mesh mesh;
+    uint64_t magic = 0, n = 0;
+    bool ok = r.count(magic) && magic == kMagic && r.array(mesh.positions) &&
+              r.array(mesh.normals) && r.count(n) && n <= bytes.size();
+    if (ok) mesh.uvSets.resize(n);
+    for (auto& set : mesh.uvSets) ok = ok && r.array(set);
+    ok = ok && r.array(mesh.tangents) && r.array(mesh.indices) && r.count(n) && n <= bytes.size();
+    if (ok) mesh.partNames.resize(n);
+    for (std::string& name : mesh.partNames) ok = ok && r.string(name);
+    ok = ok && r.array(mesh.trianglePart) && r.count(n) && n <= bytes.size();
+    if (ok) mesh.materials.resize(n);
+    for (Material& m : mesh.materials)
+        ok = ok && r.string(m.name) && r.raw(&m.baseColorFactor, sizeof m.baseColorFactor) &&
+             r.string(m.baseColorTexture);
+    ok = ok && r.array(mesh.triangleMaterial) && r.count(n) && n <= bytes.size();
+    if (ok) mesh.colorSets.resize(n);
+    for (auto& set : mesh.colorSets) ok = ok && r.array(set);
+    if (!ok || !r.done()) return inputError(path, "the mesh importer handed back a damaged mesh");
+    return mesh;
+}
+
+} // namespace meso

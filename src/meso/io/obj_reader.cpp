@@ -1,0 +1,497 @@
+#include <meso/io/obj_reader.h>
+
+#include <meso/core/huge_pages.h>
+#include <meso/core/parallel.h>
+#include <meso/io/mapped_file.h>
+#include <meso/io/mtl_reader.h>
+#include <meso/io/text_scan.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+namespace meso {
+
+namespace {
+
+constexpr uint32_t kNone = 0xFFFFFFFFu;
+
+struct ObjCorner {
+    uint32_t position, uv, normal; // file indices from 0; kNone where the corner has none
+};
+
+// A part, material or library statement; it applies from the chunk's face `face` on.
+struct ObjStatement {
+    enum Kind : uint8_t { kPart, kMaterial, kLibrary } kind;
+    size_t face;
+    std::string name;
+};
+
+// Chunk arrays come straight from the kernel, reserved for the most the chunk's bytes can
+// hold: they never move while the chunk is parsed, and only the pages written are touched (in
+// huge pages where the kernel agrees).
+template <class T>
+using ChunkVector = std::vector<T, ZeroedPageAllocator<T>>;
+
+struct ObjChunk {
+    ChunkVector<glm::vec3> positions, normals;
+    ChunkVector<glm::vec2> uvs;
+    ChunkVector<ObjCorner> corners;
+    ChunkVector<uint32_t> faceSides;
+    std::vector<glm::vec3> colors; // empty, or one per position
+    // Corner fields (ObjCorner word index) holding a negative index resolved within the chunk:
+    // the chunk's own count plus the file's (negative) value, still to be moved by the counts
+    // of the chunks before.
+    std::vector<size_t> relativeFields;
+    std::vector<ObjStatement> statements;
+    size_t lines = 0;                 // line breaks in the chunk
+    std::optional<std::string> error; // the first problem, on line `errorLine` of the chunk
+    size_t errorLine = 0;
+};
+
+// Parses the lines of one chunk with a pointer that never leaves it: numbers end at the first
+// character that is not part of them, so lines need not be found first.
+class ObjChunkParser {
+public:
+    ObjChunkParser(std::span<const char> text, ObjChunk& chunk)
+        : mPos(text.data()), mEnd(text.data() + text.size()), mChunk(chunk) {
+        // Upper bounds from the shortest line of each kind ("v 1 2 3\n" is 8 bytes, a corner
+        // "1 " 2): reserving them costs address space only.
+        const size_t n = text.size();
+        mChunk.positions.reserve(n / 7 + 1);
+        mChunk.normals.reserve(n / 8 + 1);
+        mChunk.uvs.reserve(n / 4 + 1);
+        mChunk.corners.reserve(n / 2 + 1);
+        mChunk.faceSides.reserve(n / 3 + 1);
+    }
+
+    void run() {
+        while (mPos < mEnd) {
+            if (!parseLine()) {
+                mChunk.errorLine = mChunk.lines + 1;
+                break;
+            }
+            skipToLineEnd();
+            if (mPos < mEnd) ++mPos, ++mChunk.lines;
+        }
+        if (!mChunk.colors.empty()) mChunk.colors.resize(mChunk.positions.size(), glm::vec3(1.0f));
+    }
+
+private:
+    static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+    bool atLineEnd() const { return mPos >= mEnd || *mPos == '\n'; }
+    bool atWordEnd() const { return atLineEnd() || isBlank(*mPos); }
+    void skipBlanks() {
+        while (mPos < mEnd && isBlank(*mPos)) ++mPos;
+    }
+    void skipToLineEnd() {
+        if (atLineEnd()) return;
+        const void* nl = std::memchr(mPos, '\n', size_t(mEnd - mPos));
+        mPos = nl ? static_cast<const char*>(nl) : mEnd;
+    }
+    // The rest of the line without its surrounding blanks.
+    std::string restOfLine() {
+        skipBlanks();
+        const char* start = mPos;
+        skipToLineEnd();
+        const char* stop = mPos;
+        while (stop > start && isBlank(stop[-1])) --stop;
+        return std::string(start, size_t(stop - start));
+    }
+
+    bool fail(std::string problem) {
+        mChunk.error = std::move(problem);
+        return false;
+    }
+
+    // Reads up to `max` numbers (more are ignored); fails on a word that is not one or on NaN or
+    // infinity.
+    bool numbers(double* out, int max, int& count, const char* what) {
+        count = 0;
+        for (;;) {
+            skipBlanks();
+            if (atLineEnd() || count == max) return true;
+            const char* start = mPos < mEnd && *mPos == '+' ? mPos + 1 : mPos;
+            const auto [stop, ec] = std::from_chars(start, mEnd, out[count]);
+            mPos = stop;
+            if (ec != std::errc() || !atWordEnd())
+                return fail(std::string("bad number in ") + what + " line");
+            if (!std::isfinite(out[count])) return fail(std::string("NaN or infinite ") + what);
+            ++count;
+        }
+    }
+
+    bool parseLine() {
+        skipBlanks();
+        if (atLineEnd()) return true;
+        const char* word = mPos;
+        while (!atWordEnd()) ++mPos;
+        const std::string_view keyword(word, size_t(mPos - word));
+        double v[7];
+        int n = 0;
+        if (keyword == "v") {
+            if (!numbers(v, 7, n, "position")) return false;
+            if (n < 3) return fail("vertex line has fewer than 3 coordinates");
+            if (n >= 6) { // x y z r g b, or x y z w r g b
+                if (mChunk.colors.empty())
+                    mChunk.colors.assign(mChunk.positions.size(), glm::vec3(1.0f));
+                const int c = n == 6 ? 3 : 4;
+                mChunk.colors.emplace_back(float(v[c]), float(v[c + 1]), float(v[c + 2]));
+            } else if (!mChunk.colors.empty()) {
+                mChunk.colors.emplace_back(1.0f);
+            }
+            mChunk.positions.emplace_back(float(v[0]), float(v[1]), float(v[2]));
+        } else if (keyword == "vt") {
+            if (!numbers(v, 3, n, "UV")) return false;
+            if (n < 1) return fail("texture coordinate line has no coordinates");
+            mChunk.uvs.emplace_back(float(v[0]), n > 1 ? float(v[1]) : 0.0f);
+        } else if (keyword == "vn") {
+            if (!numbers(v, 3, n, "normal")) return false;
+            if (n < 3) return fail("normal line has fewer than 3 coordinates");
+            mChunk.normals.emplace_back(float(v[0]), float(v[1]), float(v[2]));
+        } else if (keyword == "f") {
+            return parseFace();
+        } else if (keyword == "o" || keyword == "g") {
+            mChunk.statements.push_back({ObjStatement::kPart, mChunk.faceSides.size(), restOfLine()});
+        } else if (keyword == "usemtl") {
+            mChunk.statements.push_back(
+                {ObjStatement::kMaterial, mChunk.faceSides.size(), restOfLine()});
+        } else if (keyword == "mtllib") {
+            mChunk.statements.push_back(
+                {ObjStatement::kLibrary, mChunk.faceSides.size(), restOfLine()});
+        }
+        return true; // comments and statements meso keeps nothing of (s, l, p, vp, curves)
+    }
+
+    // Index `field` (0 position, 1 UV, 2 normal) of the last corner: positive counts from 1,
+    // negative back from the last entry read.
+    bool index(int field, size_t localCount) {
+        static_assert(sizeof(ObjCorner) == 3 * sizeof(uint32_t));
+        uint32_t* words = &mChunk.corners.back().position;
+        bool negative = false;
+        if (mPos < mEnd && (*mPos == '-' || *mPos == '+')) negative = *mPos++ == '-';
+        if (mPos >= mEnd || *mPos < '0' || *mPos > '9') return fail("bad index in face");
+        uint64_t value = 0;
+        while (mPos < mEnd && *mPos >= '0' && *mPos <= '9') {
+            value = value * 10 + uint64_t(*mPos++ - '0');
+            if (value >= kNone) return fail("face index too large");
+        }
+        if (value == 0) return fail("index 0 in face (OBJ counts from 1)");
+        if (!negative) {
+            words[field] = uint32_t(value - 1);
+            return true;
+        }
+        const int64_t local = int64_t(localCount) - int64_t(value);
+        if (local < INT32_MIN) return fail("face index too large");
+        words[field] = uint32_t(int32_t(local));
+        mChunk.relativeFields.push_back(3 * (mChunk.corners.size() - 1) + size_t(field));
+        return true;
+    }
+
+    bool parseFace() {
+        uint32_t sides = 0;
+        for (;;) {
+            skipBlanks();
+            if (atLineEnd()) break;
+            mChunk.corners.push_back(ObjCorner{kNone, kNone, kNone});
+            if (!index(0, mChunk.positions.size())) return false;
+            if (mPos < mEnd && *mPos == '/') {
+                ++mPos;
+                if (mPos < mEnd && *mPos == '/') { // v//n
+                    ++mPos;
+                    if (!index(2, mChunk.normals.size())) return false;
+                } else if (!atWordEnd()) { // v/t or v/t/n
+                    if (!index(1, mChunk.uvs.size())) return false;
+                    if (mPos < mEnd && *mPos == '/') {
+                        ++mPos;
+                        if (!index(2, mChunk.normals.size())) return false;
+                    }
+                }
+            }
+            if (!atWordEnd()) return fail("bad face corner");
+            ++sides;
+        }
+        mChunk.faceSides.push_back(sides);
+        return true;
+    }
+
+    const char* mPos;
+    const char* mEnd;
+    ObjChunk& mChunk;
+};
+
+// Chunks are cut by size, then moved to the next line start: their number depends only on
+// the file, never on the thread count.
+std::vector<std::span<const char>> splitAtLines(std::span<const char> text, size_t chunkBytes) {
+    std::vector<std::span<const char>> chunks;
+    size_t begin = 0;
+    while (begin < text.size()) {
+        size_t end = std::min(text.size(), begin + std::max<size_t>(chunkBytes, 1));
+        if (end < text.size()) {
+            const void* nl = std::memchr(text.data() + end, '\n', text.size() - end);
+            end = nl ? size_t(static_cast<const char*>(nl) - text.data()) + 1 : text.size();
+        }
+        chunks.push_back(text.subspan(begin, end - begin));
+        begin = end;
+    }
+    return chunks;
+}
+
+// Concatenates one per-chunk array into `out`, in chunk order, in parallel.
+template <class T, class Member>
+void gather(const std::vector<ObjChunk>& chunks, Member member, const std::vector<size_t>& base,
+            ChunkVector<T>& out) {
+    out.resize(base.back()); // fresh zero pages: no serial fill
+    parallelFor(chunks.size(), 1, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c) {
+            const auto& part = chunks[c].*member;
+            if (!part.empty()) std::memcpy(&out[base[c]], part.data(), part.size() * sizeof(T));
+        }
+    });
+}
+
+template <class Member>
+std::vector<size_t> prefixCounts(const std::vector<ObjChunk>& chunks, Member member) {
+    std::vector<size_t> base(chunks.size() + 1, 0);
+    for (size_t c = 0; c < chunks.size(); ++c) base[c + 1] = base[c] + (chunks[c].*member).size();
+    return base;
+}
+
+// Per triangle, an index into `names` for the statement of `kind` in force; names are added in
+// order of first use. Triangles before the first such statement are named "default". Returns
+// nothing when the file has no statement of that kind.
+std::vector<uint32_t> nameTriangles(const std::vector<ObjChunk>& chunks, ObjStatement::Kind kind,
+                                    size_t triangleCount, std::vector<std::string>& names) {
+    bool any = false;
+    for (const ObjChunk& chunk : chunks)
+        for (const ObjStatement& s : chunk.statements) any |= s.kind == kind;
+    if (!any) return {};
+    std::vector<uint32_t> perTriangle;
+    perTriangle.reserve(triangleCount);
+    std::unordered_map<std::string, uint32_t> ids;
+    static const std::string kDefault = "default";
+    std::string current = kDefault;
+    uint32_t currentId = kNone;
+    for (const ObjChunk& chunk : chunks) {
+        size_t next = 0;
+        for (size_t f = 0; f < chunk.faceSides.size(); ++f) {
+            for (; next < chunk.statements.size() && chunk.statements[next].face <= f; ++next) {
+                const ObjStatement& s = chunk.statements[next];
+                if (s.kind != kind) continue;
+                const std::string& name = s.name.empty() ? kDefault : s.name;
+                if (name != current) current = name, currentId = kNone;
+            }
+            if (chunk.faceSides[f] < 3) continue;
+            if (currentId == kNone) {
+                const auto [it, added] = ids.try_emplace(current, uint32_t(names.size()));
+                if (added) names.push_back(current);
+                currentId = it->second;
+            }
+            perTriangle.insert(perTriangle.end(), chunk.faceSides[f] - 2, currentId);
+        }
+    }
+    return perTriangle;
+}
+
+// The materials the triangles name, with their definitions from the mtllib files.
+std::vector<Material> resolveMaterials(const std::vector<ObjChunk>& chunks,
+                                       const std::vector<std::string>& names,
+                                       const std::string& path, bool readLibraries) {
+    std::map<std::string, Material> defined;
+    if (readLibraries) {
+        const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+        for (const ObjChunk& chunk : chunks)
+            for (const ObjStatement& s : chunk.statements) {
+                if (s.kind != ObjStatement::kLibrary) continue;
+                TextScanner words(std::span<const char>(s.name.data(), s.name.size()));
+                words.nextLine();
+                for (std::string_view w = words.word(); !w.empty(); w = words.word()) {
+                    const std::filesystem::path library = folder / std::string(w);
+                    // A missing library leaves its materials at their defaults.
+                    Result<MappedFile> file = MappedFile::open(library.string());
+                    if (!file) continue;
+                    for (Material& m : parseMtl(file->bytes(), library.parent_path().string()))
+                        defined[m.name] = std::move(m);
+                }
+            }
+    }
+    std::vector<Material> materials;
+    for (const std::string& name : names) {
+        const auto it = defined.find(name);
+        materials.push_back(it != defined.end() ? it->second : Material{name, glm::vec4(1.0f), {}});
+    }
+    return materials;
+}
+
+} // namespace
+
+Result<Mesh> parseObj(std::span<const char> text, const std::string& path,
+                      const ObjParseOptions& options) {
+    const std::vector<std::span<const char>> pieces = splitAtLines(text, options.chunkBytes);
+    std::vector<ObjChunk> chunks(pieces.size());
+    parallelFor(pieces.size(), 1, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c) ObjChunkParser(pieces[c], chunks[c]).run();
+    });
+    size_t lineBase = 0;
+    for (const ObjChunk& chunk : chunks) {
+        if (chunk.error)
+            return inputError(path, *chunk.error,
+                              "line " + std::to_string(lineBase + chunk.errorLine));
+        lineBase += chunk.lines;
+    }
+
+    const std::vector<size_t> positionBase = prefixCounts(chunks, &ObjChunk::positions);
+    const std::vector<size_t> uvBase = prefixCounts(chunks, &ObjChunk::uvs);
+    const std::vector<size_t> normalBase = prefixCounts(chunks, &ObjChunk::normals);
+    const size_t positionCount = positionBase.back(), uvCount = uvBase.back(),
+                 normalCount = normalBase.back();
+    if (positionCount >= kNone || uvCount >= kNone || normalCount >= kNone)
+        return inputError(path, "more than 4 billion vertices");
+
+    // Move the chunk-relative indices by the counts before, and check every index against the
+    // file's counts (forward references are allowed, as in every OBJ reader).
+    struct ChunkCheck {
+        bool relativeBeforeStart = false, positionRange = false, otherRange = false;
+        bool anyNormal = false, anyUv = false;
+        size_t corners = 0;
+    };
+    std::vector<ChunkCheck> checks(chunks.size());
+    parallelFor(chunks.size(), 1, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c) {
+            ObjChunk& chunk = chunks[c];
+            ChunkCheck& check = checks[c];
+            uint32_t* words = chunk.corners.empty() ? nullptr : &chunk.corners.front().position;
+            const size_t bases[3] = {positionBase[c], uvBase[c], normalBase[c]};
+            for (const size_t w : chunk.relativeFields) {
+                const int64_t value = int64_t(int32_t(words[w])) + int64_t(bases[w % 3]);
+                check.relativeBeforeStart |= value < 0;
+                words[w] = value < 0 ? 0 : uint32_t(value);
+            }
+            for (const ObjCorner& k : chunk.corners) {
+                check.positionRange |= k.position >= positionCount;
+                check.otherRange |= (k.uv != kNone && k.uv >= uvCount) ||
+                                    (k.normal != kNone && k.normal >= normalCount);
+                check.anyUv |= k.uv != kNone;
+                check.anyNormal |= k.normal != kNone;
+            }
+            for (const uint32_t sides : chunk.faceSides)
+                check.corners += sides >= 3 ? 3 * size_t(sides - 2) : 0;
+        }
+    });
+    size_t cornerCount = 0;
+    bool anyNormal = false, anyUv = false;
+    for (const ChunkCheck& check : checks) {
+        if (check.relativeBeforeStart)
+            return inputError(path, "negative face index before the first vertex");
+        if (check.positionRange) return inputError(path, "vertex index out of range");
+        if (check.otherRange) return inputError(path, "normal or UV index out of range");
+        cornerCount += check.corners;
+        anyNormal |= check.anyNormal;
+        anyUv |= check.anyUv;
+    }
+    if (cornerCount == 0) return inputError(path, "mesh has no triangles");
+    if (cornerCount >= kNone) return inputError(path, "more than 4 billion triangle corners");
+
+    ChunkVector<glm::vec3> filePositions, fileNormals, fileColors;
+    ChunkVector<glm::vec2> fileUvs;
+    gather(chunks, &ObjChunk::positions, positionBase, filePositions);
+    if (anyUv) gather(chunks, &ObjChunk::uvs, uvBase, fileUvs);
+    if (anyNormal) gather(chunks, &ObjChunk::normals, normalBase, fileNormals);
+    bool anyColor = false;
+    for (const ObjChunk& chunk : chunks) anyColor |= !chunk.colors.empty();
+    if (anyColor) {
+        for (size_t c = 0; c < chunks.size(); ++c)
+            if (chunks[c].colors.empty())
+                chunks[c].colors.assign(chunks[c].positions.size(), glm::vec3(1.0f));
+        gather(chunks, &ObjChunk::colors, positionBase, fileColors);
+    }
+
+    // A meso vertex is one distinct (position, UV, normal) index triple. The vertices made
+    // from one file position are chained from it; most positions have one or two, so finding
+    // a corner's vertex is a short walk, and the arrays are touched nearly in file order.
+    struct VertexKey {
+        uint32_t uv, normal, next;
+    };
+    std::vector<uint32_t> firstVertex;
+    assignHugePages(firstVertex, positionCount, kNone);
+    std::vector<VertexKey> keys;
+    std::vector<uint32_t> source; // per vertex: its file position
+    const size_t expectedVertices = positionCount + positionCount / 4;
+    reserveHugePages(keys, expectedVertices);
+    reserveHugePages(source, expectedVertices);
+    Mesh mesh;
+    reserveHugePages(mesh.indices, cornerCount);
+    const auto addCorner = [&](const ObjCorner& k) {
+        uint32_t* link = &firstVertex[k.position];
+        while (*link != kNone) {
+            const VertexKey& key = keys[*link];
+            if (key.uv == k.uv && key.normal == k.normal) {
+                mesh.indices.push_back(*link);
+                return;
+            }
+            link = &keys[*link].next;
+        }
+        const uint32_t vertex = uint32_t(keys.size());
+        *link = vertex;
+        keys.push_back(VertexKey{k.uv, k.normal, kNone});
+        source.push_back(k.position);
+        mesh.indices.push_back(vertex);
+    };
+    for (const ObjChunk& chunk : chunks) {
+        const ObjCorner* face = chunk.corners.data();
+        for (const uint32_t sides : chunk.faceSides) {
+            for (uint32_t k = 1; k + 1 < sides; ++k) {
+                addCorner(face[0]);
+                addCorner(face[k]);
+                addCorner(face[k + 1]);
+            }
+            face += sides;
+        }
+    }
+    const size_t triangleCount = cornerCount / 3;
+    mesh.trianglePart = nameTriangles(chunks, ObjStatement::kPart, triangleCount, mesh.partNames);
+    std::vector<std::string> materialNames;
+    mesh.triangleMaterial =
+        nameTriangles(chunks, ObjStatement::kMaterial, triangleCount, materialNames);
+    mesh.materials = resolveMaterials(chunks, materialNames, path, options.readMaterialLibraries);
+    chunks.clear(); // frees the parsed faces before the vertex arrays grow
+    const size_t vertexCount = keys.size();
+    assignHugePages(mesh.positions, vertexCount, glm::vec3(0.0f));
+    if (anyNormal) assignHugePages(mesh.normals, vertexCount, glm::vec3(0.0f));
+    std::vector<glm::vec2> uvs;
+    if (anyUv) assignHugePages(uvs, vertexCount, glm::vec2(0.0f));
+    if (anyColor) mesh.colorSets.emplace_back(vertexCount, glm::vec4(1.0f));
+    parallelFor(vertexCount, 1 << 14, [&](size_t begin, size_t end) {
+        for (size_t v = begin; v < end; ++v) {
+            mesh.positions[v] = filePositions[source[v]];
+            // Corners without a normal are filled below from the faces.
+            if (anyNormal && keys[v].normal != kNone) mesh.normals[v] = fileNormals[keys[v].normal];
+            if (anyUv && keys[v].uv != kNone) uvs[v] = fileUvs[keys[v].uv];
+            if (anyColor) mesh.colorSets[0][v] = glm::vec4(fileColors[source[v]], 1.0f);
+        }
+    });
+    if (anyUv) mesh.uvSets.push_back(std::move(uvs));
+    if (anyNormal) {
+        // Corners without a normal (or with a zero one) take the area-weighted face normal sum.
+        bool missing = false;
+        for (const glm::vec3& n : mesh.normals) missing |= n == glm::vec3(0.0f);
+        if (missing) {
+            const std::vector<glm::vec3> computed = computeVertexNormals(mesh);
+            for (size_t i = 0; i < mesh.normals.size(); ++i)
+                if (mesh.normals[i] == glm::vec3(0.0f)) mesh.normals[i] = computed[i];
+        }
+    }
+    MESO_TRY(validateMesh(mesh, path));
+    return mesh;
+}
+
+Result<Mesh> readObj(const std::string& path) {
+    Result<MappedFile> file = MappedFile::open(path);
+    if (!file) return file.error();
+    return parseObj(file->bytes(), path);
+}
+
+} // namespace meso

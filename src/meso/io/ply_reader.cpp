@@ -1,0 +1,396 @@
+#include <meso/io/ply_reader.h>
+
+#include <meso/core/parallel.h>
+#include <meso/io/mapped_file.h>
+#include <meso/io/text_scan.h>
+
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <optional>
+
+namespace meso {
+
+namespace {
+
+enum class PlyType : uint8_t { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFloat64 };
+
+std::optional<PlyType> plyType(std::string_view name) {
+    if (name == "char" || name == "int8") return PlyType::kInt8;
+    if (name == "uchar" || name == "uint8") return PlyType::kUint8;
+    if (name == "short" || name == "int16") return PlyType::kInt16;
+    if (name == "ushort" || name == "uint16") return PlyType::kUint16;
+    if (name == "int" || name == "int32") return PlyType::kInt32;
+    if (name == "uint" || name == "uint32") return PlyType::kUint32;
+    if (name == "float" || name == "float32") return PlyType::kFloat32;
+    if (name == "double" || name == "float64") return PlyType::kFloat64;
+    return std::nullopt;
+}
+
+size_t typeSize(PlyType t) {
+    switch (t) {
+    case PlyType::kInt8:
+    case PlyType::kUint8: return 1;
+    case PlyType::kInt16:
+    case PlyType::kUint16: return 2;
+    case PlyType::kInt32:
+    case PlyType::kUint32:
+    case PlyType::kFloat32: return 4;
+    case PlyType::kFloat64: return 8;
+    }
+    return 1;
+}
+
+// Largest value an integer colour channel of this type holds (1 for floats).
+double colorScale(PlyType t) {
+    switch (t) {
+    case PlyType::kInt8: return 127.0;
+    case PlyType::kUint8: return 255.0;
+    case PlyType::kInt16: return 32767.0;
+    case PlyType::kUint16: return 65535.0;
+    case PlyType::kInt32: return 2147483647.0;
+    case PlyType::kUint32: return 4294967295.0;
+    default: return 1.0;
+    }
+}
+
+struct PlyProperty {
+    std::string name;
+    PlyType type = PlyType::kFloat32;
+    bool isList = false;
+    PlyType countType = PlyType::kUint8;
+};
+
+struct PlyElement {
+    std::string name;
+    uint64_t count = 0;
+    std::vector<PlyProperty> properties;
+    bool fixedSize() const {
+        for (const PlyProperty& p : properties)
+            if (p.isList) return false;
+        return true;
+    }
+    // Bytes of one binary instance at least (each list at least its count).
+    size_t minimumBytes() const {
+        size_t bytes = 0;
+        for (const PlyProperty& p : properties) bytes += typeSize(p.isList ? p.countType : p.type);
+        return bytes;
+    }
+};
+
+enum class PlyFormat { kAscii, kBinaryLittle, kBinaryBig };
+
+struct PlyHeader {
+    PlyFormat format = PlyFormat::kAscii;
+    std::vector<PlyElement> elements;
+    size_t dataOffset = 0;
+};
+
+Result<PlyHeader> parseHeader(std::span<const char> bytes, const std::string& path) {
+    // The header ends at the first "end_header" line; it is small, so it is read line by line.
+    TextScanner scan(bytes);
+    PlyHeader header;
+    bool sawFormat = false;
+    if (!scan.nextLine() || scan.word() != "ply") return inputError(path, "not a PLY file");
+    while (scan.nextLine()) {
+        const std::string place = "header line " + std::to_string(scan.line());
+        const std::string_view keyword = scan.word();
+        if (keyword == "format") {
+            const std::string_view kind = scan.word();
+            if (kind == "ascii") header.format = PlyFormat::kAscii;
+            else if (kind == "binary_little_endian") header.format = PlyFormat::kBinaryLittle;
+            else if (kind == "binary_big_endian") header.format = PlyFormat::kBinaryBig;
+            else return inputError(path, "unknown PLY format '" + std::string(kind) + "'", place);
+            sawFormat = true;
+        } else if (keyword == "element") {
+            PlyElement element;
+            element.name = std::string(scan.word());
+            double count = -1;
+            if (element.name.empty() || !scan.number(count) || count < 0 ||
+                count != std::floor(count) || count > 1e18)
+                return inputError(path, "bad element line", place);
+            element.count = uint64_t(count);
+            header.elements.push_back(std::move(element));
+        } else if (keyword == "property") {
+            if (header.elements.empty())
+                return inputError(path, "property before any element", place);
+            PlyProperty property;
+            std::string_view type = scan.word();
+            if (type == "list") {
+                property.isList = true;
+                const auto countType = plyType(scan.word());
+                const auto itemType = plyType(scan.word());
+                if (!countType || !itemType || *countType == PlyType::kFloat32 ||
+                    *countType == PlyType::kFloat64)
+                    return inputError(path, "bad list property", place);
+                property.countType = *countType;
+                property.type = *itemType;
+            } else {
+                const auto t = plyType(type);
+                if (!t) return inputError(path, "unknown property type '" + std::string(type) + "'", place);
+                property.type = *t;
+            }
+            property.name = std::string(scan.word());
+            if (property.name.empty()) return inputError(path, "property without a name", place);
+            header.elements.back().properties.push_back(std::move(property));
+        } else if (keyword == "end_header") {
+            if (!sawFormat) return inputError(path, "PLY header without a format line");
+            // The data starts after this line's '\n'.
+            const size_t offset = size_t(scan.nextLineStart() - bytes.data());
+            header.dataOffset = std::min(offset, bytes.size());
+            return header;
+        } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty()) {
+            return inputError(path, "unknown PLY header line '" + std::string(keyword) + "'", place);
+        }
+    }
+    return inputError(path, "PLY header has no end_header line");
+}
+
+// Reads the values of one element instance after another, from binary or ascii data.
+class PlyValueReader {
+public:
+    PlyValueReader(std::span<const char> data, PlyFormat format)
+        : mPos(data.data()), mEnd(data.data() + data.size()), mFormat(format) {}
+
+    size_t remaining() const { return size_t(mEnd - mPos); }
+    const char* position() const { return mPos; }
+    void skipBytes(size_t n) { mPos += n; }
+
+    // False at the end of the data or on a bad ascii word.
+    bool read(PlyType type, double& value) {
+        if (mFormat == PlyFormat::kAscii) return readAscii(value);
+        const size_t size = typeSize(type);
+        if (remaining() < size) return false;
+        value = decodeBinary(mPos, type, mFormat == PlyFormat::kBinaryBig);
+        mPos += size;
+        return true;
+    }
+
+    static double decodeBinary(const char* p, PlyType type, bool bigEndian) {
+        unsigned char b[8];
+        const size_t size = typeSize(type);
+        std::memcpy(b, p, size);
+        if (bigEndian != (std::endian::native == std::endian::big))
+            for (size_t i = 0; i < size / 2; ++i) std::swap(b[i], b[size - 1 - i]);
+        switch (type) {
+        case PlyType::kInt8: return double(int8_t(b[0]));
+        case PlyType::kUint8: return double(b[0]);
+        case PlyType::kInt16: { int16_t v; std::memcpy(&v, b, 2); return v; }
+        case PlyType::kUint16: { uint16_t v; std::memcpy(&v, b, 2); return v; }
+        case PlyType::kInt32: { int32_t v; std::memcpy(&v, b, 4); return v; }
+        case PlyType::kUint32: { uint32_t v; std::memcpy(&v, b, 4); return v; }
+        case PlyType::kFloat32: { float v; std::memcpy(&v, b, 4); return double(v); }
+        case PlyType::kFloat64: { double v; std::memcpy(&v, b, 8); return v; }
+        }
+        return 0;
+    }
+
+private:
+    bool readAscii(double& value) {
+        while (mPos < mEnd && (TextScanner::isBlank(*mPos) || *mPos == '\n')) ++mPos;
+        const char* p = mPos;
+        if (p < mEnd && *p == '+') ++p;
+        const auto [end, ec] = std::from_chars(p, mEnd, value);
+        if (ec != std::errc() || (end < mEnd && !TextScanner::isBlank(*end) && *end != '\n'))
+            return false;
+        mPos = end;
+        return true;
+    }
+
+    const char* mPos;
+    const char* mEnd;
+    PlyFormat mFormat;
+};
+
+// Where each attribute meso keeps sits among a vertex's properties (-1: absent).
+struct VertexLayout {
+    int position[3] = {-1, -1, -1}, normal[3] = {-1, -1, -1}, uv[2] = {-1, -1};
+    int color[4] = {-1, -1, -1, -1};
+};
+
+VertexLayout vertexLayout(const PlyElement& vertex) {
+    VertexLayout l;
+    for (int i = 0; i < int(vertex.properties.size()); ++i) {
+        const PlyProperty& p = vertex.properties[size_t(i)];
+        if (p.isList) continue;
+        const std::string& n = p.name;
+        if (n == "x") l.position[0] = i;
+        else if (n == "y") l.position[1] = i;
+        else if (n == "z") l.position[2] = i;
+        else if (n == "nx") l.normal[0] = i;
+        else if (n == "ny") l.normal[1] = i;
+        else if (n == "nz") l.normal[2] = i;
+        else if (n == "u" || n == "s" || n == "texture_u" || n == "texture_s") l.uv[0] = i;
+        else if (n == "v" || n == "t" || n == "texture_v" || n == "texture_t") l.uv[1] = i;
+        else if (n == "red" || n == "diffuse_red" || n == "r") l.color[0] = i;
+        else if (n == "green" || n == "diffuse_green" || n == "g") l.color[1] = i;
+        else if (n == "blue" || n == "diffuse_blue" || n == "b") l.color[2] = i;
+        else if (n == "alpha" || n == "a") l.color[3] = i;
+    }
+    return l;
+}
+
+bool allPresent(const int* slots, int count) {
+    for (int i = 0; i < count; ++i)
+        if (slots[i] < 0) return false;
+    return true;
+}
+
+struct VertexData {
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec2> uvs;
+    std::vector<glm::vec4> colors;
+};
+
+// Stores the values of vertex v (one double per property) into the arrays.
+void storeVertex(const VertexLayout& l, const PlyElement& e, const double* values, size_t v,
+                 VertexData& out) {
+    const auto at = [&](int slot) { return float(values[slot]); };
+    out.positions[v] = glm::vec3(at(l.position[0]), at(l.position[1]), at(l.position[2]));
+    if (!out.normals.empty())
+        out.normals[v] = glm::vec3(at(l.normal[0]), at(l.normal[1]), at(l.normal[2]));
+    if (!out.uvs.empty()) out.uvs[v] = glm::vec2(at(l.uv[0]), at(l.uv[1]));
+    if (!out.colors.empty()) {
+        glm::vec4 c(1.0f);
+        for (int k = 0; k < 4; ++k)
+            if (l.color[k] >= 0)
+                c[k] = float(values[l.color[k]] / colorScale(e.properties[size_t(l.color[k])].type));
+        out.colors[v] = c;
+    }
+}
+
+} // namespace
+
+Result<Mesh> parsePly(std::span<const char> bytes, const std::string& path) {
+    Result<PlyHeader> parsed = parseHeader(bytes, path);
+    if (!parsed) return parsed.error();
+    const PlyHeader& header = *parsed;
+    const bool binary = header.format != PlyFormat::kAscii;
+    const bool bigEndian = header.format == PlyFormat::kBinaryBig;
+    PlyValueReader reader(bytes.subspan(header.dataOffset), header.format);
+
+    VertexData vertices;
+    VertexLayout layout;
+    size_t vertexCount = 0;
+    bool sawVertices = false, sawFaces = false;
+    std::vector<uint32_t> indices;
+    uint64_t maxIndex = 0;
+    for (const PlyElement& element : header.elements) {
+        const std::string place = "element " + element.name;
+        if (element.count == 0) continue;
+        if (element.properties.empty())
+            return inputError(path, "element without properties", place);
+        // Every instance takes at least its minimum bytes (binary) or two characters per value
+        // (ascii): a count beyond that is a damaged header, found before any allocation.
+        const size_t perInstance =
+            binary ? element.minimumBytes() : 2 * element.properties.size();
+        if (element.count > (reader.remaining() + 1) / perInstance)
+            return inputError(path, "element count exceeds the file's size", place);
+        const size_t count = size_t(element.count);
+        const bool isVertex = element.name == "vertex" && !sawVertices;
+        const bool isFace = element.name == "face" && !sawFaces;
+        if (isVertex) {
+            sawVertices = true;
+            layout = vertexLayout(element);
+            if (!allPresent(layout.position, 3))
+                return inputError(path, "vertex element without x, y and z", place);
+            vertexCount = count;
+            vertices.positions.resize(count);
+            if (allPresent(layout.normal, 3)) vertices.normals.resize(count);
+            if (allPresent(layout.uv, 2)) vertices.uvs.resize(count);
+            if (allPresent(layout.color, 3)) vertices.colors.resize(count);
+            if (binary && element.fixedSize()) {
+                // Fixed-size records: decoded in parallel, straight from the mapped file.
+                std::vector<size_t> offsets;
+                size_t stride = 0;
+                for (const PlyProperty& p : element.properties)
+                    offsets.push_back(stride), stride += typeSize(p.type);
+                const char* base = reader.position();
+                parallelFor(count, 1 << 14, [&](size_t begin, size_t end) {
+                    std::vector<double> values(element.properties.size());
+                    for (size_t v = begin; v < end; ++v) {
+                        const char* record = base + v * stride;
+                        for (size_t k = 0; k < values.size(); ++k)
+                            values[k] = PlyValueReader::decodeBinary(
+                                record + offsets[k], element.properties[k].type, bigEndian);
+                        storeVertex(layout, element, values.data(), v, vertices);
+                    }
+                });
+                reader.skipBytes(count * stride);
+                continue;
+            }
+        }
+        std::vector<double> values(element.properties.size());
+        int indexList = -1;
+        if (isFace) {
+            sawFaces = true;
+            for (int k = 0; k < int(element.properties.size()); ++k)
+                if (element.properties[size_t(k)].isList &&
+                    (element.properties[size_t(k)].name == "vertex_indices" ||
+                     element.properties[size_t(k)].name == "vertex_index"))
+                    indexList = k;
+            if (indexList < 0)
+                return inputError(path, "face element without a vertex_indices list", place);
+            indices.reserve(3 * count);
+        }
+        std::vector<uint32_t> face;
+        for (size_t i = 0; i < count; ++i) {
+            const auto where = [&] { return element.name + " " + std::to_string(i); };
+            for (size_t k = 0; k < element.properties.size(); ++k) {
+                const PlyProperty& p = element.properties[k];
+                if (!p.isList) {
+                    if (!reader.read(p.type, values[k]))
+                        return inputError(path, "truncated or bad value", where());
+                    continue;
+                }
+                double n = 0;
+                if (!reader.read(p.countType, n) || n < 0 || n != std::floor(n))
+                    return inputError(path, "truncated or bad list length", where());
+                // A list cannot hold more items than there are bytes (or, in ascii, words) left.
+                const size_t itemBytes = binary ? typeSize(p.type) : 2;
+                if (n > double(reader.remaining() / itemBytes) + 1)
+                    return inputError(path, "list longer than the rest of the file", where());
+                const size_t items = size_t(n);
+                if (int(k) == indexList) face.resize(items);
+                for (size_t j = 0; j < items; ++j) {
+                    double item = 0;
+                    if (!reader.read(p.type, item))
+                        return inputError(path, "truncated or bad list item", where());
+                    if (int(k) == indexList) {
+                        if (item < 0 || item != std::floor(item) || item >= 4294967295.0)
+                            return inputError(path, "bad vertex index", where());
+                        face[j] = uint32_t(item);
+                    }
+                }
+            }
+            if (isVertex) storeVertex(layout, element, values.data(), i, vertices);
+            if (isFace) {
+                for (size_t k = 1; k + 1 < face.size(); ++k) {
+                    indices.push_back(face[0]);
+                    indices.push_back(face[k]);
+                    indices.push_back(face[k + 1]);
+                }
+                for (const uint32_t index : face) maxIndex = std::max<uint64_t>(maxIndex, index);
+            }
+        }
+    }
+    if (!sawVertices || indices.empty()) return inputError(path, "mesh has no triangles");
+    if (maxIndex >= vertexCount) return inputError(path, "vertex index out of range");
+    Mesh mesh;
+    mesh.positions = std::move(vertices.positions);
+    mesh.normals = std::move(vertices.normals);
+    if (!vertices.uvs.empty()) mesh.uvSets.push_back(std::move(vertices.uvs));
+    if (!vertices.colors.empty()) mesh.colorSets.push_back(std::move(vertices.colors));
+    mesh.indices = std::move(indices);
+    MESO_TRY(validateMesh(mesh, path));
+    return mesh;
+}
+
+Result<Mesh> readPly(const std::string& path) {
+    Result<MappedFile> file = MappedFile::open(path);
+    if (!file) return file.error();
+    return parsePly(file->bytes(), path);
+}
+
+} // namespace meso

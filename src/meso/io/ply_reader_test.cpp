@@ -1,0 +1,153 @@
+#include <meso/io/ply_reader.h>
+
+#include "support/mesh_compare.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstring>
+
+namespace meso {
+
+namespace {
+
+Result<Mesh> parse(const std::string& bytes) {
+    return parsePly(std::span<const char>(bytes.data(), bytes.size()), "test.ply");
+}
+
+const char* kHeader = "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                      "property float nx\nproperty float ny\nproperty float nz\n"
+                      "property float s\nproperty float t\n"
+                      "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                      "element face 2\nproperty list uchar int vertex_indices\n"
+                      "property int flags\nend_header\n";
+
+// A unit quad as one triangle and one quad-split... a triangle and a quad (fan of 2).
+const float kVertices[4][8] = {{0, 0, 0, 0, 0, 1, 0, 0},
+                               {1, 0, 0, 0, 0, 1, 1, 0},
+                               {1, 1, 0, 0, 0, 1, 1, 1},
+                               {0, 1, 0, 0, 0, 1, 0, 1}};
+const unsigned char kColors[4][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {51, 102, 153}};
+
+std::string asciiPly() {
+    std::string s = std::string("ply\nformat ascii 1.0\ncomment made by hand\n") + kHeader;
+    for (int v = 0; v < 4; ++v) {
+        for (const float x : kVertices[v]) s += std::to_string(x) + " ";
+        for (const unsigned char c : kColors[v]) s += std::to_string(int(c)) + " ";
+        s += "\n";
+    }
+    return s + "3 0 1 2 7\n4 0 1 2 3 7\n";
+}
+
+template <class T>
+void put(std::string& s, T value, bool bigEndian) {
+    char b[sizeof(T)];
+    std::memcpy(b, &value, sizeof(T));
+    if (bigEndian != (std::endian::native == std::endian::big))
+        for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+    s.append(b, sizeof(T));
+}
+
+std::string binaryPly(bool bigEndian) {
+    std::string s = std::string("ply\nformat ") +
+                    (bigEndian ? "binary_big_endian" : "binary_little_endian") + " 1.0\n" + kHeader;
+    for (int v = 0; v < 4; ++v) {
+        for (const float x : kVertices[v]) put(s, x, bigEndian);
+        for (const unsigned char c : kColors[v]) put(s, c, bigEndian);
+    }
+    put(s, uint8_t(3), bigEndian);
+    for (const int i : {0, 1, 2}) put(s, int32_t(i), bigEndian);
+    put(s, int32_t(7), bigEndian);
+    put(s, uint8_t(4), bigEndian);
+    for (const int i : {0, 1, 2, 3}) put(s, int32_t(i), bigEndian);
+    put(s, int32_t(7), bigEndian);
+    return s;
+}
+
+} // namespace
+
+TEST(PlyReader, AsciiKeepsVerticesFacesAndAttributes) {
+    Result<Mesh> mesh = parse(asciiPly());
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message();
+    ASSERT_EQ(mesh->vertexCount(), 4u);
+    EXPECT_EQ(mesh->indices, (std::vector<uint32_t>{0, 1, 2, 0, 1, 2, 0, 2, 3}));
+    EXPECT_EQ(mesh->positions[2], glm::vec3(1, 1, 0));
+    EXPECT_EQ(mesh->normals[3], glm::vec3(0, 0, 1));
+    ASSERT_EQ(mesh->uvSets.size(), 1u);
+    EXPECT_EQ(mesh->uvSets[0][1], glm::vec2(1, 0));
+    ASSERT_EQ(mesh->colorSets.size(), 1u);
+    EXPECT_EQ(mesh->colorSets[0][0], glm::vec4(1, 0, 0, 1));
+    EXPECT_EQ(mesh->colorSets[0][3], glm::vec4(0.2f, 0.4f, 0.6f, 1.0f));
+}
+
+TEST(PlyReader, BothBinaryByteOrdersGiveTheAsciiMesh) {
+    Result<Mesh> ascii = parse(asciiPly());
+    ASSERT_TRUE(ascii.ok());
+    for (const bool bigEndian : {false, true}) {
+        SCOPED_TRACE(bigEndian);
+        Result<Mesh> binary = parse(binaryPly(bigEndian));
+        ASSERT_TRUE(binary.ok()) << binary.error().message();
+        test::expectSameMesh(*binary, *ascii);
+    }
+}
+
+TEST(PlyReader, OtherUvNamesAndTypesAreRead) {
+    Result<Mesh> mesh = parse("ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\n"
+                              "property double y\nproperty double z\nproperty float texture_u\n"
+                              "property float texture_v\nproperty ushort red\nproperty ushort green\n"
+                              "property ushort blue\nproperty ushort alpha\n"
+                              "element face 1\nproperty list uint ushort vertex_index\nend_header\n"
+                              "0 0 0 0.25 0.5 65535 0 0 0\n1 0 0 1 0 0 65535 0 65535\n"
+                              "0 1 0 0 1 0 0 65535 65535\n3 0 1 2\n");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message();
+    EXPECT_EQ(mesh->uvSets[0][0], glm::vec2(0.25f, 0.5f));
+    EXPECT_EQ(mesh->colorSets[0][0], glm::vec4(1, 0, 0, 0));
+    EXPECT_FALSE(mesh->hasNormals());
+}
+
+TEST(PlyReader, DamagedFilesAreNamedPrecisely) {
+    const std::string good = binaryPly(false);
+    std::string hugeCount = good;
+    hugeCount.replace(hugeCount.find("element vertex 4"), 16, "element vertex 4000000000");
+    std::string hugeFaces = good;
+    hugeFaces.replace(hugeFaces.find("element face 2"), 14, "element face 4294967295");
+    std::string badIndex = asciiPly();
+    badIndex.replace(badIndex.find("3 0 1 2 7"), 9, "3 0 1 9 7");
+    std::string longList = asciiPly();
+    longList.replace(longList.find("3 0 1 2 7"), 9, "200 0 1 2");
+    struct Case {
+        std::string bytes;
+        const char* problem;
+    };
+    const Case cases[] = {
+        {"plx\n", "not a PLY file"},
+        {"ply\nformat ascii 1.0\nelement vertex 1\n", "PLY header has no end_header line"},
+        {"ply\nformat binary_middle_endian 1.0\nend_header\n", "unknown PLY format 'binary_middle_endian'"},
+        {"ply\nelement vertex 1\nproperty float x\nend_header\n", "PLY header without a format line"},
+        {"ply\nformat ascii 1.0\nproperty float x\nend_header\n", "property before any element"},
+        {"ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n", "unknown property type 'quad'"},
+        {"ply\nformat ascii 1.0\nelement vertex -1\nend_header\n", "bad element line"},
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nend_header\n0 0\n1 0\n0 1\n",
+         "vertex element without x, y and z"},
+        {hugeCount, "element count exceeds the file's size"},
+        {hugeFaces, "element count exceeds the file's size"},
+        {good.substr(0, good.size() - 3), "truncated or bad value"},
+        {badIndex, "vertex index out of range"},
+        {longList, "list longer than the rest of the file"},
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "end_header\n0 0 0\n1 0 0\n0 1 0\n",
+         "mesh has no triangles"},
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n",
+         "NaN or infinite position"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.problem);
+        Result<Mesh> r = parse(c.bytes);
+        ASSERT_FALSE(r.ok());
+        EXPECT_EQ(r.error().problem, c.problem);
+        EXPECT_EQ(r.error().file, "test.ply");
+    }
+}
+
+} // namespace meso
