@@ -2,9 +2,15 @@
 # Runs every test through CTest.
 # Usage: ./test.sh              the suite on build/ (made by ./setup.sh)
 #        ./test.sh --sanitize   the same suite built with AddressSanitizer + UBSan (build-asan/)
+#        ./test.sh --fuzz [SECONDS]   every reader's libFuzzer target for SECONDS each (default
+#                                  20) under ASan + UBSan, after its regression inputs
+#                                  (tests/fuzz/smoke.sh; build-fuzz/, built with clang)
 #        extra arguments go to ctest (for example -R Tangent)
 set -euo pipefail
 cd "$(dirname "$0")"
+if [[ "${1:-}" == "--fuzz" ]]; then
+  exec tests/fuzz/smoke.sh "${2:-20}"
+fi
 BUILD=build
 if [[ "${1:-}" == "--sanitize" ]]; then
   shift

@@ -55,8 +55,10 @@ std::string makePly(const meso::Mesh& mesh, const std::string& objPath) {
     const std::string path = std::filesystem::path(objPath).replace_extension(".ply").string();
     if (std::filesystem::exists(path)) return path;
     std::FILE* f = std::fopen((path + ".part").c_str(), "wb");
-    std::fprintf(f, "ply\nformat binary_little_endian 1.0\nelement vertex %zu\n", mesh.vertexCount());
-    for (const char* p : {"x", "y", "z", "nx", "ny", "nz", "s", "t"}) std::fprintf(f, "property float %s\n", p);
+    std::fprintf(f, "ply\nformat binary_little_endian 1.0\nelement vertex %zu\n",
+                 mesh.vertexCount());
+    for (const char* p : {"x", "y", "z", "nx", "ny", "nz", "s", "t"})
+        std::fprintf(f, "property float %s\n", p);
     std::fprintf(f, "element face %zu\nproperty list uchar int vertex_indices\nend_header\n",
                  mesh.triangleCount());
     for (size_t v = 0; v < mesh.vertexCount(); ++v) {
@@ -84,7 +86,8 @@ std::string makeGlb(const meso::Mesh& mesh, const std::string& objPath) {
 struct Measurement {
     double seconds = 0;
     double peakMiB = 0;
-    double cpuSeconds = 0; // user + system time of the child: robust when other work shares the cores
+    double cpuSeconds =
+        0; // user + system time of the child: robust when other work shares the cores
     size_t triangles = 0;
 };
 
@@ -145,15 +148,16 @@ int main(int argc, char** argv) {
         {"ply binary via Assimp", ply, meso::readMeshAssimp},
         {"glb via meso", glb, meso::readGltf},
         {"glb via Assimp", glb, meso::readMeshAssimp},
-        {"glb via Assimp, isolated", glb, [](const std::string& p) { return meso::readMeshAssimpIsolated(p); }},
+        {"glb via Assimp, isolated", glb,
+         [](const std::string& p) { return meso::readMeshAssimpIsolated(p); }},
     };
-    std::printf("mesh_load: %zu triangles, best of %d, cores %ld, load %.2f\n", mesh->triangleCount(),
-                repeats, sysconf(_SC_NPROCESSORS_ONLN), [] {
+    std::printf("mesh_load: %zu triangles, best of %d, cores %ld, load %.2f\n",
+                mesh->triangleCount(), repeats, sysconf(_SC_NPROCESSORS_ONLN), [] {
                     double load[1] = {0};
                     return getloadavg(load, 1) == 1 ? load[0] : 0.0;
                 }());
-    std::printf("%-28s %8s %9s %9s %9s %9s %8s %8s\n", "case", "MB", "tris", "s", "cpu s",
-                "MB/s", "peak MiB", "ratio");
+    std::printf("%-28s %8s %9s %9s %9s %9s %8s %8s\n", "case", "MB", "tris", "s", "cpu s", "MB/s",
+                "peak MiB", "ratio");
     double baseline = 0;
     for (const Case& c : cases) {
         Measurement best;
@@ -163,9 +167,9 @@ int main(int argc, char** argv) {
         }
         if (baseline == 0) baseline = best.seconds;
         const double mb = double(std::filesystem::file_size(c.path)) / 1e6;
-        std::printf("%-28s %8.1f %9zu %9.3f %9.3f %9.1f %8.0f %7.2fx\n", c.name, mb,
-                    best.triangles, best.seconds, best.cpuSeconds, mb / best.seconds,
-                    best.peakMiB, best.seconds / baseline);
+        std::printf("%-28s %8.1f %9zu %9.3f %9.3f %9.1f %8.0f %7.2fx\n", c.name, mb, best.triangles,
+                    best.seconds, best.cpuSeconds, mb / best.seconds, best.peakMiB,
+                    best.seconds / baseline);
     }
     return 0;
 }

@@ -57,7 +57,8 @@ nlohmann::json describeMesh(const Mesh& mesh) {
         j["parts"] = parts;
     }
     if (mesh.hasMaterials()) {
-        const std::vector<size_t> counts = trianglesPer(mesh.triangleMaterial, mesh.materials.size());
+        const std::vector<size_t> counts =
+            trianglesPer(mesh.triangleMaterial, mesh.materials.size());
         nlohmann::json materials = nlohmann::json::array();
         for (size_t m = 0; m < mesh.materials.size(); ++m) {
             const Material& material = mesh.materials[m];
@@ -74,7 +75,8 @@ nlohmann::json describeMesh(const Mesh& mesh) {
         for (const auto& set : mesh.colorSets) {
             glm::vec4 lo(1e30f), hi(-1e30f);
             for (const glm::vec4& c : set) lo = glm::min(lo, c), hi = glm::max(hi, c);
-            colorSets.push_back({{"min", {lo.x, lo.y, lo.z, lo.w}}, {"max", {hi.x, hi.y, hi.z, hi.w}}});
+            colorSets.push_back(
+                {{"min", {lo.x, lo.y, lo.z, lo.w}}, {"max", {hi.x, hi.y, hi.z, hi.w}}});
         }
         j["color_sets"] = colorSets;
     }
@@ -147,11 +149,11 @@ void printMesh(const std::string& path, const nlohmann::json& j) {
         std::printf("  colour sets %zu\n", j["color_sets"].size());
         for (size_t s = 0; s < j["color_sets"].size(); ++s) {
             const auto& c = j["color_sets"][s];
-            std::printf("    set %zu: RGBA %.3g .. %.3g, %.3g .. %.3g, %.3g .. %.3g, %.3g .. %.3g\n", s,
-                        c["min"][0].get<double>(), c["max"][0].get<double>(),
-                        c["min"][1].get<double>(), c["max"][1].get<double>(),
-                        c["min"][2].get<double>(), c["max"][2].get<double>(),
-                        c["min"][3].get<double>(), c["max"][3].get<double>());
+            std::printf(
+                "    set %zu: RGBA %.3g .. %.3g, %.3g .. %.3g, %.3g .. %.3g, %.3g .. %.3g\n", s,
+                c["min"][0].get<double>(), c["max"][0].get<double>(), c["min"][1].get<double>(),
+                c["max"][1].get<double>(), c["min"][2].get<double>(), c["max"][2].get<double>(),
+                c["min"][3].get<double>(), c["max"][3].get<double>());
         }
     }
 }

@@ -29,8 +29,9 @@ Material materialOf(const aiMaterial* m, const std::string& path) {
     if ((m->GetTexture(aiTextureType_BASE_COLOR, 0, &texture) == AI_SUCCESS ||
          m->GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS) &&
         texture.length > 0 && texture.C_Str()[0] != '*') // "*N" names a texture inside the file
-        out.baseColorTexture =
-            (std::filesystem::path(path).parent_path() / texture.C_Str()).lexically_normal().string();
+        out.baseColorTexture = (std::filesystem::path(path).parent_path() / texture.C_Str())
+                                   .lexically_normal()
+                                   .string();
     return out;
 }
 
@@ -99,20 +100,22 @@ Result<Mesh> readMeshAssimp(const std::string& path) {
                 mesh.tangents.emplace_back(tangent, w);
             }
             if (anyColor) {
-                const aiColor4D c = am->HasVertexColors(0) ? am->mColors[0][v] : aiColor4D(1, 1, 1, 1);
+                const aiColor4D c =
+                    am->HasVertexColors(0) ? am->mColors[0][v] : aiColor4D(1, 1, 1, 1);
                 mesh.colorSets[0].emplace_back(c.r, c.g, c.b, c.a);
             }
         }
-        const std::string part = am->mName.length > 0 ? am->mName.C_Str() : "mesh " + std::to_string(m);
+        const std::string part =
+            am->mName.length > 0 ? am->mName.C_Str() : "mesh " + std::to_string(m);
         const auto [partId, newPart] = partIds.try_emplace(part, uint32_t(mesh.partNames.size()));
         if (newPart) mesh.partNames.push_back(part);
         const auto [materialId, newMaterial] =
             materialIds.try_emplace(am->mMaterialIndex, uint32_t(mesh.materials.size()));
         if (newMaterial)
-            mesh.materials.push_back(materialOf(
-                am->mMaterialIndex < scene->mNumMaterials ? scene->mMaterials[am->mMaterialIndex]
-                                                          : nullptr,
-                path));
+            mesh.materials.push_back(materialOf(am->mMaterialIndex < scene->mNumMaterials
+                                                    ? scene->mMaterials[am->mMaterialIndex]
+                                                    : nullptr,
+                                                path));
         for (unsigned f = 0; f < am->mNumFaces; ++f) {
             const aiFace& face = am->mFaces[f];
             if (face.mNumIndices != 3) continue;

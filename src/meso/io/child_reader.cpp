@@ -72,13 +72,17 @@ Result<Mesh> readMeshInChild(const std::string& path, const MeshFileReader& read
     }
     if (pid == 0) {
         ::close(fds[0]);
+        // The reader's own messages (Assimp prints its assertion failures) would break the
+        // one-line error rule and could mix into the parent's output: they go nowhere.
+        const int devNull = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+        if (devNull >= 0) ::dup2(devNull, STDOUT_FILENO), ::dup2(devNull, STDERR_FILENO);
         runChild(fds[1], path, reader);
     }
     ::close(fds[1]);
     std::vector<char> reply;
     bool timedOut = false;
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration<double>(timeoutSeconds);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
     for (;;) {
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
                               deadline - std::chrono::steady_clock::now())
@@ -103,10 +107,11 @@ Result<Mesh> readMeshInChild(const std::string& path, const MeshFileReader& read
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
     if (timedOut)
-        return inputError(path, importer + " did not finish in " + secondsText(timeoutSeconds) + " s on this file");
+        return inputError(path, importer + " did not finish in " + secondsText(timeoutSeconds) +
+                                    " s on this file");
     if (WIFSIGNALED(status))
-        return inputError(path, importer + " crashed on this file (" +
-                                    strsignal(WTERMSIG(status)) + ")");
+        return inputError(path,
+                          importer + " crashed on this file (" + strsignal(WTERMSIG(status)) + ")");
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || reply.empty())
         return inputError(path, importer + " failed on this file");
     if (reply[0] == 'E') {

@@ -37,26 +37,32 @@ Mesh twoTriangles() {
 } // namespace
 
 TEST(ChildReader, HandsTheMeshBackWhole) {
-    Result<Mesh> mesh = readMeshInChild(anyFile(), [](const std::string&) -> Result<Mesh> {
-        return twoTriangles();
-    }, "the test reader");
+    Result<Mesh> mesh = readMeshInChild(
+        anyFile(), [](const std::string&) -> Result<Mesh> { return twoTriangles(); },
+        "the test reader");
     ASSERT_TRUE(mesh.ok()) << mesh.error().message();
     test::expectSameMesh(*mesh, twoTriangles());
 }
 
 TEST(ChildReader, HandsTheErrorBack) {
-    Result<Mesh> mesh = readMeshInChild(anyFile(), [](const std::string& path) -> Result<Mesh> {
-        return inputError(path, "bad thing", "face 3");
-    }, "the test reader");
+    Result<Mesh> mesh = readMeshInChild(
+        anyFile(),
+        [](const std::string& path) -> Result<Mesh> {
+            return inputError(path, "bad thing", "face 3");
+        },
+        "the test reader");
     ASSERT_FALSE(mesh.ok());
     EXPECT_EQ(mesh.error().message(), "bad thing '" + anyFile() + "' (face 3)");
 }
 
 TEST(ChildReader, ACrashBecomesAnInputError) {
-    Result<Mesh> mesh = readMeshInChild(anyFile(), [](const std::string&) -> Result<Mesh> {
-        std::raise(SIGSEGV);
-        return Mesh{};
-    }, "the test reader");
+    Result<Mesh> mesh = readMeshInChild(
+        anyFile(),
+        [](const std::string&) -> Result<Mesh> {
+            std::raise(SIGSEGV);
+            return Mesh{};
+        },
+        "the test reader");
     ASSERT_FALSE(mesh.ok());
     EXPECT_EQ(mesh.error().code, ExitCode::kInput);
     // Under AddressSanitizer the segmentation fault ends in its report and an abort.
@@ -65,17 +71,19 @@ TEST(ChildReader, ACrashBecomesAnInputError) {
 }
 
 TEST(ChildReader, AnAbortBecomesAnInputError) {
-    Result<Mesh> mesh = readMeshInChild(anyFile(), [](const std::string&) -> Result<Mesh> {
-        std::abort();
-    }, "the test reader");
+    Result<Mesh> mesh = readMeshInChild(
+        anyFile(), [](const std::string&) -> Result<Mesh> { std::abort(); }, "the test reader");
     ASSERT_FALSE(mesh.ok());
     EXPECT_EQ(mesh.error().problem, "the test reader crashed on this file (Aborted)");
 }
 
 TEST(ChildReader, AHangIsKilled) {
-    Result<Mesh> mesh = readMeshInChild(anyFile(), [](const std::string&) -> Result<Mesh> {
-        for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
-    }, "the test reader", 0.5);
+    Result<Mesh> mesh = readMeshInChild(
+        anyFile(),
+        [](const std::string&) -> Result<Mesh> {
+            for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+        },
+        "the test reader", 0.5);
     ASSERT_FALSE(mesh.ok());
     EXPECT_EQ(mesh.error().problem, "the test reader did not finish in 0.5 s on this file");
 }

@@ -44,7 +44,8 @@ bool readsCleanly(const std::string& target, const fs::path& file) {
         (void)readPngFile(path);
     } else if (target == "assimp") {
         // The first byte picks the extension (fuzz_assimp.cpp); the crash must stay in the child.
-        static const char* kExtensions[] = {".fbx", ".dae", ".3ds", ".off", ".x", ".ase", ".ms3d", ".lwo"};
+        static const char* kExtensions[] = {".fbx", ".dae", ".3ds",  ".off",
+                                            ".x",   ".ase", ".ms3d", ".lwo"};
         if (bytes.empty()) return true;
         static const test::ScratchDir dir("fuzz-regressions");
         const std::string copy = dir / ("input" + std::string(kExtensions[uint8_t(bytes[0]) % 8]));
@@ -52,7 +53,9 @@ bool readsCleanly(const std::string& target, const fs::path& file) {
         std::fwrite(bytes.data() + 1, 1, bytes.size() - 1, f);
         std::fclose(f);
         Result<Mesh> mesh = readMeshAssimpIsolated(copy, 20.0);
-        if (!mesh) EXPECT_EQ(mesh.error().code, ExitCode::kInput);
+        if (!mesh) {
+            EXPECT_EQ(mesh.error().code, ExitCode::kInput);
+        }
     } else {
         ADD_FAILURE() << "no reader for fuzz target " << target;
     }

@@ -1,5 +1,6 @@
 #include <meso/io/gltf_reader.h>
 
+#include <meso/core/huge_pages.h>
 #include <meso/io/mapped_file.h>
 
 #include <nlohmann/json.hpp>
@@ -42,12 +43,36 @@ double readComponent(const unsigned char* p, int componentType) {
     switch (componentType) {
     case TINYGLTF_COMPONENT_TYPE_BYTE: return double(int8_t(*p));
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return double(*p);
-    case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return v; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return v; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return v; }
-    case TINYGLTF_COMPONENT_TYPE_INT: { int32_t v; std::memcpy(&v, p, 4); return v; }
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return double(v); }
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE: { double v; std::memcpy(&v, p, 8); return v; }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        int16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_INT: {
+        int32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float v;
+        std::memcpy(&v, p, 4);
+        return double(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE: {
+        double v;
+        std::memcpy(&v, p, 8);
+        return v;
+    }
     }
     return 0;
 }
@@ -57,7 +82,7 @@ std::string percentDecoded(const std::string& uri) {
     std::string out;
     for (size_t i = 0; i < uri.size(); ++i) {
         const auto hex = [](char c) {
-            return c >= '0' && c <= '9' ? c - '0'
+            return c >= '0' && c <= '9'   ? c - '0'
                    : c >= 'a' && c <= 'f' ? c - 'a' + 10
                    : c >= 'A' && c <= 'F' ? c - 'A' + 10
                                           : -1;
@@ -80,25 +105,33 @@ public:
         : mModel(model), mPath(path), mVisited(model.nodes.size(), false),
           mVertexBudget(vertexBudget) {}
 
-    // Reads accessor `index` as `components` values per element (integers scaled to [0, 1] or
-    // [-1, 1] where normalized), checked against its buffer.
-    Result<std::vector<float>> accessor(int index, std::initializer_list<int> allowedComponents,
-                                        int& components) {
+    // Where accessor `index`'s elements lie, every byte checked against its buffer view and
+    // buffer; base is null for an accessor without a buffer view (all zeros).
+    struct AccessorBytes {
+        const tinygltf::Accessor* accessor = nullptr;
+        const unsigned char* base = nullptr;
+        size_t stride = 0;
+        int components = 0, componentSize = 0;
+    };
+    Result<AccessorBytes> accessorBytes(int index, std::initializer_list<int> allowedComponents) {
         const std::string place = "accessor " + std::to_string(index);
         if (index < 0 || size_t(index) >= mModel.accessors.size())
             return inputError(mPath, "accessor index out of range", place);
+        AccessorBytes out;
         const tinygltf::Accessor& a = mModel.accessors[size_t(index)];
-        components = tinygltf::GetNumComponentsInType(uint32_t(a.type));
-        if (std::find(allowedComponents.begin(), allowedComponents.end(), components) ==
+        out.accessor = &a;
+        out.components = tinygltf::GetNumComponentsInType(uint32_t(a.type));
+        if (std::find(allowedComponents.begin(), allowedComponents.end(), out.components) ==
             allowedComponents.end())
             return inputError(mPath, "accessor has the wrong type", place);
-        if (a.sparse.isSparse) return inputError(mPath, "sparse accessors are not supported", place);
-        const int componentSize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
-        if (componentSize <= 0) return inputError(mPath, "bad accessor component type", place);
-        const size_t elementSize = size_t(components) * size_t(componentSize);
+        if (a.sparse.isSparse)
+            return inputError(mPath, "sparse accessors are not supported", place);
+        out.componentSize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
+        if (out.componentSize <= 0) return inputError(mPath, "bad accessor component type", place);
+        const size_t elementSize = size_t(out.components) * size_t(out.componentSize);
         if (a.bufferView < 0) { // all zeros, by the specification
             if (a.count > mVertexBudget) return inputError(mPath, "accessor too large", place);
-            return std::vector<float>(a.count * size_t(components), 0.0f);
+            return out;
         }
         if (size_t(a.bufferView) >= mModel.bufferViews.size())
             return inputError(mPath, "buffer view index out of range", place);
@@ -106,29 +139,67 @@ public:
         if (view.buffer < 0 || size_t(view.buffer) >= mModel.buffers.size())
             return inputError(mPath, "buffer index out of range", place);
         const std::vector<unsigned char>& buffer = mModel.buffers[size_t(view.buffer)].data;
-        const size_t stride = view.byteStride ? view.byteStride : elementSize;
-        // Every byte read lies inside the view, and the view inside the buffer.
+        out.stride = view.byteStride ? view.byteStride : elementSize;
         if (view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset)
             return inputError(mPath, "buffer view outside its buffer", place);
-        if (a.count > 0 && (a.byteOffset > view.byteLength ||
-                            (a.count - 1) > (view.byteLength - a.byteOffset) / stride ||
-                            (a.count - 1) * stride + elementSize > view.byteLength - a.byteOffset))
+        if (a.count > 0 &&
+            (a.byteOffset > view.byteLength ||
+             (a.count - 1) > (view.byteLength - a.byteOffset) / out.stride ||
+             (a.count - 1) * out.stride + elementSize > view.byteLength - a.byteOffset))
             return inputError(mPath, "accessor outside its buffer view", place);
-        const unsigned char* base = buffer.data() + view.byteOffset + a.byteOffset;
-        std::vector<float> values(a.count * size_t(components));
-        const double scale = a.normalized ? componentScale(a.componentType) : 1.0;
-        if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && stride == elementSize) {
-            if (!values.empty()) std::memcpy(values.data(), base, values.size() * sizeof(float));
-        } else {
-            for (size_t e = 0; e < a.count; ++e)
-                for (int k = 0; k < components; ++k) {
-                    const double v = readComponent(base + e * stride + size_t(k * componentSize),
-                                                   a.componentType);
-                    values[e * size_t(components) + size_t(k)] =
-                        float(a.normalized ? std::max(v / scale, -1.0) : v);
-                }
+        out.base = buffer.data() + view.byteOffset + a.byteOffset;
+        return out;
+    }
+
+    // Accessor `index` as one Vec per element (integers scaled to [0, 1] or [-1, 1] where
+    // normalized; components the accessor lacks stay 1, so RGB colours get alpha 1).
+    template <class Vec>
+    Result<std::vector<Vec>> attribute(int index, std::initializer_list<int> allowedComponents) {
+        Result<AccessorBytes> bytes = accessorBytes(index, allowedComponents);
+        if (!bytes) return bytes.error();
+        const tinygltf::Accessor& a = *bytes->accessor;
+        if (!bytes->base) return std::vector<Vec>(a.count, Vec(0.0f));
+        constexpr int kLength = Vec::length();
+        const int components = bytes->components;
+        std::vector<Vec> values;
+        assignHugePages(values, a.count, Vec(1.0f));
+        float* out = values.empty() ? nullptr : &values[0][0];
+        if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && components == kLength &&
+            bytes->stride == sizeof(Vec)) {
+            if (!values.empty()) std::memcpy(out, bytes->base, a.count * sizeof(Vec));
+            return values;
         }
+        const double scale = a.normalized ? componentScale(a.componentType) : 1.0;
+        for (size_t e = 0; e < a.count; ++e)
+            for (int k = 0; k < components && k < kLength; ++k) {
+                const double v = readComponent(bytes->base + e * bytes->stride +
+                                                   size_t(k * bytes->componentSize),
+                                               a.componentType);
+                out[e * kLength + size_t(k)] = float(a.normalized ? std::max(v / scale, -1.0) : v);
+            }
         return values;
+    }
+
+    // The index accessor as exact unsigned integers (a float would lose those above 2^24).
+    Result<std::vector<uint32_t>> indices(int index) {
+        Result<AccessorBytes> bytes = accessorBytes(index, {1});
+        if (!bytes) return bytes.error();
+        const tinygltf::Accessor& a = *bytes->accessor;
+        const int type = a.componentType;
+        if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            return inputError(mPath, "indices are not unsigned integers");
+        std::vector<uint32_t> out;
+        assignHugePages(out, a.count, 0u);
+        if (!bytes->base || a.count == 0) return out;
+        if (bytes->componentSize == 4 && bytes->stride == 4) {
+            std::memcpy(out.data(), bytes->base, 4 * a.count);
+        } else {
+            for (size_t i = 0; i < a.count; ++i)
+                out[i] = uint32_t(readComponent(bytes->base + i * bytes->stride, type));
+        }
+        return out;
     }
 
     Status addNode(int nodeIndex, const glm::mat4& parent) {
@@ -137,7 +208,8 @@ public:
         // The nodes must form a forest: a cycle would never end, a node shared by several
         // parents could multiply the work exponentially.
         if (mVisited[size_t(nodeIndex)])
-            return inputError(mPath, "node hierarchy is not a tree", "node " + std::to_string(nodeIndex));
+            return inputError(mPath, "node hierarchy is not a tree",
+                              "node " + std::to_string(nodeIndex));
         mVisited[size_t(nodeIndex)] = true;
         const tinygltf::Node& node = mModel.nodes[size_t(nodeIndex)];
         glm::mat4 local(1.0f);
@@ -162,13 +234,15 @@ public:
         const glm::mat4 world = parent * local;
         if (node.mesh >= 0) {
             if (size_t(node.mesh) >= mModel.meshes.size())
-                return inputError(mPath, "mesh index out of range", "node " + std::to_string(nodeIndex));
+                return inputError(mPath, "mesh index out of range",
+                                  "node " + std::to_string(nodeIndex));
             const tinygltf::Mesh& m = mModel.meshes[size_t(node.mesh)];
             std::string part = !node.name.empty() ? node.name
                                : !m.name.empty()  ? m.name
                                                   : "node " + std::to_string(nodeIndex);
             mAnyName |= !node.name.empty() || !m.name.empty();
-            for (const tinygltf::Primitive& p : m.primitives) MESO_TRY(addPrimitive(p, world, part));
+            for (const tinygltf::Primitive& p : m.primitives)
+                MESO_TRY(addPrimitive(p, world, part));
         }
         for (const int child : node.children) MESO_TRY(addNode(child, world));
         return {};
@@ -189,6 +263,23 @@ public:
         Mesh mesh;
         mesh.uvSets.resize(uvSets);
         if (anyColor) mesh.colorSets.resize(1);
+        if (mPrimitives.size() == 1) { // the common case: moved, not copied
+            Primitive& p = mPrimitives[0];
+            mesh.positions = std::move(p.positions);
+            if (allNormals) mesh.normals = std::move(p.normals);
+            if (allTangents && allNormals) mesh.tangents = std::move(p.tangents);
+            for (size_t s = 0; s < uvSets; ++s) mesh.uvSets[s] = std::move(p.uvSets[s]);
+            if (anyColor) mesh.colorSets[0] = std::move(p.colors);
+            mesh.indices = std::move(p.indices);
+            const size_t triangles = mesh.indices.size() / 3;
+            mesh.partNames = {p.part};
+            mesh.trianglePart.assign(triangles, 0);
+            mesh.materials = {material(p.material)};
+            mesh.triangleMaterial.assign(triangles, 0);
+            if (!mAnyName) mesh.partNames.clear(), mesh.trianglePart.clear();
+            MESO_TRY(validateMesh(mesh, mPath));
+            return mesh;
+        }
         std::unordered_map<std::string, uint32_t> partIds;
         std::unordered_map<int, uint32_t> materialIds;
         for (Primitive& p : mPrimitives) {
@@ -196,7 +287,8 @@ public:
             if (base + p.positions.size() >= kNone)
                 return inputError(mPath, "more than 4 billion vertices");
             mesh.positions.insert(mesh.positions.end(), p.positions.begin(), p.positions.end());
-            if (allNormals) mesh.normals.insert(mesh.normals.end(), p.normals.begin(), p.normals.end());
+            if (allNormals)
+                mesh.normals.insert(mesh.normals.end(), p.normals.begin(), p.normals.end());
             if (allTangents && allNormals)
                 mesh.tangents.insert(mesh.tangents.end(), p.tangents.begin(), p.tangents.end());
             for (size_t s = 0; s < uvSets; ++s)
@@ -207,7 +299,8 @@ public:
             }
             for (const uint32_t i : p.indices) mesh.indices.push_back(uint32_t(base + i));
             const size_t triangles = p.indices.size() / 3;
-            const auto [part, newPart] = partIds.try_emplace(p.part, uint32_t(mesh.partNames.size()));
+            const auto [part, newPart] =
+                partIds.try_emplace(p.part, uint32_t(mesh.partNames.size()));
             if (newPart) mesh.partNames.push_back(p.part);
             mesh.trianglePart.insert(mesh.trianglePart.end(), triangles, part->second);
             const auto [materialSlot, newMaterial] =
@@ -235,9 +328,11 @@ private:
         if (index < 0 || size_t(index) >= mModel.materials.size())
             return Material{"default", glm::vec4(1.0f), {}};
         const tinygltf::Material& m = mModel.materials[size_t(index)];
-        Material out{m.name.empty() ? "material " + std::to_string(index) : m.name, glm::vec4(1.0f), {}};
+        Material out{
+            m.name.empty() ? "material " + std::to_string(index) : m.name, glm::vec4(1.0f), {}};
         const std::vector<double>& f = m.pbrMetallicRoughness.baseColorFactor;
-        if (f.size() == 4) out.baseColorFactor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
+        if (f.size() == 4)
+            out.baseColorFactor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
         const int texture = m.pbrMetallicRoughness.baseColorTexture.index;
         if (texture >= 0 && size_t(texture) < mModel.textures.size()) {
             const int source = mModel.textures[size_t(texture)].source;
@@ -254,20 +349,8 @@ private:
         return out;
     }
 
-    template <class Vec>
-    static std::vector<Vec> toVectors(const std::vector<float>& values, int components) {
-        std::vector<Vec> out(values.size() / size_t(components), Vec(0.0f));
-        if constexpr (Vec::length() == 4) // colours given as RGB get alpha 1
-            if (components == 3) {
-                for (size_t i = 0; i < out.size(); ++i)
-                    out[i] = Vec(values[3 * i], values[3 * i + 1], values[3 * i + 2], 1.0f);
-                return out;
-            }
-        std::memcpy(out.data(), values.data(), values.size() * sizeof(float));
-        return out;
-    }
-
-    Status addPrimitive(const tinygltf::Primitive& p, const glm::mat4& world, const std::string& part) {
+    Status addPrimitive(const tinygltf::Primitive& p, const glm::mat4& world,
+                        const std::string& part) {
         const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
         if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
             mode != TINYGLTF_MODE_TRIANGLE_FAN)
@@ -277,10 +360,9 @@ private:
         Primitive out;
         out.part = part;
         out.material = p.material;
-        int components = 0;
-        Result<std::vector<float>> values = accessor(position->second, {3}, components);
-        if (!values) return values.error();
-        out.positions = toVectors<glm::vec3>(*values, 3);
+        Result<std::vector<glm::vec3>> positions = attribute<glm::vec3>(position->second, {3});
+        if (!positions) return positions.error();
+        out.positions = std::move(*positions);
         const size_t n = out.positions.size();
         if (n > mVertexBudget)
             return inputError(mPath, "the nodes name more vertices than the file's size warrants");
@@ -291,49 +373,37 @@ private:
             return {};
         };
         if (const auto it = p.attributes.find("NORMAL"); it != p.attributes.end()) {
-            if (!(values = accessor(it->second, {3}, components))) return values.error();
-            out.normals = toVectors<glm::vec3>(*values, 3);
+            Result<std::vector<glm::vec3>> normals = attribute<glm::vec3>(it->second, {3});
+            if (!normals) return normals.error();
+            out.normals = std::move(*normals);
             MESO_TRY(sameCount(out.normals.size(), "NORMAL"));
         }
         if (const auto it = p.attributes.find("TANGENT"); it != p.attributes.end()) {
-            if (!(values = accessor(it->second, {4}, components))) return values.error();
-            out.tangents = toVectors<glm::vec4>(*values, 4);
+            Result<std::vector<glm::vec4>> tangents = attribute<glm::vec4>(it->second, {4});
+            if (!tangents) return tangents.error();
+            out.tangents = std::move(*tangents);
             MESO_TRY(sameCount(out.tangents.size(), "TANGENT"));
         }
         if (const auto it = p.attributes.find("COLOR_0"); it != p.attributes.end()) {
-            if (!(values = accessor(it->second, {3, 4}, components))) return values.error();
-            out.colors = toVectors<glm::vec4>(*values, components);
+            Result<std::vector<glm::vec4>> colors = attribute<glm::vec4>(it->second, {3, 4});
+            if (!colors) return colors.error();
+            out.colors = std::move(*colors);
             MESO_TRY(sameCount(out.colors.size(), "COLOR_0"));
         }
         for (int s = 0;; ++s) {
             const auto it = p.attributes.find("TEXCOORD_" + std::to_string(s));
             if (it == p.attributes.end()) break;
-            if (!(values = accessor(it->second, {2}, components))) return values.error();
-            std::vector<glm::vec2> uvs = toVectors<glm::vec2>(*values, 2);
-            MESO_TRY(sameCount(uvs.size(), "TEXCOORD"));
-            for (glm::vec2& uv : uvs) uv.y = 1.0f - uv.y; // glTF is v-down, meso v-up
-            out.uvSets.push_back(std::move(uvs));
+            Result<std::vector<glm::vec2>> uvs = attribute<glm::vec2>(it->second, {2});
+            if (!uvs) return uvs.error();
+            MESO_TRY(sameCount(uvs->size(), "TEXCOORD"));
+            for (glm::vec2& uv : *uvs) uv.y = 1.0f - uv.y; // glTF is v-down, meso v-up
+            out.uvSets.push_back(std::move(*uvs));
         }
         std::vector<uint32_t> order;
         if (p.indices >= 0) {
-            if (!(values = accessor(p.indices, {1}, components))) return values.error();
-            const int type = mModel.accessors[size_t(p.indices)].componentType;
-            if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-                type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-                type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-                return inputError(mPath, "indices are not unsigned integers");
-            // Unsigned ints above 2^24 do not survive a float: read them again exactly.
-            const tinygltf::Accessor& a = mModel.accessors[size_t(p.indices)];
-            order.resize(a.count);
-            const tinygltf::BufferView& view = mModel.bufferViews[size_t(a.bufferView < 0 ? 0 : a.bufferView)];
-            if (a.bufferView >= 0) {
-                const int size = tinygltf::GetComponentSizeInBytes(uint32_t(type));
-                const size_t stride = view.byteStride ? view.byteStride : size_t(size);
-                const unsigned char* base = mModel.buffers[size_t(view.buffer)].data.data() +
-                                            view.byteOffset + a.byteOffset;
-                for (size_t i = 0; i < a.count; ++i)
-                    order[i] = uint32_t(readComponent(base + i * stride, type));
-            }
+            Result<std::vector<uint32_t>> read = indices(p.indices);
+            if (!read) return read.error();
+            order = std::move(*read);
             for (const uint32_t i : order)
                 if (i >= n) return inputError(mPath, "vertex index out of range");
         } else {
@@ -347,8 +417,10 @@ private:
             for (size_t k = 2; k < order.size(); ++k) {
                 const bool fan = mode == TINYGLTF_MODE_TRIANGLE_FAN, odd = k % 2 == 1;
                 const uint32_t a = fan ? order[0] : order[k - 2], b = order[k - 1], c = order[k];
-                if (fan || !odd) out.indices.insert(out.indices.end(), {a, b, c});
-                else out.indices.insert(out.indices.end(), {b, a, c});
+                if (fan || !odd)
+                    out.indices.insert(out.indices.end(), {a, b, c});
+                else
+                    out.indices.insert(out.indices.end(), {b, a, c});
             }
         }
         if (world != glm::mat4(1.0f)) {
@@ -392,8 +464,8 @@ Result<Mesh> parseGltf(std::span<const char> bytes, const std::string& path,
             if (err) *err = "external files are not read here";
             return false;
         };
-        none.WriteWholeFile = [](std::string*, const std::string&, const std::vector<unsigned char>&,
-                                 void*) { return false; };
+        none.WriteWholeFile = [](std::string*, const std::string&,
+                                 const std::vector<unsigned char>&, void*) { return false; };
         loader.SetFsCallbacks(none);
     }
     tinygltf::Model model;
@@ -403,7 +475,7 @@ Result<Mesh> parseGltf(std::span<const char> bytes, const std::string& path,
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     if (bytes.size() > 0xFFFFFFFFu) return inputError(path, "glTF file larger than 4 GiB");
     const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, data,
-                                                          unsigned(bytes.size()), folder)
+                                                         unsigned(bytes.size()), folder)
                            : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
                                                         unsigned(bytes.size()), folder);
     if (!ok) {
@@ -415,9 +487,10 @@ Result<Mesh> parseGltf(std::span<const char> bytes, const std::string& path,
     GltfMeshBuilder builder(model, path, 16 * bytes.size() + (size_t(1) << 20));
     std::vector<int> roots;
     if (!model.scenes.empty()) {
-        const size_t scene = model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size()
-                                 ? size_t(model.defaultScene)
-                                 : 0;
+        const size_t scene =
+            model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size()
+                ? size_t(model.defaultScene)
+                : 0;
         roots = model.scenes[scene].nodes;
     } else { // no scene: every node no other node names as a child
         std::vector<bool> child(model.nodes.size(), false);

@@ -10,7 +10,7 @@
 namespace meso {
 
 Status checkReadableFile(const std::string& path) {
-    struct stat st{};
+    struct stat st {};
     if (::stat(path.c_str(), &st) != 0) return inputError(path, "file not found");
     if (S_ISDIR(st.st_mode)) return inputError(path, "is a directory");
     if (!S_ISREG(st.st_mode)) return inputError(path, "is not a regular file");
@@ -21,11 +21,11 @@ Status checkReadableFile(const std::string& path) {
 Result<MappedFile> MappedFile::open(const std::string& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) {
-        struct stat st{};
+        struct stat st {};
         if (::stat(path.c_str(), &st) != 0) return inputError(path, "file not found");
         return inputError(path, "cannot open file");
     }
-    struct stat st{};
+    struct stat st {};
     if (::fstat(fd, &st) != 0) {
         ::close(fd);
         return inputError(path, "cannot open file");
@@ -41,8 +41,8 @@ Result<MappedFile> MappedFile::open(const std::string& path) {
     MappedFile file;
     if (st.st_size > 0) {
         // MAP_POPULATE reads the pages in one go: the parsers touch every byte anyway.
-        void* data = ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE,
-                            fd, 0);
+        void* data =
+            ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
         if (data == MAP_FAILED) {
             ::close(fd);
             return inputError(path, "cannot read file");

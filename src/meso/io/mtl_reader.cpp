@@ -20,8 +20,8 @@ std::vector<Material> parseMtl(std::span<const char> text, const std::string& fo
         if (keyword == "Kd") {
             double rgb[3];
             if (scan.number(rgb[0]) && scan.number(rgb[1]) && scan.number(rgb[2]))
-                m.baseColorFactor = glm::vec4(float(rgb[0]), float(rgb[1]), float(rgb[2]),
-                                              m.baseColorFactor.w);
+                m.baseColorFactor =
+                    glm::vec4(float(rgb[0]), float(rgb[1]), float(rgb[2]), m.baseColorFactor.w);
         } else if (keyword == "d" || keyword == "Tr") {
             double value = 1;
             if (scan.number(value))

@@ -81,7 +81,9 @@ public:
     }
 
 private:
-    static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+    static bool isBlank(char c) {
+        return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+    }
     bool atLineEnd() const { return mPos >= mEnd || *mPos == '\n'; }
     bool atWordEnd() const { return atLineEnd() || isBlank(*mPos); }
     void skipBlanks() {
@@ -155,7 +157,8 @@ private:
         } else if (keyword == "f") {
             return parseFace();
         } else if (keyword == "o" || keyword == "g") {
-            mChunk.statements.push_back({ObjStatement::kPart, mChunk.faceSides.size(), restOfLine()});
+            mChunk.statements.push_back(
+                {ObjStatement::kPart, mChunk.faceSides.size(), restOfLine()});
         } else if (keyword == "usemtl") {
             mChunk.statements.push_back(
                 {ObjStatement::kMaterial, mChunk.faceSides.size(), restOfLine()});
@@ -277,13 +280,18 @@ std::vector<uint32_t> nameTriangles(const std::vector<ObjChunk>& chunks, ObjStat
     uint32_t currentId = kNone;
     for (const ObjChunk& chunk : chunks) {
         size_t next = 0;
-        for (size_t f = 0; f < chunk.faceSides.size(); ++f) {
-            for (; next < chunk.statements.size() && chunk.statements[next].face <= f; ++next) {
+        // Applies the chunk's statements that come before face `face` (all of them for
+        // faceSides.size(): a statement after the chunk's last face holds for the next chunk).
+        const auto applyUpTo = [&](size_t face) {
+            for (; next < chunk.statements.size() && chunk.statements[next].face <= face; ++next) {
                 const ObjStatement& s = chunk.statements[next];
                 if (s.kind != kind) continue;
                 const std::string& name = s.name.empty() ? kDefault : s.name;
                 if (name != current) current = name, currentId = kNone;
             }
+        };
+        for (size_t f = 0; f < chunk.faceSides.size(); ++f) {
+            applyUpTo(f);
             if (chunk.faceSides[f] < 3) continue;
             if (currentId == kNone) {
                 const auto [it, added] = ids.try_emplace(current, uint32_t(names.size()));
@@ -292,6 +300,7 @@ std::vector<uint32_t> nameTriangles(const std::vector<ObjChunk>& chunks, ObjStat
             }
             perTriangle.insert(perTriangle.end(), chunk.faceSides[f] - 2, currentId);
         }
+        applyUpTo(chunk.faceSides.size());
     }
     return perTriangle;
 }

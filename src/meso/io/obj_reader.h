@@ -19,7 +19,7 @@ namespace meso {
 Result<Mesh> readObj(const std::string& path);
 
 struct ObjParseOptions {
-    bool readMaterialLibraries = true; // false: material names only, no MTL file is opened
+    bool readMaterialLibraries = true;   // false: material names only, no MTL file is opened
     size_t chunkBytes = size_t(1) << 20; // the text is parsed in chunks of about this size
 };
 

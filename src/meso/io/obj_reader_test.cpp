@@ -123,7 +123,8 @@ TEST(ObjReader, PolygonsOfAnySizeAreFans) {
     // 300 corners: more than tinyobjloader's 255-corner limit.
     std::string text;
     for (int i = 0; i < 300; ++i)
-        text += "v " + std::to_string(std::cos(i * 0.02)) + " " + std::to_string(std::sin(i * 0.02)) + " 0\n";
+        text += "v " + std::to_string(std::cos(i * 0.02)) + " " +
+                std::to_string(std::sin(i * 0.02)) + " 0\n";
     text += "f";
     for (int i = 1; i <= 300; ++i) text += " " + std::to_string(i);
     Result<Mesh> mesh = parse(text + "\n");
@@ -142,13 +143,17 @@ TEST(ObjReader, CornersWithoutNormalsGetFaceNormals) {
 }
 
 TEST(ObjReader, PartsAndMaterialsFollowTheStatements) {
-    const std::string folder = std::filesystem::path(write("parts.mtl",
-        "newmtl red\nKd 1 0 0\nd 0.5\nmap_Kd -s 1 1 1 textures/red.png\n"
-        "newmtl plain\nKd 0.2 0.4 0.6\n")).parent_path().string();
-    const std::string path = write("parts.obj",
-        "mtllib parts.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
-        "f 1 2 3\no barrel\nusemtl red\nf 2 4 3\nf 1 2 4\ng grip\nusemtl plain\nf 1 2 3 4\n"
-        "o barrel\nusemtl missing\nf 1 3 4\n");
+    const std::string folder =
+        std::filesystem::path(
+            write("parts.mtl", "newmtl red\nKd 1 0 0\nd 0.5\nmap_Kd -s 1 1 1 textures/red.png\n"
+                               "newmtl plain\nKd 0.2 0.4 0.6\n"))
+            .parent_path()
+            .string();
+    const std::string path =
+        write("parts.obj",
+              "mtllib parts.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+              "f 1 2 3\no barrel\nusemtl red\nf 2 4 3\nf 1 2 4\ng grip\nusemtl plain\nf 1 2 3 4\n"
+              "o barrel\nusemtl missing\nf 1 3 4\n");
     Result<Mesh> mesh = readObj(path);
     ASSERT_TRUE(mesh.ok()) << mesh.error().message();
     EXPECT_EQ(mesh->partNames, (std::vector<std::string>{"default", "barrel", "grip"}));
@@ -195,7 +200,8 @@ TEST(ObjReader, MalformedInputIsNamedWithItsLine) {
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3x\n", "bad face corner", "line 4"},
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/a 2 3\n", "bad index in face", "line 4"},
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999\n", "face index too large", "line 4"},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf -4 -2 -1\n", "negative face index before the first vertex", ""},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf -4 -2 -1\n", "negative face index before the first vertex",
+         ""},
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "vertex index out of range", ""},
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n", "normal or UV index out of range", ""},
         {"v 0 0 0\nv 1 0 0\nf 1 2\n", "mesh has no triangles", ""},

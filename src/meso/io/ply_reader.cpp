@@ -1,5 +1,6 @@
 #include <meso/io/ply_reader.h>
 
+#include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 #include <meso/io/mapped_file.h>
 #include <meso/io/text_scan.h>
@@ -14,7 +15,16 @@ namespace meso {
 
 namespace {
 
-enum class PlyType : uint8_t { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFloat64 };
+enum class PlyType : uint8_t {
+    kInt8,
+    kUint8,
+    kInt16,
+    kUint16,
+    kInt32,
+    kUint32,
+    kFloat32,
+    kFloat64
+};
 
 std::optional<PlyType> plyType(std::string_view name) {
     if (name == "char" || name == "int8") return PlyType::kInt8;
@@ -98,10 +108,14 @@ Result<PlyHeader> parseHeader(std::span<const char> bytes, const std::string& pa
         const std::string_view keyword = scan.word();
         if (keyword == "format") {
             const std::string_view kind = scan.word();
-            if (kind == "ascii") header.format = PlyFormat::kAscii;
-            else if (kind == "binary_little_endian") header.format = PlyFormat::kBinaryLittle;
-            else if (kind == "binary_big_endian") header.format = PlyFormat::kBinaryBig;
-            else return inputError(path, "unknown PLY format '" + std::string(kind) + "'", place);
+            if (kind == "ascii")
+                header.format = PlyFormat::kAscii;
+            else if (kind == "binary_little_endian")
+                header.format = PlyFormat::kBinaryLittle;
+            else if (kind == "binary_big_endian")
+                header.format = PlyFormat::kBinaryBig;
+            else
+                return inputError(path, "unknown PLY format '" + std::string(kind) + "'", place);
             sawFormat = true;
         } else if (keyword == "element") {
             PlyElement element;
@@ -128,7 +142,9 @@ Result<PlyHeader> parseHeader(std::span<const char> bytes, const std::string& pa
                 property.type = *itemType;
             } else {
                 const auto t = plyType(type);
-                if (!t) return inputError(path, "unknown property type '" + std::string(type) + "'", place);
+                if (!t)
+                    return inputError(path, "unknown property type '" + std::string(type) + "'",
+                                      place);
                 property.type = *t;
             }
             property.name = std::string(scan.word());
@@ -141,7 +157,8 @@ Result<PlyHeader> parseHeader(std::span<const char> bytes, const std::string& pa
             header.dataOffset = std::min(offset, bytes.size());
             return header;
         } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty()) {
-            return inputError(path, "unknown PLY header line '" + std::string(keyword) + "'", place);
+            return inputError(path, "unknown PLY header line '" + std::string(keyword) + "'",
+                              place);
         }
     }
     return inputError(path, "PLY header has no end_header line");
@@ -176,12 +193,36 @@ public:
         switch (type) {
         case PlyType::kInt8: return double(int8_t(b[0]));
         case PlyType::kUint8: return double(b[0]);
-        case PlyType::kInt16: { int16_t v; std::memcpy(&v, b, 2); return v; }
-        case PlyType::kUint16: { uint16_t v; std::memcpy(&v, b, 2); return v; }
-        case PlyType::kInt32: { int32_t v; std::memcpy(&v, b, 4); return v; }
-        case PlyType::kUint32: { uint32_t v; std::memcpy(&v, b, 4); return v; }
-        case PlyType::kFloat32: { float v; std::memcpy(&v, b, 4); return double(v); }
-        case PlyType::kFloat64: { double v; std::memcpy(&v, b, 8); return v; }
+        case PlyType::kInt16: {
+            int16_t v;
+            std::memcpy(&v, b, 2);
+            return v;
+        }
+        case PlyType::kUint16: {
+            uint16_t v;
+            std::memcpy(&v, b, 2);
+            return v;
+        }
+        case PlyType::kInt32: {
+            int32_t v;
+            std::memcpy(&v, b, 4);
+            return v;
+        }
+        case PlyType::kUint32: {
+            uint32_t v;
+            std::memcpy(&v, b, 4);
+            return v;
+        }
+        case PlyType::kFloat32: {
+            float v;
+            std::memcpy(&v, b, 4);
+            return double(v);
+        }
+        case PlyType::kFloat64: {
+            double v;
+            std::memcpy(&v, b, 8);
+            return v;
+        }
         }
         return 0;
     }
@@ -215,18 +256,30 @@ VertexLayout vertexLayout(const PlyElement& vertex) {
         const PlyProperty& p = vertex.properties[size_t(i)];
         if (p.isList) continue;
         const std::string& n = p.name;
-        if (n == "x") l.position[0] = i;
-        else if (n == "y") l.position[1] = i;
-        else if (n == "z") l.position[2] = i;
-        else if (n == "nx") l.normal[0] = i;
-        else if (n == "ny") l.normal[1] = i;
-        else if (n == "nz") l.normal[2] = i;
-        else if (n == "u" || n == "s" || n == "texture_u" || n == "texture_s") l.uv[0] = i;
-        else if (n == "v" || n == "t" || n == "texture_v" || n == "texture_t") l.uv[1] = i;
-        else if (n == "red" || n == "diffuse_red" || n == "r") l.color[0] = i;
-        else if (n == "green" || n == "diffuse_green" || n == "g") l.color[1] = i;
-        else if (n == "blue" || n == "diffuse_blue" || n == "b") l.color[2] = i;
-        else if (n == "alpha" || n == "a") l.color[3] = i;
+        if (n == "x")
+            l.position[0] = i;
+        else if (n == "y")
+            l.position[1] = i;
+        else if (n == "z")
+            l.position[2] = i;
+        else if (n == "nx")
+            l.normal[0] = i;
+        else if (n == "ny")
+            l.normal[1] = i;
+        else if (n == "nz")
+            l.normal[2] = i;
+        else if (n == "u" || n == "s" || n == "texture_u" || n == "texture_s")
+            l.uv[0] = i;
+        else if (n == "v" || n == "t" || n == "texture_v" || n == "texture_t")
+            l.uv[1] = i;
+        else if (n == "red" || n == "diffuse_red" || n == "r")
+            l.color[0] = i;
+        else if (n == "green" || n == "diffuse_green" || n == "g")
+            l.color[1] = i;
+        else if (n == "blue" || n == "diffuse_blue" || n == "b")
+            l.color[2] = i;
+        else if (n == "alpha" || n == "a")
+            l.color[3] = i;
     }
     return l;
 }
@@ -255,9 +308,40 @@ void storeVertex(const VertexLayout& l, const PlyElement& e, const double* value
         glm::vec4 c(1.0f);
         for (int k = 0; k < 4; ++k)
             if (l.color[k] >= 0)
-                c[k] = float(values[l.color[k]] / colorScale(e.properties[size_t(l.color[k])].type));
+                c[k] =
+                    float(values[l.color[k]] / colorScale(e.properties[size_t(l.color[k])].type));
         out.colors[v] = c;
     }
+}
+
+// Faces stored as a uint8 count and that many 32-bit indices, fan-triangulated into `indices`.
+Status readIndexLists(PlyValueReader& reader, size_t faces, bool bigEndian, bool isSigned,
+                      std::vector<uint32_t>& indices, uint64_t& maxIndex, const std::string& path) {
+    const bool swap = bigEndian != (std::endian::native == std::endian::big);
+    const char* p = reader.position();
+    const char* end = p + reader.remaining();
+    uint32_t face[256];
+    uint32_t largest = 0, signBits = 0;
+    for (size_t f = 0; f < faces; ++f) {
+        if (p >= end)
+            return inputError(path, "truncated or bad list length", "face " + std::to_string(f));
+        const size_t n = uint8_t(*p++);
+        if (size_t(end - p) < 4 * n)
+            return inputError(path, "truncated or bad list item", "face " + std::to_string(f));
+        std::memcpy(face, p, 4 * n);
+        p += 4 * n;
+        for (size_t k = 0; k < n; ++k) {
+            if (swap) face[k] = __builtin_bswap32(face[k]);
+            largest = std::max(largest, face[k]);
+            signBits |= face[k];
+        }
+        for (size_t k = 1; k + 1 < n; ++k)
+            indices.insert(indices.end(), {face[0], face[k], face[k + 1]});
+    }
+    if (isSigned && (signBits & 0x80000000u)) return inputError(path, "bad vertex index");
+    maxIndex = std::max<uint64_t>(maxIndex, largest);
+    reader.skipBytes(size_t(p - reader.position()));
+    return {};
 }
 
 } // namespace
@@ -283,9 +367,9 @@ Result<Mesh> parsePly(std::span<const char> bytes, const std::string& path) {
             return inputError(path, "element without properties", place);
         // Every instance takes at least its minimum bytes (binary) or two characters per value
         // (ascii): a count beyond that is a damaged header, found before any allocation.
-        const size_t perInstance =
-            binary ? element.minimumBytes() : 2 * element.properties.size();
-        if (element.count > (reader.remaining() + 1) / perInstance)
+        const size_t perInstance = binary ? element.minimumBytes() : 2 * element.properties.size();
+        // (An ascii file's last value may lack its separator: one byte of slack there.)
+        if (element.count > (reader.remaining() + (binary ? 0 : 1)) / perInstance)
             return inputError(path, "element count exceeds the file's size", place);
         const size_t count = size_t(element.count);
         const bool isVertex = element.name == "vertex" && !sawVertices;
@@ -296,10 +380,12 @@ Result<Mesh> parsePly(std::span<const char> bytes, const std::string& path) {
             if (!allPresent(layout.position, 3))
                 return inputError(path, "vertex element without x, y and z", place);
             vertexCount = count;
-            vertices.positions.resize(count);
-            if (allPresent(layout.normal, 3)) vertices.normals.resize(count);
-            if (allPresent(layout.uv, 2)) vertices.uvs.resize(count);
-            if (allPresent(layout.color, 3)) vertices.colors.resize(count);
+            assignHugePages(vertices.positions, count, glm::vec3(0.0f));
+            if (allPresent(layout.normal, 3))
+                assignHugePages(vertices.normals, count, glm::vec3(0.0f));
+            if (allPresent(layout.uv, 2)) assignHugePages(vertices.uvs, count, glm::vec2(0.0f));
+            if (allPresent(layout.color, 3))
+                assignHugePages(vertices.colors, count, glm::vec4(1.0f));
             if (binary && element.fixedSize()) {
                 // Fixed-size records: decoded in parallel, straight from the mapped file.
                 std::vector<size_t> offsets;
@@ -332,7 +418,16 @@ Result<Mesh> parsePly(std::span<const char> bytes, const std::string& path) {
                     indexList = k;
             if (indexList < 0)
                 return inputError(path, "face element without a vertex_indices list", place);
-            indices.reserve(3 * count);
+            reserveHugePages(indices, 3 * count);
+            const PlyProperty& list = element.properties[size_t(indexList)];
+            if (binary && element.properties.size() == 1 && typeSize(list.countType) == 1 &&
+                typeSize(list.type) == 4 && list.type != PlyType::kFloat32) {
+                // The common layout (a byte count, then 32-bit indices) read straight.
+                Status read = readIndexLists(reader, count, bigEndian, list.type == PlyType::kInt32,
+                                             indices, maxIndex, path);
+                if (!read) return read.error();
+                continue;
+            }
         }
         std::vector<uint32_t> face;
         for (size_t i = 0; i < count; ++i) {

@@ -92,13 +92,14 @@ TEST(PlyReader, BothBinaryByteOrdersGiveTheAsciiMesh) {
 }
 
 TEST(PlyReader, OtherUvNamesAndTypesAreRead) {
-    Result<Mesh> mesh = parse("ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\n"
-                              "property double y\nproperty double z\nproperty float texture_u\n"
-                              "property float texture_v\nproperty ushort red\nproperty ushort green\n"
-                              "property ushort blue\nproperty ushort alpha\n"
-                              "element face 1\nproperty list uint ushort vertex_index\nend_header\n"
-                              "0 0 0 0.25 0.5 65535 0 0 0\n1 0 0 1 0 0 65535 0 65535\n"
-                              "0 1 0 0 1 0 0 65535 65535\n3 0 1 2\n");
+    Result<Mesh> mesh =
+        parse("ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\n"
+              "property double y\nproperty double z\nproperty float texture_u\n"
+              "property float texture_v\nproperty ushort red\nproperty ushort green\n"
+              "property ushort blue\nproperty ushort alpha\n"
+              "element face 1\nproperty list uint ushort vertex_index\nend_header\n"
+              "0 0 0 0.25 0.5 65535 0 0 0\n1 0 0 1 0 0 65535 0 65535\n"
+              "0 1 0 0 1 0 0 65535 65535\n3 0 1 2\n");
     ASSERT_TRUE(mesh.ok()) << mesh.error().message();
     EXPECT_EQ(mesh->uvSets[0][0], glm::vec2(0.25f, 0.5f));
     EXPECT_EQ(mesh->colorSets[0][0], glm::vec4(1, 0, 0, 0));
@@ -122,23 +123,35 @@ TEST(PlyReader, DamagedFilesAreNamedPrecisely) {
     const Case cases[] = {
         {"plx\n", "not a PLY file"},
         {"ply\nformat ascii 1.0\nelement vertex 1\n", "PLY header has no end_header line"},
-        {"ply\nformat binary_middle_endian 1.0\nend_header\n", "unknown PLY format 'binary_middle_endian'"},
-        {"ply\nelement vertex 1\nproperty float x\nend_header\n", "PLY header without a format line"},
+        {"ply\nformat binary_middle_endian 1.0\nend_header\n",
+         "unknown PLY format 'binary_middle_endian'"},
+        {"ply\nelement vertex 1\nproperty float x\nend_header\n",
+         "PLY header without a format line"},
         {"ply\nformat ascii 1.0\nproperty float x\nend_header\n", "property before any element"},
-        {"ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n", "unknown property type 'quad'"},
+        {"ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n",
+         "unknown property type 'quad'"},
         {"ply\nformat ascii 1.0\nelement vertex -1\nend_header\n", "bad element line"},
-        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nend_header\n0 0\n1 0\n0 1\n",
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
+         "y\nend_header\n0 0\n1 0\n0 1\n",
          "vertex element without x, y and z"},
         {hugeCount, "element count exceeds the file's size"},
+        // Found by fuzz_ply: fixed-size binary records one byte short of their count.
+        {"ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\n"
+         "property float y\nproperty float z\nend_header\n" +
+             std::string(23, '\0'),
+         "element count exceeds the file's size"},
         {hugeFaces, "element count exceeds the file's size"},
         {good.substr(0, good.size() - 3), "truncated or bad value"},
         {badIndex, "vertex index out of range"},
         {longList, "list longer than the rest of the file"},
-        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+         "float z\n"
          "end_header\n0 0 0\n1 0 0\n0 1 0\n",
          "mesh has no triangles"},
-        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n",
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+         "float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 nan 0\n0 1 "
+         "0\n3 0 1 2\n",
          "NaN or infinite position"},
     };
     for (const Case& c : cases) {

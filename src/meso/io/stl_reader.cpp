@@ -101,8 +101,8 @@ Result<Mesh> parseStl(std::span<const char> bytes, const std::string& path) {
     Result<Mesh> mesh = inputError(path, "mesh has no triangles");
     uint32_t facets = 0;
     if (bytes.size() >= kBinaryHeader) std::memcpy(&facets, bytes.data() + 80, 4);
-    const bool sizeFitsBinary =
-        bytes.size() >= kBinaryHeader && bytes.size() == kBinaryHeader + size_t(facets) * kBinaryFacet;
+    const bool sizeFitsBinary = bytes.size() >= kBinaryHeader &&
+                                bytes.size() == kBinaryHeader + size_t(facets) * kBinaryFacet;
     const bool looksAscii = bytes.size() >= 5 && std::memcmp(bytes.data(), "solid", 5) == 0;
     if (sizeFitsBinary)
         mesh = parseBinary(bytes, facets, path);

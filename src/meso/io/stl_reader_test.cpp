@@ -14,11 +14,12 @@ Result<Mesh> parse(const std::string& bytes) {
     return parseStl(std::span<const char>(bytes.data(), bytes.size()), "test.stl");
 }
 
-const char* kAscii = "solid quad\n"
-                     "  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex 1 0 0\n"
-                     "      vertex 1 1 0\n    endloop\n  endfacet\n"
-                     "  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex 1 1 0\n"
-                     "      vertex 0 1 0\n    endloop\n  endfacet\nendsolid quad\n";
+const char* kAscii =
+    "solid quad\n"
+    "  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex 1 0 0\n"
+    "      vertex 1 1 0\n    endloop\n  endfacet\n"
+    "  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex 1 1 0\n"
+    "      vertex 0 1 0\n    endloop\n  endfacet\nendsolid quad\n";
 
 std::string binaryStl(const std::string& header80) {
     std::string s = header80;
@@ -81,7 +82,8 @@ TEST(StlReader, DamagedFilesAreNamedPrecisely) {
         {hugeCount, "binary STL size does not match its triangle count"},
         {"solid x\nfacet normal 0 0\n", "bad facet normal"},
         {"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0\n", "bad vertex line"},
-        {"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", "truncated STL: a loop is not closed"},
+        {"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n",
+         "truncated STL: a loop is not closed"},
         {"solid x\nendsolid x\n", "mesh has no triangles"},
         {"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex inf 1 0\n"
          "endloop\nendfacet\n",

@@ -85,7 +85,9 @@ public:
         while (mPos < mLineEnd && isBlank(*mPos)) ++mPos;
     }
 
-    static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+    static bool isBlank(char c) {
+        return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+    }
 
 private:
     const char* mNext;

@@ -1,0 +1,58 @@
+# libFuzzer targets for every reader meso has, built with clang under ASan + UBSan from the
+# readers' own sources (not the whole of libmeso): tests/fuzz/smoke.sh builds and runs them,
+# tests/fuzz/run.sh runs one for longer. Configure with clang:
+#   cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
+cmake_minimum_required(VERSION 3.25)
+project(meso_fuzz LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+find_program(MESO_CCACHE ccache)
+if(MESO_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MESO_CCACHE})
+endif()
+
+set(MESO_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+set(MESO_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+
+find_package(Threads REQUIRED)
+find_package(glm REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(TBB REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(assimp REQUIRED)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+
+# The readers and what they stand on.
+add_library(meso_readers STATIC
+  ${MESO_ROOT}/src/meso/core/atomic_file.cpp ${MESO_ROOT}/src/meso/core/check.cpp
+  ${MESO_ROOT}/src/meso/core/huge_pages.cpp ${MESO_ROOT}/src/meso/core/image.cpp
+  ${MESO_ROOT}/src/meso/core/parallel.cpp ${MESO_ROOT}/src/meso/core/result.cpp
+  ${MESO_ROOT}/src/meso/core/text.cpp ${MESO_ROOT}/src/meso/mesh/mesh.cpp
+  ${MESO_ROOT}/src/meso/io/assimp_reader.cpp ${MESO_ROOT}/src/meso/io/child_reader.cpp
+  ${MESO_ROOT}/src/meso/io/gltf_reader.cpp ${MESO_ROOT}/src/meso/io/gltf_writer.cpp
+  ${MESO_ROOT}/src/meso/io/mapped_file.cpp ${MESO_ROOT}/src/meso/io/mesh_stream.cpp
+  ${MESO_ROOT}/src/meso/io/mtl_reader.cpp ${MESO_ROOT}/src/meso/io/obj_reader.cpp
+  ${MESO_ROOT}/src/meso/io/ply_reader.cpp ${MESO_ROOT}/src/meso/io/png_file.cpp
+  ${MESO_ROOT}/src/meso/io/stl_reader.cpp)
+target_include_directories(meso_readers PUBLIC ${MESO_ROOT}/src)
+target_include_directories(meso_readers SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+target_compile_definitions(meso_readers PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="fuzz")
+target_compile_options(meso_readers PRIVATE ${MESO_FUZZ_FLAGS})
+target_link_libraries(meso_readers PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
+  Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB assimp::assimp)
+
+# One target per tests/fuzz/fuzz_<reader>.cpp.
+file(GLOB MESO_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(source ${MESO_FUZZ_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_compile_options(${name} PRIVATE ${MESO_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE meso_readers)
+endforeach()

@@ -1,0 +1,35 @@
+// The formats Assimp reads for meso (FBX, DAE, 3DS, OFF, X, ...), through the isolation meso
+// uses: the first byte picks the extension, the rest is the file. Assimp may crash or hang in
+// its child; what this target checks is that meso itself never does. Each run forks, so it is
+// slow: hundreds of runs a second.
+#include <meso/io/assimp_reader.h>
+#include <meso/io/child_reader.h>
+
+#include <sanitizer/common_interface_defs.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    static const char* kExtensions[] = {".fbx", ".dae", ".3ds",  ".off",
+                                        ".x",   ".ase", ".ms3d", ".lwo"};
+    if (size < 1) return 0;
+    const std::string path = "meso-fuzz-" + std::to_string(getpid()) +
+                             kExtensions[data[0] % (sizeof kExtensions / sizeof *kExtensions)];
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) return 0;
+    std::fwrite(data + 1, 1, size - 1, f);
+    std::fclose(f);
+    // The child is a copy of the fuzzer: without this, a crash inside Assimp would be reported
+    // (and saved) as the fuzzer's own, although meso survives it as an Error.
+    const auto quietChild = [](const std::string& p) {
+        __sanitizer_set_death_callback(nullptr);
+        return meso::readMeshAssimp(p);
+    };
+    (void)meso::readMeshInChild(path, quietChild, "the Assimp importer", 5.0);
+    std::remove(path.c_str());
+    return 0;
+}

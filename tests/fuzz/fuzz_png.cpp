@@ -1,0 +1,19 @@
+// PNG through libpng and meso's checks. The reader takes a path, so each input is written to
+// one scratch file in the fuzzer's working folder first.
+#include <meso/io/png_file.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    static const std::string path = "meso-fuzz-" + std::to_string(getpid()) + ".png";
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) return 0;
+    std::fwrite(data, 1, size, f);
+    std::fclose(f);
+    (void)meso::readPngFile(path);
+    return 0;
+}
