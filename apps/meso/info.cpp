@@ -61,7 +61,7 @@ nlohmann::json describeMesh(const Mesh& mesh) {
             trianglesPer(mesh.triangleMaterial, mesh.materials.size());
         nlohmann::json materials = nlohmann::json::array();
         for (size_t m = 0; m < mesh.materials.size(); ++m) {
-            const Material& material = mesh.materials[m];
+            const MeshMaterial& material = mesh.materials[m];
             const glm::vec4& f = material.baseColorFactor;
             materials.push_back({{"name", material.name},
                                  {"triangles", counts[m]},

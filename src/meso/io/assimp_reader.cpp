@@ -16,8 +16,8 @@ namespace meso {
 
 namespace {
 
-Material materialOf(const aiMaterial* m, const std::string& path) {
-    Material out{"default", glm::vec4(1.0f), {}};
+MeshMaterial materialOf(const aiMaterial* m, const std::string& path) {
+    MeshMaterial out{"default", glm::vec4(1.0f), {}};
     if (!m) return out;
     aiString name;
     if (m->Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0) out.name = name.C_Str();

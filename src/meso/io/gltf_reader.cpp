@@ -324,11 +324,11 @@ private:
         int material = -1;
     };
 
-    Material material(int index) const {
+    MeshMaterial material(int index) const {
         if (index < 0 || size_t(index) >= mModel.materials.size())
-            return Material{"default", glm::vec4(1.0f), {}};
+            return MeshMaterial{"default", glm::vec4(1.0f), {}};
         const tinygltf::Material& m = mModel.materials[size_t(index)];
-        Material out{
+        MeshMaterial out{
             m.name.empty() ? "material " + std::to_string(index) : m.name, glm::vec4(1.0f), {}};
         const std::vector<double>& f = m.pbrMetallicRoughness.baseColorFactor;
         if (f.size() == 4)

@@ -78,7 +78,7 @@ std::vector<char> encodeMesh(const Mesh& mesh) {
     for (const std::string& name : mesh.partNames) w.string(name);
     w.array(mesh.trianglePart);
     w.count(mesh.materials.size());
-    for (const Material& m : mesh.materials) {
+    for (const MeshMaterial& m : mesh.materials) {
         w.string(m.name);
         w.raw(&m.baseColorFactor, sizeof m.baseColorFactor);
         w.string(m.baseColorTexture);
@@ -102,7 +102,7 @@ Result<Mesh> decodeMesh(std::span<const char> bytes, const std::string& path) {
     for (std::string& name : mesh.partNames) ok = ok && r.string(name);
     ok = ok && r.array(mesh.trianglePart) && r.count(n) && n <= bytes.size();
     if (ok) mesh.materials.resize(n);
-    for (Material& m : mesh.materials)
+    for (MeshMaterial& m : mesh.materials)
         ok = ok && r.string(m.name) && r.raw(&m.baseColorFactor, sizeof m.baseColorFactor) &&
              r.string(m.baseColorTexture);
     ok = ok && r.array(mesh.triangleMaterial) && r.count(n) && n <= bytes.size();

@@ -6,17 +6,17 @@
 
 namespace meso {
 
-std::vector<Material> parseMtl(std::span<const char> text, const std::string& folder) {
-    std::vector<Material> materials;
+std::vector<MeshMaterial> parseMtl(std::span<const char> text, const std::string& folder) {
+    std::vector<MeshMaterial> materials;
     TextScanner scan(text);
     while (scan.nextLine()) {
         std::string_view keyword = scan.word();
         if (keyword == "newmtl") {
-            materials.push_back(Material{std::string(scan.rest()), glm::vec4(1.0f), {}});
+            materials.push_back(MeshMaterial{std::string(scan.rest()), glm::vec4(1.0f), {}});
             continue;
         }
         if (materials.empty()) continue;
-        Material& m = materials.back();
+        MeshMaterial& m = materials.back();
         if (keyword == "Kd") {
             double rgb[3];
             if (scan.number(rgb[0]) && scan.number(rgb[1]) && scan.number(rgb[2]))

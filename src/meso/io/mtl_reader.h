@@ -13,6 +13,6 @@
 namespace meso {
 
 // Never fails: an unreadable statement leaves the material's defaults (factor 1, no texture).
-std::vector<Material> parseMtl(std::span<const char> text, const std::string& folder);
+std::vector<MeshMaterial> parseMtl(std::span<const char> text, const std::string& folder);
 
 } // namespace meso

@@ -306,10 +306,10 @@ std::vector<uint32_t> nameTriangles(const std::vector<ObjChunk>& chunks, ObjStat
 }
 
 // The materials the triangles name, with their definitions from the mtllib files.
-std::vector<Material> resolveMaterials(const std::vector<ObjChunk>& chunks,
-                                       const std::vector<std::string>& names,
-                                       const std::string& path, bool readLibraries) {
-    std::map<std::string, Material> defined;
+std::vector<MeshMaterial> resolveMaterials(const std::vector<ObjChunk>& chunks,
+                                           const std::vector<std::string>& names,
+                                           const std::string& path, bool readLibraries) {
+    std::map<std::string, MeshMaterial> defined;
     if (readLibraries) {
         const std::filesystem::path folder = std::filesystem::path(path).parent_path();
         for (const ObjChunk& chunk : chunks)
@@ -322,15 +322,16 @@ std::vector<Material> resolveMaterials(const std::vector<ObjChunk>& chunks,
                     // A missing library leaves its materials at their defaults.
                     Result<MappedFile> file = MappedFile::open(library.string());
                     if (!file) continue;
-                    for (Material& m : parseMtl(file->bytes(), library.parent_path().string()))
+                    for (MeshMaterial& m : parseMtl(file->bytes(), library.parent_path().string()))
                         defined[m.name] = std::move(m);
                 }
             }
     }
-    std::vector<Material> materials;
+    std::vector<MeshMaterial> materials;
     for (const std::string& name : names) {
         const auto it = defined.find(name);
-        materials.push_back(it != defined.end() ? it->second : Material{name, glm::vec4(1.0f), {}});
+        materials.push_back(it != defined.end() ? it->second
+                                                : MeshMaterial{name, glm::vec4(1.0f), {}});
     }
     return materials;
 }

@@ -20,7 +20,7 @@
 namespace meso {
 
 // A surface material as the file names it: what the baker's material and colour maps need.
-struct Material {
+struct MeshMaterial {
     std::string name;
     glm::vec4 baseColorFactor{1.0f}; // linear RGBA: OBJ Kd (and d), glTF baseColorFactor
     std::string baseColorTexture;    // OBJ map_Kd, glTF baseColorTexture; a path resolved
@@ -38,7 +38,7 @@ struct Mesh {
     // tangents and the glTF writer do not read them (bake groups will).
     std::vector<std::string> partNames;     // OBJ o / g, glTF node or mesh names; first use order
     std::vector<uint32_t> trianglePart;     // empty, or per triangle an index into partNames
-    std::vector<Material> materials;        // in order of first use
+    std::vector<MeshMaterial> materials;    // in order of first use
     std::vector<uint32_t> triangleMaterial; // empty, or per triangle an index into materials
     // Vertex colours, each set RGBA per vertex as the file holds them (OBJ v x y z r g b, PLY
     // red green blue [alpha] scaled to [0, 1], glTF COLOR_0); alpha 1 where the file has none.
