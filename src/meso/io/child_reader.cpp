@@ -76,6 +76,10 @@ Result<Mesh> readMeshInChild(const std::string& path, const MeshFileReader& read
         // one-line error rule and could mix into the parent's output: they go nowhere.
         const int devNull = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
         if (devNull >= 0) ::dup2(devNull, STDOUT_FILENO), ::dup2(devNull, STDERR_FILENO);
+        // A crash ends the child at once: handlers the parent installed (a crash reporter, a
+        // sanitizer's or a fuzzer's) would otherwise report it as the parent's own.
+        for (const int signal : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL})
+            std::signal(signal, SIG_DFL);
         runChild(fds[1], path, reader);
     }
     ::close(fds[1]);
