@@ -82,6 +82,8 @@ std::string colorTag(png_structp png, png_infop info) {
 
 // Returns false with d.error set when libpng refuses the file, or with d.error empty when
 // meso's size limits refuse it (d.width/height tell which), before any pixel is decoded.
+constexpr png_alloc_size_t kMaxChunkBytes = png_alloc_size_t(16) << 20;
+constexpr png_uint_32 kMaxCachedChunks = 1000;
 bool decode(FILE* file, PngDecode& d) {
     d.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &d, onPngError, onPngWarning);
     if (!d.png) return d.error = "out of memory", false;
@@ -90,6 +92,10 @@ bool decode(FILE* file, PngDecode& d) {
     if (setjmp(png_jmpbuf(d.png))) return false;
     png_init_io(d.png, file);
     png_set_user_limits(d.png, 0x7fffffff, 0x7fffffff); // meso's own limits follow
+    // An ancillary chunk (text, ICC profile, unknown) may claim gigabytes in a small file;
+    // libpng would allocate and clear all of it. meso keeps none that large.
+    png_set_chunk_malloc_max(d.png, kMaxChunkBytes);
+    png_set_chunk_cache_max(d.png, kMaxCachedChunks);
     png_read_info(d.png, d.info);
     d.width = int(png_get_image_width(d.png, d.info));
     d.height = int(png_get_image_height(d.png, d.info));
@@ -239,6 +245,27 @@ bool deflateStrip(const unsigned char* filtered, size_t begin, size_t end, bool 
     return ok;
 }
 
+// Walks the chunk list before libpng does: a chunk that claims more bytes than the file has left
+// (a damaged length, often gigabytes in a small file) is refused here, since libpng would
+// allocate and clear the whole claimed length before finding the file too short.
+std::string checkChunkLengths(FILE* file) {
+    if (std::fseek(file, 0, SEEK_END) != 0) return {};
+    const long size = std::ftell(file);
+    long at = 8; // after the signature
+    while (size >= 0 && at + 8 <= size) {
+        unsigned char header[8];
+        if (std::fseek(file, at, SEEK_SET) != 0 || std::fread(header, 1, 8, file) != 8) break;
+        const long length = long(png_get_uint_32(header));
+        if (length > size - at - 12)
+            return "chunk '" + std::string(reinterpret_cast<const char*>(header + 4), 4) +
+                   "' claims " + std::to_string(length) + " bytes, more than the file holds";
+        if (std::memcmp(header + 4, "IEND", 4) == 0) break;
+        at += 12 + length;
+    }
+    std::rewind(file);
+    return {};
+}
+
 } // namespace
 
 bool hasPngSignature(const std::string& path) {
@@ -251,6 +278,8 @@ bool hasPngSignature(const std::string& path) {
 Result<LoadedImage> readPngFile(const std::string& path) {
     FilePtr file(std::fopen(path.c_str(), "rb"));
     if (!file) return inputError(path, "cannot open: " + systemError());
+    if (const std::string bad = checkChunkLengths(file.get()); !bad.empty())
+        return inputError(path, "cannot read image: " + bad);
     PngDecode d;
     if (!decode(file.get(), d)) {
         if (!d.error.empty()) return inputError(path, "cannot read image: " + d.error);
