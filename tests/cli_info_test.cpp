@@ -92,8 +92,8 @@ TEST(CliErrors, BadInputFilesGiveOneLineAndExitCode3) {
         {writeText(dir, "empty.obj", ""), "mesh has no triangles"},
         {writeText(dir, "nan.obj", "v 0 0 0\nv NaN 1 0\nv 0 1 0\nf 1 2 3\n"), "NaN"},
         {writeText(dir, "range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), "out of range"},
-        {writeText(dir, "empty.stl", ""), "cannot read mesh"},
-        {writeText(dir, "broken.gltf", "{\"asset\": "), "cannot read mesh"},
+        {writeText(dir, "empty.stl", ""), "truncated STL: shorter than a binary header"},
+        {writeText(dir, "broken.gltf", "{\"asset\": "), "cannot read glTF"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.path);
