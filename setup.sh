@@ -14,6 +14,7 @@ PACKAGES=(
   glslang-tools xvfb xauth
   libnvtt-bin python3
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libfuzzer-14-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
