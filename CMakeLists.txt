@@ -69,6 +69,7 @@ endif()
 
 add_subdirectory(shaders)
 add_subdirectory(src/meso)
+add_subdirectory(src/meso_support)
 add_subdirectory(src/meso_oiio)
 add_subdirectory(apps/meso)
 if(MESO_BUILD_TESTS)

@@ -14,9 +14,9 @@
 #include <meso/core/markdown_section.h>
 #include <meso/core/text_table.h>
 #include <meso/displace/height_march.h>
-#include <meso/displace/inverse_displacement_eval.h>
-#include <meso/displace/inverse_displacement_table.h>
-#include <meso/displace/test_height_maps.h>
+#include <meso_support/displace/inverse_displacement_eval.h>
+#include <meso_support/displace/inverse_displacement_table.h>
+#include <meso_support/displace/test_height_maps.h>
 #include <meso/io/image_io.h>
 
 #include <fmt/format.h>

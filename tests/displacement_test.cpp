@@ -2,7 +2,7 @@
 // hit points on a step height field against the ground-truth mesh, self-shadowing of a known
 // region, LOD fade continuity during a dolly, and tessellation without cracks across UV seams.
 #include <meso/displace/ground_truth_mesh.h>
-#include <meso/displace/test_height_maps.h>
+#include <meso_support/displace/test_height_maps.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/scene_renderer.h>
 #include <meso/render/technique_registry.h>

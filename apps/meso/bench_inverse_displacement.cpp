@@ -6,9 +6,10 @@
 
 #include <meso/core/markdown_section.h>
 #include <meso/core/text.h>
-#include <meso/displace/test_height_maps.h>
+#include <meso_support/displace/test_height_maps.h>
 #include <meso/io/image_io.h>
-#include <meso/render/inverse_displacement_bench.h>
+#include <meso/render/techniques/techniques.h>
+#include <meso_support/render/inverse_displacement_bench.h>
 
 #include <fmt/format.h>
 
@@ -73,11 +74,11 @@ Result<render::InverseDisplacementBenchOptions> benchOptions(const Options& o) {
         techniques.push_back(*t);
     }
     for (int s : o.steps)
-        if (s < kMinStepCount || s > kMaxStepCount)
-            return Error{
-                "", "",
-                fmt::format("--steps {} is outside [{}, {}]", s, kMinStepCount, kMaxStepCount),
-                ExitCode::kUsage};
+        if (s < render::kMinStepCount || s > render::kMaxStepCount)
+            return Error{"", "",
+                         fmt::format("--steps {} is outside [{}, {}]", s, render::kMinStepCount,
+                                     render::kMaxStepCount),
+                         ExitCode::kUsage};
     bench.variants = displaceVariants(techniques, o.steps);
 
     for (const std::string& name : o.views) {

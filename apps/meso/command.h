@@ -34,9 +34,10 @@ int reportError(const Error& error);
 void warn(const std::string& message);
 
 // An option whose value is one of `choices`: --help lists them, and a typo is answered with the
-// nearest choice ("did you mean 'sobel'?").
+// nearest choice ("did you mean 'sobel'?"). `alsoAccepted` (old names) pass without being listed.
 CLI::Option* addChoice(CLI::App& app, const std::string& name, std::string& value,
-                       const std::vector<std::string>& choices, const std::string& description);
+                       const std::vector<std::string>& choices, const std::string& description,
+                       const std::vector<std::string>& alsoAccepted = {});
 
 // The subcommands (one file each).
 RunCommand addInfoCommand(CLI::App& parent, const GlobalOptions& global);

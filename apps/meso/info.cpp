@@ -3,6 +3,7 @@
 
 #include <meso/io/image_io.h>
 #include <meso/io/mesh_io.h>
+#include <meso/maps/map_file.h>
 #include <meso/maps/normal_map_detect.h>
 #include <meso/mesh/uv_stats.h>
 #include <meso/tangent/tangent_agreement.h>
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 namespace meso::cli {
 
@@ -114,8 +116,12 @@ nlohmann::json describeImage(const LoadedImage& loaded) {
     }
     j["range"] = ranges;
     const NormalMapGuess guess = guessNormalMap(image);
-    j["normal_map"] = {{"kind", toString(guess.kind)},
+    // A map meso wrote states its kind in its metadata; that wins over the guess.
+    const std::optional<NormalMapKind> stated = statedNormalMapKind(loaded);
+    j["normal_map"] = {{"kind", toString(stated ? *stated : guess.kind)},
+                       {"kind_stated", stated.has_value()},
                        {"unit_share", guess.unitShare},
+                       {"content_share", guess.contentShare},
                        {"green", toString(guess.green)},
                        {"green_confidence", guess.greenConfidence}};
     j["metadata"] = loaded.info.metadata;

@@ -48,11 +48,14 @@ void warn(const std::string& message) {
 }
 
 CLI::Option* addChoice(CLI::App& app, const std::string& name, std::string& value,
-                       const std::vector<std::string>& choices, const std::string& description) {
+                       const std::vector<std::string>& choices, const std::string& description,
+                       const std::vector<std::string>& alsoAccepted) {
     std::string list;
     for (const std::string& c : choices) list += (list.empty() ? "" : "|") + c;
     CLI::Validator validator(
-        [choices, list](std::string& input) -> std::string {
+        [choices, list, alsoAccepted](std::string& input) -> std::string {
+            for (const std::string& c : alsoAccepted)
+                if (c == input) return {};
             std::string best;
             size_t bestDistance = 1000;
             for (const std::string& c : choices) {

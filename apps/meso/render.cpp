@@ -6,7 +6,6 @@
 
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
-#include <meso/displace/displace_options.h>
 #include <meso/io/image_io.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/technique_registry.h>
@@ -34,12 +33,10 @@ int runRender(CLI::App& sub, const RenderCommandOptions& options) {
     Result<std::unique_ptr<render::Technique>> technique =
         render::createTechnique(description->technique);
     if (!technique) return reportError(technique.error());
-    const std::optional<DisplaceTechnique> displace =
-        displaceTechniqueFromName(description->technique);
-    if (displace) { // issue 7's checks: height scale > 0, step counts clamped with a warning
+    {
         std::vector<std::string> warnings;
-        if (Status s = checkDisplaceParameters(*displace, description->parameters,
-                                               description->material.heightScale, warnings);
+        if (Status s =
+                (*technique)->checkInput(description->parameters, description->material, warnings);
             !s)
             return reportError(s.error());
         for (const std::string& w : warnings) warn(w);
@@ -55,10 +52,6 @@ int runRender(CLI::App& sub, const RenderCommandOptions& options) {
 
     Result<render::LoadedScene> scene = render::loadScene(*description, (*technique)->info().needs);
     if (!scene) return reportError(scene.error());
-    if (displace)
-        if (Status s = checkDisplaceMesh(*displace, !scene->normalsComputed, description->meshPath);
-            !s)
-            return reportError(s.error());
     for (const std::string& w : scene->warnings) warn(w);
     Progress progress("render", uint64_t(options.frames), "frames");
     render::OffscreenOptions offscreen;
@@ -96,6 +89,7 @@ int runRender(CLI::App& sub, const RenderCommandOptions& options) {
         std::printf("gpu timer  median %.3f ms (GL_TIME_ELAPSED)\n", gpu[gpu.size() / 2]);
         std::printf("context    %s, %s, %s\n", info.platform.c_str(), info.renderer.c_str(),
                     info.version.c_str());
+        for (const std::string& line : (*technique)->report()) std::printf("%s\n", line.c_str());
     }
     return 0;
 }

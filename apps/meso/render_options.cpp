@@ -26,6 +26,19 @@ Result<glm::vec3> parseVec3(const std::string& flag, const std::string& text) {
 
 } // namespace
 
+std::vector<std::string> oldTechniqueNames() {
+    std::vector<std::string> names;
+    for (const render::TechniqueRename& r : render::techniqueRenames()) names.push_back(r.oldName);
+    return names;
+}
+
+std::string currentTechniqueNameWithNotice(const std::string& name) {
+    std::string notice;
+    const std::string current = render::currentTechniqueName(name, &notice);
+    if (!notice.empty()) warn(notice);
+    return current;
+}
+
 void addSceneFlags(CLI::App& sub, SceneFlags& f) {
     sub.add_option("--scene", f.sceneFile, "JSON scene file (flags given as well override it)");
     sub.add_option("--mesh", f.mesh, "mesh (.obj .ply .fbx .gltf .glb .stl)");
@@ -33,7 +46,8 @@ void addSceneFlags(CLI::App& sub, SceneFlags& f) {
     sub.add_option("--normal", f.normal, "tangent-space normal map (linear, +Y green)");
     sub.add_option("--height", f.height, "height map in [0, 1] (linear)");
     sub.add_option("--gloss", f.gloss, "gloss map in [0, 1], scales the shininess");
-    addChoice(sub, "-t,--technique", f.technique, render::techniqueNames(), "shading technique");
+    addChoice(sub, "-t,--technique", f.technique, render::techniqueNames(), "shading technique",
+              oldTechniqueNames());
     sub.add_option("--param", f.parameters, "technique parameter name=value (repeatable)");
     sub.add_option("--size", f.size, "image size WIDTHxHEIGHT in pixels")->capture_default_str();
     sub.add_option("--samples", f.samples, "MSAA samples (1: none)")->check(CLI::Range(1, 32));
@@ -75,6 +89,7 @@ Result<render::SceneDescription> buildSceneDescription(const CLI::App& sub, cons
     if (given("--height")) d.mapPaths[int(render::MapSlot::kHeight)] = f.height;
     if (given("--gloss")) d.mapPaths[int(render::MapSlot::kGloss)] = f.gloss;
     if (given("--technique") || f.sceneFile.empty()) d.technique = f.technique;
+    d.technique = currentTechniqueNameWithNotice(d.technique);
     for (const std::string& p : f.parameters) {
         const size_t eq = p.find('=');
         float value = 0;

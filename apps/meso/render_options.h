@@ -27,7 +27,14 @@ struct SceneFlags {
 // Adds the flags to `sub`.
 void addSceneFlags(CLI::App& sub, SceneFlags& flags);
 
-// The scene: the --scene file if given, with every flag the user set applied over it.
+// The old technique names `--technique` and `--compare` still accept (technique_registry.h).
+std::vector<std::string> oldTechniqueNames();
+
+// `name` under its current name; an old name gets a one-line notice on stderr.
+std::string currentTechniqueNameWithNotice(const std::string& name);
+
+// The scene: the --scene file if given, with every flag the user set applied over it. An old
+// technique name is replaced by its current one, with a notice.
 // Errors (kUsage): malformed vectors ("--light: expected x,y,z"), a bad size; (kInput) the
 // scene file's own errors.
 Result<render::SceneDescription> buildSceneDescription(const CLI::App& sub,

@@ -1,6 +1,6 @@
 #version 450 core
 // debug-uv: fract(u) in red, fract(v) in green, and in blue a checker of
-// technique.values[0].x ("checker-cells") cells per UV unit. File values exact, as in
+// the parameter "checker-cells", cells per UV unit. File values exact, as in
 // debug-normals.
 #include "lib/common.glsl"
 
@@ -12,7 +12,7 @@ in vec2 vUv;
 layout(location = MESO_OUTPUT_COLOR) out vec4 oColor;
 
 void main() {
-    const vec2 cells = floor(vUv * technique.values[0].x);
+    const vec2 cells = floor(vUv * techniqueParameter(MESO_PARAM_CHECKER_CELLS));
     const vec3 value = vec3(fract(vUv), mod(cells.x + cells.y, 2.0));
     oColor = vec4(srgbToLinear(value), 1.0);
 }

@@ -28,3 +28,7 @@ layout(std140, binding = MESO_BLOCK_MATERIAL) uniform MaterialBlock {
 layout(std140, binding = MESO_BLOCK_TECHNIQUE) uniform TechniqueBlock {
     vec4 values[4]; // each technique's parameters (see its C++ file)
 } technique;
+
+// A technique parameter by its slot: MESO_PARAM_<NAME> (the technique's C++ table numbers its
+// parameters; technique.h's parameterDefines puts one #define per parameter into each stage).
+float techniqueParameter(int slot) { return technique.values[slot / 4][slot % 4]; }

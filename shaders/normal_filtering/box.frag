@@ -12,7 +12,8 @@ in vec2 vUv;
 layout(location = MESO_OUTPUT_COLOR) out vec4 oColor;
 
 void main() {
-    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), vec2(textureSize(uFiltered0, 0)));
+    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), vec2(textureSize(uFiltered0, 0)),
+                                    techniqueParameter(MESO_PARAM_LOD_BIAS));
     const float distance = length(vLightTangent);
     const vec3 normal = normalize(sampleFootprint(uFiltered0, f).xyz * 2.0 - 1.0);
     oColor = vec4(shade(normal, vLightTangent / distance, normalize(vViewTangent), albedoAt(vUv),

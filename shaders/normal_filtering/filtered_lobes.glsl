@@ -42,10 +42,13 @@ float vmfConcentration(float r) {
 // vMF(kappa s / (kappa + s))):
 //   kappa sinh(R) / (R sinh(kappa)) e^-s,  R = |kappa mu + s h|,
 // written with R - kappa = (s^2 + 2 kappa s mu.h) / (R + kappa) so that float keeps it exact.
+// The factor (1 - e^-2R) / (1 - e^-2kappa) is 1 to float precision once both exponents pass
+// 2 * 9 (R >= kappa here when mu.h >= 0): then two of the three exp calls are skipped.
 float vmfLobe(vec3 mu, float kappa, vec3 h, float s) {
     const float R = length(kappa * mu + s * h);
     const float excess = (s * s + 2.0 * kappa * s * dot(mu, h)) / (R + kappa) - s;
-    return kappa / R * exp(excess) * (1.0 - exp(-2.0 * R)) / (1.0 - exp(-2.0 * kappa));
+    const float tails = min(R, kappa) >= 9.0 ? 1.0 : (1.0 - exp(-2.0 * R)) / (1.0 - exp(-2.0 * kappa));
+    return kappa / R * exp(excess) * tails;
 }
 
 // LEAN: Gaussian over slopes with mean b and covariance M - b b^T + I / (s + 2) (Olano & Baker

@@ -4,8 +4,7 @@
 // longer than that). Every normal-filtering technique and texture-space's draw pass sample
 // through these functions, so the techniques differ only in what the texels store and how it
 // is shaded. The caller takes dFdx / dFdy outside any loop and passes them in.
-// technique.values[0].x is the LOD bias every one of these techniques shares (parameter
-// "lod-bias"): 0 is OpenGL's level selection.
+// lodBias is the "lod-bias" parameter these techniques share: 0 is OpenGL's level selection.
 
 const int kMaxProbes = 16;
 
@@ -16,13 +15,14 @@ struct Footprint {
     float lod;   // level of detail of every probe, biased, not clamped
 };
 
-// dx, dy: derivatives of the UV over one pixel; size: the texture's level-0 size in texels.
-Footprint footprintOf(vec2 uv, vec2 dx, vec2 dy, vec2 size) {
+// dx, dy: derivatives of the UV over one pixel; size: the texture's level-0 size in texels;
+// lodBias: levels added to the level of detail.
+Footprint footprintOf(vec2 uv, vec2 dx, vec2 dy, vec2 size, float lodBias) {
     const float lx = length(dx * size), ly = length(dy * size);
     const float longer = max(max(lx, ly), 1e-6), shorter = max(min(lx, ly), 1e-6);
     Footprint f;
     f.probes = clamp(int(ceil(longer / shorter - 1e-3)), 1, kMaxProbes);
-    f.lod = log2(max(shorter, longer / float(f.probes))) + technique.values[0].x;
+    f.lod = log2(max(shorter, longer / float(f.probes))) + lodBias;
     f.step = (lx >= ly ? dx : dy) / float(f.probes);
     f.first = uv - 0.5 * float(f.probes - 1) * f.step;
     return f;

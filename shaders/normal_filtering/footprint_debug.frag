@@ -12,7 +12,6 @@ layout(location = MESO_OUTPUT_COLOR) out vec4 oColor;
 void main() {
     const vec2 size = vec2(textureSize(uNormalMap, 0));
     const vec2 dx = dFdx(vUv) * size, dy = dFdy(vUv) * size;
-    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), size);
-    oColor = vec4(abs(dx.x * dy.y - dx.y * dy.x), float(f.probes), f.lod - technique.values[0].x,
-                  1.0);
+    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), size, 0.0);
+    oColor = vec4(abs(dx.x * dy.y - dx.y * dy.x), float(f.probes), f.lod, 1.0);
 }

@@ -2,7 +2,7 @@
 // normal-filtering technique 'lean', fragment stage: the slope moments of the filtered chain
 // (src/meso/filter/normal_mips.h) over the pixel's footprint (normal_filtering/footprint.glsl),
 // shaded with LEAN's anisotropic Gaussian (normal_filtering/filtered_lobes.glsl). L and V come
-// in tangent space from normal/normal.vert.
+// in tangent space from normal_tangent_light/normal_tangent_light.vert.
 #include "lib/maps.glsl"
 #include "normal_filtering/filtered_lobes.glsl"
 
@@ -12,7 +12,8 @@ in vec2 vUv;
 layout(location = MESO_OUTPUT_COLOR) out vec4 oColor;
 
 void main() {
-    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), vec2(textureSize(uFiltered0, 0)));
+    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), vec2(textureSize(uFiltered0, 0)),
+                                    techniqueParameter(MESO_PARAM_LOD_BIAS));
     const float distance = length(vLightTangent);
     const vec3 l = vLightTangent / distance, v = normalize(vViewTangent), h = normalize(l + v);
     const float s = materialExponent(glossAt(vUv));

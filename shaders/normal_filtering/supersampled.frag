@@ -3,7 +3,7 @@
 // techniques are judged against. The pixel's footprint in UV (the parallelogram of the
 // derivatives, taken before the loop) is covered by a grid of full-resolution normal-map
 // samples (level 0, explicit LOD: derivatives inside loops are undefined), two per texel along
-// each axis of the footprint, between 2 and technique.values[0].x ("samples") per axis; each
+// each axis of the footprint, between 2 and the parameter "samples" per axis; each
 // sample is lit with lib/lighting.glsl's model, then the pixel is their mean (a box filter).
 #include "lib/lighting.glsl"
 #include "lib/maps.glsl"
@@ -20,7 +20,7 @@ void main() {
     const vec3 albedo = albedoAt(vUv);
     const float gloss = glossAt(vUv), attenuation = lightAttenuation(distance);
     const vec2 size = vec2(textureSize(uNormalMap, 0));
-    const int most = max(int(technique.values[0].x), 2);
+    const int most = max(int(techniqueParameter(MESO_PARAM_SAMPLES)), 2);
     const int nx = clamp(int(ceil(2.0 * length(dx * size))), 2, most);
     const int ny = clamp(int(ceil(2.0 * length(dy * size))), 2, most);
     vec3 sum = vec3(0.0);

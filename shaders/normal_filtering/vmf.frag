@@ -12,7 +12,7 @@
 // of normals over about one texel; a probe of p < 1 texels sees a spread (variance) smaller by
 // p^2 on a smooth field, so 1 - r is scaled by min(1, p^2): conventional normal mapping when
 // the map is magnified, Toksvig's widening at one texel.
-// L and V come in tangent space from normal/normal.vert.
+// L and V come in tangent space from normal_tangent_light/normal_tangent_light.vert.
 #include "lib/maps.glsl"
 #include "normal_filtering/filtered_lobes.glsl"
 
@@ -30,7 +30,8 @@ vec4 lobeAt(int j, ivec2 texel, int level) {
 }
 
 void main() {
-    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), vec2(textureSize(uFiltered0, 0)));
+    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), vec2(textureSize(uFiltered0, 0)),
+                                    techniqueParameter(MESO_PARAM_LOD_BIAS));
     const float distance = length(vLightTangent);
     const vec3 l = vLightTangent / distance, v = normalize(vViewTangent), h = normalize(l + v);
     const float s = materialExponent(glossAt(vUv));

@@ -1,7 +1,7 @@
 #version 450 core
 // texture-space, lighting pass, vertex stage: the mesh drawn in its UV atlas (the render target
 // is the lit texture, one pixel per normal-map texel), carrying the same tangent-space light and
-// view vectors as normal/normal.vert, so every texel is lit with its full-resolution normal.
+// view vectors as normal_tangent_light/normal_tangent_light.vert, so every texel is lit with its full-resolution normal.
 #include "lib/common.glsl"
 #include "lib/attributes.glsl"
 

@@ -12,6 +12,7 @@ in vec2 vUv;
 layout(location = MESO_OUTPUT_COLOR) out vec4 oColor;
 
 void main() {
-    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), vec2(textureSize(uLitTexture, 0)));
+    const Footprint f = footprintOf(vUv, dFdx(vUv), dFdy(vUv), vec2(textureSize(uLitTexture, 0)),
+                                    techniqueParameter(MESO_PARAM_LOD_BIAS));
     oColor = vec4(sampleFootprint(uLitTexture, f).rgb, 1.0);
 }

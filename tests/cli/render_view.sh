@@ -37,6 +37,21 @@ oiiotool "$DIR/n.png" --attrib oiio:ColorSpace sRGB -o "$DIR/n_srgb.png" || fail
 expect 0 "is tagged sRGB" render --mesh "$SPHERE" -t normal --normal "$DIR/n_srgb.png" --size 64x64 -o "$DIR/c.png"
 "$MESO" render --mesh "$SPHERE" -t normal --normal "$DIR/n.png" --size 64x64 -o "$DIR/d.png" -q || fail "render"
 cmp -s "$DIR/c.png" "$DIR/d.png" || fail "an sRGB-tagged normal map was not read as linear data"
+# Where GL_NV_register_combiners is absent (Mesa), nv-combiners is a missing feature.
+"$MESO" render --mesh "$SPHERE" -t nv-combiners --normal "$DIR/n.png" --size 16x16 \
+  -o "$DIR/nv.png" 2>"$DIR/err" >/dev/null
+rc=$?
+if [[ $rc != 0 ]]; then
+  [[ $rc == 5 ]] || fail "nv-combiners exited $rc, expected 5: $(cat "$DIR/err")"
+  grep -q "needs GL_NV_register_combiners" "$DIR/err" || fail "nv-combiners: $(cat "$DIR/err")"
+  [[ ! -e "$DIR/nv.png" ]] || fail "nv-combiners wrote an image without the extension"
+fi
+
+# The old name normal-world gives today's normal, with a one-line notice.
+expect 0 "technique 'normal-world' is now called 'normal'" render --mesh "$SPHERE" -t normal-world \
+  --normal "$DIR/n.png" --size 64x64 -o "$DIR/e.png"
+cmp -s "$DIR/d.png" "$DIR/e.png" || fail "normal-world and normal differ"
+[[ $(grep -c . "$DIR/err") == 1 ]] || fail "the rename notice is not one line: $(cat "$DIR/err")"
 
 # Repeatable, and the viewer's screenshot equals the offscreen render.
 ARGS=(--mesh "$SPHERE" --height "$HEIGHT" -t bump --size 200x150)

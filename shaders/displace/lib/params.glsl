@@ -1,5 +1,6 @@
-// The displacement techniques' parameters, read from the renderer's TechniqueBlock (slots as
-// src/meso/render/techniques/displacement.cpp declares them), and the frame's matrices.
+// The displacement techniques' parameters, read from the renderer's TechniqueBlock at the slots
+// src/meso/render/techniques/displacement.cpp's table gives them (MESO_PARAM_*), and the
+// frame's matrices.
 // Object space throughout: the eye (frame.cameraObject) and the point light
 // (frame.lightObject) are given in the mesh's own coordinates.
 
@@ -8,24 +9,22 @@
 
 #include "lib/common.glsl"
 
-float displaceParam(int slot) { return technique.values[slot / 4][slot % 4]; }
-
 // Step budgets are clamped here too, so no value can hang the GPU.
-int minSteps() { return clamp(int(displaceParam(0)), 1, 1024); }
-int maxSteps() { return clamp(int(displaceParam(1)), minSteps(), 1024); }
-int binarySteps() { return clamp(int(displaceParam(2)), 0, 32); }
-int shadowMode() { return int(displaceParam(3)); } // 0 none, 1 hard, 2 soft
-int shadowSteps() { return clamp(int(displaceParam(4)), 1, 1024); }
-float softness() { return displaceParam(5); }
-float lodStart() { return displaceParam(6); }
-float lodEnd() { return displaceParam(7); }
-bool correctDepth() { return displaceParam(8) != 0.0; }
-int maxIterations() { return clamp(int(displaceParam(9)), 1, 4096); }
-bool useChecker() { return displaceParam(10) != 0.0; }
-float baseHeight() { return displaceParam(11); }
-float pixelsPerEdge() { return max(displaceParam(12), 0.5); }
+int minSteps() { return clamp(int(techniqueParameter(MESO_PARAM_MIN_STEPS)), 1, 1024); }
+int maxSteps() { return clamp(int(techniqueParameter(MESO_PARAM_MAX_STEPS)), minSteps(), 1024); }
+int binarySteps() { return clamp(int(techniqueParameter(MESO_PARAM_BINARY_STEPS)), 0, 32); }
+int shadowMode() { return int(techniqueParameter(MESO_PARAM_SHADOWS)); } // 0 none, 1 hard, 2 soft
+int shadowSteps() { return clamp(int(techniqueParameter(MESO_PARAM_SHADOW_STEPS)), 1, 1024); }
+float softness() { return techniqueParameter(MESO_PARAM_SOFTNESS); }
+float lodStart() { return techniqueParameter(MESO_PARAM_LOD_START); }
+float lodEnd() { return techniqueParameter(MESO_PARAM_LOD_END); }
+bool correctDepth() { return techniqueParameter(MESO_PARAM_CORRECT_DEPTH) != 0.0; }
+int maxIterations() { return clamp(int(techniqueParameter(MESO_PARAM_MAX_ITERATIONS)), 1, 4096); }
+bool useChecker() { return techniqueParameter(MESO_PARAM_CHECKER) != 0.0; }
+float baseHeight() { return techniqueParameter(MESO_PARAM_BASE_HEIGHT); }
+float pixelsPerEdge() { return max(techniqueParameter(MESO_PARAM_PIXELS_PER_EDGE), 0.5); }
 // 0: shaded colour; 1: the hit (texel.xy / map size, layer depth), for the tests and benchmark.
-int outputMode() { return int(displaceParam(13)); }
+int outputMode() { return int(techniqueParameter(MESO_PARAM_OUTPUT)); }
 
 float heightScale() { return material.heightScale; }
 mat4 modelViewProjection() { return frame.projection * frame.modelView; }

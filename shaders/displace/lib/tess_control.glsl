@@ -4,9 +4,11 @@
 // is the largest edge factor; gl_TessLevelOuter[i] is the edge opposite corner i.
 //  - tessellation: the edge's length on screen in pixels / pixelsPerEdge().
 //  - ground-truth (MESO_TESS_PER_TEXEL): twice the edge's length in texels, so the displaced
-//    mesh has two vertices per texel (up to the hardware's 64 segments per edge): where base
-//    vertices lie on texel corners, every texel centre is a vertex and the mesh is the bilinear
-//    surface the per-pixel methods intersect, exactly along the texel axes.
+//    mesh has two vertices per texel: where base vertices lie on texel corners, every texel
+//    centre is a vertex and the mesh is the bilinear surface the per-pixel methods intersect,
+//    exactly along the texel axes. The technique pre-splits the base mesh on the CPU so that no
+//    edge needs more than 8 segments (llvmpipe drops primitives of patches past about that;
+//    GL allows 64).
 
 #include "displace/lib/params.glsl"
 #include "lib/maps.glsl"
@@ -34,7 +36,11 @@ float edgeFactor(int a, int b) {
 #else
     float segments = distance(toPixels(vPosition[a]), toPixels(vPosition[b])) / pixelsPerEdge();
 #endif
+#ifdef MESO_TESS_PER_TEXEL
+    return clamp(segments, 1.0, 8.0);
+#else
     return clamp(segments, 1.0, 64.0);
+#endif
 }
 
 void main() {

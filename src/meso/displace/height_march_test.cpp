@@ -1,7 +1,7 @@
 // Closed-form checks of the CPU marchers on step and spike height fields, whose bilinear surface
 // is flat or a one-texel linear ramp, so every first hit can be written down by hand.
 #include <meso/displace/height_march.h>
-#include <meso/displace/test_height_maps.h>
+#include <meso_support/displace/test_height_maps.h>
 
 #include <gtest/gtest.h>
 

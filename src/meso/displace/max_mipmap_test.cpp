@@ -1,5 +1,5 @@
 #include <meso/displace/max_mipmap.h>
-#include <meso/displace/test_height_maps.h>
+#include <meso_support/displace/test_height_maps.h>
 
 #include <gtest/gtest.h>
 

@@ -27,7 +27,18 @@ Result<Encoding> detectEncoding(const LoadedImage& loaded, const std::string& pa
 GreenConvention statedGreen(const LoadedImage& loaded) {
     const auto stated = loaded.info.metadata.find("green");
     if (stated == loaded.info.metadata.end()) return GreenConvention::kUnknown;
+    if (stated->second == "+y (OpenGL)") return GreenConvention::kOpenGl;
+    if (stated->second == "-y (DirectX)") return GreenConvention::kDirectX;
     return parseGreen(stated->second).value_or(GreenConvention::kUnknown);
+}
+
+std::optional<NormalMapKind> statedNormalMapKind(const LoadedImage& loaded) {
+    const auto& metadata = loaded.info.metadata;
+    const auto map = metadata.find("map");
+    if (map != metadata.end() && map->second == "normal") return NormalMapKind::kTangentSpace;
+    if (map != metadata.end() && map->second == "object-normal") return NormalMapKind::kObjectSpace;
+    if (metadata.count("tangent_space")) return NormalMapKind::kTangentSpace;
+    return std::nullopt;
 }
 
 Status checkEncodingFile(const std::string& path, Encoding encoding) {
@@ -77,6 +88,8 @@ Result<NormalMapFile> readNormalMapFile(const std::string& path, std::optional<E
                                         file.encoding == Encoding::kFloat32
                                     ? encodeNormalMap(file.normals, Encoding::kRgb16)
                                     : loaded->image);
+    if (const std::optional<NormalMapKind> kind = statedNormalMapKind(*loaded))
+        file.guess.kind = *kind;
     const GreenConvention stated = statedGreen(*loaded);
     file.codes = std::move(loaded->image);
     file.greenStated = stated != GreenConvention::kUnknown;

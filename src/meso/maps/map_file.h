@@ -18,8 +18,14 @@ namespace meso {
 // others → rgb8/rgb16 (10-bit data cannot be told from 16-bit without the metadata).
 Result<Encoding> detectEncoding(const LoadedImage& loaded, const std::string& path);
 
-// The green convention stated by "meso:green" ("gl" or "dx"), else kUnknown.
+// The green convention stated by "meso:green": "gl" or "dx" (what convert and height2normal
+// write), "+y (OpenGL)" or "-y (DirectX)" (what the baker writes); else kUnknown.
 GreenConvention statedGreen(const LoadedImage& loaded);
+
+// The kind of normal map a file meso wrote says it is, from its metadata: "meso:map" "normal"
+// (or a "meso:tangent_space" key) is tangent-space, "object-normal" object-space; nullopt for
+// files that state nothing (the caller guesses, guessNormalMap).
+std::optional<NormalMapKind> statedNormalMapKind(const LoadedImage& loaded);
 
 // An output error unless `path`'s format stores `encoding` without loss: 8-bit codes in .png,
 // .tga, .tif, .exr; 16-bit codes (rgb16, rgb10a2, rg16, oct24, oct32) in .png or .tif only

@@ -14,8 +14,9 @@ enum class GreenConvention { kUnknown, kOpenGl, kDirectX };
 
 struct NormalMapGuess {
     NormalMapKind kind = NormalMapKind::kNotNormalMap;
-    double unitShare = 0; // share of texels whose decoded vector has length 1 ± 0.1
-    double meanZ = 0;     // mean decoded z
+    double unitShare = 0;    // share of content texels whose decoded vector has length 1 ± 0.1
+    double contentShare = 1; // share of texels counted as content (not background)
+    double meanZ = 0;        // mean decoded z
     GreenConvention green = GreenConvention::kUnknown;
     double greenConfidence = 0; // 0 (no idea) .. 1 (certain)
 };
@@ -23,9 +24,12 @@ struct NormalMapGuess {
 // Below this confidence the green convention is reported as unknown.
 inline constexpr double kMinGreenConfidence = 0.05;
 
-// Decodes texels as n = 2c − 1 (three channels at least; two-channel maps rebuild z). A map is
-// a normal map when 90% of its texels decode to length 1 ± 0.1; tangent-space when 99% of them
-// have z > 0 and the mean z exceeds 0.5, object-space otherwise. For tangent-space maps, the
+// Decodes texels as n = 2c − 1 (three channels at least; two-channel maps rebuild z). Only
+// content texels count: a constant background (the most common of the corner texels' values,
+// when it is no unit vector and fills at least 1% of the map, such as a bake's uncovered
+// texels) is left out. A map is a normal map when 90% of its content texels decode to length
+// 1 ± 0.1; tangent-space when 99% of them have z > 0 and the mean z exceeds 0.5, object-space
+// otherwise; not a normal map when it has no content texels. For tangent-space maps, the
 // green convention is the one under which the implied gradient field has the smaller mean
 // (RMS) curl, with confidence (c_other − c_chosen) / (c_other + c_chosen) in [0, 1]; unknown
 // (confidence below kMinGreenConfidence) for maps without mixed derivatives, such as ramps.

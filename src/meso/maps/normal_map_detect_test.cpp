@@ -17,6 +17,39 @@ Image sinSinMap(GreenConvention green) {
     return heightToEncodedNormals(height, s, Encoding::kRgb8);
 }
 
+// A bake's layout: the map only inside UV islands (here a disc over 55% of the texels), the
+// uncovered texels black. Only content texels count, so it is a tangent-space map.
+TEST(NormalMapDetect, UncoveredBlackTexelsAreNotCounted) {
+    Image map = sinSinMap(GreenConvention::kOpenGl);
+    for (int y = 0; y < map.height(); ++y)
+        for (int x = 0; x < map.width(); ++x) {
+            const float dx = float(x) - 64, dy = float(y) - 64;
+            if (dx * dx + dy * dy > 54 * 54)
+                for (int c = 0; c < map.channels(); ++c) map.at(x, y, c) = 0;
+        }
+    const NormalMapGuess g = guessNormalMap(map);
+    EXPECT_EQ(g.kind, NormalMapKind::kTangentSpace);
+    EXPECT_NEAR(g.contentShare, 3.14159 * 54 * 54 / (128.0 * 128.0), 0.01);
+    EXPECT_GT(g.unitShare, 0.99);
+}
+
+// A background that is itself a unit vector (a flat normal) is content: nothing to leave out.
+TEST(NormalMapDetect, FlatNormalBackgroundIsContent) {
+    Image map(16, 16, 3);
+    for (size_t i = 0; i < map.pixelCount(); ++i)
+        map.data()[3 * i] = map.data()[3 * i + 1] = 0.5f, map.data()[3 * i + 2] = 1.0f;
+    const NormalMapGuess g = guessNormalMap(map);
+    EXPECT_EQ(g.kind, NormalMapKind::kTangentSpace);
+    EXPECT_EQ(g.contentShare, 1.0);
+}
+
+// A map of nothing but background has no content: not a normal map.
+TEST(NormalMapDetect, AllBackgroundIsNotANormalMap) {
+    const NormalMapGuess g = guessNormalMap(Image(8, 8, 3));
+    EXPECT_EQ(g.kind, NormalMapKind::kNotNormalMap);
+    EXPECT_EQ(g.contentShare, 0.0);
+}
+
 TEST(NormalMapDetect, OpenGlMapGuessedOpenGlWithHighConfidence) {
     const NormalMapGuess g = guessNormalMap(sinSinMap(GreenConvention::kOpenGl));
     EXPECT_EQ(g.kind, NormalMapKind::kTangentSpace);

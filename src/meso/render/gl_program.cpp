@@ -75,20 +75,22 @@ unsigned stageForFile(const std::string& name) {
     return 0;
 }
 
-Result<GlProgram> buildProgram(const std::vector<std::string>& stageFiles) {
+Result<GlProgram> buildProgram(const std::vector<std::string>& stageFiles,
+                               const std::string& defines) {
     std::vector<std::pair<std::string, std::string>> stages;
     for (const std::string& file : stageFiles) {
         Result<std::string_view> text = shaderText(file);
         if (!text) return text.error();
         stages.emplace_back(file, std::string(*text));
     }
-    return buildProgramFromSources(stages);
+    return buildProgramFromSources(stages, defines);
 }
 
 Result<GlProgram>
-buildProgramFromSources(const std::vector<std::pair<std::string, std::string>>& stages) {
+buildProgramFromSources(const std::vector<std::pair<std::string, std::string>>& stages,
+                        const std::string& defines) {
     GlProgram program(glCreateProgram());
-    const std::string preamble = glslPreamble();
+    const std::string preamble = glslPreamble() + defines;
     for (const auto& [file, text] : stages) {
         const GLenum stage = stageForFile(file);
         if (stage == 0) return inputError("shaders/" + file, "not a GLSL stage file");

@@ -31,12 +31,16 @@ private:
 // Compiles and links `stageFiles` (names relative to shaders/). A compile error names the file
 // and line inside shaders/ where the driver found it ("GLSL compile error: ...
 // 'shaders/phong/phong.frag' (line 12)"); a link error names the first stage file.
-Result<GlProgram> buildProgram(const std::vector<std::string>& stageFiles);
+// `defines` (whole #define lines) follow glslPreamble() in every stage: a technique's
+// parameter slots (technique.h, parameterDefines).
+Result<GlProgram> buildProgram(const std::vector<std::string>& stageFiles,
+                               const std::string& defines = "");
 
 // The same from sources given as (name, text) pairs, whose includes resolve against the
 // embedded library (tests compile sources that are not embedded).
 Result<GlProgram>
-buildProgramFromSources(const std::vector<std::pair<std::string, std::string>>& stages);
+buildProgramFromSources(const std::vector<std::pair<std::string, std::string>>& stages,
+                        const std::string& defines = "");
 
 // The GL stage enum for a file name's extension, or 0 if it names no GLSL stage.
 unsigned stageForFile(const std::string& name);

@@ -5,7 +5,7 @@
 #include <meso/io/image_io.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/technique_registry.h>
-#include <meso/render/test_scenes.h>
+#include <support/test_scenes.h>
 
 #include <gtest/gtest.h>
 
@@ -72,7 +72,7 @@ LoadedScene grooveScene(float angle, int mapSize) {
 
 TEST(RenderNormalFiltering, FlatMapGivesPlainNormalMapping) {
     const LoadedScene s = grooveScene(0.0f, 256);
-    const Image reference = renderWith(s, "normal");
+    const Image reference = renderWith(s, "normal-tangent-light");
     for (const char* technique : {"toksvig", "lean", "vmf", "supersampled"})
         EXPECT_GE(shareWithin(renderWith(s, technique), reference, 2), 0.99) << technique;
     // texture-space resamples its lit atlas bilinearly: about 1% of the pixels (the plane's
@@ -84,7 +84,7 @@ TEST(RenderNormalFiltering, FilteredLobesFollowTheSupersampledGroove) {
     // 512 texels over about 64 pixels: 8 per pixel, where naive mip-mapping visibly fails.
     const LoadedScene s = grooveScene(0.3f, 512);
     const Image truth = renderWith(s, "supersampled");
-    const double mip = rmse(renderWith(s, "normal"), truth);
+    const double mip = rmse(renderWith(s, "normal-tangent-light"), truth);
     EXPECT_GT(mip, 0.1); // the mirror highlight the groove does not have
     // Toksvig and LEAN widen the flat normal's lobe into one wide lobe; the groove's truth is
     // two facet lobes, which only the vMF mixture can hold.
@@ -99,7 +99,7 @@ TEST(RenderNormalFiltering, BoxIsConventionalMipMappingThroughTheFootprintSample
     // The bench's baseline: on the groove from far it loses the groove like `normal` does.
     const LoadedScene s = grooveScene(0.3f, 512);
     const Image truth = renderWith(s, "supersampled");
-    const double normal = rmse(renderWith(s, "normal"), truth);
+    const double normal = rmse(renderWith(s, "normal-tangent-light"), truth);
     EXPECT_NEAR(rmse(renderWith(s, "box"), truth), normal, 0.15 * normal);
 }
 

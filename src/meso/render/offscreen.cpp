@@ -25,7 +25,8 @@ Result<OffscreenResult> renderOffscreen(const LoadedScene& scene, Technique& tec
                                         const OffscreenOptions& options) {
     Result<HeadlessContext*> context = headlessContext(technique.info().profile);
     if (!context) return context.error();
-    MESO_TRY(technique.prepare());
+    MESO_TRY(technique.compile());
+    MESO_TRY(technique.prepare(techniqueScene(scene)));
     const SceneDescription& d = scene.description;
     OffscreenResult result;
     {

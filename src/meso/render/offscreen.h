@@ -31,7 +31,8 @@ struct OffscreenOptions {
                          // the wall time is the figure that means something.
 };
 
-// Prepares `technique` on the context of its profile and renders `scene` with it.
+// Compiles `technique` on the context of its profile, prepares it for `scene` (every map on)
+// and renders `scene` with it.
 Result<OffscreenResult> renderOffscreen(const LoadedScene& scene, Technique& technique,
                                         const TechniqueBlock& values,
                                         const OffscreenOptions& options = {});

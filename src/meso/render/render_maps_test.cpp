@@ -1,15 +1,15 @@
 // Map techniques against each other and against analytic answers: normal mapping with a flat
-// map is phong; the lecture's tangent-space lighting (normal) equals the per-pixel TBN
-// (normal-world) and the ARB programs (arb-legacy); bump mapping equals normal mapping with
-// the normal map made from the same heights; a plane lit through a known normal map equals
-// the CPU evaluation of the analytic perturbed normals.
+// map is phong; the lecture's tangent-space lighting (normal-tangent-light) equals the per-pixel
+// MikkTSpace TBN (normal) and the ARB programs (arb-legacy); bump mapping equals normal mapping
+// with the normal map made from the same heights; a plane lit through a known normal map equals the
+// CPU evaluation of the analytic perturbed normals.
 #include <meso/io/image_io.h>
 #include <meso/maps/height_to_normal.h>
-#include <meso/render/cpu_shading.h>
+#include <meso_support/render/cpu_shading.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/scene_renderer.h>
 #include <meso/render/technique_registry.h>
-#include <meso/render/test_scenes.h>
+#include <support/test_scenes.h>
 
 #include <gtest/gtest.h>
 
@@ -100,23 +100,24 @@ constexpr float kStrength = 0.05f;
 TEST(RenderNormal, FlatMapEqualsPhong) {
     LoadedScene s = sphereScene();
     s.maps[int(MapSlot::kNormal)] = normalMap(64, [](glm::vec2) { return glm::vec3(0, 0, 1); });
-    EXPECT_GE(shareWithin(renderWith(s, "normal"), renderWith(s, "phong"), 2), 0.99);
+    EXPECT_GE(shareWithin(renderWith(s, "normal-tangent-light"), renderWith(s, "phong"), 2), 0.99);
 }
 
-TEST(RenderNormal, AgreesWithNormalWorldOnPlane) {
+TEST(RenderNormal, TangentLightAgreesWithMikkTSpaceDecodeOnPlane) {
     LoadedScene s = planeScene();
     const Waves waves;
     s.maps[int(MapSlot::kNormal)] =
         normalMap(128, [&](glm::vec2 uv) { return waves.normal(uv, kStrength); });
-    EXPECT_GE(shareWithin(renderWith(s, "normal"), renderWith(s, "normal-world"), 1), 0.999);
+    EXPECT_GE(shareWithin(renderWith(s, "normal-tangent-light"), renderWith(s, "normal"), 1),
+              0.999);
 }
 
-TEST(RenderNormal, AgreesWithNormalWorldOnSphere) {
+TEST(RenderNormal, TangentLightAgreesWithMikkTSpaceDecodeOnSphere) {
     LoadedScene s = sphereScene();
     const Waves waves{8.0f};
     s.maps[int(MapSlot::kNormal)] =
         normalMap(256, [&](glm::vec2 uv) { return waves.normal(uv, 0.01f); });
-    EXPECT_GE(shareWithin(renderWith(s, "normal"), renderWith(s, "normal-world"), 1), 0.99);
+    EXPECT_GE(shareWithin(renderWith(s, "normal-tangent-light"), renderWith(s, "normal"), 1), 0.99);
 }
 
 TEST(RenderNormal, PlaneMatchesAnalyticPerturbedNormals) {
@@ -124,7 +125,7 @@ TEST(RenderNormal, PlaneMatchesAnalyticPerturbedNormals) {
     const Waves waves;
     s.maps[int(MapSlot::kNormal)] =
         normalMap(128, [&](glm::vec2 uv) { return waves.normal(uv, kStrength); });
-    const Image gpu = renderWith(s, "normal");
+    const Image gpu = renderWith(s, "normal-tangent-light");
     const FrameBlock f = makeFrameBlock(initialFrameSettings(s), kSize, kSize);
     const MaterialBlock m = makeMaterialBlock(s.description.material);
     const Image cpu = rasterizeCpu(s.mesh, f, kSize, kSize, [&](const Fragment& fr) {
@@ -154,7 +155,7 @@ TEST(RenderBump, AgreesWithNormalMapOfSameHeights) {
     for (size_t i = 0; i < normals.values().size(); ++i)
         encoded.values()[i] = normals.values()[i] * 0.5f + 0.5f;
     s.maps[int(MapSlot::kNormal)] = encoded;
-    EXPECT_GE(shareWithin(renderWith(s, "bump"), renderWith(s, "normal"), 2), 0.99);
+    EXPECT_GE(shareWithin(renderWith(s, "bump"), renderWith(s, "normal-tangent-light"), 2), 0.99);
 }
 
 TEST(RenderBump, WithoutHeightsEqualsPhong) {
@@ -169,7 +170,8 @@ TEST(RenderArbLegacy, MatchesNormalWithPhongLobe) {
     s.description.material.phongSpecular = true;
     s.maps[int(MapSlot::kNormal)] =
         normalMap(256, [&](glm::vec2 uv) { return waves.normal(uv, 0.01f); });
-    EXPECT_GE(shareWithin(renderWith(s, "arb-legacy"), renderWith(s, "normal"), 2), 0.99);
+    EXPECT_GE(shareWithin(renderWith(s, "arb-legacy"), renderWith(s, "normal-tangent-light"), 2),
+              0.99);
 }
 
 } // namespace

@@ -2,11 +2,11 @@
 // compared with a CPU evaluation of the same lighting per pixel, or with the technique the
 // theory says it must equal.
 #include <meso/io/image_io.h>
-#include <meso/render/cpu_shading.h>
+#include <meso_support/render/cpu_shading.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/scene_renderer.h>
 #include <meso/render/technique_registry.h>
-#include <meso/render/test_scenes.h>
+#include <support/test_scenes.h>
 
 #include <gtest/gtest.h>
 

@@ -2,6 +2,7 @@
 
 #include <meso/io/image_io.h>
 #include <meso/io/mesh_io.h>
+#include <meso/maps/map_file.h>
 #include <meso/maps/normal_map_detect.h>
 #include <meso/tangent/tangent_space.h>
 
@@ -196,11 +197,18 @@ Result<LoadedScene> loadScene(const SceneDescription& description, const SceneNe
                 scene.warnings.push_back(fmt::format(
                     "normal map '{}' is tagged sRGB; normal maps are linear data: read as linear",
                     path));
-            const NormalMapGuess guess = guessNormalMap(image->image);
-            if (guess.kind != NormalMapKind::kTangentSpace)
+            // A map meso wrote says what it is; others are guessed from their content texels.
+            if (const std::optional<NormalMapKind> stated = statedNormalMapKind(*image)) {
+                if (*stated != NormalMapKind::kTangentSpace)
+                    scene.warnings.push_back(
+                        fmt::format("'{}' is not a tangent-space normal map (its metadata says {})",
+                                    path, toString(*stated)));
+            } else if (const NormalMapGuess guess = guessNormalMap(image->image);
+                       guess.kind != NormalMapKind::kTangentSpace) {
                 scene.warnings.push_back(fmt::format(
                     "'{}' does not look like a tangent-space normal map ({}; {:.0f}% unit vectors)",
                     path, toString(guess.kind), 100 * guess.unitShare));
+            }
         }
         scene.maps[s] = std::move(image->image);
     }

@@ -57,8 +57,8 @@ MaterialBlock makeMaterialBlock(const Material& material) {
 
 SceneRenderer::SceneRenderer(const LoadedScene& scene) : mMesh(scene.mesh), mGpuMesh(scene.mesh) {
     for (int s = 0; s < kMapSlotCount; ++s) {
-        if (scene.maps[s]) mMaps[s].emplace(*scene.maps[s], kSlotKinds[s]);
-        mDefaults[s].emplace(defaultMapImage(kSlotKinds[s]), kSlotKinds[s]);
+        if (scene.maps[s]) mMaps[s] = Texture::fromMap(*scene.maps[s], kSlotKinds[s]);
+        mDefaults[s] = Texture::fromMap(defaultMapImage(kSlotKinds[s]), kSlotKinds[s]);
     }
     glCreateBuffers(3, mBuffers);
     glNamedBufferStorage(mBuffers[0], sizeof(FrameBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -80,7 +80,7 @@ void SceneRenderer::draw(Technique& technique, const FrameSettings& settings,
     glBindBufferBase(GL_UNIFORM_BUFFER, kBlockTechnique, mBuffers[2]);
     for (int s = 0; s < kMapSlotCount; ++s) {
         const bool use = mMaps[s] && settings.mapEnabled[s];
-        (use ? *mMaps[s] : *mDefaults[s]).bind(s);
+        (use ? mMaps[s] : mDefaults[s]).bind(s);
     }
     glViewport(x, y, width, height);
     glScissor(x, y, width, height);

@@ -46,8 +46,8 @@ public:
 private:
     const Mesh& mMesh;
     GpuMesh mGpuMesh;
-    std::optional<Texture> mMaps[kMapSlotCount];
-    std::optional<Texture> mDefaults[kMapSlotCount];
+    Texture mMaps[kMapSlotCount]; // empty where the scene has no map
+    Texture mDefaults[kMapSlotCount];
     unsigned mBuffers[3] = {};
 };
 

@@ -6,8 +6,8 @@ namespace meso::render {
 
 ShaderTechnique::ShaderTechnique(TechniqueInfo info) : mInfo(std::move(info)) {}
 
-Status ShaderTechnique::prepare() {
-    Result<GlProgram> program = buildProgram(mInfo.shaderFiles);
+Status ShaderTechnique::compile() {
+    Result<GlProgram> program = buildProgram(mInfo.shaderFiles, parameterDefines(mInfo));
     if (!program) return program.error();
     mProgram = std::move(*program);
     return {};

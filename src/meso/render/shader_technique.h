@@ -13,7 +13,7 @@ public:
     explicit ShaderTechnique(TechniqueInfo info);
 
     const TechniqueInfo& info() const override { return mInfo; }
-    Status prepare() override;
+    Status compile() override; // with parameterDefines(info)
     void draw(const DrawContext& context) override;
 
     const GlProgram& program() const { return mProgram; }

@@ -7,6 +7,7 @@
 #include <meso/render/offscreen.h>
 #include <meso/render/shader_library.h>
 #include <meso/render/technique_registry.h>
+#include <meso/render/techniques/techniques.h>
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
@@ -14,12 +15,36 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 namespace meso::render {
 namespace {
 
 bool isStage(const std::string& name) { return stageForFile(name) != 0; }
+
+// Every technique, the fetch-counting variants of the benchmark included.
+std::vector<std::unique_ptr<Technique>> everyTechnique() {
+    std::vector<std::unique_ptr<Technique>> all;
+    for (const std::string& name : techniqueNames()) {
+        all.push_back(createTechnique(name).value());
+        if (std::unique_ptr<Technique> counting = makeFetchCountingTechnique(name))
+            all.push_back(std::move(counting));
+    }
+    return all;
+}
+
+// The parameter #defines a stage file is compiled with: those of the techniques that load it
+// (techniques sharing a file agree on the slots it reads), none for files no technique loads.
+std::map<std::string, std::string> stageDefines() {
+    std::map<std::string, std::string> defines;
+    for (const std::unique_ptr<Technique>& t : everyTechnique())
+        for (const std::string& file : t->info().shaderFiles) {
+            std::string& d = defines[file];
+            if (d.size() < parameterDefines(t->info()).size()) d = parameterDefines(t->info());
+        }
+    return defines;
+}
 
 TEST(ShaderLibrary, EveryStageFilePassesGlslangValidator) {
     const std::filesystem::path dir =
@@ -28,9 +53,12 @@ TEST(ShaderLibrary, EveryStageFilePassesGlslangValidator) {
         "shader_test_glslang";
     std::filesystem::create_directories(dir);
     int checked = 0;
+    const std::map<std::string, std::string> defines = stageDefines();
     for (const std::string& name : shaderNames()) {
         if (!isStage(name)) continue;
-        Result<ExpandedShader> s = expandShader(name, glslPreamble());
+        const auto d = defines.find(name);
+        Result<ExpandedShader> s =
+            expandShader(name, glslPreamble() + (d == defines.end() ? "" : d->second));
         ASSERT_TRUE(s.ok()) << s.error().message();
         std::string flat = name;
         std::replace(flat.begin(), flat.end(), '/', '_');
@@ -143,8 +171,8 @@ void checkProgram(GLuint program, const std::string& what) {
 TEST(Bindings, EveryTechniqueProgramMatchesTheHeader) {
     ASSERT_TRUE(headlessContext(GlProfile::kCore45).ok());
     int programs = 0;
-    for (const std::string& name : techniqueNames()) {
-        std::unique_ptr<Technique> t = createTechnique(name).value();
+    for (const std::unique_ptr<Technique>& t : everyTechnique()) {
+        const std::string& name = t->info().name;
         // A technique lists its programs' stage files in order; each program starts at its
         // vertex shader and takes the stages up to the next one (tessellation, geometry,
         // fragment).
@@ -155,7 +183,7 @@ TEST(Bindings, EveryTechniqueProgramMatchesTheHeader) {
             groups.back().push_back(file);
         }
         for (const std::vector<std::string>& stages : groups) {
-            Result<GlProgram> p = buildProgram(stages);
+            Result<GlProgram> p = buildProgram(stages, parameterDefines(t->info()));
             ASSERT_TRUE(p.ok()) << name << ": " << p.error().message();
             checkProgram(p->id(), stages.front());
             ++programs;

@@ -16,19 +16,15 @@ using Factory = std::unique_ptr<Technique> (*)();
 
 // The one list of techniques, in the order --help and the viewer show them.
 constexpr Factory kFactories[] = {
-    makeGouraudTechnique,       makePhongTechnique,
-    makePhongFragmentTechnique, makeBumpTechnique,
-    makeNormalTechnique,        makeNormalWorldTechnique,
-    makeArbLegacyTechnique,     makeDebugNormalsTechnique,
-    makeDebugTangentsTechnique, makeDebugUvTechnique,
-    makeDebugSeamsTechnique,    makeGroundTruthTechnique,
-    makeParallaxTechnique,      makeSteepTechnique,
-    makePomTechnique,           makeReliefTechnique,
-    makeMaxMipTechnique,        makeTessellationTechnique,
-    makeShellTechnique,         makeBoxTechnique,
-    makeToksvigTechnique,       makeLeanTechnique,
-    makeVmfTechnique,           makeSupersampledTechnique,
-    makeTextureSpaceTechnique,  makeDebugFootprintTechnique,
+    makeGouraudTechnique,       makePhongTechnique,        makePhongFragmentTechnique,
+    makeBumpTechnique,          makeNormalTechnique,       makeNormalTangentLightTechnique,
+    makeArbLegacyTechnique,     makeNvCombinersTechnique,  makeDebugNormalsTechnique,
+    makeDebugTangentsTechnique, makeDebugUvTechnique,      makeDebugSeamsTechnique,
+    makeGroundTruthTechnique,   makeParallaxTechnique,     makeSteepTechnique,
+    makePomTechnique,           makeReliefTechnique,       makeMaxMipTechnique,
+    makeTessellationTechnique,  makeShellTechnique,        makeBoxTechnique,
+    makeToksvigTechnique,       makeLeanTechnique,         makeVmfTechnique,
+    makeSupersampledTechnique,  makeTextureSpaceTechnique, makeDebugFootprintTechnique,
 };
 
 } // namespace
@@ -39,7 +35,26 @@ std::vector<std::string> techniqueNames() {
     return names;
 }
 
-Result<std::unique_ptr<Technique>> createTechnique(const std::string& name) {
+const std::vector<TechniqueRename>& techniqueRenames() {
+    static const std::vector<TechniqueRename> renames = {{"normal-world", "normal"}};
+    return renames;
+}
+
+std::string currentTechniqueName(const std::string& name, std::string* notice) {
+    for (const TechniqueRename& r : techniqueRenames())
+        if (r.oldName == name) {
+            if (notice)
+                *notice = fmt::format("technique '{}' is now called '{}' (the old name goes in "
+                                      "the next release; the lecture's variant is "
+                                      "'normal-tangent-light')",
+                                      r.oldName, r.currentName);
+            return r.currentName;
+        }
+    return name;
+}
+
+Result<std::unique_ptr<Technique>> createTechnique(const std::string& requested) {
+    const std::string name = currentTechniqueName(requested);
     std::string nearest;
     size_t best = 1000;
     for (Factory f : kFactories) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace meso::render {
@@ -26,9 +27,25 @@ std::vector<float> flippedTexels(const Image& image, int outChannels, bool grey)
     return out;
 }
 
+GLenum formatOfChannels(int channels) {
+    const GLenum formats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+    return formats[std::clamp(channels, 1, 4) - 1];
+}
+
 } // namespace
 
-Texture::Texture(const Image& image, TextureKind kind) {
+Texture::Texture(int width, int height, int levels, unsigned internalFormat)
+    : mWidth(width), mHeight(height) {
+    glCreateTextures(GL_TEXTURE_2D, 1, &mId);
+    glTextureStorage2D(mId, levels, internalFormat, width, height);
+    glTextureParameteri(mId, GL_TEXTURE_MIN_FILTER,
+                        levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    glTextureParameteri(mId, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(mId, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(mId, GL_TEXTURE_WRAP_T, GL_REPEAT);
+}
+
+Texture Texture::fromMap(const Image& image, TextureKind kind) {
     const bool single = kind == TextureKind::kHeight || kind == TextureKind::kGloss;
     const int channels = single ? 1 : 4;
     const GLenum internal = kind == TextureKind::kColor    ? GL_RGBA16F
@@ -37,32 +54,47 @@ Texture::Texture(const Image& image, TextureKind kind) {
                                                            : GL_R16;
     const std::vector<float> texels =
         flippedTexels(image, channels, !single && image.channels() < 3);
-    const int levels =
-        1 + int(std::floor(std::log2(float(std::max(image.width(), image.height())))));
-    glCreateTextures(GL_TEXTURE_2D, 1, &mId);
-    glTextureStorage2D(mId, levels, internal, image.width(), image.height());
+    Texture texture(image.width(), image.height(), fullMipLevels(image.width(), image.height()),
+                    internal);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTextureSubImage2D(mId, 0, 0, 0, image.width(), image.height(), single ? GL_RED : GL_RGBA,
-                        GL_FLOAT, texels.data());
-    glGenerateTextureMipmap(mId);
-    glTextureParameteri(mId, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(mId, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(mId, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(mId, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTextureSubImage2D(texture.mId, 0, 0, 0, image.width(), image.height(),
+                        single ? GL_RED : GL_RGBA, GL_FLOAT, texels.data());
+    texture.generateMipmaps();
+    return texture;
 }
 
 Texture::~Texture() {
     if (mId) glDeleteTextures(1, &mId);
 }
 
+Texture::Texture(Texture&& other) noexcept
+    : mId(other.mId), mWidth(other.mWidth), mHeight(other.mHeight) {
+    other.mId = 0;
+}
+
 Texture& Texture::operator=(Texture&& other) noexcept {
     if (this != &other) {
         if (mId) glDeleteTextures(1, &mId);
-        mId = other.mId;
+        mId = other.mId, mWidth = other.mWidth, mHeight = other.mHeight;
         other.mId = 0;
     }
     return *this;
 }
+
+void Texture::setLevel(int level, const Image& image) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(mId, level, 0, 0, image.width(), image.height(),
+                        formatOfChannels(image.channels()), GL_FLOAT, image.data());
+}
+
+void Texture::setFilter(unsigned minFilter, unsigned magFilter) {
+    glTextureParameteri(mId, GL_TEXTURE_MIN_FILTER, GLint(minFilter));
+    glTextureParameteri(mId, GL_TEXTURE_MAG_FILTER, GLint(magFilter));
+}
+
+void Texture::setMaxLevel(int level) { glTextureParameteri(mId, GL_TEXTURE_MAX_LEVEL, level); }
+
+void Texture::generateMipmaps() { glGenerateTextureMipmap(mId); }
 
 void Texture::bind(int unit) const { glBindTextureUnit(GLuint(unit), mId); }
 
@@ -76,6 +108,18 @@ Image defaultMapImage(TextureKind kind) {
     case TextureKind::kHeight: p[0] = p[1] = p[2] = 0, p[3] = 1; break;
     }
     return image;
+}
+
+Image flippedRows(const Image& image) {
+    Image out(image.width(), image.height(), image.channels());
+    const size_t row = size_t(image.width()) * size_t(image.channels()) * sizeof(float);
+    for (int y = 0; y < image.height(); ++y)
+        if (row) std::memcpy(out.pixel(0, y), image.pixel(0, image.height() - 1 - y), row);
+    return out;
+}
+
+int fullMipLevels(int width, int height) {
+    return 1 + int(std::floor(std::log2(float(std::max(width, height)))));
 }
 
 } // namespace meso::render

@@ -32,7 +32,7 @@ public:
 
     const TechniqueInfo& info() const override { return mInfo; }
 
-    Status prepare() override {
+    Status compile() override {
         if (!epoxy_has_gl_extension("GL_ARB_vertex_program") ||
             !epoxy_has_gl_extension("GL_ARB_fragment_program")) {
             Error e;

@@ -30,7 +30,7 @@ std::unique_ptr<Technique> makeDebugUvTechnique() {
     info.name = "debug-uv";
     info.description = "debug: fract(u), fract(v) as red, green, with a checker in blue";
     info.needs = {true, false, {}};
-    info.parameters = {{"checker-cells", "checker cells per UV unit", 8, 1, 1024, 0}};
+    info.parameters = {{"checker-cells", "checker cells per UV unit", 8, 1, 1024}};
     info.shaderFiles = {"debug/debug.vert", "debug/uv.frag"};
     return std::make_unique<ShaderTechnique>(std::move(info));
 }

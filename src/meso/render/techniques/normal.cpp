@@ -1,6 +1,6 @@
-// normal: tangent-space normal mapping as the lecture (and Cohen et al. 1998, Peercy et al.
-// 1997) does it: L and V moved into the per-vertex orthonormal tangent frame in the vertex
-// shader, lit against the map's normal per pixel. Needs UVs, tangents and a normal map.
+// normal: normal mapping with the TBN applied per pixel, the MikkTSpace decoding rule
+// (Mikkelsen 2008: unnormalized interpolated N and T, B = w cross(N, T)), lit in world space.
+// The decode meso's baker targets, and what glTF viewers do. (Called normal-world before.)
 #include <meso/render/techniques/techniques.h>
 
 #include <meso/render/shader_technique.h>
@@ -10,7 +10,8 @@ namespace meso::render {
 std::unique_ptr<Technique> makeNormalTechnique() {
     TechniqueInfo info;
     info.name = "normal";
-    info.description = "normal mapping, L and V moved to tangent space per vertex";
+    info.description =
+        "normal mapping, MikkTSpace-exact: the map's normal to world space per pixel";
     info.needs = {true, true, {MapSlot::kNormal}};
     info.shaderFiles = {"normal/normal.vert", "normal/normal.frag"};
     return std::make_unique<ShaderTechnique>(std::move(info));

@@ -13,13 +13,18 @@ std::unique_ptr<Technique> makePhongTechnique();
 std::unique_ptr<Technique> makePhongFragmentTechnique();
 std::unique_ptr<Technique> makeBumpTechnique();
 std::unique_ptr<Technique> makeNormalTechnique();
-std::unique_ptr<Technique> makeNormalWorldTechnique();
+std::unique_ptr<Technique> makeNormalTangentLightTechnique();
 std::unique_ptr<Technique> makeArbLegacyTechnique();
+std::unique_ptr<Technique> makeNvCombinersTechnique();
 std::unique_ptr<Technique> makeDebugNormalsTechnique();
 std::unique_ptr<Technique> makeDebugTangentsTechnique();
 std::unique_ptr<Technique> makeDebugUvTechnique();
 std::unique_ptr<Technique> makeDebugSeamsTechnique();
 // displacement.cpp
+// Step budgets the displacement techniques accept without a warning (checkInput clamps the
+// step parameters into this range).
+inline constexpr int kMinStepCount = 1;
+inline constexpr int kMaxStepCount = 1024;
 std::unique_ptr<Technique> makeGroundTruthTechnique();
 std::unique_ptr<Technique> makeParallaxTechnique();
 std::unique_ptr<Technique> makeSteepTechnique();
@@ -41,7 +46,7 @@ std::unique_ptr<Technique> makeSupersampledTechnique();
 std::unique_ptr<Technique> makeDebugFootprintTechnique();
 std::unique_ptr<Technique> makeTextureSpaceTechnique();
 // The LOD bias that the techniques sampling through shaders/normal_filtering/footprint.glsl share
-// (box, toksvig, lean, vmf, texture-space), in slot 0.
+// (box, toksvig, lean, vmf, texture-space).
 TechniqueParameter lodBiasParameter();
 
 } // namespace meso::render

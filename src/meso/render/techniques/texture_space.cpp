@@ -9,6 +9,7 @@
 
 #include <meso/render/gl_program.h>
 #include <meso/render/gpu_mesh.h>
+#include <meso/render/texture.h>
 
 #include <epoxy/gl.h>
 
@@ -20,36 +21,43 @@ namespace {
 
 class TextureSpaceTechnique : public Technique {
 public:
+    ~TextureSpaceTechnique() override {
+        if (mFramebuffer) glDeleteFramebuffers(1, &mFramebuffer);
+    }
     TextureSpaceTechnique() {
         mInfo.name = "texture-space";
         mInfo.description = "lit into the UV atlas at the normal map's size, mip-mapped, drawn";
         mInfo.needs = {true, true, {MapSlot::kNormal}};
         mInfo.parameters = {lodBiasParameter()};
         mInfo.shaderFiles = {"texture_space/bake.vert", "texture_space/bake.frag",
-                             "normal/normal.vert", "texture_space/draw.frag"};
+                             "normal_tangent_light/normal_tangent_light.vert",
+                             "texture_space/draw.frag"};
     }
-    ~TextureSpaceTechnique() override { release(); }
 
     const TechniqueInfo& info() const override { return mInfo; }
 
-    Status prepare() override {
-        Result<GlProgram> bake = buildProgram({mInfo.shaderFiles[0], mInfo.shaderFiles[1]});
+    Status compile() override {
+        const std::string defines = parameterDefines(mInfo);
+        Result<GlProgram> bake =
+            buildProgram({mInfo.shaderFiles[0], mInfo.shaderFiles[1]}, defines);
         if (!bake) return bake.error();
-        Result<GlProgram> show = buildProgram({mInfo.shaderFiles[2], mInfo.shaderFiles[3]});
+        Result<GlProgram> show =
+            buildProgram({mInfo.shaderFiles[2], mInfo.shaderFiles[3]}, defines);
         if (!show) return show.error();
         mBake = std::move(*bake);
         mDraw = std::move(*show);
         return {};
     }
 
+    // The lit atlas at the normal map's size, one texel per normal-map texel.
+    Status prepare(const TechniqueScene& scene) override {
+        const Image& map = scene.map(MapSlot::kNormal);
+        const int width = std::max(map.width(), 1), height = std::max(map.height(), 1);
+        if (width != mLit.width() || height != mLit.height()) allocate(width, height);
+        return {};
+    }
+
     void draw(const DrawContext& context) override {
-        GLint source = 0, width = 0, height = 0;
-        glActiveTexture(GL_TEXTURE0 + kTextureNormal);
-        glGetIntegerv(GL_TEXTURE_BINDING_2D, &source);
-        glGetTextureLevelParameteriv(GLuint(source), 0, GL_TEXTURE_WIDTH, &width);
-        glGetTextureLevelParameteriv(GLuint(source), 0, GL_TEXTURE_HEIGHT, &height);
-        width = std::max(width, 1), height = std::max(height, 1);
-        if (width != mWidth || height != mHeight) allocate(width, height);
 
         // Lighting pass into the atlas; the caller's framebuffer, viewport and state come back.
         GLint previousFramebuffer = 0, viewport[4];
@@ -57,7 +65,7 @@ public:
         glGetIntegerv(GL_VIEWPORT, viewport);
         const GLboolean depth = glIsEnabled(GL_DEPTH_TEST), cull = glIsEnabled(GL_CULL_FACE);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, mFramebuffer);
-        glViewport(0, 0, mWidth, mHeight);
+        glViewport(0, 0, mLit.width(), mLit.height());
         glDisable(GL_DEPTH_TEST);
         glDisable(GL_CULL_FACE); // UV-space triangles may wind either way
         const GLfloat black[4] = {0, 0, 0, 1};
@@ -68,39 +76,24 @@ public:
         glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
         if (depth) glEnable(GL_DEPTH_TEST);
         if (cull) glEnable(GL_CULL_FACE);
-        glGenerateTextureMipmap(mLit);
-
-        glBindTextureUnit(GLuint(kTextureLit), mLit);
+        mLit.generateMipmaps();
+        mLit.bind(kTextureLit);
         mDraw.use();
         context.gpuMesh.draw();
     }
 
 private:
     void allocate(int width, int height) {
-        release();
-        int levels = 1;
-        for (int side = std::max(width, height); side > 1; side >>= 1) ++levels;
-        glCreateTextures(GL_TEXTURE_2D, 1, &mLit);
-        glTextureStorage2D(mLit, levels, GL_RGBA16F, width, height);
-        glTextureParameteri(mLit, GL_TEXTURE_WRAP_S, GL_REPEAT);
-        glTextureParameteri(mLit, GL_TEXTURE_WRAP_T, GL_REPEAT);
-        glTextureParameteri(mLit, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-        glTextureParameteri(mLit, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glCreateFramebuffers(1, &mFramebuffer);
-        glNamedFramebufferTexture(mFramebuffer, GL_COLOR_ATTACHMENT0, mLit, 0);
-        mWidth = width, mHeight = height;
-    }
-
-    void release() {
         if (mFramebuffer) glDeleteFramebuffers(1, &mFramebuffer);
-        if (mLit) glDeleteTextures(1, &mLit);
-        mFramebuffer = 0, mLit = 0, mWidth = 0, mHeight = 0;
+        mLit = Texture(width, height, fullMipLevels(width, height), GL_RGBA16F);
+        glCreateFramebuffers(1, &mFramebuffer);
+        glNamedFramebufferTexture(mFramebuffer, GL_COLOR_ATTACHMENT0, mLit.id(), 0);
     }
 
     TechniqueInfo mInfo;
     GlProgram mBake, mDraw;
-    GLuint mLit = 0, mFramebuffer = 0;
-    GLint mWidth = 0, mHeight = 0;
+    Texture mLit;
+    GLuint mFramebuffer = 0;
 };
 
 } // namespace

@@ -1,4 +1,4 @@
-#include <meso/displace/inverse_displacement_table.h>
+#include <meso_support/displace/inverse_displacement_table.h>
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include <meso/displace/inverse_displacement_eval.h>
+#include <meso_support/displace/inverse_displacement_eval.h>
 
 #include <meso/core/check.h>
 #include <meso/core/parallel.h>

@@ -1,4 +1,4 @@
-#include <meso/displace/test_height_maps.h>
+#include <meso_support/displace/test_height_maps.h>
 
 #include <gtest/gtest.h>
 

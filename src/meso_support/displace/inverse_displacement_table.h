@@ -6,7 +6,7 @@
 #pragma once
 
 #include <meso/core/image.h>
-#include <meso/displace/displace_options.h>
+#include <meso_support/displace/displace_technique.h>
 
 #include <string>
 #include <vector>

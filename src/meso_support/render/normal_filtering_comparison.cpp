@@ -1,7 +1,7 @@
 // The normal-filtering comparison (see normal_filtering_comparison.h).
-#include <meso/render/normal_filtering_comparison.h>
+#include <meso_support/render/normal_filtering_comparison.h>
 
-#include <meso/filter/wave_normals.h>
+#include <meso_support/filter/wave_normals.h>
 #include <meso/mesh/procedural.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/technique_registry.h>

@@ -1,5 +1,5 @@
 // Random periodic waves as a bumpy material (see wave_normals.h).
-#include <meso/filter/wave_normals.h>
+#include <meso_support/filter/wave_normals.h>
 
 #include <glm/geometric.hpp>
 

@@ -1,4 +1,4 @@
-#include <meso/render/inverse_displacement_bench.h>
+#include <meso_support/render/inverse_displacement_bench.h>
 
 #include <meso/displace/ground_truth_mesh.h>
 #include <meso/render/bindings.h>

@@ -8,7 +8,7 @@
 #pragma once
 
 #include <meso/core/image.h>
-#include <meso/displace/displace_options.h>
+#include <meso_support/displace/displace_technique.h>
 #include <meso/displace/height_field.h>
 #include <meso/displace/max_mipmap.h>
 

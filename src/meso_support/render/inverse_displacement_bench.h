@@ -10,7 +10,7 @@
 #include <meso/core/image.h>
 #include <meso/core/result.h>
 #include <meso/core/text_table.h>
-#include <meso/displace/inverse_displacement_table.h>
+#include <meso_support/displace/inverse_displacement_table.h>
 
 #include <glm/glm.hpp>
 

@@ -1,4 +1,4 @@
-#include <meso/render/cpu_shading.h>
+#include <meso_support/render/cpu_shading.h>
 
 #include <algorithm>
 #include <cmath>
