@@ -20,6 +20,7 @@
 #include <meso_support/filter/reference_renderer.h>
 
 #include <meso/core/image.h>
+#include <meso/core/parallel.h>
 #include <meso/io/image_io.h>
 
 #include <algorithm>
