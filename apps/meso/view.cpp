@@ -109,6 +109,7 @@ struct ViewTechnique {
     std::unique_ptr<render::Technique> technique;
     render::TechniqueBlock values{};
     std::string error; // why it cannot run here (shown in the panel)
+    ExitCode errorCode = ExitCode::kInput;
     bool compiled = false;
     std::optional<unsigned> preparedMaps; // bit s: map slot s was on when prepared
 };
@@ -189,7 +190,7 @@ ViewTechnique& Viewer::get(const std::string& name) {
         else if (info.needs.uvs && !mScene.mesh.hasUvs())
             v.error = "needs UVs";
         else if (Status s = v.technique->compile(); !s)
-            v.error = s.error().message();
+            v.error = s.error().message(), v.errorCode = s.error().code;
         v.compiled = v.error.empty();
     }
     // Prepared again whenever the panel switches a map on or off.
@@ -198,6 +199,7 @@ ViewTechnique& Viewer::get(const std::string& name) {
         v.preparedMaps = maps;
         const Status s = v.technique->prepare(render::techniqueScene(mScene, mSettings.mapEnabled));
         v.error = s ? std::string() : s.error().message();
+        if (!s) v.errorCode = s.error().code;
     }
     return v;
 }
@@ -335,8 +337,11 @@ Result<std::unique_ptr<Viewer>> Viewer::init(render::LoadedScene scene, const Vi
     v->mSettings = render::initialFrameSettings(v->mScene);
     v->mRenderer.emplace(v->mScene);
     for (const std::string& name : techniques)
-        if (ViewTechnique& t = v->get(name); !t.error.empty())
-            return inputError("", fmt::format("technique '{}': {}", name, t.error));
+        if (ViewTechnique& t = v->get(name); !t.error.empty()) {
+            Error e = inputError("", fmt::format("technique '{}': {}", name, t.error));
+            e.code = t.errorCode; // a missing extension stays exit code 5
+            return e;
+        }
     Result<render::GlProgram> present =
         render::buildProgram({"present/present.vert", "present/present.frag"});
     if (!present) return present.error();

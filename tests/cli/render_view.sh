@@ -45,6 +45,12 @@ if [[ $rc != 0 ]]; then
   [[ $rc == 5 ]] || fail "nv-combiners exited $rc, expected 5: $(cat "$DIR/err")"
   grep -q "needs GL_NV_register_combiners" "$DIR/err" || fail "nv-combiners: $(cat "$DIR/err")"
   [[ ! -e "$DIR/nv.png" ]] || fail "nv-combiners wrote an image without the extension"
+  if command -v xvfb-run >/dev/null; then
+    xvfb-run -a -s "-screen 0 640x480x24" "$MESO" view --mesh "$SPHERE" -t nv-combiners \
+      --normal "$DIR/n.png" --size 16x16 --screenshot "$DIR/nv_view.png" 2>"$DIR/err" >/dev/null
+    rc=$?
+    [[ $rc == 5 ]] || fail "meso view -t nv-combiners exited $rc, expected 5: $(cat "$DIR/err")"
+  fi
 fi
 
 # The old name normal-world gives today's normal, with a one-line notice.
