@@ -1,6 +1,6 @@
 // meso bench normal-filtering [--quick] [--frames N] [--samples N] [--lod-bias B] [--docs DIR]:
-// issue 8's comparison (src/meso/render/normal_filtering_comparison.h). Prints the RMSE of every
-// technique against `supersampled` per scene (the plane by texels per pixel), the ratios the
+// issue 8's comparison (src/meso_support/render/normal_filtering_comparison.h). Prints the RMSE of
+// every technique against `supersampled` per scene (the plane by texels per pixel), the ratios the
 // issue's goals name, bytes per texel and ms per frame; --docs DIR rewrites the generated part of
 // DIR/docs/PERFORMANCE.md's "## Normal-map filtering" section and the image strips under
 // DIR/docs/images/ (supersampling | Han et al. (vmf) | conventional mip-mapping (box)).
@@ -118,7 +118,7 @@ std::string markdown(const render::NormalFilteringReport& report, const std::str
             s += far ? fmt::format(" **{}** |", r) : fmt::format(" {} |", r);
         s += "\n";
     }
-    s += fmt::format("\nms per frame (median of {} frames after one that builds the chains, "
+    s += fmt::format("\nms per frame (median of {} frames after a warm-up frame, "
                      "wall clock draw to glFinish; ratio to box in the same run):\n\n| scene |",
                      report.options.frames);
     for (const std::string& t : techniques) s += " " + t + " |";

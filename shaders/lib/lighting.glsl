@@ -3,7 +3,7 @@
 // diffuse, and a Blinn-Phong (N.H, Blinn 1977) or Phong (R.V, Phong 1975) specular lobe whose
 // exponent is shininess x gloss (clamped to at least 1). The highlight is zero where N.L <= 0.
 //   colour = albedo ambient + light att (albedo max(N.L, 0) + specular lobe)
-// src/meso/render/cpu_shading.h evaluates the same formula on the CPU for the tests.
+// src/meso_support/render/cpu_shading.h evaluates the same formula on the CPU for the tests.
 #include "lib/common.glsl"
 
 float lightAttenuation(float distance) {

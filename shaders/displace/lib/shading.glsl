@@ -6,7 +6,7 @@
 // fetch of the gradient texture (per-texel central differences, built beside the height map by
 // src/meso/render/techniques/displacement.cpp): bilinear filtering is linear, so that fetch
 // equals the difference of four bilinear height samples one texel apart, at a quarter of the
-// fetches. The CPU twin is in src/meso/displace/inverse_displacement_eval.cpp.
+// fetches. The CPU twin is in src/meso_support/displace/inverse_displacement_eval.cpp.
 
 #ifndef MESO_DISPLACE_SHADING_GLSL
 #define MESO_DISPLACE_SHADING_GLSL

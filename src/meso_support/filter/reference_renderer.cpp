@@ -16,7 +16,7 @@ namespace meso::reference {
 
 using glm::dvec3;
 
-// The bumpy material: meso's wave normal map (src/meso/filter/wave_normals.h), the one
+// The bumpy material: meso's wave normal map (src/meso_support/filter/wave_normals.h), the one
 // `meso bench normal-filtering` draws on the GPU.
 DecodedNormals bumpNormals(int width, int height, int minCycles, int maxCycles, uint32_t seed) {
     WaveNormalOptions o;

@@ -89,7 +89,7 @@ Result<Rendered> render(const LoadedScene& scene, const std::string& name,
     if (!r) return r.error();
     Rendered out{std::move(r->image), 0};
     if (frames > 0) {
-        // The first frame builds the filtered chains on the CPU: not part of a frame's cost.
+        // The first frame is a warm-up (first use of the programs and textures): not timed.
         std::vector<double> t(r->frameMilliseconds.begin() + 1, r->frameMilliseconds.end());
         std::sort(t.begin(), t.end());
         out.milliseconds = t[t.size() / 2];
