@@ -1,6 +1,7 @@
 # meso_support: code that only benchmarks, tests and the docs use (the `meso bench` suites'
 # drivers and tables, the runner of the node-based reference tools, the splice that rewrites
-# generated blocks of docs/PERFORMANCE.md). Kept out of libmeso so that the library the front
+# generated blocks of docs/PERFORMANCE.md, test height maps, the CPU reference renderer). Kept
+# out of libmeso so that the library the front
 # ends ship holds capabilities only.
 file(GLOB_RECURSE MESO_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER MESO_SUPPORT_SOURCES EXCLUDE REGEX "_test\\.cpp$")

@@ -2,7 +2,7 @@
 // compared with a CPU evaluation of the same lighting per pixel, or with the technique the
 // theory says it must equal.
 #include <meso/io/image_io.h>
-#include <meso/render/cpu_shading.h>
+#include <meso_support/render/cpu_shading.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/scene_renderer.h>
 #include <meso/render/technique_registry.h>
