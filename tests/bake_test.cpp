@@ -335,6 +335,26 @@ TEST(BakeCommand, NeverOverwritesAnInput) {
     EXPECT_EQ(readBytes(pair.low), before);
 }
 
+
+TEST(BakeCommand, MatchByNameWithoutPartsIsRefused) {
+    const Pair pair("bake_cmd_match_noparts");
+    const CommandResult r = runMeso(pair.args("-o '" + (pair.dir / "n.png") + "' --match name"));
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_NE(r.err.find("--match name needs named parts"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("low.obj"), std::string::npos) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
+    const CommandResult bad = runMeso(pair.args("-o '" + (pair.dir / "n.png") + "' --match mesh"));
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
+}
+
+TEST(BakeCommand, MatchNoneIsTheDefaultAndBakesTheSameBytes) {
+    const Pair pair("bake_cmd_match_none");
+    ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "a.png") + "' -q")).exitCode, 0);
+    ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "b.png") + "' -q --match none")).exitCode, 0);
+    EXPECT_EQ(readBytes(pair.dir / "a.png"), readBytes(pair.dir / "b.png"));
+}
+
 } // namespace
 } // namespace meso::test
 

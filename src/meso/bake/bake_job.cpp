@@ -1,5 +1,6 @@
 #include <meso/bake/bake_job.h>
 
+#include <meso/bake/bake_groups.h>
 #include <meso/bake/cage.h>
 #include <meso/bake/padding.h>
 #include <meso/bake/ray_scene.h>
@@ -72,6 +73,13 @@ const JobField<BakeJob> kBakeJobFields[] = {
     {"udim", &BakeJob::udim,
      "bake every UDIM tile the UVs use (1001 + u + 10·v) into its own files: OUT's name + "
      ".<tile>, or <UDIM> in OUT replaced"},
+    {"match",
+     &BakeJob::match,
+     "bake groups: 'name' lets a low part's rays hit only the high parts of its base name "
+     "(suffix _low/_high/_lo/_hi removed, any case)",
+     {"none", "name"}},
+    {"ignore-backfaces", &BakeJob::ignoreBackfaces,
+     "rays pass through high triangles whose front faces away from them (floating detail)"},
 };
 
 BakeMap parseMap(const std::string& name) {
@@ -384,8 +392,27 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     if (!cage) return cage.error();
     seconds[0] = clock.lap();
 
-    Result<RayScene> scene = RayScene::build(*high, job.high);
-    if (!scene) return scene.error();
+    // --match none: one scene of the whole high mesh, as always; name: one scene per group.
+    RaySceneOptions sceneOptions;
+    sceneOptions.ignoreBackfaces = job.ignoreBackfaces;
+    std::optional<RayScene> scene;
+    std::vector<BakeGroup> groups;
+    std::vector<RayScene> groupScenes;
+    if (job.match == "name") {
+        Result<std::vector<BakeGroup>> matched =
+            matchPartsByName(low->tangent, *high, job.low, job.high, warn);
+        if (!matched) return matched.error();
+        groups = std::move(*matched);
+        for (const BakeGroup& g : groups) {
+            Result<RayScene> s = RayScene::build(g.high, job.high, sceneOptions);
+            if (!s) return s.error();
+            groupScenes.push_back(std::move(*s));
+        }
+    } else {
+        Result<RayScene> s = RayScene::build(*high, job.high, sceneOptions);
+        if (!s) return s.error();
+        scene.emplace(std::move(*s));
+    }
     seconds[1] = clock.lap();
 
     BakeOptions options;
@@ -434,7 +461,9 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     MapWriter writer(job, run, shareHeightRange, result);
     for (int tile : tiles) {
         options.udimTile = tile;
-        BakeOutput baked = bakeMaps(low->tangent, *cage, *scene, options);
+        BakeOutput baked = scene ? bakeMaps(low->tangent, *cage, *scene, options)
+                                 : bakeGroupedMaps(low->tangent, *cage, groups, groupScenes,
+                                                   options);
         seconds[2] += clock.lap();
         BakeStats& stats = result.stats;
         stats.coveredTexels += baked.stats.coveredTexels;

@@ -123,6 +123,9 @@ void checkInputs(const Mesh& low, const CageCorners& cage, const BakeOptions& op
     MESO_CHECK(options.uvSet >= 0 && options.uvSet < int(low.uvSets.size()), "no such UV set");
     MESO_CHECK(options.udimTile < 0 || (options.udimTile >= 1001 && options.udimTile <= 2000),
                "UDIM tiles are 1001 to 2000");
+    MESO_CHECK(options.lowTriangles.empty() ||
+                   options.lowTriangles.size() == low.triangleCount(),
+               "the triangle mask needs one flag per low triangle");
     MESO_CHECK(cage.positions.size() == low.indices.size() &&
                    cage.smoothNormals.size() == low.indices.size(),
                "the cage needs one entry per corner");
@@ -131,9 +134,13 @@ void checkInputs(const Mesh& low, const CageCorners& cage, const BakeOptions& op
 // One UV per corner. With a UDIM tile, the tile's triangles are shifted into [0, 1]² and every
 // other triangle collapses to a point outside it, which the rasterizer skips (zero area): a
 // triangle that reaches over a tile border is baked into its centroid's tile only.
-std::vector<glm::vec2> cornerUvs(const Mesh& low, int uvSet, int udimTile) {
+std::vector<glm::vec2> cornerUvs(const Mesh& low, int uvSet, int udimTile,
+                                 const std::vector<uint8_t>& lowTriangles) {
     std::vector<glm::vec2> uvs(low.indices.size());
     for (size_t c = 0; c < uvs.size(); ++c) uvs[c] = low.uvSets[size_t(uvSet)][low.indices[c]];
+    if (!lowTriangles.empty())
+        for (size_t c = 0; c < uvs.size(); c += 3)
+            if (!lowTriangles[c / 3]) uvs[c] = uvs[c + 1] = uvs[c + 2] = glm::vec2(-1.0f);
     if (udimTile < 0) return uvs;
     const glm::vec2 origin = udimTileOrigin(udimTile);
     for (size_t c = 0; c < uvs.size(); c += 3) {
@@ -171,7 +178,8 @@ UdimTiles findUdimTiles(const Mesh& low, int uvSet) {
 BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& high,
                     const BakeOptions& options) {
     checkInputs(low, cage, options);
-    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet, options.udimTile);
+    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet, options.udimTile,
+                                                 options.lowTriangles);
     const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
     const int samples = raster.samplesPerTexel();
     const Bounds bounds = computeBounds(high.mesh());
@@ -369,7 +377,8 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
 std::vector<BakeRay> bakeRays(const Mesh& low, const CageCorners& cage,
                               const BakeOptions& options) {
     checkInputs(low, cage, options);
-    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet, options.udimTile);
+    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet, options.udimTile,
+                                                 options.lowTriangles);
     const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
     const LowSurface surface(low, cage);
     std::vector<std::vector<BakeRay>> perTile(raster.tileCount());

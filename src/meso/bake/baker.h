@@ -52,6 +52,9 @@ struct BakeOptions {
     // [u, u + 1) × [v, v + 1) (u in 0..9): only the triangles whose UV centroid lies in it are
     // baked, shifted into [0, 1]².
     int udimTile = -1;
+    // Empty, or one flag per low triangle: only the triangles flagged 1 are baked (a bake
+    // group's low parts, bake_groups.h); the others collapse as other tiles' triangles do.
+    std::vector<uint8_t> lowTriangles;
 };
 
 // The UDIM tile of a triangle's UV centroid (1001 + u + 10·v), or -1 when the centroid lies

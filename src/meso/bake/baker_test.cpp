@@ -330,6 +330,34 @@ TEST(BakeAmbientOcclusion, RoofOverFloorGivesTheCosineLawShare) {
     EXPECT_NEAR(sum / double(out.maps[0].pixelCount()), 0.25, 0.01);
 }
 
+TEST(BakeBackfaces, IgnoredBackfacesLetTheRayReachTheSurfaceBelow) {
+    // The high surface at z = 0.01 (facing up) under a sheet at z = 0.05 facing down, which
+    // the rays from the cage above meet from behind.
+    Mesh high = test::makeHeightGrid(
+        4, 0, 0, 1, 1, [](float, float) { return 0.01f; },
+        [](float, float) { return glm::vec2(0.0f); });
+    const uint32_t base = uint32_t(high.positions.size());
+    for (glm::vec2 p : {glm::vec2(-1, -1), glm::vec2(2, -1), glm::vec2(2, 2), glm::vec2(-1, 2)}) {
+        high.positions.push_back(glm::vec3(p, 0.05f));
+        high.normals.push_back(glm::vec3(0, 0, -1));
+        high.uvSets[0].push_back(glm::vec2(0.0f));
+    }
+    high.indices.insert(high.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
+    const Mesh low = withMikkTangents(flatPlane());
+    BakeOptions options;
+    options.width = options.height = 16;
+    options.maps = {BakeMap::kDisplacement};
+    for (bool ignore : {false, true}) {
+        RaySceneOptions sceneOptions;
+        sceneOptions.ignoreBackfaces = ignore;
+        Result<RayScene> scene = RayScene::build(high, "high", sceneOptions);
+        ASSERT_TRUE(scene.ok());
+        const BakeOutput out = bakeMaps(low, extrudedCage(low, 0.1f), *scene, options);
+        EXPECT_EQ(out.stats.misses, 0u);
+        for (float v : out.maps[0].values()) EXPECT_NEAR(v, ignore ? 0.01f : 0.05f, 1e-6f);
+    }
+}
+
 TEST(BakeDeterminism, OneAndTwoThreadsGiveTheSameMaps) {
     const Mesh high = test::makeHeightGrid(64, 0, 0, 1, 1, field, fieldGradient);
     auto bake = [&](int threads) {

@@ -22,11 +22,33 @@ struct RayScene::Impl {
     }
 };
 
+namespace {
+
+// Rejects a candidate hit on a triangle seen from behind (RaySceneOptions::ignoreBackfaces).
+// The face normal comes from the mesh itself, so the rule does not depend on Embree's own
+// winding convention for Ng.
+void rejectBackfaces(const RTCFilterFunctionNArguments* args) {
+    const Mesh& mesh = *static_cast<const Mesh*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const uint32_t* c = &mesh.indices[3 * size_t(RTCHitN_primID(args->hit, args->N, i))];
+        const glm::vec3 n = glm::cross(mesh.positions[c[1]] - mesh.positions[c[0]],
+                                       mesh.positions[c[2]] - mesh.positions[c[0]]);
+        const glm::vec3 d(RTCRayN_dir_x(args->ray, args->N, i),
+                          RTCRayN_dir_y(args->ray, args->N, i),
+                          RTCRayN_dir_z(args->ray, args->N, i));
+        if (glm::dot(n, d) > 0) args->valid[i] = 0;
+    }
+}
+
+} // namespace
+
 RayScene::RayScene(RayScene&&) noexcept = default;
 RayScene& RayScene::operator=(RayScene&&) noexcept = default;
 RayScene::~RayScene() = default;
 
-Result<RayScene> RayScene::build(const Mesh& high, const std::string& path) {
+Result<RayScene> RayScene::build(const Mesh& high, const std::string& path,
+                                 const RaySceneOptions& options) {
     if (high.triangleCount() == 0) return inputError(path, "the high mesh has no triangles");
     for (size_t i = 0; i < high.positions.size(); ++i)
         if (!std::isfinite(high.positions[i].x) || !std::isfinite(high.positions[i].y) ||
@@ -68,6 +90,10 @@ Result<RayScene> RayScene::build(const Mesh& high, const std::string& path) {
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                mesh->indices.data(), 0, 3 * sizeof(uint32_t),
                                mesh->triangleCount());
+    if (options.ignoreBackfaces) {
+        rtcSetGeometryUserData(geometry, mesh.get());
+        rtcSetGeometryIntersectFilterFunction(geometry, rejectBackfaces);
+    }
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(impl.scene, geometry);
     rtcReleaseGeometry(geometry);

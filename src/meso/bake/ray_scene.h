@@ -59,12 +59,22 @@ struct alignas(64) RayPacket16 {
     }
 };
 
+struct RaySceneOptions {
+    // Nearest-hit queries (intersect, intersect16) pass through high triangles whose front
+    // (counter-clockwise) side faces away from the ray, i.e. dot(face normal, direction) > 0:
+    // the Marmoset / Substance option for floating and overlapping detail. An Embree filter
+    // function on the geometry, set only when asked, so the default costs nothing. Occlusion
+    // queries see every triangle.
+    bool ignoreBackfaces = false;
+};
+
 class RayScene {
 public:
     // Builds the BVH. Errors: an empty mesh, NaN/infinite positions or normals, or an Embree
     // device error; `path` names the mesh in them. Normals are computed (area-weighted) when
     // the mesh has none.
-    static Result<RayScene> build(const Mesh& high, const std::string& path);
+    static Result<RayScene> build(const Mesh& high, const std::string& path,
+                                  const RaySceneOptions& options = {});
 
     RayScene(RayScene&&) noexcept;
     RayScene& operator=(RayScene&&) noexcept;

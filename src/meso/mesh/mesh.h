@@ -19,18 +19,37 @@
 
 namespace meso {
 
+// A surface material as the file names it: what the baker's material and colour maps need.
+struct Material {
+    std::string name;
+    glm::vec4 baseColorFactor{1.0f}; // linear RGBA: OBJ Kd (and d), glTF baseColorFactor
+    std::string baseColorTexture;    // OBJ map_Kd, glTF baseColorTexture; a path resolved
+                                     // against the mesh file's folder, or empty
+};
+
 struct Mesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;             // empty, or one per vertex
     std::vector<std::vector<glm::vec2>> uvSets; // each one per vertex
     std::vector<glm::vec4> tangents;            // empty, or one per vertex
     std::vector<uint32_t> indices;              // three per triangle, counter-clockwise front
+    // What the file says beyond geometry. Each is empty when the file has none; the baker,
+    // tangents and the glTF writer do not read them (bake groups will).
+    std::vector<std::string> partNames;  // OBJ o / g, glTF node or mesh names; first use order
+    std::vector<uint32_t> trianglePart;  // empty, or per triangle an index into partNames
+    std::vector<Material> materials;     // in order of first use
+    std::vector<uint32_t> triangleMaterial; // empty, or per triangle an index into materials
+    // Vertex colours, each set RGBA per vertex as the file holds them (OBJ v x y z r g b, PLY
+    // red green blue [alpha] scaled to [0, 1], glTF COLOR_0); alpha 1 where the file has none.
+    std::vector<std::vector<glm::vec4>> colorSets;
 
     size_t vertexCount() const { return positions.size(); }
     size_t triangleCount() const { return indices.size() / 3; }
     bool hasNormals() const { return !normals.empty(); }
     bool hasUvs() const { return !uvSets.empty(); }
     bool hasTangents() const { return !tangents.empty(); }
+    bool hasParts() const { return !partNames.empty(); }
+    bool hasMaterials() const { return !materials.empty(); }
 
     // Corner c (0 .. 3·triangles) names vertex indices[c].
     glm::vec3 cornerPosition(size_t corner) const { return positions[indices[corner]]; }

@@ -118,6 +118,12 @@ Mesh weldCorners(const Mesh& mesh, std::span<const glm::vec3> normals,
     MESO_CHECK(cornerTangents.size() == mesh.indices.size(), "one tangent per corner required");
     Mesh out;
     out.uvSets.resize(mesh.uvSets.size());
+    out.colorSets.resize(mesh.colorSets.size());
+    // Triangles keep their order, so the per-triangle tables carry over as they are.
+    out.partNames = mesh.partNames;
+    out.trianglePart = mesh.trianglePart;
+    out.materials = mesh.materials;
+    out.triangleMaterial = mesh.triangleMaterial;
     assignHugePages(out.indices, mesh.indices.size(), 0u);
     reserveHugePages(out.tangents, mesh.vertexCount() + mesh.vertexCount() / 4);
     std::vector<int32_t> firstOut;
@@ -146,12 +152,15 @@ Mesh weldCorners(const Mesh& mesh, std::span<const glm::vec3> normals,
     assignHugePages(out.positions, n, glm::vec3(0.0f));
     if (!normals.empty()) assignHugePages(out.normals, n, glm::vec3(0.0f));
     for (auto& set : out.uvSets) assignHugePages(set, n, glm::vec2(0.0f));
+    for (auto& set : out.colorSets) set.assign(n, glm::vec4(0.0f));
     parallelFor(n, 1 << 14, [&](size_t begin, size_t end) {
         for (size_t o = begin; o < end; ++o) {
             const uint32_t v = source[o];
             out.positions[o] = mesh.positions[v];
             if (!normals.empty()) out.normals[o] = normals[v];
             for (size_t s = 0; s < mesh.uvSets.size(); ++s) out.uvSets[s][o] = mesh.uvSets[s][v];
+            for (size_t s = 0; s < mesh.colorSets.size(); ++s)
+                out.colorSets[s][o] = mesh.colorSets[s][v];
         }
     });
     return out;

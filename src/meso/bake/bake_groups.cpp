@@ -1,0 +1,154 @@
+#include <meso/bake/bake_groups.h>
+
+#include <meso/core/check.h>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+namespace meso {
+
+namespace {
+
+std::string lower(std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+// Per triangle, the base name of its part ("" for a mesh without parts).
+std::vector<std::string> triangleBaseNames(const Mesh& mesh) {
+    std::vector<std::string> bases;
+    for (const std::string& part : mesh.partNames) bases.push_back(partBaseName(part));
+    std::vector<std::string> names(mesh.triangleCount());
+    if (mesh.trianglePart.size() == mesh.triangleCount())
+        for (size_t t = 0; t < names.size(); ++t) names[t] = bases[mesh.trianglePart[t]];
+    return names;
+}
+
+} // namespace
+
+std::string partBaseName(std::string_view name) {
+    std::string base = lower(name);
+    for (std::string_view suffix : {"_high", "_low", "_hi", "_lo"})
+        if (base.size() > suffix.size() && base.ends_with(suffix)) {
+            base.resize(base.size() - suffix.size());
+            break;
+        }
+    return base;
+}
+
+Result<std::vector<BakeGroup>>
+matchPartsByName(const Mesh& low, const Mesh& high, const std::string& lowPath,
+                 const std::string& highPath, const std::function<void(const std::string&)>& warn) {
+    const std::vector<std::string> lowNames = triangleBaseNames(low);
+    const std::vector<std::string> highNames = triangleBaseNames(high);
+    if (!low.hasParts())
+        return inputError(lowPath, "--match name needs named parts (OBJ o / g, glTF node "
+                                   "names), and the low mesh has none");
+    if (!high.hasParts())
+        return inputError(highPath, "--match name needs named parts (OBJ o / g, glTF node "
+                                    "names), and the high mesh has none");
+    // Every group shades with the whole mesh's normals, as an unmatched bake does.
+    const std::vector<glm::vec3> highNormals =
+        high.hasNormals() ? high.normals : computeVertexNormals(high);
+    // Groups in the order their low parts first appear (a stable order for the same files).
+    std::map<std::string, size_t> index;
+    std::vector<BakeGroup> groups;
+    for (size_t t = 0; t < lowNames.size(); ++t)
+        if (index.emplace(lowNames[t], groups.size()).second) {
+            BakeGroup g;
+            g.name = lowNames[t];
+            g.lowTriangles.assign(low.triangleCount(), 0);
+            g.high.positions = high.positions;
+            g.high.normals = highNormals;
+            groups.push_back(std::move(g));
+        }
+    for (size_t t = 0; t < lowNames.size(); ++t) groups[index[lowNames[t]]].lowTriangles[t] = 1;
+    for (size_t t = 0; t < highNames.size(); ++t)
+        if (auto it = index.find(highNames[t]); it != index.end()) {
+            std::vector<uint32_t>& ix = groups[it->second].high.indices;
+            ix.insert(ix.end(), high.indices.begin() + std::ptrdiff_t(3 * t),
+                      high.indices.begin() + std::ptrdiff_t(3 * t + 3));
+        }
+    std::vector<std::string> unmatched;
+    std::erase_if(groups, [&](const BakeGroup& g) {
+        if (!g.high.indices.empty()) return false;
+        unmatched.push_back(g.name.empty() ? "(unnamed)" : g.name);
+        return true;
+    });
+    if (groups.empty())
+        return inputError(lowPath, fmt::format("--match name paired no low part with a part of "
+                                               "'{}' (base names are part names without "
+                                               "_low/_high/_lo/_hi, any case)",
+                                               highPath));
+    if (!unmatched.empty() && warn)
+        warn(fmt::format("{} low part(s) have no high part of the same base name and are not "
+                         "baked: {} ('{}')",
+                         unmatched.size(), fmt::join(unmatched, ", "), lowPath));
+    return groups;
+}
+
+BakeOutput bakeGroupedMaps(const Mesh& low, const CageCorners& cage,
+                           const std::vector<BakeGroup>& groups,
+                           const std::vector<RayScene>& scenes, const BakeOptions& options) {
+    MESO_CHECK(groups.size() == scenes.size() && !groups.empty(), "one scene per group");
+    const size_t heightMap =
+        size_t(std::find(options.maps.begin(), options.maps.end(), BakeMap::kHeight) -
+               options.maps.begin());
+    BakeOutput out;
+    bool heightSeen = false;
+    for (size_t g = 0; g < groups.size(); ++g) {
+        BakeOptions groupOptions = options;
+        groupOptions.lowTriangles = groups[g].lowTriangles;
+        BakeOutput part = bakeMaps(low, cage, scenes[g], groupOptions);
+        // The height map back in mesh units, normalized once every group's range is known.
+        if (heightMap < options.maps.size()) {
+            float* v = part.maps[heightMap].data();
+            const float lo = part.heightMinMeshUnits, hi = part.heightMaxMeshUnits;
+            for (size_t t = 0; t < part.coverage.size(); ++t)
+                if (part.coverage[t]) v[t] = hi > lo ? lo + v[t] * (hi - lo) : lo;
+        }
+        if (part.stats.hits > 0) {
+            out.heightMinMeshUnits = heightSeen
+                                         ? std::min(out.heightMinMeshUnits, part.heightMinMeshUnits)
+                                         : part.heightMinMeshUnits;
+            out.heightMaxMeshUnits = heightSeen
+                                         ? std::max(out.heightMaxMeshUnits, part.heightMaxMeshUnits)
+                                         : part.heightMaxMeshUnits;
+            heightSeen = true;
+        }
+        out.stats.coveredTexels += part.stats.coveredTexels;
+        out.stats.rays += part.stats.rays;
+        out.stats.hits += part.stats.hits;
+        out.stats.misses += part.stats.misses;
+        out.stats.aoRays += part.stats.aoRays;
+        if (g == 0) {
+            out.maps = std::move(part.maps);
+            out.coverage = std::move(part.coverage);
+            continue;
+        }
+        for (size_t m = 0; m < out.maps.size(); ++m) {
+            const size_t channels = size_t(out.maps[m].channels());
+            float* dst = out.maps[m].data();
+            const float* src = part.maps[m].data();
+            for (size_t t = 0; t < out.coverage.size(); ++t)
+                if (part.coverage[t] && !out.coverage[t])
+                    std::copy_n(src + t * channels, channels, dst + t * channels);
+        }
+        for (size_t t = 0; t < out.coverage.size(); ++t)
+            if (part.coverage[t] && !out.coverage[t]) out.coverage[t] = part.coverage[t];
+    }
+    if (heightMap < options.maps.size()) {
+        float* v = out.maps[heightMap].data();
+        const float lo = out.heightMinMeshUnits, hi = out.heightMaxMeshUnits;
+        for (size_t t = 0; t < out.coverage.size(); ++t)
+            if (out.coverage[t]) v[t] = hi > lo ? (v[t] - lo) / (hi - lo) : 0.5f;
+    }
+    return out;
+}
+
+} // namespace meso

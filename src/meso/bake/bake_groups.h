@@ -1,0 +1,45 @@
+// Bake groups: which low triangles bake against which high triangles. A production asset holds
+// many parts placed as in the final model; a group's rays hit only its own high parts, so one
+// part never picks up another's detail (Substance's "match by mesh name", Marmoset's groups).
+//
+// Name rule (--match name): a part's base name is its name with one trailing "_low", "_high",
+// "_lo" or "_hi" removed, compared case-insensitively ("Barrel_LOW" and "barrel_high" pair;
+// "grip" pairs with "grip_high"). Low and high parts of one base name form one group.
+#pragma once
+
+#include <meso/bake/baker.h>
+#include <meso/bake/ray_scene.h>
+#include <meso/core/result.h>
+#include <meso/mesh/mesh.h>
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace meso {
+
+// The name with one _low / _high / _lo / _hi suffix removed, lower-cased.
+std::string partBaseName(std::string_view name);
+
+struct BakeGroup {
+    std::string name;                  // the base name
+    std::vector<uint8_t> lowTriangles; // per low triangle: 1 when it belongs to the group
+    Mesh high;                         // the group's high triangles (all of the high positions)
+};
+
+// Pairs the parts of `low` and `high` by base name. Errors (input, naming the file): a mesh
+// without parts, or no pair at all. Low parts without a high partner are named in one warning
+// and stay unbaked (their texels stay empty, as outside the islands).
+Result<std::vector<BakeGroup>>
+matchPartsByName(const Mesh& low, const Mesh& high, const std::string& lowPath,
+                 const std::string& highPath, const std::function<void(const std::string&)>& warn);
+
+// Bakes each group's low triangles against its own scene and joins the maps: texel by texel
+// the group that covers it (groups do not share low triangles). Height maps are brought to the
+// range of all groups' hits together. `scenes[g]` is built from groups[g].high.
+BakeOutput bakeGroupedMaps(const Mesh& low, const CageCorners& cage,
+                           const std::vector<BakeGroup>& groups,
+                           const std::vector<RayScene>& scenes, const BakeOptions& options);
+
+} // namespace meso

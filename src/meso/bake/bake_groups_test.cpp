@@ -1,0 +1,194 @@
+// Bake groups against the must-show case: two bumpy parts that interpenetrate over the same
+// flat low patch. Without matching, part A's texels show part B's bumps; with --match name
+// every texel of A is, byte for byte, the texel of A baked alone with only its own high mesh.
+#include <meso/bake/bake_groups.h>
+
+#include <meso/bake/bake_test_meshes.h>
+#include <meso/tangent/tangent_space.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+namespace meso {
+namespace {
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+// The flat low patch [0, 1]² at z = 0, its UVs squeezed into [u0, u0 + 0.45] × [0, 1].
+Mesh lowPatch(float u0) {
+    Mesh m = test::makeHeightGrid(
+        4, 0, 0, 1, 1, [](float, float) { return 0.0f; },
+        [](float, float) { return glm::vec2(0); });
+    for (glm::vec2& uv : m.uvSets[0]) uv.x = u0 + 0.45f * uv.x;
+    return m;
+}
+
+// Bumps of amplitude 0.03 around z = 0 with `waves` crests per unit along x and y.
+Mesh bumpyPatch(float waves, float phase) {
+    const float k = 2 * kPi * waves;
+    return test::makeHeightGrid(
+        96, 0, 0, 1, 1,
+        [=](float x, float y) { return 0.03f * std::sin(k * x + phase) * std::sin(k * y); },
+        [=](float x, float y) {
+            return glm::vec2(0.03f * k * std::cos(k * x + phase) * std::sin(k * y),
+                             0.03f * k * std::sin(k * x + phase) * std::cos(k * y));
+        });
+}
+
+// `a` then `b` in one mesh, their triangles in parts named nameA and nameB.
+Mesh joined(const Mesh& a, const Mesh& b, const std::string& nameA, const std::string& nameB) {
+    Mesh m = a;
+    const uint32_t offset = uint32_t(a.vertexCount());
+    m.positions.insert(m.positions.end(), b.positions.begin(), b.positions.end());
+    m.normals.insert(m.normals.end(), b.normals.begin(), b.normals.end());
+    m.uvSets[0].insert(m.uvSets[0].end(), b.uvSets[0].begin(), b.uvSets[0].end());
+    for (uint32_t i : b.indices) m.indices.push_back(i + offset);
+    m.partNames = {nameA, nameB};
+    m.trianglePart.assign(a.triangleCount(), 0);
+    m.trianglePart.resize(m.triangleCount(), 1);
+    return m;
+}
+
+Mesh withMikk(const Mesh& mesh) {
+    Result<Mesh> m = withTangents(mesh, TangentMethod::kMikkTSpace);
+    EXPECT_TRUE(m.ok());
+    return m.ok() ? std::move(*m) : mesh;
+}
+
+RayScene sceneOf(const Mesh& high) {
+    Result<RayScene> s = RayScene::build(high, "high");
+    EXPECT_TRUE(s.ok());
+    return std::move(*s);
+}
+
+BakeOptions groupOptions() {
+    BakeOptions o;
+    o.width = o.height = 64;
+    o.maps = {BakeMap::kNormal, BakeMap::kDisplacement, BakeMap::kObjectNormal};
+    return o;
+}
+
+struct TwoParts {
+    Mesh lowA = lowPatch(0.02f), lowB = lowPatch(0.53f);
+    Mesh highA = bumpyPatch(3, 0), highB = bumpyPatch(5, 1.3f);
+    Mesh low = withMikk(joined(lowA, lowB, "Crate_LOW", "lid_lo"));
+    Mesh high = joined(highA, highB, "crate_high", "Lid_HI");
+    CageCorners cage = extrudedCage(low, 0.1f);
+};
+
+// Whether texel t of every map of `a` and `b` holds the same bytes.
+bool sameTexel(const BakeOutput& a, const BakeOutput& b, size_t t) {
+    for (size_t m = 0; m < a.maps.size(); ++m) {
+        const size_t ch = size_t(a.maps[m].channels());
+        if (std::memcmp(a.maps[m].data() + t * ch, b.maps[m].data() + t * ch, ch * sizeof(float)))
+            return false;
+    }
+    return true;
+}
+
+TEST(BakeGroups, BaseNamesDropOneSuffixInAnyCase) {
+    EXPECT_EQ(partBaseName("Barrel_LOW"), "barrel");
+    EXPECT_EQ(partBaseName("barrel_high"), "barrel");
+    EXPECT_EQ(partBaseName("Grip_Lo"), "grip");
+    EXPECT_EQ(partBaseName("grip_hi"), "grip");
+    EXPECT_EQ(partBaseName("scope"), "scope");
+    EXPECT_EQ(partBaseName("scope_low_high"), "scope_low"); // one suffix only
+    EXPECT_EQ(partBaseName("_low"), "_low");                // a suffix alone is a name
+    EXPECT_EQ(partBaseName("shallow"), "shallow");          // "low" without the underscore
+}
+
+TEST(BakeGroups, PartsPairByBaseName) {
+    TwoParts p;
+    std::vector<std::string> warnings;
+    Result<std::vector<BakeGroup>> groups = matchPartsByName(
+        p.low, p.high, "low.obj", "high.obj", [&](const std::string& w) { warnings.push_back(w); });
+    ASSERT_TRUE(groups.ok());
+    ASSERT_EQ(groups->size(), 2u);
+    EXPECT_EQ((*groups)[0].name, "crate");
+    EXPECT_EQ((*groups)[1].name, "lid");
+    EXPECT_EQ((*groups)[0].high.triangleCount(), p.highA.triangleCount());
+    EXPECT_EQ((*groups)[1].high.triangleCount(), p.highB.triangleCount());
+    size_t lowA = 0;
+    for (uint8_t f : (*groups)[0].lowTriangles) lowA += f;
+    EXPECT_EQ(lowA, p.lowA.triangleCount());
+    EXPECT_TRUE(warnings.empty());
+}
+
+TEST(BakeGroups, UnmatchedLowPartsAreNamedAndNoPairIsAnError) {
+    TwoParts p;
+    p.high.partNames = {"crate_high", "handle_high"};
+    std::vector<std::string> warnings;
+    const auto warn = [&](const std::string& w) { warnings.push_back(w); };
+    Result<std::vector<BakeGroup>> groups =
+        matchPartsByName(p.low, p.high, "low.obj", "high.obj", warn);
+    ASSERT_TRUE(groups.ok());
+    EXPECT_EQ(groups->size(), 1u);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("lid"), std::string::npos) << warnings[0];
+
+    p.high.partNames = {"barrel_high", "handle_high"};
+    groups = matchPartsByName(p.low, p.high, "low.obj", "high.obj", warn);
+    ASSERT_FALSE(groups.ok());
+    EXPECT_EQ(groups.error().file, "low.obj");
+
+    Mesh unnamed = p.high;
+    unnamed.partNames.clear();
+    unnamed.trianglePart.clear();
+    groups = matchPartsByName(p.low, unnamed, "low.obj", "high.obj", warn);
+    ASSERT_FALSE(groups.ok());
+    EXPECT_EQ(groups.error().file, "high.obj");
+}
+
+TEST(BakeGroups, MatchedPartsEqualEachPartBakedAlone) {
+    TwoParts p;
+    Result<std::vector<BakeGroup>> groups = matchPartsByName(p.low, p.high, "low", "high", {});
+    ASSERT_TRUE(groups.ok());
+    std::vector<RayScene> scenes;
+    for (const BakeGroup& g : *groups) scenes.push_back(sceneOf(g.high));
+    const BakeOutput grouped = bakeGroupedMaps(p.low, p.cage, *groups, scenes, groupOptions());
+    const RayScene all = sceneOf(p.high);
+    const BakeOutput unmatched = bakeMaps(p.low, p.cage, all, groupOptions());
+
+    // Each part alone: its own low patch (its own tangents and cage) and its own high mesh.
+    const Mesh* parts[2][2] = {{&p.lowA, &p.highA}, {&p.lowB, &p.highB}};
+    for (const auto& [lowPart, highPart] : parts) {
+        const Mesh low = withMikk(*lowPart);
+        const RayScene scene = sceneOf(*highPart);
+        const BakeOutput alone = bakeMaps(low, extrudedCage(low, 0.1f), scene, groupOptions());
+        size_t texels = 0, equal = 0, showsOther = 0;
+        for (size_t t = 0; t < alone.coverage.size(); ++t) {
+            if (!alone.coverage[t]) continue;
+            ++texels;
+            equal += grouped.coverage[t] == alone.coverage[t] && sameTexel(grouped, alone, t);
+            showsOther += !sameTexel(unmatched, alone, t);
+        }
+        ASSERT_GT(texels, 1000u);
+        EXPECT_EQ(equal, texels);
+        // Unmatched, the other part's bumps stand above this one's in many texels.
+        EXPECT_GT(showsOther, texels / 5);
+    }
+    EXPECT_EQ(grouped.stats.coveredTexels, unmatched.stats.coveredTexels);
+}
+
+TEST(BakeGroups, HeightMapsShareOneRangeAcrossGroups) {
+    TwoParts p;
+    Result<std::vector<BakeGroup>> groups = matchPartsByName(p.low, p.high, "low", "high", {});
+    ASSERT_TRUE(groups.ok());
+    std::vector<RayScene> scenes;
+    for (const BakeGroup& g : *groups) scenes.push_back(sceneOf(g.high));
+    BakeOptions o = groupOptions();
+    o.maps = {BakeMap::kHeight, BakeMap::kDisplacement};
+    const BakeOutput out = bakeGroupedMaps(p.low, p.cage, *groups, scenes, o);
+    const float lo = out.heightMinMeshUnits, hi = out.heightMaxMeshUnits;
+    ASSERT_GT(hi, lo);
+    for (size_t t = 0; t < out.coverage.size(); ++t)
+        if (out.coverage[t] == 2) {
+            EXPECT_NEAR(out.maps[0].data()[t], (out.maps[1].data()[t] - lo) / (hi - lo), 1e-5f);
+        }
+}
+
+} // namespace
+} // namespace meso
