@@ -335,7 +335,6 @@ TEST(BakeCommand, NeverOverwritesAnInput) {
     EXPECT_EQ(readBytes(pair.low), before);
 }
 
-
 TEST(BakeCommand, MatchByNameWithoutPartsIsRefused) {
     const Pair pair("bake_cmd_match_noparts");
     const CommandResult r = runMeso(pair.args("-o '" + (pair.dir / "n.png") + "' --match name"));

@@ -461,9 +461,9 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     MapWriter writer(job, run, shareHeightRange, result);
     for (int tile : tiles) {
         options.udimTile = tile;
-        BakeOutput baked = scene ? bakeMaps(low->tangent, *cage, *scene, options)
-                                 : bakeGroupedMaps(low->tangent, *cage, groups, groupScenes,
-                                                   options);
+        BakeOutput baked = scene
+                               ? bakeMaps(low->tangent, *cage, *scene, options)
+                               : bakeGroupedMaps(low->tangent, *cage, groups, groupScenes, options);
         seconds[2] += clock.lap();
         BakeStats& stats = result.stats;
         stats.coveredTexels += baked.stats.coveredTexels;

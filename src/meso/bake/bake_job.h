@@ -37,7 +37,7 @@ struct BakeJob {
     bool allowMisses = false;
     bool udim = false;
     bool ignoreBackfaces = false; // primary rays pass through high triangles seen from behind
-    std::string match = "none"; // none: every low part hits every high part; name: bake groups
+    std::string match = "none";   // none: every low part hits every high part; name: bake groups
 };
 
 // The table behind the JSON form and the command line's flags.

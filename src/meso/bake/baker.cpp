@@ -123,8 +123,7 @@ void checkInputs(const Mesh& low, const CageCorners& cage, const BakeOptions& op
     MESO_CHECK(options.uvSet >= 0 && options.uvSet < int(low.uvSets.size()), "no such UV set");
     MESO_CHECK(options.udimTile < 0 || (options.udimTile >= 1001 && options.udimTile <= 2000),
                "UDIM tiles are 1001 to 2000");
-    MESO_CHECK(options.lowTriangles.empty() ||
-                   options.lowTriangles.size() == low.triangleCount(),
+    MESO_CHECK(options.lowTriangles.empty() || options.lowTriangles.size() == low.triangleCount(),
                "the triangle mask needs one flag per low triangle");
     MESO_CHECK(cage.positions.size() == low.indices.size() &&
                    cage.smoothNormals.size() == low.indices.size(),
@@ -178,8 +177,8 @@ UdimTiles findUdimTiles(const Mesh& low, int uvSet) {
 BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& high,
                     const BakeOptions& options) {
     checkInputs(low, cage, options);
-    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet, options.udimTile,
-                                                 options.lowTriangles);
+    const std::vector<glm::vec2> uvs =
+        cornerUvs(low, options.uvSet, options.udimTile, options.lowTriangles);
     const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
     const int samples = raster.samplesPerTexel();
     const Bounds bounds = computeBounds(high.mesh());
@@ -377,8 +376,8 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
 std::vector<BakeRay> bakeRays(const Mesh& low, const CageCorners& cage,
                               const BakeOptions& options) {
     checkInputs(low, cage, options);
-    const std::vector<glm::vec2> uvs = cornerUvs(low, options.uvSet, options.udimTile,
-                                                 options.lowTriangles);
+    const std::vector<glm::vec2> uvs =
+        cornerUvs(low, options.uvSet, options.udimTile, options.lowTriangles);
     const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
     const LowSurface surface(low, cage);
     std::vector<std::vector<BakeRay>> perTile(raster.tileCount());

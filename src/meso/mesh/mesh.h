@@ -35,9 +35,9 @@ struct Mesh {
     std::vector<uint32_t> indices;              // three per triangle, counter-clockwise front
     // What the file says beyond geometry. Each is empty when the file has none; the baker,
     // tangents and the glTF writer do not read them (bake groups will).
-    std::vector<std::string> partNames;  // OBJ o / g, glTF node or mesh names; first use order
-    std::vector<uint32_t> trianglePart;  // empty, or per triangle an index into partNames
-    std::vector<Material> materials;     // in order of first use
+    std::vector<std::string> partNames;     // OBJ o / g, glTF node or mesh names; first use order
+    std::vector<uint32_t> trianglePart;     // empty, or per triangle an index into partNames
+    std::vector<Material> materials;        // in order of first use
     std::vector<uint32_t> triangleMaterial; // empty, or per triangle an index into materials
     // Vertex colours, each set RGBA per vertex as the file holds them (OBJ v x y z r g b, PLY
     // red green blue [alpha] scaled to [0, 1], glTF COLOR_0); alpha 1 where the file has none.
