@@ -8,9 +8,14 @@
 //                              threads), one aligned line each with the ratio to the bare loop
 //   bench_bake repeat DIR SIZE SAMPLES N [bake|sampling]
 //                              only the ray stage (or texel sampling) N times, for perf record
+//   bench_bake groups DIR [SIZE]
+//                              the pair cut into 8 named parts (octants of the triangles'
+//                              centroids): scene build + ray stage with one scene (--match none)
+//                              against one scene per part (--match name), in one run
 //   bench_bake compare-normals A B
 //                              angles between two tangent-space normal maps where A is not black
 // bench/bake.sh times whole `meso bake` runs (and Blender's, where installed) on the pair.
+#include <meso/bake/bake_groups.h>
 #include <meso/bake/baker.h>
 #include <meso/bake/cage.h>
 #include <meso/bake/low_surface.h>
@@ -259,6 +264,61 @@ int rays(const std::string& dir, int size, int samples, int repeat = 0,
     return 0;
 }
 
+// Names each triangle's part by the octant of its centroid: part<k>_low / part<k>_high.
+void cutIntoOctants(Mesh& mesh, const char* suffix) {
+    mesh.partNames.clear();
+    for (int k = 0; k < 8; ++k) mesh.partNames.push_back(fmt::format("part{}{}", k, suffix));
+    mesh.trianglePart.resize(mesh.triangleCount());
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const glm::vec3 c = mesh.cornerPosition(3 * t) + mesh.cornerPosition(3 * t + 1) +
+                            mesh.cornerPosition(3 * t + 2);
+        mesh.trianglePart[t] = uint32_t((c.x > 0) + 2 * (c.y > 0) + 4 * (c.z > 0));
+    }
+}
+
+int groups(const std::string& dir, int size) {
+    Result<Mesh> lowRead = readMesh(dir + "/low.obj");
+    Result<Mesh> high = readMesh(dir + "/high.obj");
+    if (!lowRead || !high) {
+        std::fprintf(stderr, "error: run `bench_bake make-pair %s` first\n", dir.c_str());
+        return 3;
+    }
+    cutIntoOctants(*lowRead, "_low");
+    cutIntoOctants(*high, "_high");
+    Result<Mesh> low = withTangents(*lowRead, TangentMethod::kMikkTSpace);
+    if (!low) return 3;
+    const CageCorners cage = extrudedCage(*lowRead, 0.02f);
+    BakeOptions options;
+    options.width = options.height = size;
+    options.maps = {BakeMap::kNormal};
+    Timing none, name;
+    uint64_t hitsNone = 0, hitsName = 0;
+    for (int round = 0; round < 3; ++round) {
+        hitsNone = none.measure([&] {
+            Result<RayScene> scene = RayScene::build(*high, "high");
+            return bakeMaps(*low, cage, *scene, options).stats.hits;
+        });
+        hitsName = name.measure([&] {
+            Result<std::vector<BakeGroup>> g = matchPartsByName(*low, *high, "low", "high", {});
+            std::vector<RayScene> scenes;
+            for (const BakeGroup& group : *g) {
+                Result<RayScene> scene = RayScene::build(group.high, "high");
+                scenes.push_back(std::move(*scene));
+            }
+            return bakeGroupedMaps(*low, cage, *g, scenes, options).stats.hits;
+        });
+    }
+    std::printf("%-40s %6s %8s %8s %8s %8s\n", "case (fastest of 3, bvh + rays)", "size", "wall s",
+                "ratio", "cpu s", "ratio");
+    std::printf("%-40s %6d %8.3f %8.2f %8.3f %8.2f\n", "--match none (1 scene)", size, none.wall,
+                1.0, none.cpu, 1.0);
+    std::printf("%-40s %6d %8.3f %8.2f %8.3f %8.2f\n", "--match name (8 parts, 8 scenes)", size,
+                name.wall, name.wall / none.wall, name.cpu, name.cpu / none.cpu);
+    std::printf("hits: none %llu, name %llu\n", (unsigned long long)hitsNone,
+                (unsigned long long)hitsName);
+    return 0;
+}
+
 // Angles between two tangent-space normal maps over the texels where A is not black (bake A
 // with --padding 0): median, 99th percentile and mean in degrees.
 int compareNormals(const std::string& a, const std::string& b) {
@@ -297,11 +357,12 @@ int main(int argc, char** argv) {
     if (job == "compare-normals" && argc > 3) return compareNormals(argv[2], argv[3]);
     if (job == "rays")
         return rays(dir, argc > 3 ? std::atoi(argv[3]) : 2048, argc > 4 ? std::atoi(argv[4]) : 1);
+    if (job == "groups") return groups(dir, argc > 3 ? std::atoi(argv[3]) : 2048);
     if (job == "repeat" && argc > 5)
         return rays(dir, std::atoi(argv[3]), std::atoi(argv[4]), std::max(1, std::atoi(argv[5])),
                     argc > 6 && std::string(argv[6]) == "sampling");
     std::fprintf(stderr, "usage: bench_bake make-pair DIR | rays DIR [SIZE] [SAMPLES] | "
-                         "repeat DIR SIZE SAMPLES N [bake|sampling] | "
+                         "repeat DIR SIZE SAMPLES N [bake|sampling] | groups DIR [SIZE] | "
                          "compare-normals A.png B.png\n");
     return 2;
 }

@@ -29,6 +29,8 @@ run "meso 4096² 1 spp" --size 4096 --samples 1 -o "$OUT/n4k.png"
 
 echo
 "$BUILD/bin/bench_bake" rays "$PAIR" 2048 1
+echo
+"$BUILD/bin/bench_bake" groups "$PAIR" 2048
 
 if [[ ${SKIP_BLENDER:-0} == 1 ]]; then
     echo "blender: skipped (SKIP_BLENDER=1)"
