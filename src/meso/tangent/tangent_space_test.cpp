@@ -291,6 +291,34 @@ TEST(WithTangents, MirrorLineVerticesAreSplit) {
     EXPECT_EQ(out->vertexCount(), mesh.vertexCount() + size_t(rings + 1));
 }
 
+TEST(WithTangents, PartsMaterialsAndColoursCarryOver) {
+    // The baker sees the low mesh after withTangents: its bake groups need the parts, and
+    // split vertices need their colours.
+    const int segments = 16, rings = 3;
+    Mesh mesh = makeCylinder(segments, rings, true);
+    mesh.partNames = {"a_low", "b_low"};
+    mesh.materials = {Material{"m0", glm::vec4(1.0f), ""}, Material{"m1", glm::vec4(0.5f), ""}};
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+        mesh.trianglePart.push_back(uint32_t(t % 2));
+        mesh.triangleMaterial.push_back(uint32_t(t % 3 == 0));
+    }
+    mesh.colorSets.resize(1);
+    for (size_t v = 0; v < mesh.vertexCount(); ++v)
+        mesh.colorSets[0].push_back(glm::vec4(float(v), 0.25f, 0.5f, 1.0f));
+    const Result<Mesh> out = withTangents(mesh, TangentMethod::kMikkTSpace);
+    ASSERT_TRUE(out.ok());
+    ASSERT_GT(out->vertexCount(), mesh.vertexCount()); // some vertices were split
+    EXPECT_EQ(out->partNames, mesh.partNames);
+    EXPECT_EQ(out->trianglePart, mesh.trianglePart);
+    EXPECT_EQ(out->triangleMaterial, mesh.triangleMaterial);
+    ASSERT_EQ(out->materials.size(), 2u);
+    EXPECT_EQ(out->materials[1].name, "m1");
+    ASSERT_EQ(out->colorSets.size(), 1u);
+    ASSERT_EQ(out->colorSets[0].size(), out->vertexCount());
+    for (size_t c = 0; c < mesh.indices.size(); ++c)
+        ASSERT_EQ(out->colorSets[0][out->indices[c]], mesh.colorSets[0][mesh.indices[c]]) << c;
+}
+
 TEST(WithTangents, EveryCornerKeepsItsAttributesAndTangent) {
     const Mesh mesh = makeUvSphere(10, 20);
     const std::vector<glm::vec4> corner = tangentsOf(mesh, TangentMethod::kMikkTSpace);
