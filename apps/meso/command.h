@@ -46,6 +46,7 @@ RunCommand addNormal2HeightCommand(CLI::App& parent, const GlobalOptions& global
 RunCommand addConvertCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addBakeCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addMipsCommand(CLI::App& parent, const GlobalOptions& global);
+RunCommand addBatchCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addRenderCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addViewCommand(CLI::App& parent, const GlobalOptions& global);
 RunCommand addBenchCommand(CLI::App& parent, const GlobalOptions& global);

@@ -17,8 +17,8 @@ namespace {
 // One row per subcommand, in the order --help lists them.
 constexpr AddCommand kCommands[] = {
     addInfoCommand,    addTangentsCommand, addHeight2NormalCommand, addNormal2HeightCommand,
-    addConvertCommand, addBakeCommand,     addMipsCommand,          addRenderCommand,
-    addViewCommand,    addBenchCommand,
+    addConvertCommand, addBakeCommand,     addMipsCommand,          addBatchCommand,
+    addRenderCommand,  addViewCommand,     addBenchCommand,
 };
 
 bool gQuiet = false;
