@@ -37,8 +37,7 @@ int mergeReports(const BatchArgs& args) {
     } else {
         for (const nlohmann::json& job : merged->summary["jobs"])
             printJobLine(job.value("status", ""), job.value("seconds", 0.0),
-                         job.value("command", ""), job.value("output", ""),
-                         job.value("error", ""));
+                         job.value("command", ""), job.value("output", ""), job.value("error", ""));
         std::printf("%d ran, %d skipped, %d failed\n", merged->summary["ran"].get<int>(),
                     merged->summary["skipped"].get<int>(), merged->failed);
     }
@@ -51,17 +50,16 @@ int mergeReports(const BatchArgs& args) {
 int runManifest(const BatchArgs& args) {
     if (args.manifest.empty()) return reportError(usageError("batch needs a MANIFEST.json"));
     if (args.jobs < 1) return reportError(usageError("--jobs must be at least 1"));
-    Result<Shard> shard = args.shard.empty()
-                              ? shardFromEnvironment([](const char* n) { return std::getenv(n); },
-                                                     args.shards)
-                              : parseShard(args.shard);
+    Result<Shard> shard =
+        args.shard.empty()
+            ? shardFromEnvironment([](const char* n) { return std::getenv(n); }, args.shards)
+            : parseShard(args.shard);
     if (!shard) return reportError(shard.error());
     Result<std::vector<BatchJob>> jobs = readBatchManifest(args.manifest);
     if (!jobs) return reportError(jobs.error());
     const std::string reportDir =
-        !args.reportDir.empty()
-            ? args.reportDir
-            : std::filesystem::absolute(args.manifest).parent_path().string();
+        !args.reportDir.empty() ? args.reportDir
+                                : std::filesystem::absolute(args.manifest).parent_path().string();
     BatchOptions options;
     options.shard = *shard;
     options.parallelJobs = args.jobs;
@@ -75,8 +73,8 @@ int runManifest(const BatchArgs& args) {
     };
     const std::vector<BatchJobReport> reports = runBatch(*jobs, options);
     const std::string reportPath = batchReportPath(reportDir, *shard);
-    if (Status s = detail::writeJsonFile(reportPath,
-                                         batchReportJson(reports, args.manifest, *shard));
+    if (Status s =
+            detail::writeJsonFile(reportPath, batchReportJson(reports, args.manifest, *shard));
         !s)
         return reportError(s.error());
     int failed = 0;

@@ -80,8 +80,10 @@ BatchJobReport runOne(const BatchJob& job, const BatchOptions& options) {
         report.code = result.error().code;
         return report;
     }
-    const nlohmann::json sidecar = {{"meso", MESO_VERSION},    {"command", job.command},
-                                    {"options", job.options},  {"inputs", inputs},
+    const nlohmann::json sidecar = {{"meso", MESO_VERSION},
+                                    {"command", job.command},
+                                    {"options", job.options},
+                                    {"inputs", inputs},
                                     {"outputs", digests(result->outputs)},
                                     {"seconds", report.seconds}};
     if (Status s = detail::writeJsonFile(sidecarPath(job), sidecar); !s) {
@@ -128,8 +130,8 @@ Result<Shard> shardFromEnvironment(const std::function<const char*(const char*)>
             return usageError("JOB_COMPLETION_INDEX is set: give the job's completions as "
                               "--shards N");
         if (!i || *i < 0 || *i >= shards)
-            return usageError(fmt::format("JOB_COMPLETION_INDEX {} is not below --shards {}",
-                                          index, shards));
+            return usageError(
+                fmt::format("JOB_COMPLETION_INDEX {} is not below --shards {}", index, shards));
         return Shard{*i, shards};
     }
     return Shard{0, shards > 0 ? shards : 1};
@@ -160,8 +162,8 @@ bool sidecarMatches(const BatchJob& job) {
     const nlohmann::json& s = *sidecar;
     if (s.value("meso", "") != MESO_VERSION || s.value("command", "") != job.command ||
         !s.contains("options") || s["options"] != job.options || !s.contains("inputs") ||
-        s["inputs"] != digests(job.inputs) || !s.contains("outputs") ||
-        !s["outputs"].is_object() || s["outputs"].empty())
+        s["inputs"] != digests(job.inputs) || !s.contains("outputs") || !s["outputs"].is_object() ||
+        s["outputs"].empty())
         return false;
     // Every output still holds what the job wrote.
     for (const auto& [path, digest] : s["outputs"].items())
@@ -247,11 +249,13 @@ Result<MergedBatchReport> mergeBatchReports(const std::string& dir) {
         for (const nlohmann::json& job : (*report)["jobs"]) jobs.push_back(job);
     }
     // Failures first, then manifest order.
-    std::stable_sort(jobs.begin(), jobs.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-        const bool af = a.value("status", "") == "failed", bf = b.value("status", "") == "failed";
-        if (af != bf) return af;
-        return a.value("index", 0) < b.value("index", 0);
-    });
+    std::stable_sort(jobs.begin(), jobs.end(),
+                     [](const nlohmann::json& a, const nlohmann::json& b) {
+                         const bool af = a.value("status", "") == "failed",
+                                    bf = b.value("status", "") == "failed";
+                         if (af != bf) return af;
+                         return a.value("index", 0) < b.value("index", 0);
+                     });
     MergedBatchReport merged;
     int ran = 0, skipped = 0;
     for (const nlohmann::json& job : jobs) {
@@ -262,8 +266,10 @@ Result<MergedBatchReport> mergeBatchReports(const std::string& dir) {
     }
     for (int i = 0; i < shards; ++i)
         if (!seen.count(i)) merged.missingShards.push_back(fmt::format("{}/{}", i, shards));
-    merged.summary = {{"failed", merged.failed}, {"ran", ran},
-                      {"skipped", skipped},      {"missing_shards", merged.missingShards},
+    merged.summary = {{"failed", merged.failed},
+                      {"ran", ran},
+                      {"skipped", skipped},
+                      {"missing_shards", merged.missingShards},
                       {"jobs", jobs}};
     return merged;
 }

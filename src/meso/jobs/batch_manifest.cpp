@@ -47,8 +47,7 @@ Result<BatchJob> makeBatchJob(const std::string& command, const nlohmann::json& 
                               const std::string& baseDir) {
     Job job;
     const std::string ignored[] = {"command"};
-    if (Status s = applyJobJson(job, json, fields, source, baseDir, ignored); !s)
-        return s.error();
+    if (Status s = applyJobJson(job, json, fields, source, baseDir, ignored); !s) return s.error();
     if (job.output.empty()) return usageError("the job has no \"output\"", source);
     BatchJob batch;
     batch.command = command;
@@ -81,33 +80,33 @@ Result<BatchJob> parseBatchJob(const nlohmann::json& json, const std::string& so
     if (command == "bake")
         return makeBatchJob(command, json, bakeJobFields(), runBakeAsJob, source, baseDir);
     if (command == "convert")
-        return makeBatchJob(command, json, convertJobFields(),
-                            [](const ConvertJob& j, const JobHooks& h) {
-                                return runConvertJob(j, h);
-                            },
-                            source, baseDir);
+        return makeBatchJob(
+            command, json, convertJobFields(),
+            [](const ConvertJob& j, const JobHooks& h) { return runConvertJob(j, h); }, source,
+            baseDir);
     if (command == "height2normal")
-        return makeBatchJob(command, json, heightToNormalJobFields(),
-                            [](const HeightToNormalJob& j, const JobHooks& h) {
-                                return runHeightToNormalJob(j, h);
-                            },
-                            source, baseDir);
+        return makeBatchJob(
+            command, json, heightToNormalJobFields(),
+            [](const HeightToNormalJob& j, const JobHooks& h) {
+                return runHeightToNormalJob(j, h);
+            },
+            source, baseDir);
     if (command == "normal2height")
-        return makeBatchJob(command, json, normalToHeightJobFields(),
-                            [](const NormalToHeightJob& j, const JobHooks& h) {
-                                return runNormalToHeightJob(j, h);
-                            },
-                            source, baseDir);
+        return makeBatchJob(
+            command, json, normalToHeightJobFields(),
+            [](const NormalToHeightJob& j, const JobHooks& h) {
+                return runNormalToHeightJob(j, h);
+            },
+            source, baseDir);
     if (command == "mips")
-        return makeBatchJob(command, json, mipsJobFields(),
-                            [](const MipsJob& j, const JobHooks& h) { return runMipsJob(j, h); },
-                            source, baseDir);
+        return makeBatchJob(
+            command, json, mipsJobFields(),
+            [](const MipsJob& j, const JobHooks& h) { return runMipsJob(j, h); }, source, baseDir);
     if (command == "tangents")
-        return makeBatchJob(command, json, tangentsJobFields(),
-                            [](const TangentsJob& j, const JobHooks& h) {
-                                return runTangentsJob(j, h);
-                            },
-                            source, baseDir);
+        return makeBatchJob(
+            command, json, tangentsJobFields(),
+            [](const TangentsJob& j, const JobHooks& h) { return runTangentsJob(j, h); }, source,
+            baseDir);
     std::string list;
     for (const std::string& c : batchCommands()) list += (list.empty() ? "" : ", ") + c;
     return usageError(fmt::format("unknown command '{}' (one of {})", command, list), source);
