@@ -13,6 +13,7 @@ PACKAGES=(
   libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev
   glslang-tools xvfb xauth
   libgtest-dev libgmock-dev libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-dask python3-distributed
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

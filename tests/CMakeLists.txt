@@ -26,3 +26,12 @@ foreach(script ${MESO_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT
     "MESO_SOURCE_DIR=${PROJECT_SOURCE_DIR};MESO_BINARY_DIR=${PROJECT_BINARY_DIR};MESO_EXE=$<TARGET_FILE:meso_cli>")
 endforeach()
+
+# The Python module's tests (pytest, with a Dask LocalCluster on loopback), run by Debian's
+# interpreter against the module in build/python.
+if(MESO_PYTHON_BUILT)
+  add_test(NAME python.meso COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+    ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.meso PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MESO_SOURCE_DIR=${PROJECT_SOURCE_DIR};MESO_EXE=$<TARGET_FILE:meso_cli>")
+endif()

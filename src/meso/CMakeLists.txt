@@ -14,6 +14,8 @@ function(meso_module name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   list(FILTER sources EXCLUDE REGEX "_test\\.cpp$")
   add_library(meso_${name} STATIC ${sources})
+  # The Python module links these archives into a shared object (MESO_PYTHON).
+  set_target_properties(meso_${name} PROPERTIES POSITION_INDEPENDENT_CODE ${MESO_PYTHON})
   target_include_directories(meso_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(meso_${name} PRIVATE ${MESO_WARNINGS})
   target_compile_definitions(meso_${name} PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
