@@ -1,6 +1,8 @@
 // The Python module `meso`: the library (not the command line) for pipeline scripts. Images are
 // NumPy float32 arrays (height, width, channels); each call releases the GIL while it works;
 // meso's errors arrive as meso.Error subclasses carrying the error line and its class.
+#include <meso/bake/bake_job.h>
+#include <meso/core/job_fields.h>
 #include <meso/core/result.h>
 #include <meso/io/image_io.h>
 #include <meso/jobs/batch_manifest.h>
@@ -176,4 +178,35 @@ PYBIND11_MODULE(_meso, m) {
         py::arg("path"),
         "The jobs of a batch manifest as dicts with absolute paths, checked as `meso batch` "
         "checks them; each runs with run_job.");
+
+    m.def(
+        "bake",
+        [](const py::dict& job, const std::string& baseDir) {
+            meso::BakeJob bake;
+            if (meso::Status s = meso::applyJobJson(bake, pythonToJson(job), meso::bakeJobFields(),
+                                                    "bake", std::filesystem::absolute(baseDir));
+                !s)
+                raise(s.error());
+            // Nothing is written; the name only gives the maps their usual names.
+            if (bake.output.empty()) bake.output = "bake.exr";
+            meso::RunBakeOptions options;
+            options.writeFiles = false;
+            options.keepImages = true;
+            meso::Result<meso::BakeJobResult> result = [&] {
+                py::gil_scoped_release release;
+                return meso::runBakeJob(bake, options);
+            }();
+            py::dict maps;
+            for (const meso::BakedImage& baked : unwrap(std::move(result)).images) {
+                std::string key = meso::toString(baked.map);
+                if (baked.udimTile >= 0) key += "." + std::to_string(baked.udimTile);
+                maps[py::str(key)] = toArray(baked.image);
+            }
+            return maps;
+        },
+        py::arg("job"), py::arg("base_dir") = ".",
+        "Bakes in memory (nothing touches disk): `job` holds `meso bake`'s long flags as keys "
+        "(high, low, map, size, samples, ...). Returns {map name: float32 array} as written "
+        "before quantization, the floats `meso bake --bits 32` writes ('normal.1001' per UDIM "
+        "tile).");
 }

@@ -17,3 +17,11 @@ def run_job(job, base_dir="."):
 
 
 run_job.__doc__ = _meso.run_job.__doc__
+
+
+def bake(job=None, base_dir=".", **options):
+    """Bakes in memory; options as dict `job` and/or keyword arguments (max_front for
+    --max-front). Returns {map name: float32 array}. See meso._meso.bake."""
+    merged = dict(job or {})
+    merged.update({key.replace("_", "-"): value for key, value in options.items()})
+    return _meso.bake(merged, base_dir)

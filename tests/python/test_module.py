@@ -64,3 +64,19 @@ def test_errors_carry_the_line_and_the_class(assets):
 def test_docstrings():
     for name in ("read_image", "height_to_normal", "run_job", "read_manifest"):
         assert getattr(meso, name).__doc__
+
+
+def test_bake_in_memory_gives_the_commands_floats(assets, meso_cli):
+    options = {"high": "sphere.obj", "low": "sphere.obj", "size": 64, "samples": 4,
+               "map": ["normal", "height"], "ao_rays": 4}
+    meso_cli("bake", "--high", assets / "sphere.obj", "--low", assets / "sphere.obj",
+             "-o", assets / "b.exr", "--size", "64", "--samples", "4", "--map", "normal",
+             "--map", "height", "--bits", "32")
+    maps = meso.bake(base_dir=str(assets), **options)
+    assert sorted(maps) == ["height", "normal"] and not (assets / "bake.exr").exists()
+    for name, array in maps.items():
+        written = meso.read_image(str(assets / f"b_{name}.exr"))
+        assert array.shape == written.shape and array.dtype == np.float32
+        np.testing.assert_array_equal(array, written)
+    with pytest.raises(meso.UsageError, match="samples"):
+        meso.bake(high="sphere.obj", low="sphere.obj", samples=3, base_dir=str(assets))
