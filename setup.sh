@@ -15,6 +15,7 @@ PACKAGES=(
   libnvtt-bin python3
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libfuzzer-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-dask python3-distributed
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
