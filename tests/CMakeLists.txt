@@ -28,8 +28,9 @@ foreach(script ${MESO_CLI_TESTS})
 endforeach()
 
 # The Python module's tests (pytest, with a Dask LocalCluster on loopback), run by Debian's
-# interpreter against the module in build/python.
-if(MESO_PYTHON_BUILT)
+# interpreter against the module in build/python. Not in sanitized builds: an instrumented
+# module cannot load into an interpreter that was not started with the sanitizers' runtime.
+if(MESO_PYTHON_BUILT AND NOT MESO_SANITIZE)
   add_test(NAME python.meso COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
     ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.meso PROPERTIES TIMEOUT 600 ENVIRONMENT
