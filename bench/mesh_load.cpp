@@ -1,8 +1,10 @@
 // Mesh import speed: a generated one-million-triangle OBJ (about 100 MB, positions, UVs and
 // normals) and the same mesh as binary PLY and GLB, each read end to end into meso's Mesh by
 // meso's own readers, by tinyobjloader (the OBJ path meso had before its own reader: the
-// baseline) and by Assimp. Each read runs in a child process so that its peak memory is its
-// own. Prints one aligned line per case with its ratio to the tinyobjloader read of the OBJ.
+// baseline) and by Assimp. Each read runs in a fresh child process (this program run again with
+// --child) so that its peak memory is its own and its thread pool is whole: a forked copy of a
+// process that has used TBB keeps none of its worker threads and would read on one core. Prints one
+// aligned line per case with its ratio to the tinyobjloader read of the OBJ.
 //
 //   ./build/bin/bench_mesh_load [triangles=1000000] [repeats=3]
 #include <meso/io/assimp_reader.h>
@@ -93,22 +95,30 @@ struct Measurement {
 
 using Reader = std::function<meso::Result<meso::Mesh>(const std::string&)>;
 
-// Runs one load in a forked child; the child reports its time and triangle count through a pipe,
-// the parent reads the child's peak resident memory from wait4.
-Measurement measure(const Reader& reader, const std::string& path) {
+// The child's side: one load, its time and triangle count written to file descriptor `fd`.
+int runChild(const Reader& reader, const std::string& path, int fd) {
+    const auto start = std::chrono::steady_clock::now();
+    meso::Result<meso::Mesh> mesh = reader(path);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const Measurement m{seconds, 0, 0, mesh.ok() ? mesh->triangleCount() : 0};
+    (void)!write(fd, &m, sizeof m);
+    return mesh.ok() ? 0 : 1;
+}
+
+// Runs case `index` in a child (`self --child INDEX PATH FD`); the parent reads the child's
+// peak resident memory and CPU time from wait4.
+Measurement measure(const std::string& self, size_t index, const std::string& path) {
     int fds[2];
     if (pipe(fds) != 0) return {};
     std::fflush(stdout); // the child must not print the parent's buffered lines again
     const pid_t pid = fork();
     if (pid == 0) {
         close(fds[0]);
-        const auto start = std::chrono::steady_clock::now();
-        meso::Result<meso::Mesh> mesh = reader(path);
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const Measurement m{seconds, 0, 0, mesh.ok() ? mesh->triangleCount() : 0};
-        (void)!write(fds[1], &m, sizeof m);
-        _exit(mesh.ok() ? 0 : 1);
+        const std::string indexArg = std::to_string(index), fdArg = std::to_string(fds[1]);
+        execl(self.c_str(), self.c_str(), "--child", indexArg.c_str(), path.c_str(), fdArg.c_str(),
+              static_cast<char*>(nullptr));
+        _exit(127);
     }
     close(fds[1]);
     Measurement m;
@@ -126,6 +136,23 @@ Measurement measure(const Reader& reader, const std::string& path) {
 } // namespace
 
 int main(int argc, char** argv) {
+    struct Case {
+        const char* name;
+        Reader reader;
+    };
+    const Case cases[] = {
+        {"obj via tinyobjloader (old)", meso::readObjTinyObj},
+        {"obj via meso", meso::readObj},
+        {"obj via Assimp", meso::readMeshAssimp},
+        {"ply binary via meso", meso::readPly},
+        {"ply binary via Assimp", meso::readMeshAssimp},
+        {"glb via meso", meso::readGltf},
+        {"glb via Assimp", meso::readMeshAssimp},
+        {"glb via Assimp, isolated",
+         [](const std::string& p) { return meso::readMeshAssimpIsolated(p); }},
+    };
+    if (argc == 5 && std::string(argv[1]) == "--child")
+        return runChild(cases[std::stoul(argv[2])].reader, argv[3], std::stoi(argv[4]));
     const size_t triangles = argc > 1 ? std::stoul(argv[1]) : 1000000;
     const int repeats = argc > 2 ? std::stoi(argv[2]) : 3;
     const std::string obj = makeObj(triangles);
@@ -135,22 +162,8 @@ int main(int argc, char** argv) {
         return 1;
     }
     const std::string ply = makePly(*mesh, obj), glb = makeGlb(*mesh, obj);
-    struct Case {
-        const char* name;
-        std::string path;
-        Reader reader;
-    };
-    const Case cases[] = {
-        {"obj via tinyobjloader (old)", obj, meso::readObjTinyObj},
-        {"obj via meso", obj, meso::readObj},
-        {"obj via Assimp", obj, meso::readMeshAssimp},
-        {"ply binary via meso", ply, meso::readPly},
-        {"ply binary via Assimp", ply, meso::readMeshAssimp},
-        {"glb via meso", glb, meso::readGltf},
-        {"glb via Assimp", glb, meso::readMeshAssimp},
-        {"glb via Assimp, isolated", glb,
-         [](const std::string& p) { return meso::readMeshAssimpIsolated(p); }},
-    };
+    const std::string paths[] = {obj, obj, obj, ply, ply, glb, glb, glb};
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
     std::printf("mesh_load: %zu triangles, best of %d, cores %ld, load %.2f\n",
                 mesh->triangleCount(), repeats, sysconf(_SC_NPROCESSORS_ONLN), [] {
                     double load[1] = {0};
@@ -159,14 +172,15 @@ int main(int argc, char** argv) {
     std::printf("%-28s %8s %9s %9s %9s %9s %8s %8s\n", "case", "MB", "tris", "s", "cpu s", "MB/s",
                 "peak MiB", "ratio");
     double baseline = 0;
-    for (const Case& c : cases) {
+    for (size_t i = 0; i < std::size(cases); ++i) {
+        const Case& c = cases[i];
         Measurement best;
         for (int r = 0; r < repeats; ++r) {
-            const Measurement m = measure(c.reader, c.path);
+            const Measurement m = measure(self, i, paths[i]);
             if (r == 0 || m.seconds < best.seconds) best = m;
         }
         if (baseline == 0) baseline = best.seconds;
-        const double mb = double(std::filesystem::file_size(c.path)) / 1e6;
+        const double mb = double(std::filesystem::file_size(paths[i])) / 1e6;
         std::printf("%-28s %8.1f %9zu %9.3f %9.3f %9.1f %8.0f %7.2fx\n", c.name, mb, best.triangles,
                     best.seconds, best.cpuSeconds, mb / best.seconds, best.peakMiB,
                     best.seconds / baseline);

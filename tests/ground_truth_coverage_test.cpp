@@ -73,8 +73,14 @@ double coverage(const Image& base, const Image& truth) {
 
 bool haveGl() { return render::headlessContext(render::GlProfile::kCore45).ok(); }
 
+// Mesa's tessellator grows its vertex buffers with realloc, which ASan turns into a copy per
+// step: these millions of vertices take over 15 minutes there. meso's own share of that work
+// (the patch split) is small, and the plain suite runs it.
+bool sanitized() { return std::getenv("MESO_SANITIZED") != nullptr; }
+
 TEST(GroundTruthCoverage, PlaneOf32x32QuadsWithA1024Map) {
     if (!haveGl()) GTEST_SKIP() << "no OpenGL 4.5";
+    if (sanitized()) GTEST_SKIP() << "Mesa's tessellator under ASan is quadratic";
     const LoadedScene s =
         scene(makeBaseMesh(planeSurface(1.0f), 32), makeTestHeightMap(TestHeightMap::kBricks, 1024),
               glm::vec3(0.1f, 0.2f, 1.5f), 160);
@@ -88,6 +94,7 @@ TEST(GroundTruthCoverage, PlaneOf32x32QuadsWithA1024Map) {
 
 TEST(GroundTruthCoverage, SphereWithA512Map) {
     if (!haveGl()) GTEST_SKIP() << "no OpenGL 4.5";
+    if (sanitized()) GTEST_SKIP() << "Mesa's tessellator under ASan is quadratic";
     const LoadedScene s =
         scene(makeYUpUvSphere(32, 16, 0.5f), makeTestHeightMap(TestHeightMap::kSmoothBumps, 512),
               glm::vec3(0.3f, 0.4f, 1.6f), 160);
