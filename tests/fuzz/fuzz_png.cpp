@@ -1,5 +1,6 @@
-// PNG through libpng and meso's checks. The reader takes a path, so each input is written to
-// one scratch file in the fuzzer's working folder first.
+// PNG through libpng, meso's checks and meso's parallel strip decoder (png_strips.h: the
+// seed meso_strips_rgb8.png has two strips), as floats and as 8-bit codes. The reader takes a
+// path, so each input is written to one scratch file in the fuzzer's working folder first.
 #include <meso/io/png_file.h>
 
 #include <cstddef>
@@ -15,5 +16,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::fwrite(data, 1, size, f);
     std::fclose(f);
     (void)meso::readPngFile(path);
+    (void)meso::readPngFile(path, true);
     return 0;
 }

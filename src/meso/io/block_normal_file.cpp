@@ -1,12 +1,18 @@
 #include <meso/io/block_normal_file.h>
 
+#include <meso/core/atomic_file.h>
+#include <meso/io/block_texture.h>
 #include <meso/io/image_io.h>
 
 namespace meso {
 
-Status writeBlockNormalMap(const std::string& path, const Image& normals,
-                           std::optional<BlockFormat> format, GreenConvention green,
-                           std::map<std::string, std::string> extra) {
+namespace {
+
+// The block format and metadata of a normal map written as blocks; bc4 is a usage error.
+Result<ImageWriteOptions> blockNormalOptions(const std::string& path,
+                                             std::optional<BlockFormat> format,
+                                             GreenConvention green,
+                                             std::map<std::string, std::string> extra) {
     const bool objectSpace = extra.count("space") && extra.at("space") == "object";
     const BlockFormat chosen = format.value_or(objectSpace ? BlockFormat::kBc7 : BlockFormat::kBc5);
     if (chosen == BlockFormat::kBc4) {
@@ -15,9 +21,6 @@ Status writeBlockNormalMap(const std::string& path, const Image& normals,
         error.code = ExitCode::kUsage;
         return error;
     }
-    Image codes(normals.width(), normals.height(), 3);
-    for (size_t i = 0; i < codes.values().size(); ++i)
-        codes.values()[i] = normals.values()[i] * 0.5f + 0.5f;
     ImageWriteOptions options;
     options.blockFormat = chosen;
     options.metadata = std::move(extra);
@@ -26,7 +29,39 @@ Status writeBlockNormalMap(const std::string& path, const Image& normals,
     else
         options.metadata["map"] = objectSpace ? "object-normal" : "normal";
     if (green != GreenConvention::kUnknown) options.metadata["green"] = toString(green);
-    return writeImage(path, codes, options);
+    return options;
+}
+
+} // namespace
+
+Status writeBlockNormalCodes(const std::string& path, const Image& codes,
+                             std::optional<BlockFormat> format, GreenConvention green,
+                             std::map<std::string, std::string> extra) {
+    Result<ImageWriteOptions> options = blockNormalOptions(path, format, green, std::move(extra));
+    if (!options) return options.error();
+    return writeImage(path, codes, *options);
+}
+
+Status writeBlockNormalCodes(const std::string& path, const CodeImage8& codes,
+                             std::optional<BlockFormat> format, GreenConvention green,
+                             std::map<std::string, std::string> extra) {
+    Result<ImageWriteOptions> options = blockNormalOptions(path, format, green, std::move(extra));
+    if (!options) return options.error();
+    Result<BlockTexture> texture =
+        encodeBlockTexture(codes, *options->blockFormat, false, options->metadata, path);
+    if (!texture) return texture.error();
+    AtomicFile file(path);
+    MESO_TRY(writeBlockTexture(file.temporaryPath().string(), path, *texture));
+    return file.commit();
+}
+
+Status writeBlockNormalMap(const std::string& path, const Image& normals,
+                           std::optional<BlockFormat> format, GreenConvention green,
+                           std::map<std::string, std::string> extra) {
+    Image codes(normals.width(), normals.height(), 3);
+    for (size_t i = 0; i < codes.values().size(); ++i)
+        codes.values()[i] = normals.values()[i] * 0.5f + 0.5f;
+    return writeBlockNormalCodes(path, codes, format, green, std::move(extra));
 }
 
 } // namespace meso

@@ -21,4 +21,14 @@ Status writeBlockNormalMap(const std::string& path, const Image& normals,
                            std::optional<BlockFormat> format, GreenConvention green,
                            std::map<std::string, std::string> extra = {});
 
+// The same from codes c = n/2 + 1/2 in [0, 1] (three channels or more; an rgb8 / rgb16 file's
+// values as read): what convert stores when it need not decode the map.
+Status writeBlockNormalCodes(const std::string& path, const Image& codes,
+                             std::optional<BlockFormat> format, GreenConvention green,
+                             std::map<std::string, std::string> extra = {});
+// The same from an 8-bit PNG's codes (the bytes the Image of the same codes gets).
+Status writeBlockNormalCodes(const std::string& path, const CodeImage8& codes,
+                             std::optional<BlockFormat> format, GreenConvention green,
+                             std::map<std::string, std::string> extra = {});
+
 } // namespace meso

@@ -65,9 +65,12 @@ BlockFormat defaultBlockFormat(const Image& image,
     return BlockFormat::kBc7;
 }
 
-Result<BlockTexture> encodeBlockTexture(std::span<const Image> levels, BlockFormat format,
-                                        bool srgb, std::map<std::string, std::string> metadata,
-                                        const std::string& path) {
+namespace {
+
+template <class Level>
+Result<BlockTexture> encodeLevels(std::span<const Level> levels, BlockFormat format, bool srgb,
+                                  std::map<std::string, std::string> metadata,
+                                  const std::string& path) {
     if (format == BlockFormat::kBc5) {
         const bool normal = statesKind(metadata)
                                 ? isTangentNormalMetadata(metadata)
@@ -89,9 +92,24 @@ Result<BlockTexture> encodeBlockTexture(std::span<const Image> levels, BlockForm
     texture.metadata = std::move(metadata);
     const BlockContent content =
         format == BlockFormat::kBc5 ? BlockContent::kTangentNormal : BlockContent::kData;
-    for (const Image& level : levels)
+    for (const Level& level : levels)
         texture.levels.push_back(encodeBlocks(level, format, content));
     return texture;
+}
+
+} // namespace
+
+Result<BlockTexture> encodeBlockTexture(std::span<const Image> levels, BlockFormat format,
+                                        bool srgb, std::map<std::string, std::string> metadata,
+                                        const std::string& path) {
+    return encodeLevels(levels, format, srgb, std::move(metadata), path);
+}
+
+Result<BlockTexture> encodeBlockTexture(const CodeImage8& level, BlockFormat format, bool srgb,
+                                        std::map<std::string, std::string> metadata,
+                                        const std::string& path) {
+    return encodeLevels(std::span<const CodeImage8>(&level, 1), format, srgb, std::move(metadata),
+                        path);
 }
 
 Result<std::vector<Image>> decodeBlockTexture(const BlockTexture& texture,
@@ -142,11 +160,15 @@ Result<BlockTexture> readBlockTexture(const std::string& path) {
 
 Status writeBlockTexture(const std::string& temporaryPath, const std::string& reportedPath,
                          const BlockTexture& texture) {
-    const std::vector<uint8_t> bytes =
-        lowerExtension(reportedPath) == ".dds" ? ddsFileBytes(texture) : ktx2FileBytes(texture);
+    const bool dds = lowerExtension(reportedPath) == ".dds";
+    const std::vector<uint8_t> bytes = dds ? ddsFileHeader(texture) : ktx2FileBytes(texture);
     std::ofstream out(temporaryPath, std::ios::binary | std::ios::trunc);
     if (!out) return outputError(reportedPath, "cannot create file");
     out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    if (dds) // the levels follow the header as they are
+        for (const BlockImage& level : texture.levels)
+            out.write(reinterpret_cast<const char*>(level.bytes.data()),
+                      std::streamsize(level.bytes.size()));
     out.close();
     if (!out) return outputError(reportedPath, "cannot write file (disk full?)");
     return {};

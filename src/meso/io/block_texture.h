@@ -43,6 +43,10 @@ BlockFormat defaultBlockFormat(const Image& image,
 Result<BlockTexture> encodeBlockTexture(std::span<const Image> levels, BlockFormat format,
                                         bool srgb, std::map<std::string, std::string> metadata,
                                         const std::string& path);
+// The same of one level of 8-bit codes: the bytes the Image of the same codes gets.
+Result<BlockTexture> encodeBlockTexture(const CodeImage8& level, BlockFormat format, bool srgb,
+                                        std::map<std::string, std::string> metadata,
+                                        const std::string& path);
 
 // Every level decoded: bc4 one channel, bc7 four, bc5 three (the rebuilt unit normal as codes
 // c = n/2 + 1/2, the form of an rgb normal map). Input errors name `path` and the level.

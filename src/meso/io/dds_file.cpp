@@ -73,10 +73,11 @@ bool hasDdsSignature(std::span<const uint8_t> bytes) {
     return bytes.size() >= 4 && getU32(bytes, 0) == kMagic;
 }
 
-std::vector<uint8_t> ddsFileBytes(const BlockTexture& texture) {
+std::vector<uint8_t> ddsFileHeader(const BlockTexture& texture) {
     const BlockImage& base = texture.levels.at(0);
     const bool chain = texture.levels.size() > 1;
     std::vector<uint8_t> out;
+    out.reserve(kDx10End);
     putU32(out, kMagic);
     putU32(out, 124);
     putU32(out, kDdsdCaps | kDdsdHeight | kDdsdWidth | kDdsdPixelFormat | kDdsdLinearSize |
@@ -111,8 +112,6 @@ std::vector<uint8_t> ddsFileBytes(const BlockTexture& texture) {
     putU32(out, 0);                                             // misc flags
     putU32(out, 1);                                             // array size
     putU32(out, texture.format == BlockFormat::kBc7 ? 1u : 0u); // alpha mode: straight for colour
-    for (const BlockImage& level : texture.levels)
-        out.insert(out.end(), level.bytes.begin(), level.bytes.end());
     return out;
 }
 

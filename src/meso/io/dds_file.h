@@ -21,7 +21,9 @@ namespace meso {
 
 bool hasDdsSignature(std::span<const uint8_t> bytes);
 
-std::vector<uint8_t> ddsFileBytes(const BlockTexture& texture);
+// The bytes of a DDS file before its first level; the levels' bytes follow as they are, in
+// order, so a writer need not copy the blocks.
+std::vector<uint8_t> ddsFileHeader(const BlockTexture& texture);
 
 // Errors name `path`: see readBlockTexture (block_texture.h).
 Result<BlockTexture> parseDdsFile(std::span<const uint8_t> bytes, const std::string& path);

@@ -74,14 +74,16 @@ bool isWritableImageExtension(const std::string& path) {
                        [&](const char* e) { return ext == e; });
 }
 
-Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
+namespace {
+
+Result<LoadedImage> readImageAs(const std::string& path, ColorSpace space, bool codes8) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return inputError(path, "file not found");
     if (std::filesystem::is_directory(path, error)) return inputError(path, "is a directory");
     Result<LoadedImage> loaded = [&]() -> Result<LoadedImage> {
         if (hasPngSignature(path)) {
             MESO_TRY(checkPngStructure(path));
-            return readPngFile(path);
+            return readPngFile(path, codes8);
         }
         if (hasBlockTextureSignature(path)) return readBlockTextureImage(path);
         const Result<const OiioBackend*> backend = oiioBackend(path);
@@ -95,6 +97,16 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
     if (space == ColorSpace::kSrgb && !loaded->info.isFloat)
         loaded->image = srgbDecoded(std::move(loaded->image));
     return loaded;
+}
+
+} // namespace
+
+Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
+    return readImageAs(path, space, false);
+}
+
+Result<LoadedImage> readImageCodes8(const std::string& path) {
+    return readImageAs(path, ColorSpace::kLinear, true);
 }
 
 Status writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options) {

@@ -8,6 +8,7 @@
 // their decoded level 0 (readMipLevels in mip_chain_io.h gives every level).
 #pragma once
 
+#include <meso/core/code_image.h>
 #include <meso/core/image.h>
 #include <meso/core/result.h>
 #include <meso/maps/block_compression.h>
@@ -38,9 +39,14 @@ struct ImageFileInfo {
 struct LoadedImage {
     Image image;
     ImageFileInfo info;
+    CodeImage8 codes8; // readImageCodes8 only: the 8-bit codes, in place of `image`
 };
 
 Result<LoadedImage> readImage(const std::string& path, ColorSpace space = ColorSpace::kLinear);
+
+// readImage, except that an 8-bit PNG comes back as its codes in `codes8`, `image` empty (as
+// stored: linear, no curve undone). For paths that work on codes, such as block compression.
+Result<LoadedImage> readImageCodes8(const std::string& path);
 
 struct ImageWriteOptions {
     int bits = 8; // 8 or 16 (integer formats), 16 (half) or 32 (float)

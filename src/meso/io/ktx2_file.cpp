@@ -1,5 +1,7 @@
 #include <meso/io/ktx2_file.h>
 
+#include <meso/core/huge_pages.h>
+
 #include <meso/io/image_io.h>
 #include <meso/io/little_endian.h>
 
@@ -92,7 +94,12 @@ std::vector<uint8_t> ktx2FileBytes(const BlockTexture& texture) {
     std::vector<uint8_t> kvd;
     for (const auto& [key, value] : keys) putKeyValue(kvd, key, value); // std::map: sorted
 
-    std::vector<uint8_t> out(kIdentifier, kIdentifier + 12);
+    const size_t alignment = size_t(blockFormatInfo(texture.format).bytesPerBlock);
+    size_t total = kHeaderBytes + 24 * levels + dfd.size() + kvd.size();
+    for (const BlockImage& level : texture.levels) total += level.bytes.size() + alignment;
+    std::vector<uint8_t> out;
+    reserveHugePages(out, total); // one fresh buffer of megabytes: see huge_pages.h
+    out.assign(kIdentifier, kIdentifier + 12);
     putU32(out, vk.vk);
     putU32(out, 1); // typeSize: 1 for block-compressed formats
     putU32(out, uint32_t(base.width));
@@ -115,7 +122,6 @@ std::vector<uint8_t> ktx2FileBytes(const BlockTexture& texture) {
     out.insert(out.end(), dfd.begin(), dfd.end());
     out.insert(out.end(), kvd.begin(), kvd.end());
     // Levels smallest first, each aligned to lcm(block size, 4) = the block size.
-    const size_t alignment = size_t(blockFormatInfo(texture.format).bytesPerBlock);
     for (size_t l = levels; l-- > 0;) {
         padTo(out, alignment);
         const std::vector<uint8_t>& bytes = texture.levels[l].bytes;

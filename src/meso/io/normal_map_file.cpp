@@ -18,7 +18,8 @@ Result<Encoding> detectEncoding(const LoadedImage& loaded, const std::string& pa
     }
     if (loaded.info.isFloat) return Encoding::kFloat32;
     const bool wide = loaded.info.bitsPerChannel > 8;
-    if (loaded.image.channels() == 2) return wide ? Encoding::kRg16 : Encoding::kRg8;
+    const int channels = loaded.image.empty() ? loaded.codes8.channels() : loaded.image.channels();
+    if (channels == 2) return wide ? Encoding::kRg16 : Encoding::kRg8;
     return wide ? Encoding::kRgb16 : Encoding::kRgb8;
 }
 
@@ -67,8 +68,24 @@ Status writeNormalMapFile(const std::string& path, const Image& codes, Encoding 
     return writeImage(path, codes, options);
 }
 
-Result<NormalMapFile> readNormalMapFile(const std::string& path, std::optional<Encoding> encoding) {
-    Result<LoadedImage> loaded = readImage(path);
+namespace {
+
+// The kind and green convention the file states, else the guess's.
+void takeStated(const LoadedImage& loaded, NormalMapGuess guess, NormalMapFile& file) {
+    file.guess = guess;
+    if (const std::optional<NormalMapKind> kind = statedNormalMapKind(loaded))
+        file.guess.kind = *kind;
+    const GreenConvention stated = statedGreen(loaded);
+    file.greenStated = stated != GreenConvention::kUnknown;
+    file.green = file.greenStated ? stated : file.guess.green;
+}
+
+} // namespace
+
+Result<NormalMapFile> readNormalMapFile(const std::string& path, std::optional<Encoding> encoding,
+                                        NormalMapDecode decode) {
+    const bool codesOnly = decode == NormalMapDecode::kCodesWhereEnough;
+    Result<LoadedImage> loaded = codesOnly ? readImageCodes8(path) : readImage(path);
     if (!loaded) return loaded.error();
     NormalMapFile file;
     if (encoding) {
@@ -78,20 +95,32 @@ Result<NormalMapFile> readNormalMapFile(const std::string& path, std::optional<E
         if (!detected) return detected.error();
         file.encoding = *detected;
     }
-    Result<Image> normals = decodeNormalMap(loaded->image, decodingEncoding(file.encoding), path);
-    if (!normals) return normals.error();
-    file.normals = std::move(*normals);
+    const Encoding decoding = decodingEncoding(file.encoding);
+    if (!loaded->codes8.empty()) { // an 8-bit PNG: kept as codes where rgb8 reads them
+        if (decoding == Encoding::kRgb8 && loaded->codes8.channels() >= 3) {
+            takeStated(*loaded, guessNormalMap(loaded->codes8), file);
+            file.codes8 = std::move(loaded->codes8);
+            return file;
+        }
+        loaded->image = loaded->codes8.toImage();
+        loaded->codes8 = {};
+    }
+    // Integer files hold values in [0, 1] only, so rgb codes need no range check.
+    const bool rgbCodes = (decoding == Encoding::kRgb8 || decoding == Encoding::kRgb16) &&
+                          !loaded->info.isFloat && loaded->image.channels() >= 3;
+    if (!codesOnly || !rgbCodes) {
+        Result<Image> normals = decodeNormalMap(loaded->image, decoding, path);
+        if (!normals) return normals.error();
+        file.normals = std::move(*normals);
+    }
     // The guess works on rgb-style codes: re-encode the decoded vectors as rgb16 for it.
-    file.guess = guessNormalMap(encodingInfo(file.encoding).twoComponent ||
-                                        file.encoding == Encoding::kFloat32
-                                    ? encodeNormalMap(file.normals, Encoding::kRgb16)
-                                    : loaded->image);
-    if (const std::optional<NormalMapKind> kind = statedNormalMapKind(*loaded))
-        file.guess.kind = *kind;
-    const GreenConvention stated = statedGreen(*loaded);
+    takeStated(*loaded,
+               guessNormalMap(encodingInfo(file.encoding).twoComponent ||
+                                      file.encoding == Encoding::kFloat32
+                                  ? encodeNormalMap(file.normals, Encoding::kRgb16)
+                                  : loaded->image),
+               file);
     file.codes = std::move(loaded->image);
-    file.greenStated = stated != GreenConvention::kUnknown;
-    file.green = file.greenStated ? stated : file.guess.green;
     return file;
 }
 

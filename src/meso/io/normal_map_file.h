@@ -40,17 +40,28 @@ Status writeNormalMapFile(const std::string& path, const Image& codes, Encoding 
 std::optional<GreenConvention> parseGreen(std::string_view name);
 
 struct NormalMapFile {
-    Image normals; // decoded unit vectors, three channels
-    Image codes;   // the file's values, as read
+    Image normals;     // decoded unit vectors, three channels (empty after kCodesWhereEnough)
+    Image codes;       // the file's values, as read (empty where codes8 holds them)
+    CodeImage8 codes8; // kCodesWhereEnough, rgb8 from an 8-bit PNG: its codes, no floats
     Encoding encoding;
     GreenConvention green; // as stated by the file's metadata, else guessed (guess.green)
     NormalMapGuess guess;  // guessNormalMap of the codes (kind, green guess and confidence)
     bool greenStated = false;
 };
 
+enum class NormalMapDecode {
+    kVectors,          // always decode the unit vectors
+    kCodesWhereEnough, // leave `normals` empty where the codes are rgb8 / rgb16 (whose values
+                       // are always in range and which the guess reads as they are), and
+                       // keep an 8-bit PNG's rgb8 codes as `codes8`: a caller that can work on
+                       // codes, such as block compression, skips float images of 12 and 16
+                       // bytes a texel
+};
+
 // Reads and decodes a normal map. `encoding` overrides the file's (detectEncoding). Errors:
 // unreadable file, values outside the encoding's range (decodeNormalMap).
 Result<NormalMapFile> readNormalMapFile(const std::string& path,
-                                        std::optional<Encoding> encoding = std::nullopt);
+                                        std::optional<Encoding> encoding = std::nullopt,
+                                        NormalMapDecode decode = NormalMapDecode::kVectors);
 
 } // namespace meso

@@ -1,5 +1,8 @@
 #include <meso/io/png_file.h>
 
+#include <meso/io/mapped_file.h>
+#include <meso/io/png_strips.h>
+
 #include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 
@@ -127,7 +130,6 @@ bool decode(FILE* file, PngDecode& d) {
 // --- writing --------------------------------------------------------------------------------
 
 constexpr size_t kStripBytes = size_t(256) << 10; // filtered bytes per independently deflated strip
-constexpr size_t kWindow = 32768;                 // deflate's window: each strip's dictionary
 
 void putU32(std::vector<unsigned char>& out, uint32_t v) {
     const unsigned char b[4] = {uint8_t(v >> 24), uint8_t(v >> 16), uint8_t(v >> 8), uint8_t(v)};
@@ -209,7 +211,7 @@ inline uint32_t cost(int v) { return uint32_t(std::abs(int(int8_t(uint8_t(v)))))
 // (the PNG specification's recommended heuristic). `row` and `above` start with `bpp` zero
 // bytes (the left neighbours of the first pixel); `out` gets the filter byte, then the row.
 void filterRow(const unsigned char* row, const unsigned char* above, size_t bytes, size_t bpp,
-               unsigned char* out) {
+               bool startsStrip, unsigned char* out) {
     uint32_t sums[5] = {};
     for (size_t i = 0; i < bytes; ++i) {
         const int x = row[i + bpp], a = row[i], b = above[i + bpp], c = above[i];
@@ -219,20 +221,20 @@ void filterRow(const unsigned char* row, const unsigned char* above, size_t byte
         sums[3] += cost(x - ((a + b) >> 1));
         sums[4] += cost(x - paethPredictor(a, b, c));
     }
-    const int filter = int(std::min_element(sums, sums + 5) - sums);
+    // A strip's first row may not refer to the row above (png_strips.h): None or Sub.
+    const int filter = int(std::min_element(sums, sums + (startsStrip ? 2 : 5)) - sums);
     out[0] = uint8_t(filter);
     for (size_t i = 0; i < bytes; ++i)
         out[i + 1] = uint8_t(filterByte(filter, row[i + bpp], row[i], above[i + bpp], above[i]));
 }
 
-// Raw deflate of filtered[begin, end) primed with the 32 KiB before it, ending on a byte
-// boundary (sync flush) unless it is the last strip; so the strips concatenate into one stream.
+// Raw deflate of filtered[begin, end), ending on a byte boundary (sync flush) unless it is the
+// last strip; so the strips concatenate into one stream. No strip refers to an earlier one
+// (png_strips.h), which costs nothing here: run-length matches reach one pixel back at most.
 bool deflateStrip(const unsigned char* filtered, size_t begin, size_t end, bool last, int level,
                   std::vector<unsigned char>& out) {
     z_stream z{};
     if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, Z_RLE) != Z_OK) return false;
-    const size_t dictionary = std::min(begin, kWindow);
-    if (dictionary) deflateSetDictionary(&z, filtered + begin - dictionary, uInt(dictionary));
     out.resize(deflateBound(&z, uLong(end - begin)) + 16);
     z.next_in = const_cast<unsigned char*>(filtered + begin);
     z.avail_in = uInt(end - begin);
@@ -248,7 +250,9 @@ bool deflateStrip(const unsigned char* filtered, size_t begin, size_t end, bool 
 // Walks the chunk list before libpng does: a chunk that claims more bytes than the file has left
 // (a damaged length, often gigabytes in a small file) is refused here, since libpng would
 // allocate and clear the whole claimed length before finding the file too short.
-std::string checkChunkLengths(FILE* file) {
+// `strips` tells whether the file has meso's strip chunk (png_strips.h).
+std::string checkChunkLengths(FILE* file, bool& strips) {
+    strips = false;
     if (std::fseek(file, 0, SEEK_END) != 0) return {};
     const long size = std::ftell(file);
     long at = 8; // after the signature
@@ -260,6 +264,7 @@ std::string checkChunkLengths(FILE* file) {
             return "chunk '" + std::string(reinterpret_cast<const char*>(header + 4), 4) +
                    "' claims " + std::to_string(length) + " bytes, more than the file holds";
         if (std::memcmp(header + 4, "IEND", 4) == 0) break;
+        strips |= std::memcmp(header + 4, kPngStripChunk, 4) == 0;
         at += 12 + length;
     }
     std::rewind(file);
@@ -275,11 +280,21 @@ bool hasPngSignature(const std::string& path) {
            png_sig_cmp(signature, 0, 8) == 0;
 }
 
-Result<LoadedImage> readPngFile(const std::string& path) {
+Result<LoadedImage> readPngFile(const std::string& path, bool codes8) {
     FilePtr file(std::fopen(path.c_str(), "rb"));
     if (!file) return inputError(path, "cannot open: " + systemError());
-    if (const std::string bad = checkChunkLengths(file.get()); !bad.empty())
+    bool strips = false;
+    if (const std::string bad = checkChunkLengths(file.get(), strips); !bad.empty())
         return inputError(path, "cannot read image: " + bad);
+    if (strips) { // written by meso: decoded on all cores, else (damaged) by libpng below
+        // Mapped, not read: fresh pages to read into cost more than the copy on a VM.
+        if (Result<MappedFile> mapped = MappedFile::open(path)) {
+            const std::span<const char> bytes = mapped->bytes();
+            if (std::optional<LoadedImage> loaded = decodePngStrips(
+                    {reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()}, codes8))
+                return std::move(*loaded);
+        }
+    }
     PngDecode d;
     if (!decode(file.get(), d)) {
         if (!d.error.empty()) return inputError(path, "cannot read image: " + d.error);
@@ -296,9 +311,17 @@ Result<LoadedImage> readPngFile(const std::string& path) {
     loaded.info.colorSpaceTag = d.colorTag;
     loaded.info.metadata = std::move(d.metadata);
     const int channels = std::min(d.channels, 4);
-    loaded.image = Image(d.width, d.height, channels);
     const size_t samplesPerRow = size_t(d.width) * size_t(d.channels);
     const int bits = d.storedBits;
+    if (codes8 && bits == 8 && d.channels <= 4) {
+        loaded.codes8 = CodeImage8(d.width, d.height, channels);
+        parallelFor(size_t(d.height), 64, [&](size_t begin, size_t end) {
+            for (size_t y = begin; y < end; ++y)
+                std::memcpy(loaded.codes8.row(int(y)), d.rows[y], samplesPerRow);
+        });
+        return loaded;
+    }
+    loaded.image = Image(d.width, d.height, channels);
     parallelFor(size_t(d.height), 64, [&](size_t begin, size_t end) {
         for (size_t y = begin; y < end; ++y) {
             const unsigned char* in = d.rows[y];
@@ -322,6 +345,7 @@ Status writePngFile(const std::string& path, const std::string& reportedPath, co
     const size_t bpp = size_t(channels) * size_t(options.bits / 8);
     const size_t rowBytes = width * bpp, lineBytes = rowBytes + 1;
 
+    const size_t rowsPerStrip = std::max<size_t>(1, kStripBytes / lineBytes);
     // Quantize and filter every row (each chunk quantizes the row above its first one again).
     std::vector<unsigned char> filtered;
     reserveHugePages(filtered, lineBytes * height);
@@ -334,13 +358,13 @@ Status writePngFile(const std::string& path, const std::string& reportedPath, co
                         above.data() + bpp);
         for (size_t y = begin; y < end; ++y) {
             quantizeRow(image.row(int(y)).data(), samples, options.bits, row.data() + bpp);
-            filterRow(row.data(), above.data(), rowBytes, bpp, filtered.data() + y * lineBytes);
+            filterRow(row.data(), above.data(), rowBytes, bpp, y > 0 && y % rowsPerStrip == 0,
+                      filtered.data() + y * lineBytes);
             std::swap(row, above);
         }
     });
 
     // Deflate fixed strips (whole rows, about kStripBytes each) in parallel.
-    const size_t rowsPerStrip = std::max<size_t>(1, kStripBytes / lineBytes);
     const size_t stripCount = (height + rowsPerStrip - 1) / rowsPerStrip;
     std::vector<std::vector<unsigned char>> strips(stripCount);
     std::vector<uLong> adlers(stripCount);
@@ -380,6 +404,8 @@ Status writePngFile(const std::string& path, const std::string& reportedPath, co
     appendChunk(head, "gAMA", gamma.data(), gamma.size());
     appendText(head, "Software", "meso " MESO_VERSION);
     for (const auto& [key, value] : options.metadata) appendText(head, "meso:" + key, value);
+    const std::vector<unsigned char> layout = pngStripChunkData(uint32_t(rowsPerStrip));
+    appendChunk(head, kPngStripChunk, layout.data(), layout.size());
 
     // zlib header (32 KiB window, the level's FLEVEL, check bits) before the first strip, the
     // Adler-32 of all filtered bytes after the last.

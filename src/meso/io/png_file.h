@@ -19,7 +19,8 @@ bool hasPngSignature(const std::string& path);
 // curve is undone. `info` gets format "png", the file's bit depth, the colour tag the file
 // states ("sRGB" for an sRGB chunk or gamma 1/2.2, "Linear" for gamma 1, else "" or
 // "Gamma<g>"), and the "meso:<key>" text chunks as metadata.
-Result<LoadedImage> readPngFile(const std::string& path);
+// With `codes8`, an 8-bit file's samples go to `codes8` instead (image empty).
+Result<LoadedImage> readPngFile(const std::string& path, bool codes8 = false);
 
 struct PngWriteOptions {
     int bits = 8;                                // 8 or 16

@@ -123,12 +123,15 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
     const std::string outputs[] = {job.output};
     if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
     if (job.space.empty() != job.mesh.empty()) return usageError("--space and --mesh go together");
+    const bool blockOutput = isBlockTextureExtension(job.output);
+    // Block files from rgb codes need no unit vectors: the encoder reads the codes as stored.
     Result<NormalMapFile> file = readNormalMapFile(
-        job.input, job.inputEncoding == "auto" ? std::nullopt : parseEncoding(job.inputEncoding));
+        job.input, job.inputEncoding == "auto" ? std::nullopt : parseEncoding(job.inputEncoding),
+        blockOutput && job.space.empty() ? NormalMapDecode::kCodesWhereEnough
+                                         : NormalMapDecode::kVectors);
     if (!file) return file.error();
     const Encoding encoding =
         job.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(job.encoding);
-    const bool blockOutput = isBlockTextureExtension(job.output);
     if (job.format != "auto" && !blockOutput)
         return usageError("--format " + job.format + " needs a .dds or .ktx2 output", job.output);
     if (!blockOutput)
@@ -162,9 +165,21 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
     Progress progress("convert", 2, "steps");
     const bool flip = from != GreenConvention::kUnknown && to != from;
     if (blockOutput) {
-        if (flip) flipGreen(file->normals);
+        // Codes as read where there are no vectors: 8-bit ones straight from the PNG.
+        const bool from8 = !file->codes8.empty(), fromCodes = file->normals.empty();
+        if (flip) {
+            if (from8)
+                flipGreenCodes(file->codes8);
+            else if (fromCodes)
+                flipGreenCodes(file->codes, file->encoding);
+            else
+                flipGreen(file->normals);
+        }
         progress.advance(1);
-        if (Status s = writeBlockNormalMap(job.output, file->normals, blockFormatOption(job), to);
+        const std::optional<BlockFormat> format = blockFormatOption(job);
+        if (Status s = from8       ? writeBlockNormalCodes(job.output, file->codes8, format, to)
+                       : fromCodes ? writeBlockNormalCodes(job.output, file->codes, format, to)
+                                   : writeBlockNormalMap(job.output, file->normals, format, to);
             !s)
             return s.error();
         progress.advance(1);

@@ -13,6 +13,8 @@
 // source.
 #include <meso/maps/block_compression.h>
 
+#include <meso/maps/float4.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -20,6 +22,8 @@
 namespace meso {
 
 namespace {
+
+using simd::Float4;
 
 // The eight palette values in code units (0 .. 255), as floats (exact in float arithmetic).
 void bc4Palette(int r0, int r1, float palette[8]) {
@@ -45,9 +49,11 @@ int nearestIndex(const float palette[8], float v) {
 }
 
 struct Bc4Candidate {
-    int r0 = 0, r1 = 0;
-    uint8_t indices[16] = {};
+    int r0 = 0, r1 = 0;       // r0 > r1: eight evenly spaced values; else six plus 0 and 255
+    float steps[16] = {};     // eight values: texel ≈ r1 + step (r0 − r1) / 7, step 0 .. 7
+    uint8_t indices[16] = {}; // six values: palette indices
     float error = 1e30f;
+    bool eightValues() const { return r0 > r1; }
 };
 
 // The index of the palette entry nearest v. In eight-value mode the entries are evenly spaced
@@ -55,20 +61,18 @@ struct Bc4Candidate {
 inline int indexOfStep(int step) { return step == 7 ? 0 : step == 0 ? 1 : 8 - step; }
 
 void evaluate(Bc4Candidate& c, const float values[16], const float weights[16]) {
-    if (c.r0 > c.r1) {
-        // Steps along the evenly spaced palette, in a loop the compiler vectorizes.
+    if (c.eightValues()) {
         const float lo = float(c.r1), span = float(c.r0 - c.r1);
-        const float scale = 7.0f / span, stepSize = span / 7.0f;
-        float error = 0;
-        int steps[16];
-        for (int i = 0; i < 16; ++i) {
-            const int step = int(std::clamp((values[i] - lo) * scale, 0.0f, 7.0f) + 0.5f);
-            const float d = values[i] - (lo + float(step) * stepSize);
-            steps[i] = step;
-            error += weights[i] * d * d;
+        const Float4 low = lo, scale = 7.0f / span, stepSize = span / 7.0f;
+        Float4 error = 0.0f;
+        for (int q = 0; q < 16; q += 4) {
+            const Float4 v = Float4::load(values + q);
+            const Float4 step = simd::truncate(simd::clamp((v - low) * scale, 0.0f, 7.0f) + 0.5f);
+            const Float4 d = v - (low + step * stepSize);
+            error = error + Float4::load(weights + q) * d * d;
+            step.store(c.steps + q);
         }
-        for (int i = 0; i < 16; ++i) c.indices[i] = uint8_t(indexOfStep(steps[i]));
-        c.error = error;
+        c.error = simd::sum(error);
         return;
     }
     float palette[8];
@@ -83,19 +87,20 @@ void evaluate(Bc4Candidate& c, const float values[16], const float weights[16]) 
     c.error = error;
 }
 
-// Endpoints fitted to the indices of `c` (eight-value mode): value ≈ t r0 + (1 − t) r1.
+// Endpoints fitted to the steps of `c` (eight-value mode): value ≈ t r0 + (1 − t) r1, t = step/7.
 bool leastSquaresEndpoints(const Bc4Candidate& c, const float values[16], const float weights[16],
                            int& r0, int& r1) {
-    double a = 0, b = 0, d = 0, e = 0, f = 0; // [a b; b d] [r0 r1]ᵀ = [e f]ᵀ
-    for (int i = 0; i < 16; ++i) {
-        const int k = c.indices[i];
-        const double t = k == 0 ? 1.0 : k == 1 ? 0.0 : double(8 - k) / 7.0;
-        const double w = weights[i];
-        a += w * t * t, b += w * t * (1 - t), d += w * (1 - t) * (1 - t);
-        e += w * t * values[i], f += w * (1 - t) * values[i];
+    Float4 sa = 0.0f, sb = 0.0f, sd = 0.0f, se = 0.0f, sf = 0.0f; // [a b; b d] [r0 r1]ᵀ = [e f]ᵀ
+    for (int q = 0; q < 16; q += 4) {
+        const Float4 t = Float4::load(c.steps + q) * (1.0f / 7.0f), u = Float4(1.0f) - t;
+        const Float4 w = Float4::load(weights + q), v = Float4::load(values + q);
+        sa = sa + w * t * t, sb = sb + w * t * u, sd = sd + w * u * u;
+        se = se + w * t * v, sf = sf + w * u * v;
     }
+    const double a = simd::sum(sa), b = simd::sum(sb), d = simd::sum(sd), e = simd::sum(se),
+                 f = simd::sum(sf);
     const double det = a * d - b * b;
-    if (std::abs(det) < 1e-12) return false;
+    if (std::abs(det) < 1e-9 * std::max(1.0, a * d)) return false;
     r0 = std::clamp(int(std::lround((d * e - b * f) / det)), 0, 255);
     r1 = std::clamp(int(std::lround((a * f - b * e) / det)), 0, 255);
     if (r0 == r1) r0 < 255 ? ++r0 : --r1;
@@ -104,8 +109,12 @@ bool leastSquaresEndpoints(const Bc4Candidate& c, const float values[16], const 
 }
 
 Bc4Candidate fitBc4(const float values[16], const float weights[16]) {
-    float lo = 255, hi = 0;
-    for (int i = 0; i < 16; ++i) lo = std::min(lo, values[i]), hi = std::max(hi, values[i]);
+    Float4 low = Float4::load(values), high = low;
+    for (int q = 4; q < 16; q += 4) {
+        const Float4 v = Float4::load(values + q);
+        low = simd::min(low, v), high = simd::max(high, v);
+    }
+    const float lo = simd::minLane(low), hi = simd::maxLane(high);
     Bc4Candidate best;
     best.r0 = std::clamp(int(std::ceil(hi)), 0, 255);
     best.r1 = std::clamp(int(std::floor(lo)), 0, 255);
@@ -131,6 +140,9 @@ Bc4Candidate fitBc4(const float values[16], const float weights[16]) {
         evaluate(c, values, weights);
         if (c.error < best.error) best = c;
     }
+    // Palette indices of the steps, for packing and for the joint choice below.
+    if (best.eightValues())
+        for (int i = 0; i < 16; ++i) best.indices[i] = uint8_t(indexOfStep(int(best.steps[i])));
     return best;
 }
 
@@ -191,39 +203,106 @@ void decodeBc4Block(const uint8_t block[8], float out[16]) {
     for (int i = 0; i < 16; ++i) out[i] = palette[indices[i]] / 255.0f;
 }
 
-void encodeBc5NormalBlock(const float x[16], const float y[16], uint8_t out[16]) {
-    float cx[16], cy[16], wx[16], wy[16], n[16][3];
-    for (int i = 0; i < 16; ++i) {
-        cx[i] = std::clamp(x[i], 0.0f, 1.0f) * 255.0f;
-        cy[i] = std::clamp(y[i], 0.0f, 1.0f) * 255.0f;
-        const float nx = cx[i] * (2.0f / 255.0f) - 1.0f, ny = cy[i] * (2.0f / 255.0f) - 1.0f;
-        const float z = std::sqrt(std::max(0.0f, 1.0f - nx * nx - ny * ny));
-        const float length = std::sqrt(nx * nx + ny * ny + z * z);
-        n[i][0] = length > 0 ? nx / length : 0.0f;
-        n[i][1] = length > 0 ? ny / length : 0.0f;
-        n[i][2] = length > 0 ? z / length : 1.0f;
-        // Near the equator the metric grows without bound; 0.1² caps it (z ≥ 0.1, 84°).
-        const float z2 = std::max(n[i][2] * n[i][2], 0.01f);
-        wx[i] = (1.0f - n[i][1] * n[i][1]) / z2;
-        wy[i] = (1.0f - n[i][0] * n[i][0]) / z2;
+namespace {
+
+// cos of the angle between unit n and the normal rebuilt from codes (cx, cy), four texels at a
+// time: rebuiltCosine without its branch (outside the unit disc z is 0 and the divisor
+// renormalizes x, y; inside it the divisor is 1).
+Float4 rebuiltCosine4(Float4 cx, Float4 cy, Float4 n0, Float4 n1, Float4 n2) {
+    const Float4 x = cx * (2.0f / 255.0f) - 1.0f, y = cy * (2.0f / 255.0f) - 1.0f;
+    const Float4 r2 = x * x + y * y;
+    const Float4 z = simd::sqrt(simd::max(Float4(1.0f) - r2, 0.0f));
+    const Float4 dot = x * n0 + y * n1 + z * n2;
+    // Codes outside the unit disc are rare: skip the divisor (1 inside) when no lane has one.
+    if (!simd::anyGreater(r2, 1.0f)) return dot;
+    return dot / simd::sqrt(simd::max(r2, 1.0f));
+}
+
+// The joint choice of x and y steps when both channels use eight values: of the two palette
+// entries either side of each code, the pair whose rebuilt normal is nearest the source.
+void chooseStepsTogether(const Bc4Candidate& fx, const Bc4Candidate& fy, const float cx[16],
+                         const float cy[16], const float n[3][16], uint8_t ix[16], uint8_t iy[16]) {
+    const float loX = float(fx.r1), spanX = float(fx.r0 - fx.r1);
+    const float loY = float(fy.r1), spanY = float(fy.r0 - fy.r1);
+    const Float4 lowX = loX, scaleX = 7.0f / spanX, sizeX = spanX / 7.0f;
+    const Float4 lowY = loY, scaleY = 7.0f / spanY, sizeY = spanY / 7.0f;
+    for (int q = 0; q < 16; q += 4) {
+        const Float4 vx = Float4::load(cx + q), vy = Float4::load(cy + q);
+        const Float4 bx =
+            simd::min(simd::truncate(simd::clamp((vx - lowX) * scaleX, 0.0f, 7.0f)), 6.0f);
+        const Float4 by =
+            simd::min(simd::truncate(simd::clamp((vy - lowY) * scaleY, 0.0f, 7.0f)), 6.0f);
+        const Float4 x0 = lowX + bx * sizeX, x1 = x0 + sizeX;
+        const Float4 y0 = lowY + by * sizeY, y1 = y0 + sizeY;
+        const Float4 n0 = Float4::load(n[0] + q), n1 = Float4::load(n[1] + q),
+                     n2 = Float4::load(n[2] + q);
+        Float4 best = rebuiltCosine4(x0, y0, n0, n1, n2), stepX = bx, stepY = by;
+        const auto consider = [&](Float4 x, Float4 y, Float4 sx, Float4 sy) {
+            const Float4 c = rebuiltCosine4(x, y, n0, n1, n2);
+            stepX = simd::selectGreater(c, best, sx, stepX);
+            stepY = simd::selectGreater(c, best, sy, stepY);
+            best = simd::max(c, best);
+        };
+        consider(x1, y0, bx + 1.0f, by);
+        consider(x0, y1, bx, by + 1.0f);
+        consider(x1, y1, bx + 1.0f, by + 1.0f);
+        float sx[4], sy[4];
+        stepX.store(sx), stepY.store(sy);
+        for (int l = 0; l < 4; ++l) {
+            ix[q + l] = uint8_t(indexOfStep(int(sx[l])));
+            iy[q + l] = uint8_t(indexOfStep(int(sy[l])));
+        }
     }
-    const Bc4Candidate fx = fitBc4(cx, wx), fy = fitBc4(cy, wy);
+}
+
+// The same for blocks where a channel uses six values (codes at 0 or 255), one texel at a time.
+void chooseIndicesTogether(const Bc4Candidate& fx, const Bc4Candidate& fy, const float cx[16],
+                           const float cy[16], const float n[3][16], uint8_t ix[16],
+                           uint8_t iy[16]) {
     float px[8], py[8];
     bc4Palette(fx.r0, fx.r1, px);
     bc4Palette(fy.r0, fy.r1, py);
-    uint8_t ix[16], iy[16];
     for (int i = 0; i < 16; ++i) {
         int x0, x1, y0, y1;
         twoNearest(fx.r0, fx.r1, px, cx[i], x0, x1);
         twoNearest(fy.r0, fy.r1, py, cy[i], y0, y1);
         const int xs[2] = {x0, x1}, ys[2] = {y0, y1};
+        const float source[3] = {n[0][i], n[1][i], n[2][i]};
         float best = -2.0f;
         for (int a = 0; a < 2; ++a)
             for (int b = 0; b < 2; ++b) {
-                const float c = rebuiltCosine(px[xs[a]], py[ys[b]], n[i]);
+                const float c = rebuiltCosine(px[xs[a]], py[ys[b]], source);
                 if (c > best) best = c, ix[i] = uint8_t(xs[a]), iy[i] = uint8_t(ys[b]);
             }
     }
+}
+
+} // namespace
+
+void encodeBc5NormalBlock(const float x[16], const float y[16], uint8_t out[16]) {
+    float cx[16], cy[16], wx[16], wy[16], n[3][16];
+    for (int q = 0; q < 16; q += 4) {
+        const Float4 codeX = simd::clamp(Float4::load(x + q), 0.0f, 1.0f) * 255.0f;
+        const Float4 codeY = simd::clamp(Float4::load(y + q), 0.0f, 1.0f) * 255.0f;
+        const Float4 nx = codeX * (2.0f / 255.0f) - 1.0f, ny = codeY * (2.0f / 255.0f) - 1.0f;
+        // The source normal: z rebuilt inside the unit disc, x and y renormalized outside it.
+        const Float4 r2 = nx * nx + ny * ny;
+        const Float4 z = simd::sqrt(simd::max(Float4(1.0f) - r2, 0.0f));
+        const Float4 scale = Float4(1.0f) / simd::sqrt(simd::max(r2, 1.0f));
+        const Float4 n0 = nx * scale, n1 = ny * scale, n2 = z * scale;
+        // Near the equator the metric grows without bound; 0.1² caps it (z ≥ 0.1, 84°).
+        const Float4 inverseZ2 = Float4(1.0f) / simd::max(n2 * n2, 0.01f);
+        codeX.store(cx + q), codeY.store(cy + q);
+        n0.store(n[0] + q), n1.store(n[1] + q), n2.store(n[2] + q);
+        ((Float4(1.0f) - n1 * n1) * inverseZ2).store(wx + q);
+        ((Float4(1.0f) - n0 * n0) * inverseZ2).store(wy + q);
+    }
+    const Bc4Candidate fx = fitBc4(cx, wx), fy = fitBc4(cy, wy);
+    uint8_t ix[16], iy[16];
+    if (fx.eightValues() && fy.eightValues())
+        chooseStepsTogether(fx, fy, cx, cy, n, ix, iy);
+    else
+        chooseIndicesTogether(fx, fy, cx, cy, n, ix, iy);
     packBc4(fx.r0, fx.r1, ix, out);
     packBc4(fy.r0, fy.r1, iy, out + 8);
 }

@@ -1,6 +1,7 @@
 #include <meso/maps/block_compression.h>
 
 #include <meso/core/check.h>
+#include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 
 #include <algorithm>
@@ -19,19 +20,24 @@ constexpr BlockFormatInfo kInfos[] = {
 
 // The 4×4 texels of block (bx, by) as RGBA, edges clamped into the image: grey fills RGB,
 // grey + alpha keeps its alpha, a missing alpha is 1.
-void gatherBlock(const Image& image, int bx, int by, int channels, float* out) {
+template <class Texels>
+void gatherBlock(const Texels& image, int bx, int by, int channels, float* out) {
     const int c = image.channels();
     for (int y = 0; y < 4; ++y)
         for (int x = 0; x < 4; ++x) {
-            const float* p = image.pixel(std::min(bx * 4 + x, image.width() - 1),
-                                         std::min(by * 4 + y, image.height() - 1));
+            const auto* p = image.pixel(std::min(bx * 4 + x, image.width() - 1),
+                                        std::min(by * 4 + y, image.height() - 1));
             float* o = out + (y * 4 + x) * channels;
             for (int k = 0; k < channels; ++k)
-                o[k] = k < 3 ? p[c < 3 ? 0 : k] : c == 4 ? p[3] : c == 2 ? p[1] : 1.0f;
+                o[k] = k < 3    ? sampleValue(p[c < 3 ? 0 : k])
+                       : c == 4 ? sampleValue(p[3])
+                       : c == 2 ? sampleValue(p[1])
+                                : 1.0f;
         }
 }
 
-void encodeOne(const Image& image, BlockFormat format, BlockContent content, int bx, int by,
+template <class Texels>
+void encodeOne(const Texels& image, BlockFormat format, BlockContent content, int bx, int by,
                uint8_t* out) {
     static const float kOnes[16] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
     switch (format) {
@@ -39,8 +45,8 @@ void encodeOne(const Image& image, BlockFormat format, BlockContent content, int
         float v[16];
         for (int y = 0; y < 4; ++y)
             for (int x = 0; x < 4; ++x)
-                v[y * 4 + x] = image.at(std::min(bx * 4 + x, image.width() - 1),
-                                        std::min(by * 4 + y, image.height() - 1), 0);
+                v[y * 4 + x] = sampleValue(*image.pixel(std::min(bx * 4 + x, image.width() - 1),
+                                                        std::min(by * 4 + y, image.height() - 1)));
         encodeBc4Block(v, kOnes, out);
         break;
     }
@@ -49,9 +55,9 @@ void encodeOne(const Image& image, BlockFormat format, BlockContent content, int
         const int second = std::min(1, image.channels() - 1);
         for (int ty = 0; ty < 4; ++ty)
             for (int tx = 0; tx < 4; ++tx) {
-                const float* p = image.pixel(std::min(bx * 4 + tx, image.width() - 1),
-                                             std::min(by * 4 + ty, image.height() - 1));
-                x[ty * 4 + tx] = p[0], y[ty * 4 + tx] = p[second];
+                const auto* p = image.pixel(std::min(bx * 4 + tx, image.width() - 1),
+                                            std::min(by * 4 + ty, image.height() - 1));
+                x[ty * 4 + tx] = sampleValue(p[0]), y[ty * 4 + tx] = sampleValue(p[second]);
             }
         if (content == BlockContent::kTangentNormal) {
             encodeBc5NormalBlock(x, y, out);
@@ -91,13 +97,18 @@ size_t blockLevelBytes(BlockFormat format, int width, int height) {
            size_t(blockFormatInfo(format).bytesPerBlock);
 }
 
-BlockImage encodeBlocks(const Image& image, BlockFormat format, BlockContent content) {
+namespace {
+
+template <class Texels>
+BlockImage encodeAll(const Texels& image, BlockFormat format, BlockContent content) {
     MESO_CHECK(!image.empty(), "encodeBlocks needs an image");
     BlockImage blocks;
     blocks.format = format;
     blocks.width = image.width();
     blocks.height = image.height();
-    blocks.bytes.resize(blockLevelBytes(format, image.width(), image.height()));
+    const size_t bytes = blockLevelBytes(format, image.width(), image.height());
+    reserveHugePages(blocks.bytes, bytes);
+    blocks.bytes.resize(bytes);
     const size_t blockBytes = size_t(blockFormatInfo(format).bytesPerBlock);
     const int wide = blocks.blocksWide();
     parallelFor(size_t(blocks.blocksHigh()), 4, [&](size_t begin, size_t end) {
@@ -107,6 +118,16 @@ BlockImage encodeBlocks(const Image& image, BlockFormat format, BlockContent con
                           blocks.bytes.data() + (by * size_t(wide) + size_t(bx)) * blockBytes);
     });
     return blocks;
+}
+
+} // namespace
+
+BlockImage encodeBlocks(const Image& image, BlockFormat format, BlockContent content) {
+    return encodeAll(image, format, content);
+}
+
+BlockImage encodeBlocks(const CodeImage8& codes, BlockFormat format, BlockContent content) {
+    return encodeAll(codes, format, content);
 }
 
 Result<Image> decodeBlocks(const BlockImage& blocks, const std::string& path) {

@@ -17,6 +17,7 @@
 // the formats' integer palettes as floats in [0, 1] (D3D's "unorm" conversion, code / 255).
 #pragma once
 
+#include <meso/core/code_image.h>
 #include <meso/core/image.h>
 #include <meso/core/result.h>
 
@@ -67,6 +68,9 @@ enum class BlockContent {
 // bc4 reads channel 0, bc5 channels 0 and 1, bc7 all four (grey images fill RGB from channel
 // 0, missing alpha is 1). Deterministic at any thread count.
 BlockImage encodeBlocks(const Image& image, BlockFormat format,
+                        BlockContent content = BlockContent::kData);
+// The same from 8-bit codes: the bytes encodeBlocks gives the Image of the same codes.
+BlockImage encodeBlocks(const CodeImage8& codes, BlockFormat format,
                         BlockContent content = BlockContent::kData);
 
 // The stored values, blockFormatInfo(format).channels channels, exact (code / 255 of the

@@ -188,4 +188,23 @@ TEST(BlockCompression, TruncatedLevelIsAnInputError) {
     EXPECT_FALSE(decodeBlocks(blocks, "t.ktx2"));
 }
 
+// 8-bit codes encode to the bytes of the float image of the same codes, in every format and
+// content kind, with edge blocks padded (70 × 38 texels).
+TEST(BlockCompression, CodesEncodeAsTheirFloatImage) {
+    for (int channels : {1, 2, 3, 4}) {
+        CodeImage8 codes(70, 38, channels);
+        for (size_t i = 0; i < codes.pixelCount() * size_t(channels); ++i)
+            codes.data()[i] = uint8_t((i * 37 + (i / 211) * 11) % 256);
+        const Image image = codes.toImage();
+        for (BlockFormat format : {BlockFormat::kBc4, BlockFormat::kBc5, BlockFormat::kBc7})
+            for (BlockContent content : {BlockContent::kData, BlockContent::kTangentNormal}) {
+                if (content == BlockContent::kTangentNormal && format != BlockFormat::kBc5)
+                    continue;
+                EXPECT_EQ(encodeBlocks(codes, format, content),
+                          encodeBlocks(image, format, content))
+                    << blockFormatInfo(format).name << " with " << channels << " channels";
+            }
+    }
+}
+
 } // namespace meso

@@ -30,4 +30,12 @@ void flipGreenCodes(Image& codes, Encoding encoding) {
     }
 }
 
+void flipGreenCodes(CodeImage8& codes) {
+    MESO_CHECK(codes.channels() >= 2, "flipGreenCodes needs encoded codes");
+    uint8_t* p = codes.data();
+    const size_t channels = size_t(codes.channels());
+    for (size_t i = 0, n = codes.pixelCount(); i < n; ++i)
+        p[i * channels + 1] = uint8_t(255 - p[i * channels + 1]);
+}
+
 } // namespace meso

@@ -3,6 +3,7 @@
 // the same bits back.
 #pragma once
 
+#include <meso/core/code_image.h>
 #include <meso/core/image.h>
 #include <meso/maps/encoding.h>
 
@@ -16,5 +17,7 @@ void flipGreen(Image& normals);
 // float32 negates. Re-encoding decoded vectors instead would move other channels by a code
 // where the decoder's renormalization shifts them.
 void flipGreenCodes(Image& codes, Encoding encoding);
+// rgb8 codes: green c becomes 255 − c, as flipGreenCodes(…, kRgb8) on the same codes as floats.
+void flipGreenCodes(CodeImage8& codes);
 
 } // namespace meso

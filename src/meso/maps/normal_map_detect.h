@@ -3,6 +3,7 @@
 // tangent-space maps, which green-channel convention it follows.
 #pragma once
 
+#include <meso/core/code_image.h>
 #include <meso/core/image.h>
 
 #include <string>
@@ -34,6 +35,8 @@ inline constexpr double kMinGreenConfidence = 0.05;
 // (RMS) curl, with confidence (c_other − c_chosen) / (c_other + c_chosen) in [0, 1]; unknown
 // (confidence below kMinGreenConfidence) for maps without mixed derivatives, such as ramps.
 NormalMapGuess guessNormalMap(const Image& image);
+// The same of 8-bit codes: the guess the Image of the same codes gets, exactly.
+NormalMapGuess guessNormalMap(const CodeImage8& codes);
 
 const char* toString(NormalMapKind kind);
 const char* toString(GreenConvention green);

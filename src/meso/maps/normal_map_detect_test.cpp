@@ -2,6 +2,7 @@
 
 #include <meso/maps/encoding.h>
 #include <meso/maps/height_to_normal.h>
+#include <meso/maps/normal_to_height.h>
 #include <meso/maps/test_fields.h>
 
 #include <gtest/gtest.h>
@@ -102,4 +103,42 @@ TEST(NormalMapDetect, PhotoIsNotANormalMap) {
 }
 
 } // namespace
+
+// The guess of 8-bit codes is the guess of their float image, on a small map (every texel) and
+// on one over 2²⁰ texels (every other band of rows).
+TEST(NormalMapDetect, CodesAreGuessedAsTheirFloatImage) {
+    for (int size : {128, 1100}) {
+        const Image height =
+            test::sampleHeight(test::sinSin(8.0, size, size, 3, 2), size, size, 16.0);
+        HeightToNormalSettings settings;
+        settings.heightScaleTexels = 16.0, settings.green = GreenConvention::kDirectX;
+        const Image image = heightToEncodedNormals(height, settings, Encoding::kRgb8);
+        CodeImage8 codes(size, size, 3);
+        for (size_t i = 0; i < image.values().size(); ++i)
+            codes.data()[i] = quantizeUnorm8(image.values()[i]);
+        const NormalMapGuess a = guessNormalMap(codes), b = guessNormalMap(codes.toImage());
+        EXPECT_EQ(a.kind, NormalMapKind::kTangentSpace);
+        EXPECT_EQ(a.green, GreenConvention::kDirectX) << size;
+        EXPECT_EQ(a.kind, b.kind);
+        EXPECT_EQ(a.green, b.green);
+        EXPECT_EQ(a.greenConfidence, b.greenConfidence);
+        EXPECT_EQ(a.contentShare, b.contentShare);
+        EXPECT_EQ(a.unitShare, b.unitShare);
+        EXPECT_EQ(a.meanZ, b.meanZ);
+    }
+}
+
+// Up to 2²⁰ texels the one-pass guess gives exactly the confidence integrabilityResidual()
+// gives for the two readings of the same vectors.
+TEST(NormalMapDetect, ConfidenceIsThatOfTheTwoIntegrabilityResiduals) {
+    const Image map = sinSinMap(GreenConvention::kOpenGl);
+    Image vectors(map.width(), map.height(), 3);
+    for (size_t i = 0; i < map.values().size(); ++i) vectors.values()[i] = 2 * map.values()[i] - 1;
+    const double gl = integrabilityResidual(vectors, GreenConvention::kOpenGl, false);
+    const double dx = integrabilityResidual(vectors, GreenConvention::kDirectX, false);
+    const NormalMapGuess g = guessNormalMap(map);
+    EXPECT_EQ(g.green, GreenConvention::kOpenGl);
+    EXPECT_EQ(g.greenConfidence, std::abs(dx - gl) / (dx + gl));
+}
+
 } // namespace meso
