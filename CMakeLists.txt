@@ -72,6 +72,7 @@ add_subdirectory(shaders)
 add_subdirectory(src/meso)
 add_subdirectory(src/meso_support)
 add_subdirectory(src/meso_oiio)
+add_subdirectory(src/meso_assimp)
 add_subdirectory(apps/meso)
 # The Python module and its tests use Debian's interpreter, where NumPy, pytest and Dask live.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

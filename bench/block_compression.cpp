@@ -11,6 +11,7 @@
 #include <meso/core/parallel.h>
 #include <meso/io/block_texture.h>
 #include <meso/io/image_io.h>
+#include <meso/io/png_strips.h>
 #include <meso/maps/block_compression.h>
 #include <meso/maps/encoding.h>
 #include <meso/maps/height_to_normal.h>
@@ -22,6 +23,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <string>
 #include <sys/resource.h>
@@ -46,6 +49,21 @@ Image bricksWithGrain(int size) {
                 float(bricks.at(bx, by, 0) + 0.02 * std::sin(x * 0.9) * std::sin(y * 1.3));
         }
     return h;
+}
+
+// Copies a PNG without its "meST" chunk (io/png_strips.h).
+void writeWithoutStripChunk(const std::string& from, const std::string& to) {
+    std::ifstream in(from, std::ios::binary);
+    const std::string png{std::istreambuf_iterator<char>(in), {}};
+    std::string out = png.substr(0, 8);
+    for (size_t at = 8; at + 12 <= png.size();) {
+        const uint32_t size = uint32_t(uint8_t(png[at])) << 24 |
+                              uint32_t(uint8_t(png[at + 1])) << 16 |
+                              uint32_t(uint8_t(png[at + 2])) << 8 | uint32_t(uint8_t(png[at + 3]));
+        if (png.compare(at + 4, 4, kPngStripChunk) != 0) out += png.substr(at, 12 + size);
+        at += 12 + size;
+    }
+    std::ofstream(to, std::ios::binary) << out;
 }
 
 // Wall and CPU (user + system, of the child) seconds of one run. On a shared machine the CPU
@@ -211,11 +229,17 @@ int main(int argc, char** argv) {
                                 at("meso_bc5.dds") + "' --format bc5 --quiet";
     const std::string mesoBc5Tga = "'" + meso + "' convert '" + at("normal.tga") + "' -o '" +
                                    at("meso_bc5_tga.dds") + "' --format bc5 --quiet";
+    // The same file without meso's strip chunk: read as a PNG from another tool is (libpng,
+    // one zlib stream on one core).
+    writeWithoutStripChunk(at("normal.png"), at("normal_plain.png"));
+    const std::string mesoBc5Plain = "'" + meso + "' convert '" + at("normal_plain.png") +
+                                     "' -o '" + at("meso_bc5_plain.dds") + "' --format bc5 --quiet";
     const std::string nvBc4 =
         "nvcompress -bc4 -nomips '" + at("height.tga") + "' '" + at("nv_bc4.dds") + "'";
     const RunTime tNvBc5 = haveNvtt ? medianRun(nvBc5, repeats) : RunTime{};
     const RunTime tMesoBc5 = medianRun(mesoBc5, repeats);
     const RunTime tMesoBc5Tga = medianRun(mesoBc5Tga, repeats);
+    const RunTime tMesoBc5Plain = medianRun(mesoBc5Plain, repeats);
     const RunTime tNvBc4 = haveNvtt ? medianRun(nvBc4, repeats) : RunTime{};
     const auto t0 = std::chrono::steady_clock::now();
     const BlockImage bc4 = encodeBlocks(heightSource, BlockFormat::kBc4);
@@ -245,6 +269,9 @@ int main(int argc, char** argv) {
     }
     row("meso convert --format bc5 (.png)", tMesoBc5, haveNvtt ? tNvBc5.wall / tMesoBc5.wall : 0,
         angles(mesoError).c_str());
+    row("meso convert --format bc5 (.png, libpng)", tMesoBc5Plain,
+        haveNvtt ? tNvBc5.wall / tMesoBc5Plain.wall : 0,
+        angles(angularError(normalSource, decodedLevel0(at("meso_bc5_plain.dds")))).c_str());
     row("meso convert --format bc5 (.tga)", tMesoBc5Tga,
         haveNvtt ? tNvBc5.wall / tMesoBc5Tga.wall : 0, angles(mesoTgaError).c_str());
     row("meso encodeBlocks bc5 (in memory, wall)", {tMesoBc5Encode, 0}, 0,

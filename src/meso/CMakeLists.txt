@@ -32,7 +32,7 @@ meso_module(maps DEPS tangent mesh core PRIVATE_LIBS PkgConfig::FFTW3F)
 meso_module(filter DEPS core)
 meso_module(displace DEPS mesh core)
 meso_module(io DEPS maps filter mesh core
-  PRIVATE_LIBS PNG::PNG ZLIB::ZLIB ${CMAKE_DL_LIBS} assimp::assimp tinyobjloader::tinyobjloader)
+  PRIVATE_LIBS PNG::PNG ZLIB::ZLIB ${CMAKE_DL_LIBS} tinyobjloader::tinyobjloader)
 meso_module(bake DEPS io maps tangent mesh core PRIVATE_LIBS embree)
 meso_module(jobs DEPS bake io maps filter tangent mesh core)
 meso_module(render DEPS io maps filter displace tangent mesh core
@@ -42,9 +42,10 @@ target_include_directories(meso_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # Where the build tree keeps the OpenImageIO module (io/oiio_backend.h), for test and bench
 # programs that do not sit in bin/.
 target_compile_definitions(meso_io PRIVATE
-  MESO_OIIO_MODULE_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso_oiio.so")
-# Every program that links the io module may load it.
-add_dependencies(meso_io meso_oiio)
+  MESO_OIIO_MODULE_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso_oiio.so"
+  MESO_ASSIMP_MODULE_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso_assimp.so")
+# Every program that links the io module may load them (io/module_loader.h).
+add_dependencies(meso_io meso_oiio meso_assimp)
 # The baker's lane-parallel ray and shading loops call sqrt; without errno the compiler turns
 # them into SIMD square roots (results are the same correctly rounded values). They are built
 # per vector width (core/simd_clones.h), with no fused multiply-adds so every width agrees.
@@ -75,7 +76,8 @@ if(MESO_BUILD_TESTS)
   add_executable(meso_unit_tests ${MESO_TEST_SOURCES})
   target_include_directories(meso_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(meso_unit_tests PRIVATE ${MESO_WARNINGS})
+  # Assimp directly too: mesh_io_test writes FBX files with Assimp's exporter.
   target_link_libraries(meso_unit_tests PRIVATE meso meso_support meso_test_support GTest::gtest_main
-    PkgConfig::EPOXY ZLIB::ZLIB)
+    PkgConfig::EPOXY ZLIB::ZLIB assimp::assimp)
   gtest_discover_tests(meso_unit_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -39,7 +39,8 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/io/mapped_file.cpp ${MESO_ROOT}/src/meso/io/mesh_stream.cpp
   ${MESO_ROOT}/src/meso/io/mtl_reader.cpp ${MESO_ROOT}/src/meso/io/obj_reader.cpp
   ${MESO_ROOT}/src/meso/io/ply_reader.cpp ${MESO_ROOT}/src/meso/io/png_file.cpp
-  ${MESO_ROOT}/src/meso/io/png_strips.cpp ${MESO_ROOT}/src/meso/io/stl_reader.cpp)
+  ${MESO_ROOT}/src/meso/io/png_strips.cpp ${MESO_ROOT}/src/meso/io/stl_reader.cpp
+  ${MESO_ROOT}/src/meso/io/module_loader.cpp ${MESO_ROOT}/src/meso_assimp/assimp_mesh.cpp)
 target_include_directories(meso_readers PUBLIC ${MESO_ROOT}/src)
 target_include_directories(meso_readers SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_compile_definitions(meso_readers PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="fuzz")

@@ -2,6 +2,7 @@
 // uses: the first byte picks the extension, the rest is the file. Assimp may crash or hang in
 // its child; what this target checks is that meso itself never does. Each run forks, so it is
 // slow: hundreds of runs a second.
+#include <meso/io/assimp_backend.h>
 #include <meso/io/assimp_reader.h>
 #include <meso/io/child_reader.h>
 
@@ -12,6 +13,11 @@
 #include <cstdio>
 #include <string>
 #include <unistd.h>
+
+// The module's source is linked into this program (tests/fuzz/CMakeLists.txt); this reference
+// keeps it, and assimp_reader.cpp then reads through it without loading meso_assimp.so.
+extern "C" const meso::AssimpBackend* meso_assimp_backend();
+static const meso::AssimpBackend* const kLinkedBackend = meso_assimp_backend();
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     static const char* kExtensions[] = {".fbx", ".dae", ".3ds",  ".off",

@@ -1,136 +1,61 @@
 #include <meso/io/assimp_reader.h>
 
-#include <meso/io/mapped_file.h>
+#include <meso/io/assimp_backend.h>
 #include <meso/io/child_reader.h>
+#include <meso/io/mapped_file.h>
+#include <meso/io/module_loader.h>
 
-#include <assimp/Importer.hpp>
-#include <assimp/material.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
+#include <mutex>
 
-#include <algorithm>
-#include <filesystem>
-#include <unordered_map>
+// Defined where a program links the module's source itself (the fuzz targets): then no module
+// is loaded. The module proper keeps its copy to itself (RTLD_LOCAL), so this stays null in meso.
+extern "C" const meso::AssimpBackend* meso_assimp_backend() __attribute__((weak));
 
 namespace meso {
 
-namespace {
-
-MeshMaterial materialOf(const aiMaterial* m, const std::string& path) {
-    MeshMaterial out{"default", glm::vec4(1.0f), {}};
-    if (!m) return out;
-    aiString name;
-    if (m->Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0) out.name = name.C_Str();
-    aiColor4D color;
-    if (m->Get(AI_MATKEY_BASE_COLOR, color) == AI_SUCCESS ||
-        m->Get(AI_MATKEY_COLOR_DIFFUSE, color) == AI_SUCCESS)
-        out.baseColorFactor = glm::vec4(color.r, color.g, color.b, color.a);
-    aiString texture;
-    if ((m->GetTexture(aiTextureType_BASE_COLOR, 0, &texture) == AI_SUCCESS ||
-         m->GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS) &&
-        texture.length > 0 && texture.C_Str()[0] != '*') // "*N" names a texture inside the file
-        out.baseColorTexture = (std::filesystem::path(path).parent_path() / texture.C_Str())
-                                   .lexically_normal()
-                                   .string();
-    return out;
+Result<const AssimpBackend*> assimpBackend(const std::string& pathForErrors) {
+    if (meso_assimp_backend) return meso_assimp_backend();
+    static std::once_flag once;
+    static LoadedModule loaded;
+    std::call_once(once, [] {
+#ifdef MESO_ASSIMP_MODULE_BUILD_PATH
+        const char* buildPath = MESO_ASSIMP_MODULE_BUILD_PATH;
+#else
+        const char* buildPath = nullptr;
+#endif
+        loaded = loadModule(
+            {"meso_assimp.so", "meso_assimp_backend", "MESO_ASSIMP_MODULE", buildPath, "Assimp"},
+            kAssimpBackendVersion);
+    });
+    if (!loaded.table) return Error{pathForErrors, {}, loaded.problem, ExitCode::kMissingFeature};
+    return static_cast<const AssimpBackend*>(loaded.table);
 }
 
-} // namespace
-
 bool isAssimpExtension(const std::string& extension) {
-    static const Assimp::Importer importer;
-    return !extension.empty() && importer.IsExtensionSupported(extension);
+    const Result<const AssimpBackend*> backend = assimpBackend({});
+    if (backend) return (*backend)->readsExtension(extension);
+    // Without the module, the formats artists exchange most are still known as meshes, so that
+    // reading one says the module is missing rather than that the file is no image.
+    for (const char* known : {".fbx", ".dae", ".3ds", ".blend", ".off", ".x", ".lwo", ".ase",
+                              ".ms3d", ".3mf", ".x3d", ".dxf", ".ifc"})
+        if (extension == known) return true;
+    return false;
 }
 
 Result<Mesh> readMeshAssimp(const std::string& path) {
     MESO_TRY(checkReadableFile(path)); // the precise message for a missing or unreadable file
-    Assimp::Importer importer;
-    // Keep the file's triangulation and vertex order: no joining, no optimisation, only the
-    // node transforms baked in so that a scene becomes one mesh.
-    const aiScene* scene = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
-    if (!scene || !scene->mRootNode) {
-        std::string why = importer.GetErrorString();
-        std::replace(why.begin(), why.end(), '\n', ' ');
-        return inputError(path, "cannot read mesh" + (why.empty() ? "" : ": " + why));
-    }
-    Mesh mesh;
-    bool allNormals = true, allTangents = true, anyColor = false, anyName = false;
-    unsigned uvSetCount = AI_MAX_NUMBER_OF_TEXTURECOORDS;
-    size_t triangleMeshes = 0;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        const aiMesh* am = scene->mMeshes[m];
-        if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-        ++triangleMeshes;
-        allNormals &= am->HasNormals();
-        allTangents &= am->HasTangentsAndBitangents();
-        anyColor |= am->HasVertexColors(0);
-        anyName |= am->mName.length > 0;
-        unsigned sets = 0;
-        while (sets < AI_MAX_NUMBER_OF_TEXTURECOORDS && am->HasTextureCoords(sets)) ++sets;
-        uvSetCount = std::min(uvSetCount, sets);
-    }
-    if (triangleMeshes == 0) return inputError(path, "mesh has no triangles");
-    mesh.uvSets.resize(uvSetCount);
-    if (anyColor) mesh.colorSets.resize(1);
-    std::unordered_map<std::string, uint32_t> partIds;
-    std::unordered_map<unsigned, uint32_t> materialIds;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        const aiMesh* am = scene->mMeshes[m];
-        if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-        const uint32_t base = uint32_t(mesh.positions.size());
-        for (unsigned v = 0; v < am->mNumVertices; ++v) {
-            const aiVector3D& p = am->mVertices[v];
-            mesh.positions.emplace_back(p.x, p.y, p.z);
-            if (allNormals) {
-                const aiVector3D& n = am->mNormals[v];
-                mesh.normals.emplace_back(n.x, n.y, n.z);
-            }
-            for (unsigned s = 0; s < uvSetCount; ++s) {
-                const aiVector3D& t = am->mTextureCoords[s][v];
-                mesh.uvSets[s].emplace_back(t.x, t.y);
-            }
-            if (allTangents && allNormals) {
-                const aiVector3D& t = am->mTangents[v];
-                const aiVector3D& b = am->mBitangents[v];
-                const glm::vec3 tangent(t.x, t.y, t.z), bitangent(b.x, b.y, b.z);
-                // Assimp stores a bitangent, not glTF's sign: recover w = sign((N × T) · B).
-                const float w =
-                    glm::dot(glm::cross(mesh.normals.back(), tangent), bitangent) < 0 ? -1.f : 1.f;
-                mesh.tangents.emplace_back(tangent, w);
-            }
-            if (anyColor) {
-                const aiColor4D c =
-                    am->HasVertexColors(0) ? am->mColors[0][v] : aiColor4D(1, 1, 1, 1);
-                mesh.colorSets[0].emplace_back(c.r, c.g, c.b, c.a);
-            }
-        }
-        const std::string part =
-            am->mName.length > 0 ? am->mName.C_Str() : "mesh " + std::to_string(m);
-        const auto [partId, newPart] = partIds.try_emplace(part, uint32_t(mesh.partNames.size()));
-        if (newPart) mesh.partNames.push_back(part);
-        const auto [materialId, newMaterial] =
-            materialIds.try_emplace(am->mMaterialIndex, uint32_t(mesh.materials.size()));
-        if (newMaterial)
-            mesh.materials.push_back(materialOf(am->mMaterialIndex < scene->mNumMaterials
-                                                    ? scene->mMaterials[am->mMaterialIndex]
-                                                    : nullptr,
-                                                path));
-        for (unsigned f = 0; f < am->mNumFaces; ++f) {
-            const aiFace& face = am->mFaces[f];
-            if (face.mNumIndices != 3) continue;
-            for (int k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
-            mesh.trianglePart.push_back(partId->second);
-            mesh.triangleMaterial.push_back(materialId->second);
-        }
-    }
-    if (!(allTangents && allNormals)) mesh.tangents.clear();
-    if (!anyName) mesh.partNames.clear(), mesh.trianglePart.clear();
-    MESO_TRY(validateMesh(mesh, path));
+    const Result<const AssimpBackend*> backend = assimpBackend(path);
+    if (!backend) return backend.error();
+    Result<Mesh> mesh = (*backend)->readMesh(path);
+    if (mesh) MESO_TRY(validateMesh(*mesh, path));
     return mesh;
 }
 
 Result<Mesh> readMeshAssimpIsolated(const std::string& path, double timeoutSeconds) {
+    // Loaded here, in meso, so that a missing module is one clear error and the child's copy
+    // of this process has it already.
+    if (const Result<const AssimpBackend*> backend = assimpBackend(path); !backend)
+        return backend.error();
     return readMeshInChild(path, readMeshAssimp, "the Assimp importer", timeoutSeconds);
 }
 

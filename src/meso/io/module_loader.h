@@ -1,0 +1,27 @@
+// meso's optional modules: shared objects built from this tree that carry a big dependency
+// (OpenImageIO, Assimp) and are loaded the first time a file needs it, so that a run which
+// never does never pays for loading that dependency's libraries. Each exports one C function
+// returning a table whose first member is its version.
+#pragma once
+
+#include <string>
+
+namespace meso {
+
+struct ModuleSpec {
+    const char* file;        // "meso_oiio.so": found in lib/meso/ beside bin/
+    const char* entry;       // the exported function returning the table
+    const char* environment; // a variable that names the module's full path instead
+    const char* buildPath;   // the build tree's copy, for programs outside bin/ (or null)
+    const char* what;        // "OpenImageIO", for messages
+};
+
+struct LoadedModule {
+    const void* table = nullptr; // the entry's result; null when `problem` says why
+    std::string problem;
+};
+
+// Loads the module and calls its entry. `version` must match the table's first int.
+LoadedModule loadModule(const ModuleSpec& spec, int version);
+
+} // namespace meso
