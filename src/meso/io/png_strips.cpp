@@ -43,10 +43,14 @@ std::string colorTagOf(bool srgb, double gamma) {
     return buffer;
 }
 
+// The PNG specification's predictor, branch-free (its choices are data-dependent coin flips
+// that a branch predictor loses): masks pick a over b and then the better of them over c.
 inline int paeth(int a, int b, int c) {
     const int pa = std::abs(b - c), pb = std::abs(a - c), pc = std::abs(a + b - 2 * c);
-    const int ab = pa <= pb ? a : b, best = pa <= pb ? pa : pb;
-    return best <= pc ? ab : c;
+    const int takeB = -int(pb < pa); // all ones where b is nearer than a
+    const int ab = (a & ~takeB) | (b & takeB), pab = (pa & ~takeB) | (pb & takeB);
+    const int takeC = -int(pc < pab);
+    return (ab & ~takeC) | (c & takeC);
 }
 
 // Undoes the filter of one line in place (line[0] is the filter type); `above` is the previous
