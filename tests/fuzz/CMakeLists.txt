@@ -40,7 +40,11 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/io/mtl_reader.cpp ${MESO_ROOT}/src/meso/io/obj_reader.cpp
   ${MESO_ROOT}/src/meso/io/ply_reader.cpp ${MESO_ROOT}/src/meso/io/png_file.cpp
   ${MESO_ROOT}/src/meso/io/png_strips.cpp ${MESO_ROOT}/src/meso/io/stl_reader.cpp
-  ${MESO_ROOT}/src/meso/io/module_loader.cpp ${MESO_ROOT}/src/meso_assimp/assimp_mesh.cpp)
+  ${MESO_ROOT}/src/meso/io/module_loader.cpp ${MESO_ROOT}/src/meso_assimp/assimp_mesh.cpp
+  ${MESO_ROOT}/src/meso/io/dds_file.cpp ${MESO_ROOT}/src/meso/io/ktx2_file.cpp
+  ${MESO_ROOT}/src/meso/maps/block_compression.cpp ${MESO_ROOT}/src/meso/maps/bc4_bc5.cpp
+  ${MESO_ROOT}/src/meso/maps/bc7.cpp ${MESO_ROOT}/src/meso/io/block_texture.cpp
+  ${MESO_ROOT}/src/meso/maps/normal_map_detect.cpp)
 target_include_directories(meso_readers PUBLIC ${MESO_ROOT}/src)
 target_include_directories(meso_readers SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_compile_definitions(meso_readers PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="fuzz")

@@ -7,6 +7,8 @@
 #include <meso/io/mtl_reader.h>
 #include <meso/io/obj_reader.h>
 #include <meso/io/ply_reader.h>
+#include <meso/io/dds_file.h>
+#include <meso/io/ktx2_file.h>
 #include <meso/io/png_file.h>
 #include <meso/io/stl_reader.h>
 #include "support/test_support.h"
@@ -42,6 +44,17 @@ bool readsCleanly(const std::string& target, const fs::path& file) {
         (void)parseGltf(bytes, path, false);
     } else if (target == "png") {
         (void)readPngFile(path);
+        (void)readPngFile(path, true);
+    } else if (target == "textures") {
+        const std::span<const uint8_t> data(reinterpret_cast<const uint8_t*>(bytes.data()),
+                                            bytes.size());
+        Result<BlockTexture> texture =
+            hasKtx2Signature(data) ? parseKtx2File(data, path) : parseDdsFile(data, path);
+        if (texture)
+            for (const BlockImage& level : texture->levels) {
+                (void)decodeBlocks(level, path);
+                (void)flippedVertically(level, path);
+            }
     } else if (target == "assimp") {
         // The first byte picks the extension (fuzz_assimp.cpp); the crash must stay in the child.
         static const char* kExtensions[] = {".fbx", ".dae", ".3ds",  ".off",
