@@ -15,6 +15,8 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <optional>
+#include <span>
 #include <unordered_map>
 
 namespace meso {
@@ -101,9 +103,15 @@ class GltfMeshBuilder {
 public:
     // `vertexBudget` caps the vertices instancing may make (a small file can name one big mesh
     // in many nodes).
-    GltfMeshBuilder(const tinygltf::Model& model, const std::string& path, size_t vertexBudget)
+    // `binChunk`, where not empty, is buffer 0's data in place (a GLB's BIN chunk that tinygltf
+    // was not given: see parseGltf).
+    GltfMeshBuilder(const tinygltf::Model& model, const std::string& path, size_t vertexBudget,
+                    std::span<const unsigned char> binChunk = {})
         : mModel(model), mPath(path), mVisited(model.nodes.size(), false),
-          mVertexBudget(vertexBudget) {}
+          mVertexBudget(vertexBudget) {
+        for (const tinygltf::Buffer& b : model.buffers) mBuffers.emplace_back(b.data);
+        if (!binChunk.empty() && !mBuffers.empty()) mBuffers[0] = binChunk;
+    }
 
     // Where accessor `index`'s elements lie, every byte checked against its buffer view and
     // buffer; base is null for an accessor without a buffer view (all zeros).
@@ -138,7 +146,7 @@ public:
         const tinygltf::BufferView& view = mModel.bufferViews[size_t(a.bufferView)];
         if (view.buffer < 0 || size_t(view.buffer) >= mModel.buffers.size())
             return inputError(mPath, "buffer index out of range", place);
-        const std::vector<unsigned char>& buffer = mModel.buffers[size_t(view.buffer)].data;
+        const std::span<const unsigned char> buffer = mBuffers[size_t(view.buffer)];
         out.stride = view.byteStride ? view.byteStride : elementSize;
         if (view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset)
             return inputError(mPath, "buffer view outside its buffer", place);
@@ -443,11 +451,64 @@ private:
 
     const tinygltf::Model& mModel;
     const std::string& mPath;
+    std::vector<std::span<const unsigned char>> mBuffers;
     std::vector<Primitive> mPrimitives;
     std::vector<bool> mVisited;
     size_t mVertexBudget;
     bool mAnyName = false;
 };
+
+uint32_t u32le(const unsigned char* p) {
+    return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
+
+// A GLB whose BIN chunk stays where it is: tinygltf copies buffer 0 out of the BIN chunk (a
+// fresh vector as big as the mesh, filled twice, whose pages cost more than the parse on a
+// VM), so it gets the same JSON with buffer 0 shrunk to a 4-byte stand-in instead, and meso
+// reads the real bytes in place. Empty when the file is not a plain two-chunk GLB whose first
+// buffer is the BIN chunk, or when an image lies in a buffer; tinygltf then reads the file as
+// it is (and names what is wrong).
+struct InPlaceGlb {
+    std::vector<unsigned char> container; // header, edited JSON chunk, stand-in BIN chunk
+    std::span<const unsigned char> bin;   // buffer 0's bytes in the caller's file
+};
+
+std::optional<InPlaceGlb> inPlaceGlb(std::span<const unsigned char> file) {
+    if (file.size() < 28 || u32le(file.data() + 4) != 2 || u32le(file.data() + 8) != file.size())
+        return std::nullopt;
+    const size_t jsonLength = u32le(file.data() + 12);
+    if (u32le(file.data() + 16) != 0x4E4F534Au || jsonLength > file.size() - 28) // "JSON"
+        return std::nullopt;
+    const size_t binAt = 20 + jsonLength;
+    const size_t binLength = u32le(file.data() + binAt);
+    if (u32le(file.data() + binAt + 4) != 0x004E4942u || binLength > file.size() - binAt - 8)
+        return std::nullopt; // "BIN\0"
+    nlohmann::json json =
+        nlohmann::json::parse(file.data() + 20, file.data() + 20 + jsonLength, nullptr, false);
+    if (json.is_discarded() || !json.is_object() || !json.contains("buffers") ||
+        !json["buffers"].is_array() || json["buffers"].empty() || !json["buffers"][0].is_object() ||
+        json["buffers"][0].contains("uri") || !json["buffers"][0].contains("byteLength") ||
+        !json["buffers"][0]["byteLength"].is_number_unsigned() ||
+        json["buffers"][0]["byteLength"].get<uint64_t>() > binLength)
+        return std::nullopt;
+    // tinygltf hands an embedded image its bytes from the buffer: those files keep the copy.
+    if (json.contains("images") && json["images"].is_array())
+        for (const nlohmann::json& image : json["images"])
+            if (!image.is_object() || image.contains("bufferView")) return std::nullopt;
+    InPlaceGlb glb;
+    glb.bin = file.subspan(binAt + 8, json["buffers"][0]["byteLength"].get<size_t>());
+    json["buffers"][0]["byteLength"] = 4;
+    std::string text = json.dump();
+    text.resize((text.size() + 3) & ~size_t(3), ' ');
+    const auto put = [&](uint32_t v) {
+        for (int s = 0; s < 32; s += 8) glb.container.push_back(uint8_t(v >> s));
+    };
+    put(0x46546C67u), put(2), put(uint32_t(12 + 8 + text.size() + 8 + 4));
+    put(uint32_t(text.size())), put(0x4E4F534Au);
+    glb.container.insert(glb.container.end(), text.begin(), text.end());
+    put(4), put(0x004E4942u), put(0);
+    return glb;
+}
 
 } // namespace
 
@@ -474,17 +535,22 @@ Result<Mesh> parseGltf(std::span<const char> bytes, const std::string& path,
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     if (bytes.size() > 0xFFFFFFFFu) return inputError(path, "glTF file larger than 4 GiB");
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, data,
-                                                         unsigned(bytes.size()), folder)
-                           : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
-                                                        unsigned(bytes.size()), folder);
+    const std::optional<InPlaceGlb> inPlace =
+        binary ? inPlaceGlb({data, bytes.size()}) : std::nullopt;
+    if (inPlace) data = inPlace->container.data();
+    const size_t size = inPlace ? inPlace->container.size() : bytes.size();
+    const bool ok =
+        binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, data, unsigned(size), folder)
+               : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                            unsigned(bytes.size()), folder);
     if (!ok) {
         std::replace(error.begin(), error.end(), '\n', ' ');
         while (!error.empty() && error.back() == ' ') error.pop_back();
         return inputError(path, "cannot read glTF" + (error.empty() ? "" : ": " + error));
     }
     // Instancing may repeat a mesh; past 16 vertices per byte of file it is a damaged file.
-    GltfMeshBuilder builder(model, path, 16 * bytes.size() + (size_t(1) << 20));
+    GltfMeshBuilder builder(model, path, 16 * bytes.size() + (size_t(1) << 20),
+                            inPlace ? inPlace->bin : std::span<const unsigned char>{});
     std::vector<int> roots;
     if (!model.scenes.empty()) {
         const size_t scene =

@@ -82,6 +82,25 @@ TEST(GltfReader, SameGeometryAsAssimpOnMesosOwnFiles) {
     }
 }
 
+// A GLB's buffer is read in place from its BIN chunk (tinygltf gets a stand-in): the mesh is
+// exactly the one tinygltf's own copy gives for the same data as a .gltf.
+TEST(GltfReader, GlbReadInPlaceEqualsTheGltf) {
+    Mesh sphere = makeUvSphere(16, 32);
+    sphere.tangents.assign(sphere.vertexCount(), glm::vec4(0, 1, 0, 1));
+    const std::string glb = scratch() / "in_place.glb", gltf = scratch() / "in_place.gltf";
+    ASSERT_TRUE(writeGltf(glb, sphere).ok());
+    ASSERT_TRUE(writeGltf(gltf, sphere).ok());
+    Result<Mesh> a = readGltf(glb), b = readGltf(gltf);
+    ASSERT_TRUE(a.ok()) << a.error().message();
+    ASSERT_TRUE(b.ok()) << b.error().message();
+    EXPECT_EQ(a->positions, b->positions);
+    EXPECT_EQ(a->normals, b->normals);
+    EXPECT_EQ(a->tangents, b->tangents);
+    EXPECT_EQ(a->uvSets, b->uvSets);
+    EXPECT_EQ(a->indices, b->indices);
+    EXPECT_EQ(a->positions.size(), sphere.positions.size());
+}
+
 TEST(GltfReader, NodesBecomePartsAndMaterialsKeepTheirBaseColour) {
     Result<Mesh> mesh = parse(twoNodeGltf());
     ASSERT_TRUE(mesh.ok()) << mesh.error().message();
