@@ -340,7 +340,9 @@ std::vector<MeshMaterial> resolveMaterials(const std::vector<ObjChunk>& chunks,
 
 Result<Mesh> parseObj(std::span<const char> text, const std::string& path,
                       const ObjParseOptions& options) {
-    const std::vector<std::span<const char>> pieces = splitAtLines(text, options.chunkBytes);
+    const size_t chunkBytes =
+        options.chunkBytes ? options.chunkBytes : std::max(size_t(1) << 20, text.size() / 16);
+    const std::vector<std::span<const char>> pieces = splitAtLines(text, chunkBytes);
     std::vector<ObjChunk> chunks(pieces.size());
     parallelFor(pieces.size(), 1, [&](size_t begin, size_t end) {
         for (size_t c = begin; c < end; ++c) ObjChunkParser(pieces[c], chunks[c]).run();

@@ -19,8 +19,10 @@ namespace meso {
 Result<Mesh> readObj(const std::string& path);
 
 struct ObjParseOptions {
-    bool readMaterialLibraries = true;   // false: material names only, no MTL file is opened
-    size_t chunkBytes = size_t(1) << 20; // the text is parsed in chunks of about this size
+    bool readMaterialLibraries = true; // false: material names only, no MTL file is opened
+    // The text is parsed in chunks of about this size; 0: a sixteenth of the file, at least
+    // 1 MiB (chunks big enough that their arrays get huge pages, enough of them to share).
+    size_t chunkBytes = 0;
 };
 
 // Parses OBJ text in memory; `path` names it in errors and anchors `mtllib` paths. The Mesh
