@@ -49,17 +49,15 @@ Error unknownName(const std::string& what, const std::string& value,
     }
     std::string problem = fmt::format("unknown {} '{}': not one of {}", what, value, list);
     if (bestDistance <= 3) problem += fmt::format("; did you mean '{}'?", best);
-    return Error{"", "", problem, ExitCode::kUsage};
+    return usageError(problem);
 }
 
 Result<render::InverseDisplacementBenchOptions> benchOptions(const Options& o) {
     render::InverseDisplacementBenchOptions bench;
     if (o.size < 8 || o.size > 4096)
-        return Error{"", "", fmt::format("--size {} is outside [8, 4096]", o.size),
-                     ExitCode::kUsage};
+        return usageError(fmt::format("--size {} is outside [8, 4096]", o.size));
     if (o.mapSize < 8 || o.mapSize > 4096)
-        return Error{"", "", fmt::format("--map-size {} is outside [8, 4096]", o.mapSize),
-                     ExitCode::kUsage};
+        return usageError(fmt::format("--map-size {} is outside [8, 4096]", o.mapSize));
     bench.size = o.size;
     bench.timedFrames = std::max(1, o.frames);
 
@@ -75,10 +73,8 @@ Result<render::InverseDisplacementBenchOptions> benchOptions(const Options& o) {
     }
     for (int s : o.steps)
         if (s < render::kMinStepCount || s > render::kMaxStepCount)
-            return Error{"", "",
-                         fmt::format("--steps {} is outside [{}, {}]", s, render::kMinStepCount,
-                                     render::kMaxStepCount),
-                         ExitCode::kUsage};
+            return usageError(fmt::format("--steps {} is outside [{}, {}]", s,
+                                          render::kMinStepCount, render::kMaxStepCount));
     bench.variants = displaceVariants(techniques, o.steps);
 
     for (const std::string& name : o.views) {

@@ -16,10 +16,7 @@ Result<glm::vec3> parseVec3(const std::string& flag, const std::string& text) {
     glm::vec3 v;
     char extra = 0;
     if (std::sscanf(text.c_str(), "%f,%f,%f%c", &v.x, &v.y, &v.z, &extra) != 3) {
-        Error e;
-        e.code = ExitCode::kUsage;
-        e.problem = fmt::format("{}: expected x,y,z, got '{}'", flag, text);
-        return e;
+        return usageError(fmt::format("{}: expected x,y,z, got '{}'", flag, text));
     }
     return v;
 }
@@ -96,10 +93,7 @@ Result<render::SceneDescription> buildSceneDescription(const CLI::App& sub, cons
         char extra = 0;
         if (eq == std::string::npos ||
             std::sscanf(p.c_str() + eq + 1, "%f%c", &value, &extra) != 1) {
-            Error e;
-            e.code = ExitCode::kUsage;
-            e.problem = fmt::format("--param: expected name=value, got '{}'", p);
-            return e;
+            return usageError(fmt::format("--param: expected name=value, got '{}'", p));
         }
         d.parameters[p.substr(0, eq)] = value;
     }
@@ -107,10 +101,8 @@ Result<render::SceneDescription> buildSceneDescription(const CLI::App& sub, cons
         char extra = 0;
         if (std::sscanf(f.size.c_str(), "%dx%d%c", &d.width, &d.height, &extra) != 2 ||
             d.width <= 0 || d.height <= 0 || d.width > 16384 || d.height > 16384) {
-            Error e;
-            e.code = ExitCode::kUsage;
-            e.problem = fmt::format("--size: expected WIDTHxHEIGHT (1..16384), got '{}'", f.size);
-            return e;
+            return usageError(
+                fmt::format("--size: expected WIDTHxHEIGHT (1..16384), got '{}'", f.size));
         }
     }
     if (given("--samples")) d.samples = f.samples;
@@ -143,10 +135,7 @@ Result<render::SceneDescription> buildSceneDescription(const CLI::App& sub, cons
     if (given("--specular-model")) d.material.phongSpecular = f.specularModel == "phong";
     MESO_TRY(vec("--background", f.background, d.background));
     if (d.meshPath.empty()) {
-        Error e;
-        e.code = ExitCode::kUsage;
-        e.problem = "no mesh: give --mesh or a --scene file that names one";
-        return e;
+        return usageError("no mesh: give --mesh or a --scene file that names one");
     }
     return d;
 }

@@ -16,10 +16,8 @@ Result<ImageWriteOptions> blockNormalOptions(const std::string& path,
     const bool objectSpace = extra.count("space") && extra.at("space") == "object";
     const BlockFormat chosen = format.value_or(objectSpace ? BlockFormat::kBc7 : BlockFormat::kBc5);
     if (chosen == BlockFormat::kBc4) {
-        Error error = outputError(path, "bc4 holds one channel; a normal map needs bc5 (tangent "
-                                        "space) or bc7");
-        error.code = ExitCode::kUsage;
-        return error;
+        return usageError("bc4 holds one channel; a normal map needs bc5 (tangent space) or bc7",
+                          path);
     }
     ImageWriteOptions options;
     options.blockFormat = chosen;

@@ -77,11 +77,9 @@ Result<BlockTexture> encodeLevels(std::span<const Level> levels, BlockFormat for
                                 : levels[0].channels() >= 3 && guessNormalMap(levels[0]).kind ==
                                                                    NormalMapKind::kTangentSpace;
         if (!normal) {
-            Error error = outputError(
-                path, "bc5 holds tangent-space normal maps (x, y; z rebuilt) and this map is "
-                      "not one: use --format bc7 for colour, bc4 for one channel");
-            error.code = ExitCode::kUsage;
-            return error;
+            return usageError("bc5 holds tangent-space normal maps (x, y; z rebuilt) and this map "
+                              "is not one: use --format bc7 for colour, bc4 for one channel",
+                              path);
         }
         metadata["encoding"] = "rg";
     }

@@ -175,11 +175,9 @@ Result<LoadedScene> loadScene(const SceneDescription& description, const SceneNe
             fmt::format("technique '{}' needs UVs and the mesh has none", description.technique));
     for (MapSlot slot : needs.maps)
         if (description.mapPaths[int(slot)].empty()) {
-            Error e;
-            e.problem = fmt::format("technique '{}' needs a {} map (--{})", description.technique,
-                                    mapSlotName(slot), mapSlotName(slot));
-            e.code = ExitCode::kUsage;
-            return e;
+            return usageError(fmt::format("technique '{}' needs a {} map (--{})",
+                                          description.technique, mapSlotName(slot),
+                                          mapSlotName(slot)));
         }
     for (int s = 0; s < kMapSlotCount; ++s) {
         const std::string& path = description.mapPaths[s];

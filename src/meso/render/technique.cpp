@@ -56,22 +56,17 @@ Result<TechniqueBlock> techniqueValues(const TechniqueInfo& info,
         parameterValue(block, int(slot)) = info.parameters[slot].defaultValue;
     for (const auto& [name, value] : given) {
         const int slot = parameterSlot(info, name);
-        Error error;
-        error.code = ExitCode::kUsage;
         if (slot < 0) {
             std::string known;
             for (const TechniqueParameter& p : info.parameters)
                 known += (known.empty() ? "" : ", ") + p.name;
-            error.problem = fmt::format("technique '{}' has no parameter '{}' ({})", info.name,
-                                        name, known.empty() ? "it has none" : "it has " + known);
-            return error;
+            return usageError(fmt::format("technique '{}' has no parameter '{}' ({})", info.name,
+                                          name, known.empty() ? "it has none" : "it has " + known));
         }
         const TechniqueParameter& found = info.parameters[size_t(slot)];
-        if (!(value >= found.minValue && value <= found.maxValue)) {
-            error.problem = fmt::format("parameter '{}' of technique '{}' must be in [{}, {}]",
-                                        name, info.name, found.minValue, found.maxValue);
-            return error;
-        }
+        if (!(value >= found.minValue && value <= found.maxValue))
+            return usageError(fmt::format("parameter '{}' of technique '{}' must be in [{}, {}]",
+                                          name, info.name, found.minValue, found.maxValue));
         parameterValue(block, slot) = value;
     }
     return block;

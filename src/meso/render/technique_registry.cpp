@@ -63,11 +63,8 @@ Result<std::unique_ptr<Technique>> createTechnique(const std::string& requested)
         const size_t d = editDistance(technique->info().name, name);
         if (d < best) best = d, nearest = technique->info().name;
     }
-    Error error;
-    error.code = ExitCode::kUsage;
-    error.problem = fmt::format("no technique named '{}'", name);
-    if (best <= 3) error.problem += fmt::format("; did you mean '{}'?", nearest);
-    return error;
+    return usageError(fmt::format("no technique named '{}'", name) +
+                      (best <= 3 ? fmt::format("; did you mean '{}'?", nearest) : ""));
 }
 
 } // namespace meso::render

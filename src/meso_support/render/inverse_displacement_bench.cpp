@@ -159,7 +159,7 @@ const InverseDisplacementRow* InverseDisplacementReport::find(const std::string&
 Result<InverseDisplacementReport>
 runInverseDisplacementBench(const InverseDisplacementBenchOptions& options) {
     if (options.variants.empty() || options.maps.empty() || options.views.empty())
-        return Error{"", "", "nothing to measure: no technique, map or view", ExitCode::kUsage};
+        return usageError("nothing to measure: no technique, map or view");
     auto context = headlessContext(GlProfile::kCore45);
     if (!context) return context.error();
     InverseDisplacementReport report;

@@ -169,12 +169,9 @@ public:
     Status checkInput(std::map<std::string, float>& parameters, const Material& material,
                       std::vector<std::string>& warnings) const override {
         if (!std::isfinite(material.heightScale) || material.heightScale <= 0) {
-            Error error;
-            error.code = ExitCode::kUsage;
-            error.problem = fmt::format("technique '{}' needs a positive height scale "
-                                        "(--height-scale), got {}",
-                                        info().name, material.heightScale);
-            return error;
+            return usageError(fmt::format("technique '{}' needs a positive height scale "
+                                          "(--height-scale), got {}",
+                                          info().name, material.heightScale));
         }
         auto clampValue = [&](const char* name, int lo, int hi) {
             auto it = parameters.find(name);
