@@ -7,7 +7,7 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   message(STATUS "meso Python module: skipped (needs pybind11-dev and python3-dev)")
   return()
 endif()
-pybind11_add_module(meso_python MODULE meso_module.cpp)
+pybind11_add_module(meso_python MODULE meso_module.cpp maps_bindings.cpp mesh_bindings.cpp)
 set_target_properties(meso_python PROPERTIES OUTPUT_NAME _meso
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/meso)
 target_compile_options(meso_python PRIVATE ${MESO_WARNINGS})

@@ -1,6 +1,8 @@
 // The Python module `meso`: the library (not the command line) for pipeline scripts. Images are
 // NumPy float32 arrays (height, width, channels); each call releases the GIL while it works;
 // meso's errors arrive as meso.Error subclasses carrying the error line and its class.
+#include "bindings.h"
+
 #include <meso/bake/bake_job.h>
 #include <meso/core/job_fields.h>
 #include <meso/core/result.h>
@@ -8,22 +10,12 @@
 #include <meso/jobs/batch_manifest.h>
 #include <meso/maps/height_to_normal.h>
 
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <filesystem>
 
-namespace py = pybind11;
+namespace meso::python {
 
-namespace {
-
-using Array = py::array_t<float, py::array::c_style | py::array::forcecast>;
-
-// meso.Error and one subclass per exit code class, made once at import.
-struct Exceptions {
-    py::object base, usage, input, output, missingFeature, failure;
-};
 Exceptions& exceptions() {
     static Exceptions* e = new Exceptions; // lives as long as the interpreter's module
     return *e;
@@ -41,12 +33,6 @@ Exceptions& exceptions() {
     }
     PyErr_SetObject(type.ptr(), py::str(error.message()).ptr());
     throw py::error_already_set();
-}
-
-template <class T>
-T unwrap(meso::Result<T>&& result) {
-    if (!result) raise(result.error());
-    return std::move(result).value();
 }
 
 Array toArray(const meso::Image& image) {
@@ -77,7 +63,9 @@ nlohmann::json pythonToJson(const py::handle& object) {
     return nlohmann::json::parse(text);
 }
 
-} // namespace
+} // namespace meso::python
+
+using namespace meso::python;
 
 PYBIND11_MODULE(_meso, m) {
     m.doc() = "meso: surface mesostructure maps (normal, height, AO) as NumPy arrays";
@@ -209,4 +197,7 @@ PYBIND11_MODULE(_meso, m) {
         "(high, low, map, size, samples, ...). Returns {map name: float32 array} as written "
         "before quantization, the floats `meso bake --bits 32` writes ('normal.1001' per UDIM "
         "tile).");
+
+    bindMaps(m);
+    bindMeshes(m);
 }

@@ -80,3 +80,70 @@ def test_bake_in_memory_gives_the_commands_floats(assets, meso_cli):
         np.testing.assert_array_equal(array, written)
     with pytest.raises(meso.UsageError, match="samples"):
         meso.bake(high="sphere.obj", low="sphere.obj", samples=3, base_dir=str(assets))
+
+
+def test_write_image_round_trips_sixteen_bit_codes(assets):
+    ramp = np.linspace(0, 1, 64 * 32 * 3, dtype=np.float32).reshape(32, 64, 3)
+    meso.write_image(str(assets / "ramp.png"), ramp, bits=16, metadata={"map": "data"})
+    back = meso.read_image(str(assets / "ramp.png"))
+    assert back.shape == (32, 64, 3)
+    assert np.abs(back - ramp).max() <= 0.5 / 65535 + 1e-7
+    with pytest.raises(meso.OutputError, match="ramp.xyz"):
+        meso.write_image(str(assets / "ramp.xyz"), ramp)
+
+
+def test_encodings_match_the_convert_command(assets, meso_cli):
+    meso_cli("convert", assets / "normal.png", "-o", assets / "oct.png", "--encoding", "oct16",
+             "--dither", "none")
+    command = meso.read_image(str(assets / "oct.png"))
+    normals = meso.decode_normal_map(meso.read_image(str(assets / "normal.png")), "rgb8")
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=2), 1.0, atol=1e-5)
+    codes = meso.encode_normal_map(normals, "oct16")
+    assert np.array_equal(np.round(codes * 255), np.round(command[:, :, :codes.shape[2]] * 255))
+    flipped = meso.flip_green(normals)
+    assert np.array_equal(flipped[:, :, 1], -normals[:, :, 1])
+    assert np.array_equal(meso.flip_green(flipped), normals)
+
+
+def test_normal_to_height_recovers_the_heights(assets):
+    y, x = np.mgrid[0:128, 0:128].astype(np.float32)
+    heights = (np.sin(2 * np.pi * x / 32) * np.cos(2 * np.pi * y / 64)).astype(np.float32)
+    normals = meso.height_to_normal(heights[:, :, None], height_scale=4.0)
+    back, integrability = meso.normal_to_height(normals)
+    assert back.shape == (128, 128, 1) and integrability < 0.05
+    expected = 4.0 * (heights - heights.mean())  # texels: height_scale texels per value 1
+    assert np.abs(back[:, :, 0] - expected).max() < 0.05 * np.ptp(expected)
+    with pytest.raises(meso.UsageError, match="fourier or poisson"):
+        meso.normal_to_height(normals, method="jacobi")
+
+
+def test_mips_match_the_command_level_by_level(assets, meso_cli):
+    meso_cli("mips", assets / "normal.png", "-o", assets / "m.png", "--method", "box")
+    chain = meso.mips(meso.read_image(str(assets / "normal.png")), method="box")
+    layout, levels = chain["textures"][""]
+    assert [level.shape[:2] for level in levels[:3]] == [(256, 256), (128, 128), (64, 64)]
+    assert len(chain["roughness"]) == len(levels)
+    for k in (1, 4):
+        command = meso.read_image(str(assets / f"m_mip{k}.png"))
+        # the file's codes: round half up, as meso's PNG writer quantizes
+        assert np.array_equal(np.floor(levels[k] * 255 + 0.5), np.floor(command * 255 + 0.5))
+
+
+def test_mesh_arrays_and_tangents_match_the_command(assets, meso_cli):
+    meso_cli("tangents", assets / "sphere.obj", "-o", assets / "sphere_t.gltf")
+    mesh = meso.read_mesh(str(assets / "sphere.obj"))
+    assert mesh["positions"].dtype == np.float32 and mesh["positions"].shape[1] == 3
+    assert mesh["indices"].dtype == np.uint32 and mesh["indices"].shape[1] == 3
+    assert "tangents" not in mesh
+    with_tangents = meso.tangents(mesh)
+    command = meso.read_mesh(str(assets / "sphere_t.gltf"))
+    for key in ("positions", "indices"):
+        assert np.array_equal(with_tangents[key], command[key]), key
+    # glTF holds unit vectors: the writer renormalizes them, which moves the last bits.
+    for key in ("normals", "tangents"):
+        np.testing.assert_allclose(with_tangents[key], command[key], atol=1e-6, err_msg=key)
+    meso.write_mesh(str(assets / "py.glb"), with_tangents)
+    again = meso.read_mesh(str(assets / "py.glb"))
+    assert np.array_equal(again["tangents"], command["tangents"])
+    with pytest.raises(meso.UsageError, match="indices"):
+        meso.tangents({"positions": mesh["positions"], "indices": mesh["indices"][:, :2]})
