@@ -5,6 +5,7 @@
 
 #include <meso/io/gltf_writer.h>
 #include <meso/io/mesh_io.h>
+#include <meso/maps/space_conversion.h>
 #include <meso/tangent/tangent_space.h>
 
 #include <glm/glm.hpp>
@@ -127,6 +128,40 @@ void bindMeshes(py::module_& m) {
         "The mesh with per-vertex tangents (MikkTSpace by default, as `meso tangents`): "
         "vertices are split only where their corners' tangents differ, so the result may have "
         "more vertices; normals are computed where the mesh has none.");
+
+    m.def(
+        "convert_space",
+        [](const Array& normals, const py::dict& dict, const std::string& to) {
+            if (to != "object" && to != "tangent")
+                raise(usageError("to is object or tangent, not " + to));
+            const Image in = fromArray(normals);
+            if (in.channels() < 3) raise(usageError("normals need three channels"));
+            const Mesh mesh = fromDict(dict);
+            if (!mesh.hasUvs()) raise(usageError("the mesh has no UVs"));
+            Result<Mesh> framed = [&] {
+                py::gil_scoped_release release;
+                return withTangents(mesh, TangentMethod::kMikkTSpace, 0, "mesh");
+            }();
+            const Mesh frames = unwrap(std::move(framed));
+            Image out;
+            size_t covered = 0;
+            {
+                py::gil_scoped_release release;
+                const TexelCoverage coverage =
+                    rasterizeUvTexels(frames, 0, in.width(), in.height());
+                covered = coverage.coveredCount();
+                if (covered > 0)
+                    out = to == "object" ? tangentToObjectSpace(in, frames, coverage)
+                                         : objectToTangentSpace(in, frames, coverage);
+            }
+            if (covered == 0) raise(inputError("mesh", "its UVs cover no texel of the map"));
+            return toArray(out);
+        },
+        py::arg("normals"), py::arg("mesh"), py::arg("to") = "object",
+        "Unit normals (height, width, 3) from tangent space to object space (to='object') or "
+        "back (to='tangent') through the mesh's MikkTSpace frames, as `meso convert --space "
+        "--mesh` does; tangent-space normals are +Y (OpenGL): flip_green a DirectX map first. "
+        "Texels the UVs do not cover come back as the command writes them.");
 }
 
 } // namespace meso::python

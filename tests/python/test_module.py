@@ -147,3 +147,18 @@ def test_mesh_arrays_and_tangents_match_the_command(assets, meso_cli):
     assert np.array_equal(again["tangents"], command["tangents"])
     with pytest.raises(meso.UsageError, match="indices"):
         meso.tangents({"positions": mesh["positions"], "indices": mesh["indices"][:, :2]})
+
+
+def test_space_conversion_matches_the_command(assets, meso_cli):
+    meso_cli("convert", assets / "normal.png", "-o", assets / "object.png", "--space", "object",
+             "--mesh", assets / "sphere.obj", "--encoding", "rgb16")
+    command = meso.decode_normal_map(meso.read_image(str(assets / "object.png")), "rgb16")
+    mesh = meso.read_mesh(str(assets / "sphere.obj"))
+    tangent = meso.decode_normal_map(meso.read_image(str(assets / "normal.png")), "rgb8")
+    object_space = meso.convert_space(tangent, mesh, to="object")
+    assert object_space.shape == tangent.shape
+    # rgb16 holds the command's vectors to 1/65535 a component.
+    assert np.abs(object_space - command).max() < 1e-4
+    # And back again, away from the poles, whose collapsed triangles have no frame to invert.
+    back = meso.convert_space(object_space, mesh, to="tangent")
+    assert np.abs(back - tangent)[16:-16].max() < 1e-4
