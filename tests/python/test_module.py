@@ -62,8 +62,10 @@ def test_errors_carry_the_line_and_the_class(assets):
 
 
 def test_docstrings():
-    for name in ("read_image", "height_to_normal", "run_job", "read_manifest"):
-        assert getattr(meso, name).__doc__
+    for name in ("read_image", "write_image", "height_to_normal", "normal_to_height",
+                 "encode_normal_map", "decode_normal_map", "flip_green", "mips", "read_mesh",
+                 "write_mesh", "tangents", "convert_space", "bake", "run_job", "read_manifest"):
+        assert len(getattr(meso, name).__doc__ or "") > 40, name
 
 
 def test_bake_in_memory_gives_the_commands_floats(assets, meso_cli):
