@@ -3,6 +3,7 @@
 #include <meso/filter/normal_mips.h>
 
 #include <meso/core/check.h>
+#include <meso/core/normal_codes.h>
 #include <meso/core/parallel.h>
 #include <meso/core/progress.h>
 #include <meso/filter/filtered_lobes.h>
@@ -140,8 +141,7 @@ Result<DecodedNormals> decodeNormalMap(const Image& map, const std::string& path
     const int channels = map.channels();
     for (size_t i = 0; i < map.pixelCount(); ++i) {
         const float* p = map.data() + i * size_t(channels);
-        glm::vec3 n(2 * p[0] - 1, 2 * p[1] - 1, 0);
-        n.z = channels >= 3 ? 2 * p[2] - 1 : std::sqrt(std::max(0.0f, 1 - n.x * n.x - n.y * n.y));
+        glm::vec3 n = rgbCodeVector(p, channels);
         const float length = glm::length(n);
         if (std::abs(length - 1.0) > kUnitTolerance) ++decoded.offSphere;
         if (length < 1e-6f) {

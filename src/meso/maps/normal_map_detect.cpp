@@ -1,5 +1,6 @@
 #include <meso/maps/normal_map_detect.h>
 
+#include <meso/core/normal_codes.h>
 #include <meso/core/parallel.h>
 
 #include <glm/glm.hpp>
@@ -45,12 +46,9 @@ bool sampled(const Codes& codes, size_t chunk) {
 
 template <class Codes>
 inline Slope slopeAt(const Codes& codes, int x, int y) {
-    const auto* p = codes.pixel(x, y);
-    const float nx = 2 * sampleValue(p[0]) - 1, ny = 2 * sampleValue(p[1]) - 1;
-    const float nz = codes.channels() >= 3 ? 2 * sampleValue(p[2]) - 1
-                                           : std::sqrt(std::max(0.0f, 1 - nx * nx - ny * ny));
-    const float z = std::max(nz, 1e-6f);
-    return {std::clamp(-nx / z, -16.0f, 16.0f), std::clamp(ny / z, -16.0f, 16.0f)};
+    const glm::vec3 n = rgbCodeVector(codes.pixel(x, y), codes.channels());
+    const float z = std::max(n.z, 1e-6f);
+    return {std::clamp(-n.x / z, -16.0f, 16.0f), std::clamp(n.y / z, -16.0f, 16.0f)};
 }
 
 // The green channel's convention from the curl of the implied gradient field. Read with the
@@ -124,14 +122,6 @@ void guessGreenConvention(const Codes& codes, NormalMapGuess& guess) {
 namespace {
 
 template <class Sample>
-glm::vec3 decodedTexel(const Sample* p, int channels) {
-    const float x = 2 * sampleValue(p[0]) - 1, y = 2 * sampleValue(p[1]) - 1;
-    const float z =
-        channels >= 3 ? 2 * sampleValue(p[2]) - 1 : std::sqrt(std::max(0.0f, 1 - x * x - y * y));
-    return {x, y, z};
-}
-
-template <class Sample>
 bool sameTexel(const Sample* a, const Sample* b, int channels) {
     for (int c = 0; c < std::min(channels, 3); ++c)
         if (a[c] != b[c]) return false;
@@ -149,7 +139,7 @@ auto backgroundTexel(const Codes& image) -> decltype(image.data()) {
     Texel best = nullptr;
     size_t bestCount = 0;
     for (const auto* candidate : corners) {
-        if (std::abs(glm::length(decodedTexel(candidate, channels)) - 1.0f) < 0.1f) continue;
+        if (std::abs(glm::length(rgbCodeVector(candidate, channels)) - 1.0f) < 0.1f) continue;
         size_t count = 0;
         for (size_t i = 0, n = image.pixelCount(); i < n; ++i)
             count += sameTexel(image.data() + i * size_t(channels), candidate, channels);
@@ -177,7 +167,7 @@ NormalMapGuess guessOf(const Codes& image) {
         for (size_t i = begin; i < end; ++i) {
             const auto* p = image.data() + i * size_t(channels);
             if (background && sameTexel(p, background, channels)) continue;
-            const glm::vec3 v = decodedTexel(p, channels);
+            const glm::vec3 v = rgbCodeVector(p, channels);
             ++c.content;
             c.unit += std::abs(glm::length(v) - 1.0f) < 0.1f;
             c.positiveZ += v.z > 0.0f;
