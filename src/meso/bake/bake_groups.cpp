@@ -96,58 +96,17 @@ BakeOutput bakeGroupedMaps(const Mesh& low, const CageCorners& cage,
                            const std::vector<BakeGroup>& groups,
                            const std::vector<RayScene>& scenes, const BakeOptions& options) {
     MESO_CHECK(groups.size() == scenes.size() && !groups.empty(), "one scene per group");
-    const size_t heightMap =
-        size_t(std::find(options.maps.begin(), options.maps.end(), BakeMap::kHeight) -
-               options.maps.begin());
-    BakeOutput out;
-    bool heightSeen = false;
+    // One set of maps for every group: each writes only its own low triangles' texels (an
+    // earlier group keeps a texel two groups' UVs share), and the height map is normalized
+    // once, over every group's hits.
+    BakeOutput out = emptyBakeOutput(options);
+    BakeHeights heights = emptyBakeHeights(options);
     for (size_t g = 0; g < groups.size(); ++g) {
         BakeOptions groupOptions = options;
         groupOptions.lowTriangles = groups[g].lowTriangles;
-        BakeOutput part = bakeMaps(low, cage, scenes[g], groupOptions);
-        // The height map back in mesh units, normalized once every group's range is known.
-        if (heightMap < options.maps.size()) {
-            float* v = part.maps[heightMap].data();
-            const float lo = part.heightMinMeshUnits, hi = part.heightMaxMeshUnits;
-            for (size_t t = 0; t < part.coverage.size(); ++t)
-                if (part.coverage[t]) v[t] = hi > lo ? lo + v[t] * (hi - lo) : lo;
-        }
-        if (part.stats.hits > 0) {
-            out.heightMinMeshUnits = heightSeen
-                                         ? std::min(out.heightMinMeshUnits, part.heightMinMeshUnits)
-                                         : part.heightMinMeshUnits;
-            out.heightMaxMeshUnits = heightSeen
-                                         ? std::max(out.heightMaxMeshUnits, part.heightMaxMeshUnits)
-                                         : part.heightMaxMeshUnits;
-            heightSeen = true;
-        }
-        out.stats.coveredTexels += part.stats.coveredTexels;
-        out.stats.rays += part.stats.rays;
-        out.stats.hits += part.stats.hits;
-        out.stats.misses += part.stats.misses;
-        out.stats.aoRays += part.stats.aoRays;
-        if (g == 0) {
-            out.maps = std::move(part.maps);
-            out.coverage = std::move(part.coverage);
-            continue;
-        }
-        for (size_t m = 0; m < out.maps.size(); ++m) {
-            const size_t channels = size_t(out.maps[m].channels());
-            float* dst = out.maps[m].data();
-            const float* src = part.maps[m].data();
-            for (size_t t = 0; t < out.coverage.size(); ++t)
-                if (part.coverage[t] && !out.coverage[t])
-                    std::copy_n(src + t * channels, channels, dst + t * channels);
-        }
-        for (size_t t = 0; t < out.coverage.size(); ++t)
-            if (part.coverage[t] && !out.coverage[t]) out.coverage[t] = part.coverage[t];
+        bakeMapsInto(low, cage, scenes[g], groupOptions, out, heights);
     }
-    if (heightMap < options.maps.size()) {
-        float* v = out.maps[heightMap].data();
-        const float lo = out.heightMinMeshUnits, hi = out.heightMaxMeshUnits;
-        for (size_t t = 0; t < out.coverage.size(); ++t)
-            if (out.coverage[t]) v[t] = hi > lo ? (v[t] - lo) / (hi - lo) : 0.5f;
-    }
+    normalizeBakedHeights(out, heights, options);
     return out;
 }
 

@@ -174,8 +174,54 @@ UdimTiles findUdimTiles(const Mesh& low, int uvSet) {
     return found;
 }
 
+BakeOutput emptyBakeOutput(const BakeOptions& options) {
+    BakeOutput out;
+    out.coverage.resize(size_t(options.width) * size_t(options.height)); // zero, nothing written
+    for (BakeMap map : options.maps)
+        out.maps.emplace_back(options.width, options.height, channelCount(map));
+    return out;
+}
+
+BakeHeights emptyBakeHeights(const BakeOptions& options) {
+    const bool wantHeight = std::find(options.maps.begin(), options.maps.end(), BakeMap::kHeight) !=
+                                options.maps.end() ||
+                            std::find(options.maps.begin(), options.maps.end(),
+                                      BakeMap::kDisplacement) != options.maps.end();
+    return BakeHeights(wantHeight ? size_t(options.width) * size_t(options.height) : 0);
+}
+
+void normalizeBakedHeights(BakeOutput& out, const BakeHeights& heights,
+                           const BakeOptions& options) {
+    // Height range over texels with at least one hit; normalize the height map with it.
+    float lo = 0, hi = 0;
+    bool first = true;
+    for (size_t t = 0; t < heights.size(); ++t)
+        if (out.coverage[t] == 2) {
+            lo = first ? heights[t] : std::min(lo, heights[t]);
+            hi = first ? heights[t] : std::max(hi, heights[t]);
+            first = false;
+        }
+    out.heightMinMeshUnits = lo;
+    out.heightMaxMeshUnits = hi;
+    for (size_t m = 0; m < options.maps.size(); ++m) {
+        if (options.maps[m] != BakeMap::kHeight) continue;
+        float* values = out.maps[m].data();
+        for (size_t t = 0; t < heights.size(); ++t)
+            if (out.coverage[t]) values[t] = hi > lo ? (heights[t] - lo) / (hi - lo) : 0.5f;
+    }
+}
+
 BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& high,
                     const BakeOptions& options) {
+    BakeOutput out = emptyBakeOutput(options);
+    BakeHeights heights = emptyBakeHeights(options);
+    bakeMapsInto(low, cage, high, options, out, heights);
+    normalizeBakedHeights(out, heights, options);
+    return out;
+}
+
+void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high,
+                  const BakeOptions& options, BakeOutput& out, BakeHeights& heights) {
     checkInputs(low, cage, options);
     const std::vector<glm::vec2> uvs =
         cornerUvs(low, options.uvSet, options.udimTile, options.lowTriangles);
@@ -185,9 +231,6 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
     // AO rays leave the hit this far along its face normal, past rounding of the hit point.
     const float aoOffset = 1e-5f * glm::length(bounds.extent());
 
-    BakeOutput out;
-    const size_t texels = size_t(options.width) * size_t(options.height);
-    out.coverage.resize(texels); // zero, nothing written
     // Per-texel heights only where a height map needs its range; coverage 2 marks a hit.
     auto wants = [&](BakeMap m) {
         return std::find(options.maps.begin(), options.maps.end(), m) != options.maps.end();
@@ -198,9 +241,10 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
     const bool wantObject = wants(BakeMap::kObjectNormal);
     // The object-space map needs each hit's unit normal: that path shades sample by sample.
     const bool packetTangents = wantTangent && !wantObject;
-    std::vector<float, ZeroedPageAllocator<float>> heights(wantHeight ? texels : 0);
-    for (BakeMap map : options.maps)
-        out.maps.emplace_back(options.width, options.height, channelCount(map));
+    MESO_CHECK(out.maps.size() == options.maps.size() &&
+                   out.coverage.size() == size_t(options.width) * size_t(options.height) &&
+                   heights.size() == (wantHeight ? out.coverage.size() : 0),
+               "bakeMapsInto takes emptyBakeOutput's and emptyBakeHeights' arrays");
 
     const LowSurface surface(low, cage);
     // What a texel's samples need beyond hit and height: BakeHit records for the maps shaded
@@ -271,6 +315,7 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                     const size_t texel = size_t(s.y) * size_t(options.width) + size_t(s.x);
                     const bool hit = hitFlags[i] != 0;
                     hitCount += hit;
+                    if (out.coverage[texel]) continue; // an earlier scene's (bake groups)
                     out.coverage[texel] = uint8_t(1 + hit);
                     const glm::vec3 tangentNormal =
                         hit && packetTangents ? glm::vec3(tangentX[i], tangentY[i], tangentZ[i])
@@ -323,6 +368,7 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
                 stats.hits += uint64_t(hitCount);
                 stats.misses += uint64_t(samples - hitCount);
                 ++stats.coveredTexels;
+                if (out.coverage[texel]) continue; // an earlier scene's (bake groups)
                 out.coverage[texel] = hitCount > 0 ? 2 : 1;
                 // One sample's tangent normal is unit already.
                 const glm::vec3 tangentNormal = samples == 1 && hitCount
@@ -352,25 +398,6 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
         out.stats.misses += s.misses;
         out.stats.aoRays += s.aoRays;
     }
-
-    // Height range over texels with at least one hit; normalize the height map with it.
-    float lo = 0, hi = 0;
-    bool first = true;
-    for (size_t t = 0; t < heights.size(); ++t)
-        if (out.coverage[t] == 2) {
-            lo = first ? heights[t] : std::min(lo, heights[t]);
-            hi = first ? heights[t] : std::max(hi, heights[t]);
-            first = false;
-        }
-    out.heightMinMeshUnits = lo;
-    out.heightMaxMeshUnits = hi;
-    for (size_t m = 0; m < options.maps.size(); ++m) {
-        if (options.maps[m] != BakeMap::kHeight) continue;
-        float* values = out.maps[m].data();
-        for (size_t t = 0; t < texels; ++t)
-            if (out.coverage[t]) values[t] = hi > lo ? (heights[t] - lo) / (hi - lo) : 0.5f;
-    }
-    return out;
 }
 
 std::vector<BakeRay> bakeRays(const Mesh& low, const CageCorners& cage,

@@ -98,6 +98,18 @@ struct BakeOutput {
 BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& high,
                     const BakeOptions& options);
 
+// bakeMaps in steps, for several scenes into one set of maps (bake groups, bake_groups.h):
+// emptyBakeOutput and emptyBakeHeights size the arrays; each bakeMapsInto writes the texels of
+// its low triangles that no earlier call covered (heights in mesh units) and adds its stats;
+// normalizeBakedHeights then sets the height range over every hit and normalizes the height
+// map with it. bakeMaps is exactly these with one scene.
+using BakeHeights = std::vector<float, ZeroedPageAllocator<float>>;
+BakeOutput emptyBakeOutput(const BakeOptions& options);
+BakeHeights emptyBakeHeights(const BakeOptions& options);
+void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high,
+                  const BakeOptions& options, BakeOutput& out, BakeHeights& heights);
+void normalizeBakedHeights(BakeOutput& out, const BakeHeights& heights, const BakeOptions& options);
+
 // The primary rays the baker casts, in its order (for the benchmark's bare Embree loop).
 std::vector<BakeRay> bakeRays(const Mesh& low, const CageCorners& cage, const BakeOptions& options);
 
