@@ -88,6 +88,19 @@ if command -v nvcompress >/dev/null; then
     [[ "$(json "$out/nv.dds" "j['block_format'], j['mip_levels'], j['normal_map']['kind']")" == "bc5 9 tangent-space normal map" ]] ||
         fail "nvcompress DDS read by meso: $(json "$out/nv.dds" j)"
     run "$meso" convert "$out/nv.dds" -o "$out/nv_back.png" --encoding rgb8
+    # nvcompress's DXT1 (BC1) colour map, as game data ships it: read, and rendered as albedo
+    # from its blocks as the source TGA renders (idiff: mean error under 1%).
+    oiiotool --pattern checker:width=32:height=32:color1=0.9,0.2,0.1:color2=0.1,0.3,0.9 \
+        256x256 3 -d uint8 -o "$out/chk.tga" >/dev/null 2>&1 || fail "oiiotool checker"
+    nvcompress -bc1 "$out/chk.tga" "$out/chk.dds" >/dev/null 2>&1 || fail "nvcompress -bc1"
+    [[ "$(json "$out/chk.dds" "j['block_format'], j['mip_levels']")" == "bc1 9" ]] ||
+        fail "DXT1 DDS read by meso: $(json "$out/chk.dds" j)"
+    for f in chk.tga chk.dds; do
+        run "$meso" render --mesh "$src/data/sample/sphere.obj" --albedo "$out/$f" -t phong \
+            --size 128x128 -o "$out/render_$f.png"
+    done
+    idiff -fail 0.3 -failpercent 1 "$out/render_chk.tga.png" "$out/render_chk.dds.png" \
+        >"$out/idiff" 2>&1 || fail "DXT1 albedo renders unlike its source: $(cat "$out/idiff")"
 fi
 
 # Sizes that are not multiples of 4: padded blocks, the true size recorded.

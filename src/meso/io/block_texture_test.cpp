@@ -144,27 +144,27 @@ INSTANTIATE_TEST_SUITE_P(Containers, BlockContainer, testing::Values(".dds", ".k
                          [](const auto& param) { return std::string(param.param + 1); });
 
 TEST(BlockContainerErrors, UnsupportedKtx2FormatNamesIt) {
-    const std::string path = at("bc1.ktx2");
+    const std::string path = at("bc6h.ktx2");
     ASSERT_TRUE(writeImage(path, colour(4, 4), {}));
     std::vector<uint8_t> bytes = fileBytes(path);
-    bytes[12] = 131; // VK_FORMAT_BC1_RGB_UNORM_BLOCK
+    bytes[12] = 143; // VK_FORMAT_BC6H_UFLOAT_BLOCK
     writeBytes(path, bytes);
     const Result<LoadedImage> loaded = readImage(path);
     ASSERT_FALSE(loaded);
-    EXPECT_NE(loaded.error().message().find("unsupported KTX2 vkFormat 131 (BC1)"),
+    EXPECT_NE(loaded.error().message().find("unsupported KTX2 vkFormat 143 (BC6H)"),
               std::string::npos)
         << loaded.error().message();
 }
 
 TEST(BlockContainerErrors, UnsupportedDxgiFormatNamesIt) {
-    const std::string path = at("bc1.dds");
+    const std::string path = at("bc6h.dds");
     ASSERT_TRUE(writeImage(path, colour(4, 4), {}));
     std::vector<uint8_t> bytes = fileBytes(path);
-    bytes[128] = 71; // DXGI_FORMAT_BC1_UNORM
+    bytes[128] = 95; // DXGI_FORMAT_BC6H_UF16
     writeBytes(path, bytes);
     const Result<LoadedImage> loaded = readImage(path);
     ASSERT_FALSE(loaded);
-    EXPECT_NE(loaded.error().message().find("unsupported DXGI format 71 (BC1)"), std::string::npos)
+    EXPECT_NE(loaded.error().message().find("unsupported DXGI format 95 (BC6H)"), std::string::npos)
         << loaded.error().message();
 }
 
@@ -284,6 +284,48 @@ TEST(BlockContainerIndependent, NvcompressDdsReadByMesoAsOpenImageIoReadsIt) {
     EXPECT_LE(maxDifference(decodedByOpenImageIo(dds), meso, 2), 1.0f / 255 + 1e-6f);
     // And near the source: nvcompress's own error stays within a few codes.
     EXPECT_LE(maxDifference(normalCodes(64, 32), meso, 2), 12.0f / 255);
+}
+
+// The colour formats of other tools' game data, which meso reads but does not write: BC1
+// (DXT1), BC2 (DXT3) and BC3 (DXT5) DDS files made by nvcompress, decoded by meso and by
+// OpenImageIO: the same texels within one 8-bit code (the thirds between endpoints round), the
+// same mip chain, and near the source. Flipping for the GL upload is exact.
+TEST(BlockContainerIndependent, NvcompressColourDdsReadByMesoAsOpenImageIoReadsIt) {
+    if (!haveTool("nvcompress") || !haveTool("oiiotool"))
+        GTEST_SKIP() << "needs nvcompress, oiiotool";
+    const std::string tga = at("nv_colour.tga");
+    ASSERT_TRUE(writeImage(tga, colour(64, 32), {}));
+    const struct {
+        const char* flag;
+        BlockFormat format;
+    } cases[] = {
+        {"-bc1", BlockFormat::kBc1}, {"-bc2", BlockFormat::kBc2}, {"-bc3", BlockFormat::kBc3}};
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.flag);
+        const std::string dds = at(std::string("nv_colour") + c.flag + ".dds");
+        const std::string command =
+            std::string("nvcompress ") + c.flag + " '" + tga + "' '" + dds + "' >/dev/null 2>&1";
+        ASSERT_EQ(std::system(command.c_str()), 0);
+        const Result<BlockTexture> texture = readBlockTexture(dds);
+        ASSERT_TRUE(texture) << texture.error().message();
+        EXPECT_EQ(texture->format, c.format);
+        EXPECT_EQ(texture->levels.size(), 7u);
+        const Image meso = *decodeBlocks(texture->levels[0]);
+        ASSERT_EQ(meso.channels(), 4);
+        EXPECT_LE(maxDifference(decodedByOpenImageIo(dds), meso, 3), 1.0f / 255 + 1e-6f);
+        // Near the source: 5-6-5 endpoints and four levels a block (0.108 measured for bc1).
+        EXPECT_LE(maxDifference(colour(64, 32), meso, 3), 32.0f / 255);
+        for (const BlockImage& level : texture->levels) {
+            Result<BlockImage> flipped = flippedVertically(level);
+            ASSERT_TRUE(flipped);
+            const Image a = *decodeBlocks(level), b = *decodeBlocks(*flipped);
+            for (int y = 0; y < a.height(); ++y)
+                for (int x = 0; x < a.width(); ++x)
+                    for (int k = 0; k < 4; ++k)
+                        ASSERT_EQ(a.at(x, y, k), b.at(x, a.height() - 1 - y, k));
+        }
+        EXPECT_EQ(readImage(dds)->info.blockFormat, blockFormatInfo(c.format).name);
+    }
 }
 
 } // namespace meso

@@ -40,10 +40,10 @@ struct DxgiFormat {
     bool srgb;
 };
 constexpr DxgiFormat kDxgiFormats[] = {
-    {80, BlockFormat::kBc4, false},
-    {83, BlockFormat::kBc5, false},
-    {98, BlockFormat::kBc7, false},
-    {99, BlockFormat::kBc7, true},
+    {80, BlockFormat::kBc4, false}, {83, BlockFormat::kBc5, false}, {98, BlockFormat::kBc7, false},
+    {99, BlockFormat::kBc7, true},  {71, BlockFormat::kBc1, false}, {72, BlockFormat::kBc1, true},
+    {74, BlockFormat::kBc2, false}, {75, BlockFormat::kBc2, true},  {77, BlockFormat::kBc3, false},
+    {78, BlockFormat::kBc3, true},
 };
 
 std::string dxgiName(uint32_t dxgi) {
@@ -130,7 +130,7 @@ Result<BlockTexture> parseDdsFile(std::span<const uint8_t> bytes, const std::str
     size_t dataStart = kHeaderEnd;
     if (!(pfFlags & kDdpfFourCc))
         return inputError(path, "uncompressed DDS pixel formats are not supported (meso reads "
-                                "BC4, BC5 and BC7)");
+                                "BC1–BC5 and BC7)");
     if (code == fourCc("DX10")) {
         if (bytes.size() < kDx10End) return inputError(path, "truncated DDS DX10 header");
         const uint32_t dxgi = getU32(bytes, kHeaderEnd);
@@ -140,7 +140,7 @@ Result<BlockTexture> parseDdsFile(std::span<const uint8_t> bytes, const std::str
             const std::string name = dxgiName(dxgi);
             return inputError(path, "unsupported DXGI format " + std::to_string(dxgi) +
                                         (name.empty() ? "" : " (" + name + ")") +
-                                        " (meso reads BC4_UNORM, BC5_UNORM and BC7_UNORM)");
+                                        " (meso reads BC1–BC5 and BC7)");
         }
         if (getU32(bytes, kHeaderEnd + 4) != kDimensionTexture2d)
             return inputError(path, "DDS resource is not a 2D texture");
@@ -155,6 +155,12 @@ Result<BlockTexture> parseDdsFile(std::span<const uint8_t> bytes, const std::str
         texture.format = BlockFormat::kBc4;
     } else if (code == fourCc("ATI2") || code == fourCc("BC5U")) {
         texture.format = BlockFormat::kBc5;
+    } else if (code == fourCc("DXT1")) {
+        texture.format = BlockFormat::kBc1;
+    } else if (code == fourCc("DXT2") || code == fourCc("DXT3")) {
+        texture.format = BlockFormat::kBc2;
+    } else if (code == fourCc("DXT4") || code == fourCc("DXT5")) {
+        texture.format = BlockFormat::kBc3;
     } else {
         std::string name(4, ' ');
         for (int i = 0; i < 4; ++i) {
@@ -163,7 +169,8 @@ Result<BlockTexture> parseDdsFile(std::span<const uint8_t> bytes, const std::str
         }
         return inputError(path,
                           "unsupported DDS FourCC '" + name +
-                              "' (meso reads BC4, BC5 and BC7: ATI1, BC4U, ATI2, BC5U, DX10)");
+                              "' (meso reads BC1–BC5 and BC7: DXT1, DXT3, DXT5, ATI1, BC4U, ATI2, "
+                              "BC5U, DX10)");
     }
     if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
         return inputError(path, "DDS size " + std::to_string(width) + " x " +

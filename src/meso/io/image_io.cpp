@@ -53,7 +53,7 @@ Result<LoadedImage> readBlockTextureImage(const std::string& path) {
     LoadedImage loaded;
     loaded.image = std::move(levels->front());
     loaded.info.format = hasKtx2Signature(path) ? "ktx2" : "dds";
-    // bc4 and bc5 palettes fall between 8-bit codes: readers must not snap them to 8 bits.
+    // bc1–bc5 palettes fall between 8-bit codes: readers must not snap them to 8 bits.
     loaded.info.bitsPerChannel = texture->format == BlockFormat::kBc7 ? 8 : 16;
     loaded.info.colorSpaceTag = texture->srgb ? "sRGB" : "";
     loaded.info.metadata = std::move(texture->metadata);

@@ -20,13 +20,22 @@ struct VkFormat {
     uint32_t vk;
     BlockFormat format;
     bool srgb;
-    uint32_t colorModel; // Khronos Data Format: KHR_DF_MODEL_BC4 / BC5 / BC7
+    uint32_t colorModel; // Khronos Data Format: KHR_DF_MODEL_BC1A .. BC7
 };
 constexpr VkFormat kVkFormats[] = {
     {139, BlockFormat::kBc4, false, 131},
     {141, BlockFormat::kBc5, false, 132},
     {145, BlockFormat::kBc7, false, 134},
     {146, BlockFormat::kBc7, true, 134},
+    // Read only (meso writes none of these): KHR_DF_MODEL_BC1A / BC2 / BC3.
+    {131, BlockFormat::kBc1, false, 128},
+    {132, BlockFormat::kBc1, true, 128},
+    {133, BlockFormat::kBc1, false, 128},
+    {134, BlockFormat::kBc1, true, 128},
+    {135, BlockFormat::kBc2, false, 129},
+    {136, BlockFormat::kBc2, true, 129},
+    {137, BlockFormat::kBc3, false, 130},
+    {138, BlockFormat::kBc3, true, 130},
 };
 
 std::string vkName(uint32_t vk) {
@@ -143,7 +152,7 @@ Result<BlockTexture> parseKtx2File(std::span<const uint8_t> bytes, const std::st
         const std::string name = vkName(vkFormat);
         return inputError(path, "unsupported KTX2 vkFormat " + std::to_string(vkFormat) +
                                     (name.empty() ? "" : " (" + name + ")") +
-                                    " (meso reads BC4_UNORM, BC5_UNORM and BC7_UNORM/SRGB blocks)");
+                                    " (meso reads BC1–BC5 and BC7 blocks)");
     }
     const uint32_t width = getU32(bytes, 20), height = getU32(bytes, 24);
     if (getU32(bytes, 28) != 0) return inputError(path, "KTX2 volume textures are not supported");

@@ -13,9 +13,8 @@ namespace meso {
 namespace {
 
 constexpr BlockFormatInfo kInfos[] = {
-    {"bc4", 8, 1},
-    {"bc5", 16, 2},
-    {"bc7", 16, 4},
+    {"bc4", 8, 1, true},  {"bc5", 16, 2, true},  {"bc7", 16, 4, true},
+    {"bc1", 8, 4, false}, {"bc2", 16, 4, false}, {"bc3", 16, 4, false},
 };
 
 // The 4×4 texels of block (bx, by) as RGBA, edges clamped into the image: grey fills RGB,
@@ -73,6 +72,10 @@ void encodeOne(const Texels& image, BlockFormat format, BlockContent content, in
         encodeBc7Block(rgba, out);
         break;
     }
+    case BlockFormat::kBc1:
+    case BlockFormat::kBc2:
+    case BlockFormat::kBc3:
+        MESO_CHECK(false, "meso reads bc1, bc2 and bc3 but does not write them");
     }
 }
 
@@ -88,7 +91,8 @@ std::optional<BlockFormat> parseBlockFormat(std::string_view name) {
 
 std::vector<std::string> blockFormatNames() {
     std::vector<std::string> names;
-    for (const BlockFormatInfo& info : kInfos) names.emplace_back(info.name);
+    for (const BlockFormatInfo& info : kInfos)
+        if (info.encodable) names.emplace_back(info.name);
     return names;
 }
 
@@ -157,6 +161,12 @@ Result<Image> decodeBlocks(const BlockImage& blocks, const std::string& path) {
                     decodeBc4Block(block, x);
                     decodeBc4Block(block + 8, y);
                     for (int i = 0; i < 16; ++i) texels[2 * i] = x[i], texels[2 * i + 1] = y[i];
+                } else if (blocks.format == BlockFormat::kBc1) {
+                    decodeBc1Block(block, texels);
+                } else if (blocks.format == BlockFormat::kBc2) {
+                    decodeBc2Block(block, texels);
+                } else if (blocks.format == BlockFormat::kBc3) {
+                    decodeBc3Block(block, texels);
                 } else if (!decodeBc7Block(block, texels)) {
                     int& bad = badBlock[begin / 8];
                     if (bad < 0) bad = int(by) * wide + bx;
@@ -231,6 +241,14 @@ Result<BlockImage> flippedVertically(const BlockImage& blocks, const std::string
             } else if (blocks.format == BlockFormat::kBc5) {
                 permuteBc4Rows(block, rowOf);
                 permuteBc4Rows(block + 8, rowOf);
+            } else if (blocks.format == BlockFormat::kBc1) {
+                permuteBc1Rows(block, rowOf);
+            } else if (blocks.format == BlockFormat::kBc2) {
+                permuteBc2AlphaRows(block, rowOf);
+                permuteBc1Rows(block + 8, rowOf);
+            } else if (blocks.format == BlockFormat::kBc3) {
+                permuteBc4Rows(block, rowOf);
+                permuteBc1Rows(block + 8, rowOf);
             } else if (!permuteBc7Rows(block, rowOf)) {
                 return inputError(path, "bc7 mode " + std::to_string(bc7BlockMode(block)) +
                                             " block cannot be flipped (mode 6 only)");

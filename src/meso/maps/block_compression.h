@@ -29,17 +29,19 @@
 
 namespace meso {
 
-enum class BlockFormat { kBc4, kBc5, kBc7 };
+// bc1, bc2 and bc3 are read (other tools' colour textures) but not written.
+enum class BlockFormat { kBc4, kBc5, kBc7, kBc1, kBc2, kBc3 };
 
 struct BlockFormatInfo {
-    const char* name;  // "bc4", "bc5", "bc7"
+    const char* name;  // "bc4", "bc5", "bc7", "bc1", "bc2", "bc3"
     int bytesPerBlock; // 8 or 16
     int channels;      // channels the format stores (decodeBlocks' output): 1, 2 or 4
+    bool encodable;    // meso writes it (encodeBlocks)
 };
 
 const BlockFormatInfo& blockFormatInfo(BlockFormat format);
 std::optional<BlockFormat> parseBlockFormat(std::string_view name);
-std::vector<std::string> blockFormatNames(); // for --help
+std::vector<std::string> blockFormatNames(); // the formats meso writes, for --help
 inline double bitsPerTexel(BlockFormat format) {
     return blockFormatInfo(format).bytesPerBlock * 8.0 / 16.0;
 }
@@ -64,7 +66,8 @@ enum class BlockContent {
     kTangentNormal, // bc5: codes c = n/2 + 1/2 of x and y in channels 0 and 1; error = angle
 };
 
-// Encodes `image` (values in [0, 1], clamped; sRGB colour already encoded by the caller).
+// Encodes `image` (values in [0, 1], clamped; sRGB colour already encoded by the caller) in an
+// encodable format.
 // bc4 reads channel 0, bc5 channels 0 and 1, bc7 all four (grey images fill RGB from channel
 // 0, missing alpha is 1). Deterministic at any thread count.
 BlockImage encodeBlocks(const Image& image, BlockFormat format,
@@ -99,6 +102,12 @@ void decodeBc4Block(const uint8_t block[8], float out[16]);
 // x and y codes of 16 tangent-space normals (c = n/2 + 1/2).
 void encodeBc5NormalBlock(const float x[16], const float y[16], uint8_t out[16]);
 void encodeBc7Block(const float rgba[64], uint8_t out[16]);
+// Decoders of the formats meso reads only (bc1_bc3.cpp), RGBA out.
+void decodeBc1Block(const uint8_t block[8], float rgba[64]);
+void decodeBc2Block(const uint8_t block[16], float rgba[64]);
+void decodeBc3Block(const uint8_t block[16], float rgba[64]);
+void permuteBc1Rows(uint8_t block[8], const int rowOf[4]);      // the colour indices
+void permuteBc2AlphaRows(uint8_t block[8], const int rowOf[4]); // BC2's explicit alpha
 // False for blocks of a mode other than 6 (out is left unchanged).
 bool decodeBc7Block(const uint8_t block[16], float rgba[64]);
 // The mode of a bc7 block (0..7), or -1 for the reserved all-zero first byte.

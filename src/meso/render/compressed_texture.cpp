@@ -6,14 +6,31 @@ namespace meso::render {
 
 namespace {
 
-GLenum internalFormat(const BlockTexture& texture) {
+// `colourSlot`: the albedo, whose texels are sRGB colour by meso's rule (as the decoded path reads
+// them), whether or not a legacy DXT file could say so.
+GLenum internalFormat(const BlockTexture& texture, bool colourSlot) {
+    const bool srgbS3tc = texture.srgb || colourSlot;
     switch (texture.format) {
     case BlockFormat::kBc4: return GL_COMPRESSED_RED_RGTC1;
     case BlockFormat::kBc5: return GL_COMPRESSED_RG_RGTC2;
     case BlockFormat::kBc7:
         return texture.srgb ? GL_COMPRESSED_SRGB_ALPHA_BPTC_UNORM : GL_COMPRESSED_RGBA_BPTC_UNORM;
+    case BlockFormat::kBc1:
+        return srgbS3tc ? GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT : GL_COMPRESSED_RGBA_S3TC_DXT1_EXT;
+    case BlockFormat::kBc2:
+        return srgbS3tc ? GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT : GL_COMPRESSED_RGBA_S3TC_DXT3_EXT;
+    case BlockFormat::kBc3:
+        return srgbS3tc ? GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT : GL_COMPRESSED_RGBA_S3TC_DXT5_EXT;
     }
     return GL_COMPRESSED_RED_RGTC1;
+}
+
+// S3TC is an extension in GL 4.5 core (patents kept it out of the core profile).
+bool uploadable(const BlockTexture& texture, bool colourSlot) {
+    const BlockFormat f = texture.format;
+    if (f != BlockFormat::kBc1 && f != BlockFormat::kBc2 && f != BlockFormat::kBc3) return true;
+    return epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc") &&
+           (!(texture.srgb || colourSlot) || epoxy_has_gl_extension("GL_EXT_texture_sRGB"));
 }
 
 } // namespace
@@ -33,9 +50,10 @@ Result<BlockTexture> flippedForUpload(const BlockTexture& texture, const std::st
 }
 
 unsigned uploadBlockTexture(const BlockTexture& flipped, bool greyColour) {
+    if (!uploadable(flipped, greyColour)) return 0;
     const BlockImage& base = flipped.levels.at(0);
     const int levels = int(flipped.levels.size());
-    const GLenum internal = internalFormat(flipped);
+    const GLenum internal = internalFormat(flipped, greyColour);
     GLuint id = 0;
     glCreateTextures(GL_TEXTURE_2D, 1, &id);
     glTextureStorage2D(id, levels, internal, base.width, base.height);

@@ -18,7 +18,9 @@ namespace meso::render {
 Result<BlockTexture> flippedForUpload(const BlockTexture& texture, const std::string& path);
 
 // A new GL texture object holding `flipped` (flippedForUpload's result): trilinear where the file
-// holds a chain, bilinear on its one level otherwise; repeat. The caller owns the id.
+// holds a chain, bilinear on its one level otherwise; repeat. The caller owns the id. 0 where
+// the GL lacks the format (bc1–bc3 need GL_EXT_texture_compression_s3tc): upload the decoded
+// texels instead.
 unsigned uploadBlockTexture(const BlockTexture& flipped, bool greyColour);
 
 } // namespace meso::render

@@ -59,8 +59,13 @@ MaterialBlock makeMaterialBlock(const Material& material) {
 
 SceneRenderer::SceneRenderer(const LoadedScene& scene) : mMesh(scene.mesh), mGpuMesh(scene.mesh) {
     for (int s = 0; s < kMapSlotCount; ++s) {
-        if (scene.blockMaps[s])
-            mMaps[s] = Texture(uploadBlockTexture(*scene.blockMaps[s], s == int(MapSlot::kAlbedo)));
+        // Blocks as they are where the GL takes them (0: it does not, e.g. S3TC without its
+        // extension), else the decoded texels.
+        const unsigned blocks =
+            scene.blockMaps[s] ? uploadBlockTexture(*scene.blockMaps[s], s == int(MapSlot::kAlbedo))
+                               : 0;
+        if (blocks)
+            mMaps[s] = Texture(blocks);
         else if (scene.maps[s])
             mMaps[s] = Texture::fromMap(*scene.maps[s], kSlotKinds[s]);
         mDefaults[s] = Texture::fromMap(defaultMapImage(kSlotKinds[s]), kSlotKinds[s]);
