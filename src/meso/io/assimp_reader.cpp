@@ -5,8 +5,6 @@
 #include <meso/io/mapped_file.h>
 #include <meso/io/module_loader.h>
 
-#include <mutex>
-
 // Defined where a program links the module's source itself (the fuzz targets): then no module
 // is loaded. The module proper keeps its copy to itself (RTLD_LOCAL), so this stays null in meso.
 extern "C" const meso::AssimpBackend* meso_assimp_backend() __attribute__((weak));
@@ -15,18 +13,14 @@ namespace meso {
 
 Result<const AssimpBackend*> assimpBackend(const std::string& pathForErrors) {
     if (meso_assimp_backend) return meso_assimp_backend();
-    static std::once_flag once;
-    static LoadedModule loaded;
-    std::call_once(once, [] {
 #ifdef MESO_ASSIMP_MODULE_BUILD_PATH
-        const char* buildPath = MESO_ASSIMP_MODULE_BUILD_PATH;
+    const char* buildPath = MESO_ASSIMP_MODULE_BUILD_PATH;
 #else
-        const char* buildPath = nullptr;
+    const char* buildPath = nullptr;
 #endif
-        loaded = loadModule(
-            {"meso_assimp.so", "meso_assimp_backend", "MESO_ASSIMP_MODULE", buildPath, "Assimp"},
-            kAssimpBackendVersion);
-    });
+    const LoadedModule& loaded = loadModule(
+        {"meso_assimp.so", "meso_assimp_backend", "MESO_ASSIMP_MODULE", buildPath, "Assimp"},
+        kAssimpBackendVersion);
     if (!loaded.table) return Error{pathForErrors, {}, loaded.problem, ExitCode::kMissingFeature};
     return static_cast<const AssimpBackend*>(loaded.table);
 }

@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <vector>
 
 namespace meso {
@@ -18,9 +20,7 @@ std::filesystem::path executableDirectory() {
     return std::filesystem::path(std::string(self, size_t(n))).parent_path();
 }
 
-} // namespace
-
-LoadedModule loadModule(const ModuleSpec& spec, int version) {
+LoadedModule load(const ModuleSpec& spec, int version) {
     std::vector<std::filesystem::path> candidates;
     if (const char* path = std::getenv(spec.environment); path && *path) {
         candidates.push_back(path); // an explicit choice: nothing else is tried
@@ -49,6 +49,17 @@ LoadedModule loadModule(const ModuleSpec& spec, int version) {
     }
     return {nullptr, "this format needs meso's " + what + " module, " + spec.file +
                          ", which is not installed (looked in " + tried + ")"};
+}
+
+} // namespace
+
+const LoadedModule& loadModule(const ModuleSpec& spec, int version) {
+    static std::mutex mutex;
+    static std::map<std::string, LoadedModule> loaded; // nodes never move: references stay
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto found = loaded.find(spec.file);
+    if (found != loaded.end()) return found->second;
+    return loaded.emplace(spec.file, load(spec, version)).first->second;
 }
 
 } // namespace meso

@@ -21,7 +21,8 @@ struct LoadedModule {
     std::string problem;
 };
 
-// Loads the module and calls its entry. `version` must match the table's first int.
-LoadedModule loadModule(const ModuleSpec& spec, int version);
+// Loads the module and calls its entry, once per module file for the process (later calls
+// return the first result). `version` must match the table's first int.
+const LoadedModule& loadModule(const ModuleSpec& spec, int version);
 
 } // namespace meso

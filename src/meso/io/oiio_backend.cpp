@@ -2,23 +2,17 @@
 
 #include <meso/io/module_loader.h>
 
-#include <mutex>
-
 namespace meso {
 
 Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors) {
-    static std::once_flag once;
-    static LoadedModule loaded;
-    std::call_once(once, [] {
 #ifdef MESO_OIIO_MODULE_BUILD_PATH
-        const char* buildPath = MESO_OIIO_MODULE_BUILD_PATH;
+    const char* buildPath = MESO_OIIO_MODULE_BUILD_PATH;
 #else
-        const char* buildPath = nullptr;
+    const char* buildPath = nullptr;
 #endif
-        loaded = loadModule(
-            {"meso_oiio.so", "meso_oiio_backend", "MESO_OIIO_MODULE", buildPath, "OpenImageIO"},
-            kOiioBackendVersion);
-    });
+    const LoadedModule& loaded = loadModule(
+        {"meso_oiio.so", "meso_oiio_backend", "MESO_OIIO_MODULE", buildPath, "OpenImageIO"},
+        kOiioBackendVersion);
     if (!loaded.table) return Error{pathForErrors, {}, loaded.problem, ExitCode::kMissingFeature};
     return static_cast<const OiioBackend*>(loaded.table);
 }

@@ -8,7 +8,6 @@
 #include <zlib.h>
 
 #include <fstream>
-#include <iterator>
 
 namespace meso {
 
@@ -25,11 +24,6 @@ Image pattern(int w, int h, int channels) {
                     float((x * 5 + y * 3 + c * 41 + (x * y) % 17 + (x / 9) * (y / 7)) % 256) /
                     255.0f;
     return image;
-}
-
-std::string fileBytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
 }
 
 uint32_t u32(const std::string& s, size_t at) {
@@ -75,10 +69,10 @@ TEST(PngStrips, DecodeAsLibpngDoes) {
             options.bits = bits;
             options.metadata = {{"map", "normal"}, {"note", "h\xC3\xB6he"}};
             ASSERT_TRUE(writePngFile(path, path, pattern(300, 700, channels), options).ok());
-            const std::string bytes = fileBytes(path);
+            const std::string bytes = test::readBytes(path);
             std::ofstream(plain, std::ios::binary)
                 << withStripChunk(bytes, [](std::string) { return std::string(); });
-            ASSERT_EQ(decodePngStrips(span(fileBytes(plain))), std::nullopt);
+            ASSERT_EQ(decodePngStrips(span(test::readBytes(plain))), std::nullopt);
             const std::optional<LoadedImage> fast = decodePngStrips(span(bytes));
             ASSERT_TRUE(fast.has_value()) << bits << " bits, " << channels << " channels";
             const Result<LoadedImage> reference = readPngFile(plain);
@@ -106,7 +100,7 @@ TEST(PngStrips, ChunkThatDoesNotFitIsIgnored) {
     ASSERT_TRUE(writePngFile(path, path, image, {}).ok());
     const Result<LoadedImage> original = readPngFile(path);
     ASSERT_TRUE(original.ok());
-    const std::string wrong = withStripChunk(fileBytes(path), [](std::string data) {
+    const std::string wrong = withStripChunk(test::readBytes(path), [](std::string data) {
         data[4] = char(uint8_t(data[4]) + 1);
         return data;
     });
@@ -123,7 +117,7 @@ TEST(PngStrips, WriterLaysOutIndependentStrips) {
     ScratchDir dir("png-strips-layout");
     const std::string path = dir / "layout.png";
     ASSERT_TRUE(writePngFile(path, path, pattern(512, 400, 3), {}).ok());
-    const std::string bytes = fileBytes(path);
+    const std::string bytes = test::readBytes(path);
     uint32_t rowsPerStrip = 0, idats = 0;
     std::string deflated;
     for (size_t at = 8; at + 12 <= bytes.size();) {
