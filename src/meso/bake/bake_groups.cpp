@@ -70,9 +70,11 @@ matchPartsByName(const Mesh& low, const Mesh& high, const std::string& lowPath,
     for (size_t t = 0; t < lowNames.size(); ++t) groups[index[lowNames[t]]].lowTriangles[t] = 1;
     for (size_t t = 0; t < highNames.size(); ++t)
         if (auto it = index.find(highNames[t]); it != index.end()) {
-            std::vector<uint32_t>& ix = groups[it->second].high.indices;
-            ix.insert(ix.end(), high.indices.begin() + std::ptrdiff_t(3 * t),
-                      high.indices.begin() + std::ptrdiff_t(3 * t + 3));
+            BakeGroup& g = groups[it->second];
+            g.high.indices.insert(g.high.indices.end(),
+                                  high.indices.begin() + std::ptrdiff_t(3 * t),
+                                  high.indices.begin() + std::ptrdiff_t(3 * t + 3));
+            g.highTriangles.push_back(uint32_t(t));
         }
     std::vector<std::string> unmatched;
     std::erase_if(groups, [&](const BakeGroup& g) {
@@ -104,6 +106,7 @@ BakeOutput bakeGroupedMaps(const Mesh& low, const CageCorners& cage,
     for (size_t g = 0; g < groups.size(); ++g) {
         BakeOptions groupOptions = options;
         groupOptions.lowTriangles = groups[g].lowTriangles;
+        groupOptions.highTriangles = groups[g].highTriangles;
         bakeMapsInto(low, cage, scenes[g], groupOptions, out, heights);
     }
     normalizeBakedHeights(out, heights, options);

@@ -23,9 +23,10 @@ namespace meso {
 std::string partBaseName(std::string_view name);
 
 struct BakeGroup {
-    std::string name;                  // the base name
-    std::vector<uint8_t> lowTriangles; // per low triangle: 1 when it belongs to the group
-    Mesh high;                         // the group's high triangles (all of the high positions)
+    std::string name;                    // the base name
+    std::vector<uint8_t> lowTriangles;   // per low triangle: 1 when it belongs to the group
+    Mesh high;                           // the group's high triangles (all of the high positions)
+    std::vector<uint32_t> highTriangles; // per triangle of `high`, its index in the whole mesh
 };
 
 // Pairs the parts of `low` and `high` by base name. Errors (input, naming the file): a mesh

@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -27,9 +28,12 @@ namespace meso {
 
 namespace {
 
-constexpr BakeMap kAllMaps[] = {BakeMap::kNormal,           BakeMap::kObjectNormal,
-                                BakeMap::kHeight,           BakeMap::kDisplacement,
-                                BakeMap::kAmbientOcclusion, BakeMap::kMissMask};
+constexpr BakeMap kAllMaps[] = {
+    BakeMap::kNormal,       BakeMap::kObjectNormal,     BakeMap::kHeight,
+    BakeMap::kDisplacement, BakeMap::kAmbientOcclusion, BakeMap::kMissMask,
+    BakeMap::kCurvature,    BakeMap::kThickness,        BakeMap::kBentNormal,
+    BakeMap::kPosition,     BakeMap::kMaterialId,       BakeMap::kPartId,
+    BakeMap::kVertexColor,  BakeMap::kBaseColor};
 
 const JobField<BakeJob> kBakeJobFields[] = {
     {"high", &BakeJob::high, "the fine mesh whose detail is baked", {}, true},
@@ -65,10 +69,20 @@ const JobField<BakeJob> kBakeJobFields[] = {
      &BakeJob::bitangent,
      "how the renderer rebuilds the bitangent",
      {"per-pixel", "per-vertex"}},
-    {"ao-rays", &BakeJob::aoRays, "occlusion rays per sample"},
+    {"ao-rays", &BakeJob::aoRays, "secondary rays per sample (ao, bent-normal, thickness)"},
     {"ao-distance", &BakeJob::aoDistance,
      "occluders within this distance count, mesh units (default 10% of the high mesh's "
      "diagonal)"},
+    {"curvature-scale", &BakeJob::curvatureScale,
+     "curvature maps: the radius of curvature that reaches white (convex) or black (concave), "
+     "mesh units (default 1% of the high mesh's diagonal)"},
+    {"thickness-distance", &BakeJob::thicknessDistance,
+     "thickness maps: the depth that is white, mesh units (default 10% of the high mesh's "
+     "diagonal)"},
+    {"space",
+     &BakeJob::space,
+     "space of bent-normal maps: tangent (encoded as normal maps) or object",
+     {"tangent", "object"}},
     {"gltf",
      &BakeJob::gltf,
      "also write the low mesh (.gltf/.glb) with its tangents and the normal map",
@@ -214,6 +228,63 @@ Result<CageCorners> buildCage(const BakeJob& job, const Mesh& low) {
     return extrudedCage(low, job.extrude >= 0 ? job.extrude : 0.01f * diagonal);
 }
 
+bool wantsAny(const std::vector<BakeMap>& maps, bool (*test)(BakeMap)) {
+    return std::any_of(maps.begin(), maps.end(), test);
+}
+
+PadBlend padBlendOf(BakeMap m) {
+    if (m == BakeMap::kNormal || m == BakeMap::kObjectNormal || m == BakeMap::kBentNormal)
+        return PadBlend::kUnitVectors;
+    return isIdMap(m) ? PadBlend::kFirst : PadBlend::kMean;
+}
+
+bool readsAttributes(BakeMap m) { return m == BakeMap::kCurvature || isColorMap(m); }
+
+// The high mesh's attributes that the job's maps read, with their textures; what the mesh
+// lacks is an error where the map would be meaningless, else a warning.
+Result<HighAttributes> loadHighAttributes(const BakeJob& job, const Mesh& high,
+                                          const std::vector<BakeMap>& maps,
+                                          const std::function<void(const std::string&)>& warn) {
+    const auto wants = [&](BakeMap m) {
+        return std::find(maps.begin(), maps.end(), m) != maps.end();
+    };
+    if (wants(BakeMap::kVertexColor) && high.colorSets.empty())
+        return inputError(job.high, "--map vertex-color needs vertex colours (OBJ 'v x y z r g "
+                                    "b', PLY red green blue, glTF COLOR_0), and the high mesh "
+                                    "has none");
+    if (wants(BakeMap::kPartId) && !high.hasParts())
+        warn(fmt::format("the high mesh has no named parts: its part-id map is one colour ('{}')",
+                         job.high));
+    if ((wants(BakeMap::kMaterialId) || wants(BakeMap::kBaseColor)) && !high.hasMaterials())
+        warn(fmt::format("the high mesh has no materials: its {} map is one colour ('{}')",
+                         wants(BakeMap::kMaterialId) ? "material-id" : "base-color", job.high));
+    std::vector<Image> textures(high.materials.size());
+    if (wants(BakeMap::kBaseColor))
+        for (size_t m = 0; m < high.materials.size(); ++m) {
+            const MeshMaterial& material = high.materials[m];
+            if (material.baseColorTexture.empty()) continue;
+            if (!high.hasUvs()) {
+                warn(fmt::format("material '{}' has a base-colour texture but the high mesh has "
+                                 "no UVs: its factor is used ('{}')",
+                                 material.name, job.high));
+                continue;
+            }
+            Result<LoadedImage> texture = readImage(material.baseColorTexture, ColorSpace::kSrgb);
+            if (!texture) {
+                warn(fmt::format("cannot read the base-colour texture of material '{}': {}; its "
+                                 "factor is used",
+                                 material.name, texture.error().message()));
+                continue;
+            }
+            textures[m] = std::move(texture->image);
+        }
+    HighAttributes attributes =
+        makeHighAttributes(high, std::move(textures), wants(BakeMap::kCurvature));
+    const std::string ext = lowerExtension(job.high);
+    attributes.srgbVertexColors = ext != ".gltf" && ext != ".glb";
+    return attributes;
+}
+
 // Normal-map metadata, green flip, quantization and the write of one map.
 class MapWriter {
 public:
@@ -221,19 +292,26 @@ public:
         : mJob(job), mRun(run), mStaged(staged), mResult(result) {}
 
     Status write(const std::string& path, BakeMap map, int tile, Image& image, float lo, float hi) {
-        if (map == BakeMap::kNormal && mJob.y == "dx")
+        const bool tangentSpace =
+            map == BakeMap::kNormal || (map == BakeMap::kBentNormal && mJob.space == "tangent");
+        if (tangentSpace && mJob.y == "dx")
             for (size_t i = 0; i < image.pixelCount(); ++i)
                 image.data()[3 * i + 1] = 1.0f - image.data()[3 * i + 1];
         if (mRun.keepImages) mResult.images.push_back({map, tile, path, image});
         if (!mRun.writeFiles) return {};
         ImageWriteOptions write;
         write.bits = map == BakeMap::kDisplacement ? 32 : mJob.bits;
+        if (map == BakeMap::kPosition) write.bits = std::max(16, write.bits);
+        // Colour maps are written sRGB-encoded, rounded (ids land on their palette codes).
+        if (isColorMap(map)) write.space = ColorSpace::kSrgb;
         if (mJob.format != "auto") write.blockFormat = parseBlockFormat(mJob.format);
         write.metadata["map"] = toString(map);
-        if (map == BakeMap::kNormal) {
+        if (tangentSpace) {
             write.metadata["green"] = mJob.y == "dx" ? "-y (DirectX)" : "+y (OpenGL)";
             write.metadata["tangent_space"] = "mikktspace, bitangent " + mJob.bitangent;
         }
+        if (map == BakeMap::kBentNormal) write.metadata["space"] = mJob.space;
+        for (const auto& [key, value] : mMapMetadata) write.metadata[key] = value;
         if (map == BakeMap::kHeight || map == BakeMap::kDisplacement) {
             write.metadata["height_min"] = fmt::format("{}", lo);
             write.metadata["height_max"] = fmt::format("{}", hi);
@@ -241,11 +319,17 @@ public:
                                                                 "height_max mesh units"
                                                               : "mesh units";
         }
-        if (write.bits == 8) image = ditheredTo8Bit(std::move(image), Dither::kOrdered);
+        if (write.bits == 8 && !isColorMap(map))
+            image = ditheredTo8Bit(std::move(image), Dither::kOrdered);
         if (!mStaged) return writeImage(path, image, write); // atomic already
         // Several tiles: every file waits under its temporary name until all are written.
         mFiles.push_back(std::make_unique<AtomicFile>(path));
         return writeImage(mFiles.back()->temporaryPath().string(), image, write);
+    }
+
+    // Metadata every map of the job carries (the scales of curvature, thickness, position).
+    void setMapMetadata(std::map<std::string, std::string> metadata) {
+        mMapMetadata = std::move(metadata);
     }
 
     Status commit() {
@@ -260,6 +344,7 @@ private:
     bool mStaged;
     BakeJobResult& mResult;
     std::vector<std::unique_ptr<AtomicFile>> mFiles; // removed unless committed
+    std::map<std::string, std::string> mMapMetadata;
 };
 
 nlohmann::json summaryJson(const BakeJobResult& r, const double (&seconds)[5], bool udim) {
@@ -269,12 +354,15 @@ nlohmann::json summaryJson(const BakeJobResult& r, const double (&seconds)[5], b
     j["hits"] = r.stats.hits;
     j["misses"] = r.stats.misses;
     j["ao_rays"] = r.stats.aoRays;
+    j["thickness_rays"] = r.stats.thicknessRays;
     j["seconds"] = {{"load", seconds[0]},
                     {"bvh", seconds[1]},
                     {"rays", seconds[2]},
                     {"pad", seconds[3]},
                     {"write", seconds[4]}};
-    j["rays_per_second"] = seconds[2] > 0 ? double(r.stats.rays + r.stats.aoRays) / seconds[2] : 0;
+    j["rays_per_second"] =
+        seconds[2] > 0 ? double(r.stats.rays + r.stats.aoRays + r.stats.thicknessRays) / seconds[2]
+                       : 0;
     j["height_range"] = {r.heightMinMeshUnits, r.heightMaxMeshUnits};
     if (udim) j["udim_tiles"] = r.udimTiles;
     j["outputs"] = r.outputs;
@@ -396,6 +484,12 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
         if (Status s = checkOutputs(result.outputs, inputs); !s) return s.error();
     Result<Mesh> high = readMesh(job.high);
     if (!high) return high.error();
+    std::optional<HighAttributes> attributes;
+    if (wantsAny(maps, readsAttributes)) {
+        Result<HighAttributes> loaded = loadHighAttributes(job, *high, maps, warn);
+        if (!loaded) return loaded.error();
+        attributes.emplace(std::move(*loaded));
+    }
     Result<CageCorners> cage = buildCage(job, low->read);
     if (!cage) return cage.error();
     seconds[0] = clock.lap();
@@ -432,8 +526,28 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     options.bitangent =
         job.bitangent == "per-vertex" ? BitangentMode::kPerVertex : BitangentMode::kPerPixel;
     options.aoRays = job.aoRays;
-    options.aoDistanceMeshUnits =
-        job.aoDistance > 0 ? job.aoDistance : 0.1f * glm::length(computeBounds(*high).extent());
+    const Bounds highBounds = computeBounds(*high);
+    const float highDiagonal = glm::length(highBounds.extent());
+    options.aoDistanceMeshUnits = job.aoDistance > 0 ? job.aoDistance : 0.1f * highDiagonal;
+    options.curvatureScaleMeshUnits =
+        job.curvatureScale > 0 ? job.curvatureScale : 0.01f * highDiagonal;
+    options.thicknessDistanceMeshUnits =
+        job.thicknessDistance > 0 ? job.thicknessDistance : 0.1f * highDiagonal;
+    options.bentNormalObjectSpace = job.space == "object";
+    options.attributes = attributes ? &*attributes : nullptr;
+    std::map<std::string, std::string> mapMetadata;
+    const auto wants = [&](BakeMap m) {
+        return std::find(maps.begin(), maps.end(), m) != maps.end();
+    };
+    if (wants(BakeMap::kCurvature))
+        mapMetadata["curvature_scale"] = fmt::format("{}", options.curvatureScaleMeshUnits);
+    if (wants(BakeMap::kThickness))
+        mapMetadata["thickness_distance"] = fmt::format("{}", options.thicknessDistanceMeshUnits);
+    if (wants(BakeMap::kPosition)) {
+        const Bounds b = attributes ? attributes->bounds : highBounds;
+        mapMetadata["position_min"] = fmt::format("{} {} {}", b.min.x, b.min.y, b.min.z);
+        mapMetadata["position_max"] = fmt::format("{} {} {}", b.max.x, b.max.y, b.max.z);
+    }
 
     bool heightSeen = false;
     const auto reportSummary = [&] {
@@ -467,6 +581,7 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     std::vector<PendingHeight> pendingHeights;
     const bool shareHeightRange = tiles.size() > 1;
     MapWriter writer(job, run, shareHeightRange, result);
+    writer.setMapMetadata(std::move(mapMetadata));
     for (int tile : tiles) {
         options.udimTile = tile;
         BakeOutput baked = scene
@@ -479,6 +594,7 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
         stats.hits += baked.stats.hits;
         stats.misses += baked.stats.misses;
         stats.aoRays += baked.stats.aoRays;
+        stats.thicknessRays += baked.stats.thicknessRays;
         if (baked.stats.hits > 0) { // the shared range spans every tile's hits
             result.heightMinMeshUnits =
                 heightSeen ? std::min(result.heightMinMeshUnits, baked.heightMinMeshUnits)
@@ -512,7 +628,7 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
             padImage(baked.maps[m],
                      m != padded.back() ? std::span<uint8_t>(copy)
                                         : std::span<uint8_t>(baked.coverage),
-                     padding, maps[m] == BakeMap::kNormal || maps[m] == BakeMap::kObjectNormal);
+                     padding, padBlendOf(maps[m]));
         }
         seconds[3] += clock.lap();
         for (size_t m = 0; m < maps.size(); ++m) {
@@ -539,7 +655,7 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
                 const float meshUnits = h.hi > h.lo ? h.lo + values[t] * (h.hi - h.lo) : h.lo;
                 values[t] = hi > lo ? (meshUnits - lo) / (hi - lo) : 0.5f;
             }
-            padImage(h.image, h.coverage, padding, false);
+            padImage(h.image, h.coverage, padding, PadBlend::kMean);
             if (Status s = writer.write(h.path, BakeMap::kHeight, h.tile, h.image, lo, hi); !s)
                 return s.error();
         }

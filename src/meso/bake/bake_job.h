@@ -34,7 +34,10 @@ struct BakeJob {
     std::string format = "auto"; // block format of .dds / .ktx2 outputs; auto: by map kind
     std::string bitangent = "per-pixel";
     int aoRays = 16;
-    float aoDistance = -1; // < 0: 10% of the high mesh's diagonal
+    float aoDistance = -1;         // < 0: 10% of the high mesh's diagonal
+    float curvatureScale = -1;     // < 0: 1% of the high mesh's diagonal
+    float thicknessDistance = -1;  // < 0: 10% of the high mesh's diagonal
+    std::string space = "tangent"; // of bent-normal maps: tangent or object
     bool allowMisses = false;
     bool udim = false;
     bool ignoreBackfaces = false; // primary rays pass through high triangles seen from behind
@@ -43,7 +46,7 @@ struct BakeJob {
 
 // The table behind the JSON form and the command line's flags.
 JobFields<BakeJob> bakeJobFields();
-// The names --map takes: "normal", "object-normal", "height", "displacement", "ao", "misses".
+// The names --map takes (baker.h's toString of every BakeMap).
 std::vector<std::string> bakeMapNames();
 
 struct BakedImage {

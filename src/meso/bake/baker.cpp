@@ -12,6 +12,7 @@
 #include <meso/bake/low_surface.h>
 #include <meso/bake/packet_rays.h>
 #include <meso/bake/packet_shading.h>
+#include <meso/bake/secondary_rays.h>
 #include <meso/bake/texel_sampler.h>
 #include <meso/core/check.h>
 #include <meso/core/parallel.h>
@@ -31,13 +32,35 @@ const char* toString(BakeMap map) {
     case BakeMap::kDisplacement: return "displacement";
     case BakeMap::kAmbientOcclusion: return "ao";
     case BakeMap::kMissMask: return "misses";
+    case BakeMap::kCurvature: return "curvature";
+    case BakeMap::kThickness: return "thickness";
+    case BakeMap::kBentNormal: return "bent-normal";
+    case BakeMap::kPosition: return "position";
+    case BakeMap::kMaterialId: return "material-id";
+    case BakeMap::kPartId: return "part-id";
+    case BakeMap::kVertexColor: return "vertex-color";
+    case BakeMap::kBaseColor: return "base-color";
     }
     return "?";
 }
 
 int channelCount(BakeMap map) {
-    return map == BakeMap::kNormal || map == BakeMap::kObjectNormal ? 3 : 1;
+    switch (map) {
+    case BakeMap::kHeight:
+    case BakeMap::kDisplacement:
+    case BakeMap::kAmbientOcclusion:
+    case BakeMap::kMissMask:
+    case BakeMap::kCurvature:
+    case BakeMap::kThickness: return 1;
+    default: return 3;
+    }
 }
+
+bool isColorMap(BakeMap map) {
+    return map == BakeMap::kVertexColor || map == BakeMap::kBaseColor || isIdMap(map);
+}
+
+bool isIdMap(BakeMap map) { return map == BakeMap::kMaterialId || map == BakeMap::kPartId; }
 
 namespace {
 
@@ -73,46 +96,6 @@ void castPacket(const LowSurface& surface, const RayScene& high, const BakeOptio
                             tangents->y, tangents->z);
 }
 
-uint32_t hash32(uint32_t x) {
-    x ^= x >> 16, x *= 0x7feb352du;
-    x ^= x >> 15, x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
-}
-
-float unitFloat(uint32_t bits) { return float(bits >> 8) * (1.0f / 16777216.0f); }
-
-// Share of cosine-weighted rays from the hit that escape within aoDistance.
-float ambientOcclusion(const RayScene& high, const BakeHit& hit, const BakeOptions& options,
-                       float offset, uint32_t seed) {
-    const glm::vec3 n = high.shadingNormal(hit);
-    glm::vec3 g = high.faceNormal(hit.triangle);
-    if (glm::dot(g, n) < 0) g = -g;
-    const glm::vec3 origin = high.hitPosition(hit) + offset * g;
-    // Orthonormal basis around n (Duff et al., "Building an Orthonormal Basis, Revisited", 2017).
-    const float sign = std::copysign(1.0f, n.z);
-    const float a = -1.0f / (sign + n.z), b = n.x * n.y * a;
-    const glm::vec3 t1(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
-    const glm::vec3 t2(b, sign + n.y * n.y * a, -n.y);
-    const int strata = std::max(1, int(std::sqrt(double(options.aoRays))));
-    int open = 0;
-    for (int k = 0; k < options.aoRays; ++k) {
-        const uint32_t h = hash32(seed ^ hash32(uint32_t(k) * 0x9e3779b9u));
-        // Stratified over a strata × strata grid where k falls in it, jittered by the hash.
-        const int cell = k % (strata * strata);
-        const float u1 = (float(cell % strata) + unitFloat(h)) / float(strata);
-        const float u2 = (float(cell / strata) + unitFloat(hash32(h))) / float(strata);
-        const float r = std::sqrt(u1), phi = 2.0f * std::numbers::pi_v<float> * u2;
-        const float x = r * std::cos(phi), y = r * std::sin(phi);
-        const float z = std::sqrt(std::max(0.0f, 1.0f - u1));
-        glm::vec3 d = x * t1 + y * t2 + z * n;
-        if (glm::dot(d, g) <= 0) d -= 2.0f * glm::dot(d, g) * g; // keep above the triangle
-        BakeRay ray{origin, glm::normalize(d), 0.0f, options.aoDistanceMeshUnits};
-        open += !high.occluded(ray);
-    }
-    return options.aoRays > 0 ? float(open) / float(options.aoRays) : 1.0f;
-}
-
 glm::vec3 safeNormalize(glm::vec3 v, glm::vec3 fallback) {
     const float length = glm::length(v);
     return length > 0 && std::isfinite(length) ? v * (1.0f / length) : fallback;
@@ -125,6 +108,10 @@ void checkInputs(const Mesh& low, const CageCorners& cage, const BakeOptions& op
                "UDIM tiles are 1001 to 2000");
     MESO_CHECK(options.lowTriangles.empty() || options.lowTriangles.size() == low.triangleCount(),
                "the triangle mask needs one flag per low triangle");
+    const bool needsAttributes =
+        std::any_of(options.maps.begin(), options.maps.end(),
+                    [](BakeMap m) { return m == BakeMap::kCurvature || isColorMap(m); });
+    MESO_CHECK(!needsAttributes || options.attributes, "these maps need the high attributes");
     MESO_CHECK(cage.positions.size() == low.indices.size() &&
                    cage.smoothNormals.size() == low.indices.size(),
                "the cage needs one entry per corner");
@@ -227,7 +214,7 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
         cornerUvs(low, options.uvSet, options.udimTile, options.lowTriangles);
     const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
     const int samples = raster.samplesPerTexel();
-    const Bounds bounds = computeBounds(high.mesh());
+    const Bounds& bounds = high.bounds();
     // AO rays leave the hit this far along its face normal, past rounding of the hit point.
     const float aoOffset = 1e-5f * glm::length(bounds.extent());
 
@@ -237,19 +224,36 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
     };
     const bool wantHeight = wants(BakeMap::kHeight) || wants(BakeMap::kDisplacement);
     const bool wantAo = wants(BakeMap::kAmbientOcclusion);
+    const bool wantBent = wants(BakeMap::kBentNormal);
+    const bool wantThickness = wants(BakeMap::kThickness);
     const bool wantTangent = wants(BakeMap::kNormal);
     const bool wantObject = wants(BakeMap::kObjectNormal);
+    // Maps read from the hit's surface beyond its normal (high_attributes.h, the position).
+    const bool wantAttributes =
+        std::any_of(options.maps.begin(), options.maps.end(), [](BakeMap m) {
+            return m == BakeMap::kCurvature || m == BakeMap::kPosition || isColorMap(m);
+        });
     // The object-space map needs each hit's unit normal: that path shades sample by sample.
     const bool packetTangents = wantTangent && !wantObject;
     MESO_CHECK(out.maps.size() == options.maps.size() &&
                    out.coverage.size() == size_t(options.width) * size_t(options.height) &&
                    heights.size() == (wantHeight ? out.coverage.size() : 0),
                "bakeMapsInto takes emptyBakeOutput's and emptyBakeHeights' arrays");
+    const SecondaryRays occlusionRays{options.aoRays, options.aoDistanceMeshUnits, aoOffset};
+    const SecondaryRays thicknessRays{options.aoRays, options.thicknessDistanceMeshUnits, aoOffset};
+    const HighAttributes* attributes = options.attributes;
+    const Bounds positionBounds = attributes ? attributes->bounds : bounds;
+    // A flat side of the bounds maps to 0.
+    glm::vec3 positionScale(0.0f);
+    for (int c = 0; c < 3; ++c)
+        if (positionBounds.extent()[c] > 0) positionScale[c] = 1.0f / positionBounds.extent()[c];
 
     const LowSurface surface(low, cage);
     // What a texel's samples need beyond hit and height: BakeHit records for the maps shaded
-    // sample by sample (object normals, AO, and tangent normals where packets do not shade them).
-    const bool needHits = wantObject || wantAo || (wantTangent && !packetTangents);
+    // sample by sample (object normals, secondary rays, attributes, and tangent normals where
+    // packets do not shade them).
+    const bool needHits = wantObject || wantAo || wantBent || wantThickness || wantAttributes ||
+                          (wantTangent && !packetTangents);
     // One sample per texel and only per-packet results: texels are written straight from them.
     const bool singleSampleTexels = samples == 1 && !needHits;
     struct MapTarget {
@@ -260,26 +264,53 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
     std::vector<MapTarget> targets;
     for (size_t m = 0; m < options.maps.size(); ++m)
         targets.push_back({options.maps[m], out.maps[m].data(), out.maps[m].channels()});
+    // What one covered texel holds, before encoding.
+    struct TexelValues {
+        glm::vec3 tangentNormal{0, 0, 1}, objectNormal{0.0f}, bentNormal{0, 0, 1};
+        float height = 0, ao = 1, missShare = 0, curvature = 0, thickness = 0;
+        glm::vec3 position{0.0f}, vertexColor{0.0f}, baseColor{0.0f};
+        glm::vec3 materialColor{0.0f}, partColor{0.0f};
+    };
     // A covered texel's values into every map (heights are normalized below, once the range
     // is known) and into the height scratch.
-    auto writeTexel = [&](size_t texel, glm::vec3 tangentNormal, glm::vec3 objectNormal,
-                          float height, float ao, float missShare) {
-        if (wantHeight) heights[texel] = height;
+    auto writeTexel = [&](size_t texel, const TexelValues& v) {
+        if (wantHeight) heights[texel] = v.height;
         for (const MapTarget& target : targets) {
             float* px = target.data + texel * size_t(target.channels);
+            auto put3 = [px](glm::vec3 value) {
+                px[0] = value.x, px[1] = value.y, px[2] = value.z;
+            };
             switch (target.kind) {
-            case BakeMap::kNormal:
-                for (int c = 0; c < 3; ++c) px[c] = 0.5f * tangentNormal[c] + 0.5f;
-                break;
-            case BakeMap::kObjectNormal:
-                for (int c = 0; c < 3; ++c) px[c] = 0.5f * objectNormal[c] + 0.5f;
-                break;
+            case BakeMap::kNormal: put3(0.5f * v.tangentNormal + 0.5f); break;
+            case BakeMap::kObjectNormal: put3(0.5f * v.objectNormal + 0.5f); break;
             case BakeMap::kHeight:
-            case BakeMap::kDisplacement: px[0] = height; break;
-            case BakeMap::kAmbientOcclusion: px[0] = ao; break;
-            case BakeMap::kMissMask: px[0] = missShare; break;
+            case BakeMap::kDisplacement: px[0] = v.height; break;
+            case BakeMap::kAmbientOcclusion: px[0] = v.ao; break;
+            case BakeMap::kMissMask: px[0] = v.missShare; break;
+            case BakeMap::kCurvature:
+                px[0] = 0.5f + 0.5f * v.curvature * options.curvatureScaleMeshUnits;
+                break;
+            case BakeMap::kThickness:
+                px[0] = v.thickness / options.thicknessDistanceMeshUnits;
+                break;
+            case BakeMap::kBentNormal: put3(0.5f * v.bentNormal + 0.5f); break;
+            case BakeMap::kPosition: put3(v.position); break;
+            case BakeMap::kMaterialId: put3(v.materialColor); break;
+            case BakeMap::kPartId: put3(v.partColor); break;
+            case BakeMap::kVertexColor: put3(v.vertexColor); break;
+            case BakeMap::kBaseColor: put3(v.baseColor); break;
             }
         }
+    };
+    // The id of a texel whose samples disagree: the most common one, the first seen on ties.
+    auto mostCommon = [](const glm::vec3* colors, int count) {
+        int best = 0, bestVotes = 0;
+        for (int i = 0; i < count; ++i) {
+            int votes = 0;
+            for (int j = 0; j < count; ++j) votes += colors[j] == colors[i];
+            if (votes > bestVotes) best = i, bestVotes = votes;
+        }
+        return count > 0 ? colors[best] : glm::vec3(0.0f);
     };
     std::vector<BakeStats> tileStats(raster.tileCount());
     Progress progress("baking", raster.tileCount(), "tiles");
@@ -290,6 +321,7 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
         thread_local std::vector<float> sampleHeights;
         thread_local std::vector<BakeHit> hits;
         thread_local std::vector<float> tangentX, tangentY, tangentZ;
+        thread_local std::vector<glm::vec3> materialIds, partIds;
         for (size_t tile = begin; tile < end; ++tile) {
             raster.sampleTile(tile, tileSamples);
             const size_t n = tileSamples.size();
@@ -317,12 +349,13 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
                     hitCount += hit;
                     if (out.coverage[texel]) continue; // an earlier scene's (bake groups)
                     out.coverage[texel] = uint8_t(1 + hit);
-                    const glm::vec3 tangentNormal =
-                        hit && packetTangents ? glm::vec3(tangentX[i], tangentY[i], tangentZ[i])
-                                              : glm::vec3(0, 0, 1);
-                    // No object-normal or AO map takes this path.
-                    writeTexel(texel, tangentNormal, glm::vec3(0.0f), sampleHeights[i], 1.0f,
-                               hit ? 0.0f : 1.0f);
+                    // Only normal, height, displacement and miss maps take this path.
+                    TexelValues v;
+                    if (hit && packetTangents)
+                        v.tangentNormal = glm::vec3(tangentX[i], tangentY[i], tangentZ[i]);
+                    v.height = sampleHeights[i];
+                    v.missShare = hit ? 0.0f : 1.0f;
+                    writeTexel(texel, v);
                 }
                 stats.rays = stats.coveredTexels = n;
                 stats.hits = hitCount;
@@ -334,8 +367,10 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
             for (size_t first = 0; first < n; first += size_t(samples)) {
                 const TexelSample& s0 = tileSamples[first];
                 const size_t texel = size_t(s0.y) * size_t(options.width) + size_t(s0.x);
-                glm::vec3 tangentSum(0.0f), objectSum(0.0f);
-                float heightSum = 0, aoSum = 0;
+                glm::vec3 tangentSum(0.0f), objectSum(0.0f), bentSum(0.0f);
+                glm::vec3 positionSum(0.0f), vertexColorSum(0.0f), baseColorSum(0.0f);
+                float heightSum = 0, aoSum = 0, curvatureSum = 0, thicknessSum = 0;
+                materialIds.clear(), partIds.clear();
                 int hitCount = 0;
                 const size_t last = first + size_t(samples);
                 // Misses add zeros (height and tangent), which changes no sum.
@@ -357,11 +392,39 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
                         tangentSum += objectToTangentFast(
                             normal, surface.frame(tileSamples[i], options.bitangent),
                             options.bitangent);
-                    if (wantAo) {
-                        const uint32_t seed =
-                            hash32(uint32_t(texel) * 0x9e3779b9u + uint32_t(i - first));
-                        aoSum += ambientOcclusion(high, hit, options, aoOffset, seed);
+                    const uint32_t seed =
+                        hash32(uint32_t(texel) * 0x9e3779b9u + uint32_t(i - first));
+                    if (wantAo || wantBent) {
+                        const Occlusion o =
+                            castOcclusionRays(high, hit, occlusionRays, seed, wantBent);
+                        aoSum += o.open;
                         stats.aoRays += uint64_t(options.aoRays);
+                        if (wantBent)
+                            bentSum +=
+                                options.bentNormalObjectSpace
+                                    ? o.bent
+                                    : glm::normalize(objectToTangentFast(
+                                          o.bent, surface.frame(tileSamples[i], options.bitangent),
+                                          options.bitangent));
+                    }
+                    if (wantThickness) {
+                        thicknessSum +=
+                            castThicknessRays(high, hit, thicknessRays, seed ^ 0x5bd1e995u);
+                        stats.thicknessRays += uint64_t(options.aoRays);
+                    }
+                    if (wantAttributes) {
+                        const uint32_t t = options.highTriangles.empty()
+                                               ? hit.triangle
+                                               : options.highTriangles[hit.triangle];
+                        positionSum += (high.hitPosition(hit) - positionBounds.min) * positionScale;
+                        if (attributes) {
+                            if (!attributes->meanCurvature.empty())
+                                curvatureSum += attributes->curvatureAt(t, hit.barycentric);
+                            vertexColorSum += attributes->vertexColorAt(t, hit.barycentric);
+                            baseColorSum += attributes->baseColorAt(t, hit.barycentric);
+                            materialIds.push_back(attributes->materialColorOf(t));
+                            partIds.push_back(attributes->partColorOf(t));
+                        }
                     }
                 }
                 stats.rays += uint64_t(samples);
@@ -370,21 +433,42 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
                 ++stats.coveredTexels;
                 if (out.coverage[texel]) continue; // an earlier scene's (bake groups)
                 out.coverage[texel] = hitCount > 0 ? 2 : 1;
+                TexelValues v;
                 // One sample's tangent normal is unit already.
-                const glm::vec3 tangentNormal = samples == 1 && hitCount
-                                                    ? tangentSum
-                                                    : safeNormalize(tangentSum, glm::vec3(0, 0, 1));
-                glm::vec3 objectNormal(0.0f);
-                if (wantObject) {
-                    objectNormal = safeNormalize(objectSum, glm::vec3(0.0f));
-                    if (objectNormal == glm::vec3(0.0f)) // no hit: the low surface's own normal
-                        objectNormal = safeNormalize(
-                            surface.frame(s0, BitangentMode::kPerPixel).normal, glm::vec3(0, 0, 1));
+                v.tangentNormal = samples == 1 && hitCount
+                                      ? tangentSum
+                                      : safeNormalize(tangentSum, glm::vec3(0, 0, 1));
+                // No hit: the low surface's own normal and position.
+                const glm::vec3 lowNormal =
+                    hitCount ? glm::vec3(0.0f)
+                             : safeNormalize(surface.frame(s0, BitangentMode::kPerPixel).normal,
+                                             glm::vec3(0, 0, 1));
+                if (wantObject)
+                    v.objectNormal = hitCount ? safeNormalize(objectSum, lowNormal) : lowNormal;
+                if (wantBent)
+                    v.bentNormal =
+                        safeNormalize(bentSum, !options.bentNormalObjectSpace ? glm::vec3(0, 0, 1)
+                                               : hitCount ? safeNormalize(objectSum, lowNormal)
+                                                          : lowNormal);
+                const float hitWeight = float(std::max(1, hitCount));
+                v.height = hitCount > 1 ? heightSum / float(hitCount) : heightSum;
+                v.ao = hitCount > 1 ? aoSum / float(hitCount) : (hitCount ? aoSum : 1.0f);
+                v.missShare = float(samples - hitCount) / float(samples);
+                v.curvature = curvatureSum / hitWeight;
+                v.thickness = thicknessSum / hitWeight;
+                if (hitCount)
+                    v.position = positionSum / hitWeight;
+                else {
+                    const LowTriangle& t = surface.triangle(s0.triangle);
+                    v.position =
+                        (interpolateCorners(t.position, s0.barycentric) - positionBounds.min) *
+                        positionScale;
                 }
-                const float height = hitCount > 1 ? heightSum / float(hitCount) : heightSum;
-                const float ao = hitCount > 1 ? aoSum / float(hitCount) : (hitCount ? aoSum : 1.0f);
-                writeTexel(texel, tangentNormal, objectNormal, height, ao,
-                           float(samples - hitCount) / float(samples));
+                v.vertexColor = vertexColorSum / hitWeight;
+                v.baseColor = baseColorSum / hitWeight;
+                v.materialColor = mostCommon(materialIds.data(), int(materialIds.size()));
+                v.partColor = mostCommon(partIds.data(), int(partIds.size()));
+                writeTexel(texel, v);
             }
             tileStats[tile] = stats;
             progress.advance(1);
@@ -397,6 +481,7 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
         out.stats.hits += s.hits;
         out.stats.misses += s.misses;
         out.stats.aoRays += s.aoRays;
+        out.stats.thicknessRays += s.thicknessRays;
     }
 }
 

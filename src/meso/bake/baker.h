@@ -13,6 +13,7 @@
 #pragma once
 
 #include <meso/bake/cage.h>
+#include <meso/bake/high_attributes.h>
 #include <meso/bake/ray_scene.h>
 #include <meso/core/huge_pages.h>
 #include <meso/core/image.h>
@@ -32,11 +33,25 @@ enum class BakeMap {
     kDisplacement,     // signed height in mesh units (float)
     kAmbientOcclusion, // 1 = open, 0 = fully occluded, from cosine-weighted rays off the high mesh
     kMissMask,         // share of a covered texel's samples whose ray hit nothing (0 elsewhere)
+    kCurvature,        // 0.5 + 0.5·H·curvatureScale: mean curvature H of the high surface
+    kThickness,        // mean inward depth (secondary_rays.h) / thicknessDistance, in [0, 1]
+    kBentNormal,       // mean open direction of the occlusion rays, encoded as kNormal (or object)
+    kPosition,         // object-space hit position, (p - min) / (max - min) over the high bounds
+    kMaterialId,       // palette colour of the hit's material (sRGB), never blended
+    kPartId,           // palette colour of the hit's part (sRGB), never blended
+    kVertexColor,      // the high mesh's interpolated vertex colour (linear; written as sRGB)
+    kBaseColor,        // material factor × base-colour texture at the hit's UV (linear; sRGB)
 };
 
-// "normal", "object-normal", "height", "displacement", "ao", "misses".
+// "normal", "object-normal", "height", "displacement", "ao", "misses", "curvature",
+// "thickness", "bent-normal", "position", "material-id", "part-id", "vertex-color",
+// "base-color".
 const char* toString(BakeMap map);
 int channelCount(BakeMap map);
+// Maps whose texels hold colour (written sRGB-encoded to integer files) and maps of ids (padded
+// and sampled without blending).
+bool isColorMap(BakeMap map);
+bool isIdMap(BakeMap map);
 
 struct BakeOptions {
     int width = 1024, height = 1024;
@@ -47,6 +62,15 @@ struct BakeOptions {
     BitangentMode bitangent = BitangentMode::kPerPixel;
     int aoRays = 16;
     float aoDistanceMeshUnits = 1; // occluders farther than this do not count
+    // Curvature maps: H·scale of ±1 reaches white / black (a sphere of radius `scale` is 1).
+    float curvatureScaleMeshUnits = 0.01f;
+    float thicknessDistanceMeshUnits = 1; // thickness maps: this depth is white (1)
+    bool bentNormalObjectSpace = false;   // bent normals in object space instead of tangent
+    // The high mesh's attributes (high_attributes.h): needed by curvature, material-id,
+    // part-id, vertex-color and base-color maps. `highTriangles` maps the scene's triangles to
+    // the attributes' mesh (a bake group's scene holds a subset); empty: the same triangles.
+    const HighAttributes* attributes = nullptr;
+    std::vector<uint32_t> highTriangles;
     int uvSet = 0;
     // UDIM tile to bake, or -1 for the whole [0, 1]² atlas. Tile 1001 + u + 10·v covers UVs
     // [u, u + 1) × [v, v + 1) (u in 0..9): only the triangles whose UV centroid lies in it are
@@ -77,7 +101,8 @@ struct BakeStats {
     uint64_t rays = 0; // primary rays, one per sample
     uint64_t hits = 0;
     uint64_t misses = 0;
-    uint64_t aoRays = 0;
+    uint64_t aoRays = 0; // occlusion rays (ao and bent normals share them)
+    uint64_t thicknessRays = 0;
 };
 
 struct BakeOutput {

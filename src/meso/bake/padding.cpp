@@ -70,7 +70,7 @@ std::vector<uint32_t> firstFront(std::span<const uint8_t> filled, int w, int h) 
 
 } // namespace
 
-void padImage(Image& image, std::span<uint8_t> filled, int rings, bool unitVectors) {
+void padImage(Image& image, std::span<uint8_t> filled, int rings, PadBlend blend) {
     MESO_CHECK(filled.size() == image.pixelCount(), "mask and image sizes differ");
     const int w = image.width(), h = image.height(), channels = image.channels();
     std::vector<uint32_t> front = firstFront(filled, w, h);
@@ -86,13 +86,13 @@ void padImage(Image& image, std::span<uint8_t> filled, int rings, bool unitVecto
                 float sum[4] = {0, 0, 0, 0};
                 int count = 0;
                 forNeighbours(int(t % size_t(w)), int(t / size_t(w)), w, h, [&](size_t n) {
-                    if (!filled[n]) return;
+                    if (!filled[n] || (blend == PadBlend::kFirst && count > 0)) return;
                     const float* p = image.data() + n * size_t(channels);
                     for (int c = 0; c < channels; ++c) sum[c] += p[c];
                     ++count;
                 });
                 for (int c = 0; c < channels; ++c) sum[c] /= float(count);
-                if (unitVectors && channels >= 3) {
+                if (blend == PadBlend::kUnitVectors && channels >= 3) {
                     float n[3], length2 = 0;
                     for (int c = 0; c < 3; ++c) n[c] = 2 * sum[c] - 1, length2 += n[c] * n[c];
                     const float length = std::sqrt(length2);

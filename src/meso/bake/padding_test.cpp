@@ -30,7 +30,7 @@ int ringOf(int x, int y) {
 
 TEST(BakePadding, FillsExactlyTheRequestedRings) {
     Island island;
-    padImage(island.image, island.filled, 3, false);
+    padImage(island.image, island.filled, 3, PadBlend::kMean);
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x) {
             const bool inside = ringOf(x, y) <= 3;
@@ -41,7 +41,7 @@ TEST(BakePadding, FillsExactlyTheRequestedRings) {
 
 TEST(BakePadding, FullFillsEverything) {
     Island island;
-    padImage(island.image, island.filled, kPadFull, false);
+    padImage(island.image, island.filled, kPadFull, PadBlend::kMean);
     for (float v : island.image.values()) EXPECT_FLOAT_EQ(v, 0.75f);
 }
 
@@ -53,7 +53,7 @@ TEST(BakePadding, IslandTexelsNeverChange) {
         image.at(0, y, 0) = 0.2f, filled[size_t(y * 16)] = 1;
         image.at(15, y, 0) = 0.9f, filled[size_t(y * 16 + 15)] = 1;
     }
-    padImage(image, filled, kPadFull, false);
+    padImage(image, filled, kPadFull, PadBlend::kMean);
     for (int y = 0; y < 4; ++y) {
         EXPECT_EQ(image.at(0, y, 0), 0.2f);
         EXPECT_EQ(image.at(15, y, 0), 0.9f);
@@ -68,11 +68,25 @@ TEST(BakePadding, UnitVectorsStayUnit) {
     std::vector<uint8_t> filled = {1, 0, 1};
     image.at(0, 0, 0) = 1.0f, image.at(0, 0, 1) = 0.5f, image.at(0, 0, 2) = 0.5f;
     image.at(2, 0, 0) = 0.5f, image.at(2, 0, 1) = 1.0f, image.at(2, 0, 2) = 0.5f;
-    padImage(image, filled, 1, true);
+    padImage(image, filled, 1, PadBlend::kUnitVectors);
     const float s = 0.5f * std::sqrt(0.5f) + 0.5f;
     EXPECT_NEAR(image.at(1, 0, 0), s, 1e-6f);
     EXPECT_NEAR(image.at(1, 0, 1), s, 1e-6f);
     EXPECT_NEAR(image.at(1, 0, 2), 0.5f, 1e-6f);
+}
+
+TEST(BakePadding, IdsAreCopiedNeverBlended) {
+    // Two id colours meet between their islands: the texel takes the first neighbour's colour
+    // in row order, and every padded texel holds one of the two exactly.
+    Image image(7, 2, 3);
+    std::vector<uint8_t> filled(14, 0);
+    for (int y = 0; y < 2; ++y) {
+        filled[size_t(y) * 7] = filled[size_t(y) * 7 + 6] = 1;
+        for (int c = 0; c < 3; ++c) image.at(0, y, c) = 0.2f, image.at(6, y, c) = 0.6f;
+    }
+    padImage(image, filled, kPadFull, PadBlend::kFirst);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 7; ++x) EXPECT_EQ(image.at(x, y, 0), x < 4 ? 0.2f : 0.6f) << x;
 }
 
 // The definition, scanned over the whole image ring after ring: every empty texel with an
@@ -137,7 +151,7 @@ TEST(BakePadding, FrontsEqualFullScansOfTheDefinition) {
     for (const int rings : {4, kPadFull}) {
         Image fast = image, reference = image;
         std::vector<uint8_t> fastFilled = filled, referenceFilled = filled;
-        padImage(fast, fastFilled, rings, true);
+        padImage(fast, fastFilled, rings, PadBlend::kUnitVectors);
         padByFullScans(reference, referenceFilled, rings, true);
         EXPECT_EQ(fast.values().size(), reference.values().size());
         for (size_t i = 0; i < fast.values().size(); ++i)

@@ -16,6 +16,7 @@ namespace meso {
 struct RayScene::Impl {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
+    bool ignoreBackfaces = false; // nearest-hit queries filter back faces (context filter)
     ~Impl() {
         if (scene) rtcReleaseScene(scene);
         if (device) rtcReleaseDevice(device);
@@ -70,6 +71,7 @@ Result<RayScene> RayScene::build(const Mesh& high, const std::string& path,
     mesh->normals = high.hasNormals() ? high.normals : computeVertexNormals(high);
 
     RayScene scene;
+    scene.mBounds = computeBounds(*mesh);
     scene.mMesh = mesh;
     reserveHugePages(scene.mCornerNormals, mesh->indices.size());
     for (uint32_t index : mesh->indices) scene.mCornerNormals.push_back(mesh->normals[index]);
@@ -78,7 +80,13 @@ Result<RayScene> RayScene::build(const Mesh& high, const std::string& path,
     impl.device = rtcNewDevice(nullptr);
     if (!impl.device) return inputError(path, "embree could not create a device");
     impl.scene = rtcNewScene(impl.device);
-    rtcSetSceneFlags(impl.scene, RTC_SCENE_FLAG_ROBUST);
+    // The back-face rule is a context filter, so that queries that need every face (thickness
+    // rays leave through back faces) can leave it out.
+    impl.ignoreBackfaces = options.ignoreBackfaces;
+    rtcSetSceneFlags(impl.scene,
+                     options.ignoreBackfaces
+                         ? RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION
+                         : RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(impl.scene, RTC_BUILD_QUALITY_MEDIUM);
     RTCGeometry geometry = rtcNewGeometry(impl.device, RTC_GEOMETRY_TYPE_TRIANGLE);
     // Shared buffers: Embree reads the mesh's own arrays. It may read 16 bytes at the last
@@ -90,10 +98,7 @@ Result<RayScene> RayScene::build(const Mesh& high, const std::string& path,
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                mesh->indices.data(), 0, 3 * sizeof(uint32_t),
                                mesh->triangleCount());
-    if (options.ignoreBackfaces) {
-        rtcSetGeometryUserData(geometry, mesh.get());
-        rtcSetGeometryIntersectFilterFunction(geometry, rejectBackfaces);
-    }
+    rtcSetGeometryUserData(geometry, mesh.get());
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(impl.scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -121,8 +126,15 @@ void toEmbree(const BakeRay& ray, RTCRay& out) {
 } // namespace
 
 BakeHit RayScene::intersect(const BakeRay& ray) const {
+    return intersectWith(ray, mImpl->ignoreBackfaces);
+}
+
+BakeHit RayScene::intersectEveryFace(const BakeRay& ray) const { return intersectWith(ray, false); }
+
+BakeHit RayScene::intersectWith(const BakeRay& ray, bool ignoreBackfaces) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
+    if (ignoreBackfaces) context.filter = rejectBackfaces;
     RTCRayHit rayHit;
     toEmbree(ray, rayHit.ray);
     rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -141,6 +153,7 @@ void RayScene::intersect16(const BakeRay* rays, BakeHit* hits, int count) const 
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    if (mImpl->ignoreBackfaces) context.filter = rejectBackfaces;
     alignas(64) RTCRayHit16 packet;
     alignas(64) int valid[16];
     for (int i = 0; i < 16; ++i) {
@@ -187,6 +200,7 @@ void RayScene::intersect16(RayPacket16& packet, const int32_t valid[16]) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    if (mImpl->ignoreBackfaces) context.filter = rejectBackfaces;
     for (int i = 0; i < 16; ++i) {
         packet.time[i] = 0;
         packet.mask[i] = 0xFFFFFFFFu;

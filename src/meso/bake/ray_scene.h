@@ -63,8 +63,8 @@ struct RaySceneOptions {
     // Nearest-hit queries (intersect, intersect16) pass through high triangles whose front
     // (counter-clockwise) side faces away from the ray, i.e. dot(face normal, direction) > 0:
     // the Marmoset / Substance option for floating and overlapping detail. An Embree filter
-    // function on the geometry, set only when asked, so the default costs nothing. Occlusion
-    // queries see every triangle.
+    // function in the query's context, set only when asked, so the default costs nothing.
+    // Occlusion queries and intersectEveryFace see every triangle.
     bool ignoreBackfaces = false;
 };
 
@@ -82,6 +82,9 @@ public:
 
     // Nearest hit in [tNear, tFar]. Thread-safe.
     BakeHit intersect(const BakeRay& ray) const;
+    // Nearest hit in [tNear, tFar] on any triangle, also with ignoreBackfaces (thickness rays,
+    // which leave the mesh through its back faces). Thread-safe.
+    BakeHit intersectEveryFace(const BakeRay& ray) const;
     // Nearest hits of up to 16 rays at once (an Embree packet); count <= 16. Thread-safe.
     void intersect16(const BakeRay* rays, BakeHit* hits, int count) const;
     // Nearest hits of the lanes whose `valid` entry is -1 (0: inactive), in place. The caller
@@ -108,16 +111,21 @@ public:
     glm::vec3 faceNormal(uint32_t triangle) const;
     glm::vec3 hitPosition(const BakeHit& hit) const;
 
+    // The scene's positions, indices and normals. Its positions end with one spare vertex that
+    // no triangle uses (Embree's padding): use bounds(), not computeBounds(mesh()).
     const Mesh& mesh() const { return *mMesh; }
+    const Bounds& bounds() const { return mBounds; }
     // Embree's scene handle (RTCScene) for code that casts rays itself (the benchmark).
     void* nativeScene() const;
 
 private:
     RayScene() = default;
+    BakeHit intersectWith(const BakeRay& ray, bool ignoreBackfaces) const;
     struct Impl;
     std::unique_ptr<Impl> mImpl;
     std::shared_ptr<const Mesh> mMesh;
     std::vector<glm::vec3> mCornerNormals;
+    Bounds mBounds;
 };
 
 } // namespace meso

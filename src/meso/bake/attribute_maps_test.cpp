@@ -1,0 +1,346 @@
+// The maps beyond normals and heights against analytic answers: curvature of a sphere, thickness
+// of a slab and a ball, ambient occlusion and bent normals of an open plane, a V-groove and a
+// hemispherical cavity, positions, ids that never blend, vertex colours and a checker texture
+// carried from the high mesh's UVs into the low mesh's.
+#include <meso/bake/baker.h>
+
+#include <meso/bake/bake_test_meshes.h>
+#include <meso/mesh/procedural.h>
+#include <meso/tangent/tangent_space.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace meso {
+namespace {
+
+Mesh withMikkTangents(const Mesh& mesh) {
+    Result<Mesh> m = withTangents(mesh, TangentMethod::kMikkTSpace);
+    EXPECT_TRUE(m.ok());
+    return m.ok() ? std::move(*m) : mesh;
+}
+
+Mesh flatGrid(int n, float x0, float y0, float x1, float y1, float z) {
+    return test::makeHeightGrid(
+        n, x0, y0, x1, y1, [z](float, float) { return z; },
+        [](float, float) { return glm::vec2(0.0f); });
+}
+
+// Appends `b` to `a` (same attributes), with its triangles in part `part`.
+void append(Mesh& a, const Mesh& b) {
+    const uint32_t base = uint32_t(a.positions.size());
+    a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
+    a.normals.insert(a.normals.end(), b.normals.begin(), b.normals.end());
+    a.uvSets[0].insert(a.uvSets[0].end(), b.uvSets[0].begin(), b.uvSets[0].end());
+    for (uint32_t i : b.indices) a.indices.push_back(base + i);
+}
+
+// A large quad at height z facing `up` (+Z) or down.
+Mesh sheet(float z, bool up) {
+    Mesh m = flatGrid(1, -50, -50, 50, 50, z);
+    if (!up) {
+        for (size_t c = 0; c < m.indices.size(); c += 3)
+            std::swap(m.indices[c + 1], m.indices[c + 2]);
+        for (glm::vec3& n : m.normals) n = -n;
+    }
+    return m;
+}
+
+struct Bake {
+    BakeOutput out;
+    Mesh low;
+};
+
+// Bakes `maps` of `high` onto the unit-square plane z = 0 (cage 0.1 above, hits to 0.1 below).
+Bake bakeOntoPlane(const Mesh& high, std::vector<BakeMap> maps, int size, BakeOptions options = {},
+                   const HighAttributes* attributes = nullptr) {
+    Bake b;
+    b.low = withMikkTangents(flatGrid(1, 0, 0, 1, 1, 0));
+    Result<RayScene> scene = RayScene::build(high, "high");
+    EXPECT_TRUE(scene.ok());
+    options.width = options.height = size;
+    options.maps = std::move(maps);
+    options.maxBackMeshUnits = 0.1f;
+    options.attributes = attributes;
+    b.out = bakeMaps(b.low, extrudedCage(b.low, 0.1f), *scene, options);
+    return b;
+}
+
+float degreesBetween(glm::vec3 a, glm::vec3 b) {
+    const float c = std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f);
+    return std::acos(c) * 180.0f / std::numbers::pi_v<float>;
+}
+
+glm::vec3 decoded(const Image& map, int x, int y) {
+    const float* p = map.pixel(x, y);
+    return glm::vec3(2 * p[0] - 1, 2 * p[1] - 1, 2 * p[2] - 1);
+}
+
+TEST(BakeCurvature, SphereOfRadiusOneGivesOne) {
+    // Convex outside, concave for the same sphere turned inside out (normals inward).
+    for (bool inward : {false, true}) {
+        Mesh high = test::makeUvSphere(256, 128, 1.0f);
+        if (inward) {
+            for (size_t c = 0; c < high.indices.size(); c += 3)
+                std::swap(high.indices[c + 1], high.indices[c + 2]);
+            for (glm::vec3& n : high.normals) n = -n;
+        }
+        const Mesh low = withMikkTangents(test::makeUvSphere(24, 12, 1.0f));
+        Result<RayScene> scene = RayScene::build(high, "high");
+        ASSERT_TRUE(scene.ok());
+        const HighAttributes attributes = makeHighAttributes(high, {}, true);
+        BakeOptions options;
+        options.width = options.height = 64;
+        options.maps = {BakeMap::kCurvature};
+        options.curvatureScaleMeshUnits = 0.5f; // H·scale = ±0.5: values 0.75 and 0.25
+        options.attributes = &attributes;
+        const BakeOutput out = bakeMaps(low, extrudedCage(low, 0.05f), *scene, options);
+        std::vector<float> values;
+        for (size_t t = 0; t < out.coverage.size(); ++t)
+            if (out.coverage[t] == 2) values.push_back(out.maps[0].values()[t]);
+        std::sort(values.begin(), values.end());
+        ASSERT_GT(values.size(), 1000u);
+        const float expected = inward ? 0.25f : 0.75f;
+        // The poles' fans hold the few texels off by more.
+        EXPECT_NEAR(values[values.size() / 20], expected, 0.01f) << inward;
+        EXPECT_NEAR(values[values.size() * 19 / 20], expected, 0.01f) << inward;
+    }
+}
+
+TEST(BakeThickness, SlabOfWidthWGivesW) {
+    Mesh high = sheet(0.0f, true);
+    append(high, sheet(-0.3f, false));
+    BakeOptions options;
+    options.aoRays = 16;
+    options.thicknessDistanceMeshUnits = 1.0f;
+    const Bake b = bakeOntoPlane(high, {BakeMap::kThickness}, 16, options);
+    EXPECT_EQ(b.out.stats.thicknessRays, 16u * 16u * 16u);
+    for (float v : b.out.maps[0].values()) EXPECT_NEAR(v, 0.3f, 1e-4f);
+}
+
+TEST(BakeThickness, BallOfRadiusRGivesR) {
+    // Under cosine weighting the depth 2R·cos²θ averages to R.
+    const Mesh high = test::makeUvSphere(256, 128, 1.0f);
+    const Mesh low = withMikkTangents(test::makeUvSphere(24, 12, 1.0f));
+    Result<RayScene> scene = RayScene::build(high, "high");
+    ASSERT_TRUE(scene.ok());
+    BakeOptions options;
+    options.width = options.height = 32;
+    options.maps = {BakeMap::kThickness};
+    options.aoRays = 64;
+    options.thicknessDistanceMeshUnits = 4.0f;
+    const BakeOutput out = bakeMaps(low, extrudedCage(low, 0.05f), *scene, options);
+    double sum = 0;
+    int count = 0;
+    for (size_t t = 0; t < out.coverage.size(); ++t)
+        if (out.coverage[t] == 2) sum += 4.0 * out.maps[0].values()[t], ++count;
+    EXPECT_NEAR(sum / count, 1.0, 0.01);
+}
+
+TEST(BakeOcclusion, OpenPlaneIsFullyOpenWithItsNormalAsBentNormal) {
+    const Bake b = bakeOntoPlane(flatGrid(4, 0, 0, 1, 1, 0.02f),
+                                 {BakeMap::kAmbientOcclusion, BakeMap::kBentNormal}, 16);
+    for (float v : b.out.maps[0].values()) EXPECT_EQ(v, 1.0f);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x)
+            EXPECT_LT(degreesBetween(decoded(b.out.maps[1], x, y), glm::vec3(0, 0, 1)), 1e-3f);
+    // Both maps from one set of rays.
+    EXPECT_EQ(b.out.stats.aoRays, 16u * 16u * 16u);
+}
+
+TEST(BakeOcclusion, VGrooveBendsTowardsItsAxis) {
+    // z = |x − 0.5| (walls at 45°) over the unit square, smooth normals only at the crease.
+    Mesh high;
+    high.uvSets.resize(1);
+    const Mesh left = test::makeHeightGrid(
+        16, 0, 0, 0.5f, 1, [](float x, float) { return 0.5f - x; },
+        [](float, float) { return glm::vec2(-1, 0); });
+    const Mesh right = test::makeHeightGrid(
+        16, 0.5f, 0, 1, 1, [](float x, float) { return x - 0.5f; },
+        [](float, float) { return glm::vec2(1, 0); });
+    append(high, left);
+    append(high, right);
+    BakeOptions options;
+    options.aoRays = 256;
+    options.aoDistanceMeshUnits = 10.0f;
+    options.maxFrontMeshUnits = 1.0f;
+    options.maxBackMeshUnits = 1.0f;
+    const int size = 64;
+    const Bake b =
+        bakeOntoPlane(high, {BakeMap::kAmbientOcclusion, BakeMap::kBentNormal}, size, options);
+    // The two texel columns beside the floor line lie on the walls (normals at 45°), mirror
+    // images of each other. Open directions are those between the walls, |d.x| < d.z, so a wall
+    // point beside the floor sees (1/√2)·(1/√2) = 1/2 of its cosine-weighted hemisphere, and
+    // its bent normal ∝ (±∫d.x², 0, ∫d.z²) over that wedge leans 12.47° from the axis
+    // (integrated numerically from the definition) instead of its wall's 45°; the two columns'
+    // mean is the axis itself.
+    double open = 0;
+    glm::vec3 leftSum(0.0f), rightSum(0.0f);
+    for (int y = 8; y < size - 8; ++y) {
+        const glm::vec3 l = decoded(b.out.maps[1], size / 2 - 1, y);
+        const glm::vec3 r = decoded(b.out.maps[1], size / 2, y);
+        EXPECT_GT(l.x, 0.0f); // the left wall's normal leans to +x, and so does its bent normal
+        EXPECT_LT(r.x, 0.0f);
+        EXPECT_LT(degreesBetween(l, glm::vec3(0, 0, 1)), 25.0f) << y; // its wall's is 45°
+        leftSum += l, rightSum += r;
+        open += b.out.maps[0].at(size / 2 - 1, y, 0) + b.out.maps[0].at(size / 2, y, 0);
+    }
+    // Over the rows (256 rays per texel leave about 3° of noise in each).
+    EXPECT_LT(degreesBetween(leftSum + rightSum, glm::vec3(0, 0, 1)), 0.5f);
+    EXPECT_NEAR(degreesBetween(leftSum, glm::vec3(0, 0, 1)), 12.47f, 1.0f);
+    EXPECT_NEAR(degreesBetween(rightSum, glm::vec3(0, 0, 1)), 12.47f, 1.0f);
+    EXPECT_NEAR(open / (2.0 * (size - 16)), 0.5, 0.02);
+}
+
+TEST(BakeOcclusion, HemisphericalCavityFloorSeesHalfItsHemisphere) {
+    // A bowl of radius 1 open to +Z, rim at z = 0: from the floor's centre the opening spans
+    // 45° about the normal, so the cosine-weighted open share is sin²45° = 1/2 (any ao
+    // distance beyond √2, the farthest wall seen).
+    const Mesh sphere = test::makeUvSphere(256, 128, 1.0f);
+    Mesh bowl;
+    bowl.uvSets.resize(1);
+    std::vector<uint32_t> remap(sphere.positions.size(), ~0u);
+    for (size_t c = 0; c < sphere.indices.size(); c += 3) {
+        const uint32_t* i = &sphere.indices[c];
+        if (sphere.positions[i[0]].y > 1e-6f || sphere.positions[i[1]].y > 1e-6f ||
+            sphere.positions[i[2]].y > 1e-6f)
+            continue;
+        for (int k = 0; k < 3; ++k) {
+            if (remap[i[k]] == ~0u) {
+                const glm::vec3 p = sphere.positions[i[k]];
+                const glm::vec3 mirrored(p.x, p.z, p.y); // y ↔ z: a mirror, so fronts face in
+                remap[i[k]] = uint32_t(bowl.positions.size());
+                bowl.positions.push_back(mirrored + glm::vec3(0.5f, 0.5f, 0.0f));
+                bowl.normals.push_back(-mirrored);
+                bowl.uvSets[0].push_back(glm::vec2(0.0f));
+            }
+            bowl.indices.push_back(remap[i[k]]);
+        }
+    }
+    // A small low patch just above the floor at (0.5, 0.5, −1).
+    Mesh low = withMikkTangents(flatGrid(1, 0.49f, 0.49f, 0.51f, 0.51f, -0.99f));
+    Result<RayScene> scene = RayScene::build(bowl, "bowl");
+    ASSERT_TRUE(scene.ok());
+    BakeOptions options;
+    options.width = options.height = 8;
+    options.maps = {BakeMap::kAmbientOcclusion};
+    options.aoRays = 1024;
+    options.aoDistanceMeshUnits = 2.0f;
+    const BakeOutput out = bakeMaps(low, extrudedCage(low, 0.05f), *scene, options);
+    ASSERT_EQ(out.stats.misses, 0u);
+    double sum = 0;
+    for (float v : out.maps[0].values()) sum += v;
+    EXPECT_NEAR(sum / double(out.maps[0].pixelCount()), 0.5, 0.01);
+}
+
+TEST(BakePosition, PlaneGivesItsPositionInTheHighBounds) {
+    // The high plane spans [0, 2] × [0, 1] at z = 0.02; the low plane bakes its left half.
+    Mesh high = flatGrid(4, 0, 0, 2, 1, 0.02f);
+    const int size = 16;
+    const Bake b = bakeOntoPlane(high, {BakeMap::kPosition}, size);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float* p = b.out.maps[0].pixel(x, y);
+            EXPECT_NEAR(p[0], 0.5f * (float(x) + 0.5f) / float(size), 1e-5f);
+            EXPECT_NEAR(p[1], 1.0f - (float(y) + 0.5f) / float(size), 1e-5f);
+            EXPECT_EQ(p[2], 0.0f); // a flat bound: 0
+        }
+}
+
+TEST(BakeIds, MultiSampleTexelsTakeTheirMostCommonId) {
+    // Parts "left" over x < 0.575 and "right" beyond, with materials of the same names. At 8²
+    // texels with 3 × 3 samples, texel column 4 (x in [0.5, 0.625]) has two sample columns on
+    // the left and one on the right.
+    Mesh high = flatGrid(4, 0, 0, 0.575f, 1, 0.02f);
+    append(high, flatGrid(4, 0.575f, 0, 1, 1, 0.02f));
+    high.partNames = {"left", "right"};
+    high.materials = {MeshMaterial{"left", glm::vec4(1.0f), ""},
+                      MeshMaterial{"right", glm::vec4(1.0f), ""}};
+    for (size_t t = 0; t < high.triangleCount(); ++t) {
+        high.trianglePart.push_back(t < 32 ? 0 : 1);
+        high.triangleMaterial.push_back(t < 32 ? 0 : 1);
+    }
+    const HighAttributes attributes = makeHighAttributes(high, {}, false);
+    BakeOptions options;
+    options.samplesPerTexel = 9;
+    const Bake b =
+        bakeOntoPlane(high, {BakeMap::kPartId, BakeMap::kMaterialId}, 8, options, &attributes);
+    const glm::vec3 left = idPaletteColor("left"), right = idPaletteColor("right");
+    ASSERT_NE(left, right);
+    for (const Image& map : b.out.maps)
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 8; ++x) {
+                const float* p = map.pixel(x, y);
+                EXPECT_EQ(glm::vec3(p[0], p[1], p[2]), x <= 4 ? left : right) << x << "," << y;
+            }
+}
+
+// idPaletteColor("barrel") in 8-bit codes, as first released.
+constexpr int kBarrelCodes[3] = {68, 124, 184};
+
+TEST(BakeIds, PaletteIsStableAndExactInEightBits) {
+    // Fixed forever: the same name gives the same colour in every bake and every version.
+    EXPECT_EQ(glm::round(idPaletteColor("barrel") * 255.0f), idPaletteColor("barrel") * 255.0f);
+    EXPECT_EQ(idPaletteColor("barrel"), idPaletteColor("barrel"));
+    EXPECT_NE(idPaletteColor("barrel"), idPaletteColor("grip"));
+    const glm::vec3 codes = idPaletteColor("barrel") * 255.0f;
+    EXPECT_EQ(glm::ivec3(codes), glm::ivec3(kBarrelCodes[0], kBarrelCodes[1], kBarrelCodes[2]));
+}
+
+TEST(BakeVertexColor, InterpolatesTheHighMeshColours) {
+    Mesh high = flatGrid(4, 0, 0, 1, 1, 0.02f);
+    high.colorSets.resize(1);
+    for (const glm::vec3& p : high.positions)
+        high.colorSets[0].push_back(glm::vec4(p.x, p.y, 0.5f, 1));
+    const HighAttributes attributes = makeHighAttributes(high, {}, false); // linear colours
+    const int size = 16;
+    const Bake b = bakeOntoPlane(high, {BakeMap::kVertexColor}, size, {}, &attributes);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float* p = b.out.maps[0].pixel(x, y);
+            EXPECT_NEAR(p[0], (float(x) + 0.5f) / float(size), 1e-5f);
+            EXPECT_NEAR(p[1], 1.0f - (float(y) + 0.5f) / float(size), 1e-5f);
+            EXPECT_NEAR(p[2], 0.5f, 1e-6f);
+        }
+}
+
+TEST(BakeBaseColor, CheckerMovesFromTheHighUvsIntoTheLowOnes) {
+    // The high plane's UVs are its position turned by 90° and doubled (u = 2y, v = 2x): the
+    // 4 × 4 checker texture repeats twice across it, transposed.
+    Mesh high = flatGrid(4, 0, 0, 1, 1, 0.02f);
+    for (size_t v = 0; v < high.positions.size(); ++v)
+        high.uvSets[0][v] = 2.0f * glm::vec2(high.positions[v].y, high.positions[v].x);
+    high.materials = {MeshMaterial{"checker", glm::vec4(0.5f, 1.0f, 1.0f, 1.0f), "checker.png"}};
+    high.triangleMaterial.assign(high.triangleCount(), 0);
+    // 16² texels in 4 × 4 cells of 4² texels: bilinear sampling is exact half a texel away
+    // from a cell edge.
+    Image checker(16, 16, 3);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x)
+            for (int c = 0; c < 3; ++c) checker.at(x, y, c) = (x / 4 + y / 4) % 2 ? 0.8f : 0.2f;
+    const HighAttributes attributes = makeHighAttributes(high, {checker}, false);
+    const int size = 64;
+    const Bake b = bakeOntoPlane(high, {BakeMap::kBaseColor}, size, {}, &attributes);
+    int checked = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float px = (float(x) + 0.5f) / float(size), py = 1.0f - (float(y) + 0.5f) / size;
+            // The hit's texture position in texels (row 0 at the top; u = 2y, v = 2x).
+            const float tx = std::fmod(2 * py, 1.0f) * 16, ty = (1 - std::fmod(2 * px, 1.0f)) * 16;
+            const float dx = std::abs(tx / 4 - std::round(tx / 4)) * 4;
+            const float dy = std::abs(ty / 4 - std::round(ty / 4)) * 4;
+            if (dx < 0.6f || dy < 0.6f) continue; // within the bilinear blend of an edge
+            const float expected = (int(tx / 4) + int(ty / 4)) % 2 ? 0.8f : 0.2f;
+            const float* p = b.out.maps[0].pixel(x, y);
+            EXPECT_NEAR(p[0], 0.5f * expected, 1e-5f) << x << "," << y;
+            EXPECT_NEAR(p[1], expected, 1e-5f) << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, size * size / 2);
+}
+
+} // namespace
+} // namespace meso
