@@ -1,22 +1,36 @@
 # Blender's Cycles AO bake of a high/low pair, for the AO comparison in docs/ALGORITHMS.md:
-#   blender -b --factory-startup --python bench/blender_ao.py -- HIGH LOW OUT SIZE SAMPLES DISTANCE COLORSPACE
-# Selected-to-active (high selected, low active), cage extrusion 0.02 like meso's --extrude
-# 0.02, AO distance from the world's light settings, one AO ray per sample. COLORSPACE is the
+#   blender -b --factory-startup --python bench/blender_ao.py -- HIGH LOW OUT SIZE SAMPLES \
+#       DISTANCE EXTRUSION COLORSPACE
+# Selected-to-active (high selected, low active; each file's objects joined), cage extrusion
+# EXTRUSION like meso's --extrude, AO distance DISTANCE from the world's light settings, one AO
+# ray per sample (SAMPLES like meso's --ao-rays). COLORSPACE is the
 # baked image's: "Non-Color" stores the AO value itself, "sRGB" (a new image's default) stores
 # it through the sRGB curve.
 import sys
 
 import bpy
 
-high_path, low_path, out_path, size, samples, distance, colorspace = sys.argv[
+high_path, low_path, out_path, size, samples, distance, extrusion, colorspace = sys.argv[
     sys.argv.index("--") + 1:]
-size, samples, distance = int(size), int(samples), float(distance)
+size, samples, distance, extrusion = int(size), int(samples), float(distance), float(extrusion)
 
 bpy.ops.wm.read_factory_settings(use_empty=True)
-bpy.ops.wm.obj_import(filepath=high_path)
-high = bpy.context.selected_objects[0]
-bpy.ops.wm.obj_import(filepath=low_path)
-low = bpy.context.selected_objects[0]
+
+
+def import_joined(path):
+    # Every object of the file as one (selected-to-active bakes one high and one low object).
+    bpy.ops.wm.obj_import(filepath=path)
+    objects = list(bpy.context.selected_objects)
+    bpy.context.view_layer.objects.active = objects[0]
+    if len(objects) > 1:
+        bpy.ops.object.join()
+    return bpy.context.view_layer.objects.active
+
+
+high = import_joined(high_path)
+for o in bpy.context.view_layer.objects:
+    o.select_set(False)
+low = import_joined(low_path)
 for o in (high, low):
     for polygon in o.data.polygons:
         polygon.use_smooth = True
@@ -44,7 +58,7 @@ for o in bpy.context.view_layer.objects:
 high.select_set(True)
 low.select_set(True)
 bpy.context.view_layer.objects.active = low
-bpy.ops.object.bake(type="AO", use_selected_to_active=True, cage_extrusion=0.02, margin=0)
+bpy.ops.object.bake(type="AO", use_selected_to_active=True, cage_extrusion=extrusion, margin=0)
 image.filepath_raw = out_path
 image.file_format = "PNG"
 image.save()

@@ -4,6 +4,7 @@
 
 #include <meso/bake/bake_job.h>
 #include <meso/bake/bake_test_meshes.h>
+#include <meso/bake/high_attributes.h>
 #include <meso/io/image_io.h>
 
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 namespace meso::test {
 namespace {
@@ -352,6 +354,131 @@ TEST(BakeCommand, MatchNoneIsTheDefaultAndBakesTheSameBytes) {
     ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "a.png") + "' -q")).exitCode, 0);
     ASSERT_EQ(runMeso(pair.args("-o '" + (pair.dir / "b.png") + "' -q --match none")).exitCode, 0);
     EXPECT_EQ(readBytes(pair.dir / "a.png"), readBytes(pair.dir / "b.png"));
+}
+
+// A high sphere in two named parts with two materials (one textured), vertex colours, and a
+// coarse low sphere, as OBJ + MTL + PNG.
+struct AttributePair {
+    ScratchDir dir;
+    std::string low, high;
+    explicit AttributePair(const std::string& name, const std::string& texture = "tex.png")
+        : dir(name), low(dir / "low.obj"), high(dir / "high.obj") {
+        writeObj(low, makeUvSphere(24, 12, 1.0f));
+        Image tex(4, 4, 3);
+        for (float& v : tex.values()) v = 0.6f; // code 153
+        EXPECT_TRUE(writeImage(dir / "tex.png", tex, {}).ok());
+        writeFile(dir / "high.mtl", "newmtl plain\nKd 0.8 0.4 0.2\nnewmtl printed\nKd 0.5 1 1\n"
+                                    "map_Kd " +
+                                        texture + "\n");
+        const Mesh dense = makeUvSphere(96, 48, 1.02f);
+        std::ofstream out(high);
+        out << "mtllib high.mtl\n";
+        for (const glm::vec3& p : dense.positions)
+            out << "v " << p.x << ' ' << p.y << ' ' << p.z << " 0.2 0.4 0.6\n";
+        for (const glm::vec2& t : dense.uvSets[0]) out << "vt " << t.x << ' ' << t.y << '\n';
+        // The northern half is part "cap" in "printed", the southern "base" in "plain".
+        for (const bool north : {true, false}) {
+            out << (north ? "o cap\nusemtl printed\n" : "o base\nusemtl plain\n");
+            for (size_t t = 0; t < dense.triangleCount(); ++t) {
+                const uint32_t* i = &dense.indices[3 * t];
+                const float y =
+                    dense.positions[i[0]].y + dense.positions[i[1]].y + dense.positions[i[2]].y;
+                if ((y > 0) != north) continue;
+                out << "f " << i[0] + 1 << '/' << i[0] + 1 << ' ' << i[1] + 1 << '/' << i[1] + 1
+                    << ' ' << i[2] + 1 << '/' << i[2] + 1 << '\n';
+            }
+        }
+    }
+    std::string args(const std::string& extra) const {
+        return "bake --high '" + high + "' --low '" + low + "' --extrude 0.1 --size 64 " + extra;
+    }
+};
+
+glm::ivec3 codesAt(const Image& image, int x, int y) {
+    const float* p = image.pixel(x, y);
+    return glm::ivec3(glm::round(glm::vec3(p[0], p[1], p[2]) * 255.0f));
+}
+
+TEST(BakeAttributeMaps, IdsColoursAndTexturesLandOnTheirCodes) {
+    const AttributePair pair("bake_cmd_attributes");
+    const CommandResult r = runMeso(pair.args(
+        "-o '" + (pair.dir / "a.png") +
+        "' -q --samples 4 --map part-id --map material-id --map vertex-color --map base-color "
+        "--map curvature --map position"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const glm::ivec3 cap = glm::ivec3(glm::round(idPaletteColor("cap") * 255.0f));
+    const glm::ivec3 base = glm::ivec3(glm::round(idPaletteColor("base") * 255.0f));
+    const glm::ivec3 printed = glm::ivec3(glm::round(idPaletteColor("printed") * 255.0f));
+    const glm::ivec3 plain = glm::ivec3(glm::round(idPaletteColor("plain") * 255.0f));
+    const auto read = [&](const char* map) {
+        Result<LoadedImage> image = readImage(pair.dir / (std::string("a_") + map + ".png"));
+        EXPECT_TRUE(image.ok()) << map;
+        return image.ok() ? *image : LoadedImage{};
+    };
+    // Ids: every texel, padding included, holds one palette colour (or is empty), the cap's
+    // in the top half of the atlas (v > 0.5 is the north) and the base's in the bottom half.
+    for (const auto& [map, north, south] :
+         {std::tuple{"part-id", cap, base}, std::tuple{"material-id", printed, plain}}) {
+        const LoadedImage ids = read(map);
+        EXPECT_EQ(ids.info.colorSpaceTag, "sRGB") << map;
+        int counted[2] = {0, 0};
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                const glm::ivec3 c = codesAt(ids.image, x, y);
+                if (c == glm::ivec3(0)) continue;
+                ASSERT_TRUE(c == north || c == south) << map << " " << x << "," << y;
+                if (y < 28) {
+                    ++counted[0];
+                    EXPECT_EQ(c, north) << map << " " << x << "," << y;
+                }
+                if (y >= 36) {
+                    ++counted[1];
+                    EXPECT_EQ(c, south) << map << " " << x << "," << y;
+                }
+            }
+        EXPECT_GT(counted[0] + counted[1], 3000) << map;
+    }
+    // Vertex colours: the file's codes (0.2 0.4 0.6) everywhere the sphere is covered.
+    const LoadedImage colors = read("vertex-color");
+    EXPECT_EQ(codesAt(colors.image, 10, 10), glm::ivec3(51, 102, 153));
+    EXPECT_EQ(codesAt(colors.image, 50, 50), glm::ivec3(51, 102, 153));
+    // Base colour: north = texture (code 153) × (0.5, 1, 1) in linear; south = Kd.
+    const LoadedImage baseColor = read("base-color");
+    const auto encode = [](float linear) { return int(std::lround(255 * linearToSrgb(linear))); };
+    const float tex = srgbToLinear(0.6f);
+    EXPECT_EQ(codesAt(baseColor.image, 20, 10), glm::ivec3(encode(0.5f * tex), 153, 153));
+    EXPECT_EQ(codesAt(baseColor.image, 20, 54),
+              glm::ivec3(encode(0.8f), encode(0.4f), encode(0.2f)));
+    // Each map carries its own scale.
+    const LoadedImage curvature = read("curvature");
+    EXPECT_EQ(curvature.info.metadata.count("curvature_scale"), 1u);
+    EXPECT_EQ(curvature.info.metadata.count("position_min"), 0u);
+    EXPECT_EQ(read("position").info.bitsPerChannel, 16);
+}
+
+TEST(BakeAttributeMaps, VertexColorWithoutColoursIsRefused) {
+    const Pair pair("bake_cmd_no_colours");
+    const CommandResult r =
+        runMeso(pair.args("-o '" + (pair.dir / "n.png") + "' --map vertex-color"));
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_NE(r.err.find("needs vertex colours"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("high.obj"), std::string::npos) << r.err;
+    EXPECT_EQ(listFiles(pair.dir.path()), "high.obj low.obj");
+}
+
+TEST(BakeAttributeMaps, UnreadableTextureWarnsAndUsesTheFactor) {
+    const AttributePair pair("bake_cmd_missing_texture", "missing.png");
+    const CommandResult r =
+        runMeso(pair.args("-o '" + (pair.dir / "b.png") + "' --map base-color"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("cannot read the base-colour texture of material 'printed'"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("missing.png"), std::string::npos) << r.err;
+    Result<LoadedImage> image = readImage(pair.dir / "b.png");
+    ASSERT_TRUE(image.ok());
+    const auto encode = [](float linear) { return int(std::lround(255 * linearToSrgb(linear))); };
+    EXPECT_EQ(codesAt(image->image, 20, 10), glm::ivec3(encode(0.5f), 255, 255));
 }
 
 } // namespace

@@ -16,7 +16,7 @@ namespace meso {
 namespace {
 
 MeshMaterial materialOf(const aiMaterial* m, const std::string& path) {
-    MeshMaterial out{"default", glm::vec4(1.0f), {}};
+    MeshMaterial out{"default", glm::vec4(1.0f), {}, {}};
     if (!m) return out;
     aiString name;
     if (m->Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0) out.name = name.C_Str();

@@ -257,8 +257,8 @@ TEST(BakeIds, MultiSampleTexelsTakeTheirMostCommonId) {
     Mesh high = flatGrid(4, 0, 0, 0.575f, 1, 0.02f);
     append(high, flatGrid(4, 0.575f, 0, 1, 1, 0.02f));
     high.partNames = {"left", "right"};
-    high.materials = {MeshMaterial{"left", glm::vec4(1.0f), ""},
-                      MeshMaterial{"right", glm::vec4(1.0f), ""}};
+    high.materials = {MeshMaterial{"left", glm::vec4(1.0f), "", {}},
+                      MeshMaterial{"right", glm::vec4(1.0f), "", {}}};
     for (size_t t = 0; t < high.triangleCount(); ++t) {
         high.trianglePart.push_back(t < 32 ? 0 : 1);
         high.triangleMaterial.push_back(t < 32 ? 0 : 1);
@@ -268,7 +268,7 @@ TEST(BakeIds, MultiSampleTexelsTakeTheirMostCommonId) {
     options.samplesPerTexel = 9;
     const Bake b =
         bakeOntoPlane(high, {BakeMap::kPartId, BakeMap::kMaterialId}, 8, options, &attributes);
-    const glm::vec3 left = idPaletteColor("left"), right = idPaletteColor("right");
+    const glm::vec3 left = idPaletteLinear("left"), right = idPaletteLinear("right");
     ASSERT_NE(left, right);
     for (const Image& map : b.out.maps)
         for (int y = 0; y < 8; ++y)
@@ -286,6 +286,11 @@ TEST(BakeIds, PaletteIsStableAndExactInEightBits) {
     EXPECT_EQ(glm::round(idPaletteColor("barrel") * 255.0f), idPaletteColor("barrel") * 255.0f);
     EXPECT_EQ(idPaletteColor("barrel"), idPaletteColor("barrel"));
     EXPECT_NE(idPaletteColor("barrel"), idPaletteColor("grip"));
+    // Written through the sRGB curve, the linear form lands on the same codes.
+    const glm::vec3 linear = idPaletteLinear("barrel");
+    EXPECT_EQ(glm::round(255.0f * glm::vec3(linearToSrgb(linear.x), linearToSrgb(linear.y),
+                                            linearToSrgb(linear.z))),
+              idPaletteColor("barrel") * 255.0f);
     const glm::vec3 codes = idPaletteColor("barrel") * 255.0f;
     EXPECT_EQ(glm::ivec3(codes), glm::ivec3(kBarrelCodes[0], kBarrelCodes[1], kBarrelCodes[2]));
 }
@@ -313,7 +318,8 @@ TEST(BakeBaseColor, CheckerMovesFromTheHighUvsIntoTheLowOnes) {
     Mesh high = flatGrid(4, 0, 0, 1, 1, 0.02f);
     for (size_t v = 0; v < high.positions.size(); ++v)
         high.uvSets[0][v] = 2.0f * glm::vec2(high.positions[v].y, high.positions[v].x);
-    high.materials = {MeshMaterial{"checker", glm::vec4(0.5f, 1.0f, 1.0f, 1.0f), "checker.png"}};
+    high.materials = {
+        MeshMaterial{"checker", glm::vec4(0.5f, 1.0f, 1.0f, 1.0f), "checker.png", {}}};
     high.triangleMaterial.assign(high.triangleCount(), 0);
     // 16² texels in 4 × 4 cells of 4² texels: bilinear sampling is exact half a texel away
     // from a cell edge.

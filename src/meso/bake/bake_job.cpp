@@ -24,6 +24,8 @@
 #include <memory>
 #include <optional>
 
+#include <unistd.h>
+
 namespace meso {
 
 namespace {
@@ -240,6 +242,28 @@ PadBlend padBlendOf(BakeMap m) {
 
 bool readsAttributes(BakeMap m) { return m == BakeMap::kCurvature || isColorMap(m); }
 
+// A material's base-colour texture, linear. An embedded one (GLB) is decoded through a
+// temporary file named by its signature, which is removed afterwards.
+Result<LoadedImage> readBaseColorTexture(const MeshMaterial& material) {
+    const std::vector<uint8_t>& bytes = material.baseColorTextureBytes;
+    if (bytes.empty()) return readImage(material.baseColorTexture, ColorSpace::kSrgb);
+    const bool png = bytes.size() > 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N';
+    const bool jpeg = bytes.size() > 3 && bytes[0] == 0xFF && bytes[1] == 0xD8;
+    if (!png && !jpeg)
+        return inputError(material.baseColorTexture, "the embedded image is neither PNG nor JPEG");
+    const std::filesystem::path scratch =
+        std::filesystem::temp_directory_path() / fmt::format("meso-texture-{}-{}{}", ::getpid(),
+                                                             static_cast<const void*>(&bytes),
+                                                             png ? ".png" : ".jpg");
+    const std::span<const char> data(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    if (Status s = writeFileAtomically(scratch, data); !s) return s.error();
+    Result<LoadedImage> image = readImage(scratch.string(), ColorSpace::kSrgb);
+    std::error_code ignored;
+    std::filesystem::remove(scratch, ignored);
+    if (!image) return inputError(material.baseColorTexture, image.error().message());
+    return image;
+}
+
 // The high mesh's attributes that the job's maps read, with their textures; what the mesh
 // lacks is an error where the map would be meaningless, else a warning.
 Result<HighAttributes> loadHighAttributes(const BakeJob& job, const Mesh& high,
@@ -269,7 +293,7 @@ Result<HighAttributes> loadHighAttributes(const BakeJob& job, const Mesh& high,
                                  material.name, job.high));
                 continue;
             }
-            Result<LoadedImage> texture = readImage(material.baseColorTexture, ColorSpace::kSrgb);
+            Result<LoadedImage> texture = readBaseColorTexture(material);
             if (!texture) {
                 warn(fmt::format("cannot read the base-colour texture of material '{}': {}; its "
                                  "factor is used",
@@ -311,7 +335,8 @@ public:
             write.metadata["tangent_space"] = "mikktspace, bitangent " + mJob.bitangent;
         }
         if (map == BakeMap::kBentNormal) write.metadata["space"] = mJob.space;
-        for (const auto& [key, value] : mMapMetadata) write.metadata[key] = value;
+        if (const auto it = mMapMetadata.find(map); it != mMapMetadata.end())
+            for (const auto& [key, value] : it->second) write.metadata[key] = value;
         if (map == BakeMap::kHeight || map == BakeMap::kDisplacement) {
             write.metadata["height_min"] = fmt::format("{}", lo);
             write.metadata["height_max"] = fmt::format("{}", hi);
@@ -327,8 +352,8 @@ public:
         return writeImage(mFiles.back()->temporaryPath().string(), image, write);
     }
 
-    // Metadata every map of the job carries (the scales of curvature, thickness, position).
-    void setMapMetadata(std::map<std::string, std::string> metadata) {
+    // Metadata per kind of map (the scales of curvature, thickness and position maps).
+    void setMapMetadata(std::map<BakeMap, std::map<std::string, std::string>> metadata) {
         mMapMetadata = std::move(metadata);
     }
 
@@ -344,7 +369,7 @@ private:
     bool mStaged;
     BakeJobResult& mResult;
     std::vector<std::unique_ptr<AtomicFile>> mFiles; // removed unless committed
-    std::map<std::string, std::string> mMapMetadata;
+    std::map<BakeMap, std::map<std::string, std::string>> mMapMetadata;
 };
 
 nlohmann::json summaryJson(const BakeJobResult& r, const double (&seconds)[5], bool udim) {
@@ -535,18 +560,22 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
         job.thicknessDistance > 0 ? job.thicknessDistance : 0.1f * highDiagonal;
     options.bentNormalObjectSpace = job.space == "object";
     options.attributes = attributes ? &*attributes : nullptr;
-    std::map<std::string, std::string> mapMetadata;
+    std::map<BakeMap, std::map<std::string, std::string>> mapMetadata;
     const auto wants = [&](BakeMap m) {
         return std::find(maps.begin(), maps.end(), m) != maps.end();
     };
     if (wants(BakeMap::kCurvature))
-        mapMetadata["curvature_scale"] = fmt::format("{}", options.curvatureScaleMeshUnits);
+        mapMetadata[BakeMap::kCurvature]["curvature_scale"] =
+            fmt::format("{}", options.curvatureScaleMeshUnits);
     if (wants(BakeMap::kThickness))
-        mapMetadata["thickness_distance"] = fmt::format("{}", options.thicknessDistanceMeshUnits);
+        mapMetadata[BakeMap::kThickness]["thickness_distance"] =
+            fmt::format("{}", options.thicknessDistanceMeshUnits);
     if (wants(BakeMap::kPosition)) {
         const Bounds b = attributes ? attributes->bounds : highBounds;
-        mapMetadata["position_min"] = fmt::format("{} {} {}", b.min.x, b.min.y, b.min.z);
-        mapMetadata["position_max"] = fmt::format("{} {} {}", b.max.x, b.max.y, b.max.z);
+        mapMetadata[BakeMap::kPosition]["position_min"] =
+            fmt::format("{} {} {}", b.min.x, b.min.y, b.min.z);
+        mapMetadata[BakeMap::kPosition]["position_max"] =
+            fmt::format("{} {} {}", b.max.x, b.max.y, b.max.z);
     }
 
     bool heightSeen = false;

@@ -37,8 +37,8 @@ enum class BakeMap {
     kThickness,        // mean inward depth (secondary_rays.h) / thicknessDistance, in [0, 1]
     kBentNormal,       // mean open direction of the occlusion rays, encoded as kNormal (or object)
     kPosition,         // object-space hit position, (p - min) / (max - min) over the high bounds
-    kMaterialId,       // palette colour of the hit's material (sRGB), never blended
-    kPartId,           // palette colour of the hit's part (sRGB), never blended
+    kMaterialId,       // palette colour of the hit's material (linear; sRGB), never blended
+    kPartId,           // palette colour of the hit's part (linear; sRGB), never blended
     kVertexColor,      // the high mesh's interpolated vertex colour (linear; written as sRGB)
     kBaseColor,        // material factor × base-colour texture at the hit's UV (linear; sRGB)
 };

@@ -51,6 +51,11 @@ glm::vec3 idPaletteColor(std::string_view name) {
     return glm::round(rgb * 255.0f) / 255.0f;
 }
 
+glm::vec3 idPaletteLinear(std::string_view name) {
+    const glm::vec3 c = idPaletteColor(name);
+    return glm::vec3(srgbToLinear(c.x), srgbToLinear(c.y), srgbToLinear(c.z));
+}
+
 HighAttributes makeHighAttributes(const Mesh& high, std::vector<Image> textures,
                                   bool withCurvature) {
     HighAttributes a;
@@ -59,8 +64,9 @@ HighAttributes makeHighAttributes(const Mesh& high, std::vector<Image> textures,
     a.baseColorTextures = std::move(textures);
     a.baseColorTextures.resize(high.materials.size());
     a.bounds = computeBounds(high);
-    for (const std::string& name : high.partNames) a.partColors.push_back(idPaletteColor(name));
-    for (const MeshMaterial& m : high.materials) a.materialColors.push_back(idPaletteColor(m.name));
+    for (const std::string& name : high.partNames) a.partColors.push_back(idPaletteLinear(name));
+    for (const MeshMaterial& m : high.materials)
+        a.materialColors.push_back(idPaletteLinear(m.name));
     return a;
 }
 
@@ -87,11 +93,11 @@ uint32_t HighAttributes::materialOf(uint32_t triangle) const {
 }
 
 glm::vec3 HighAttributes::partColorOf(uint32_t triangle) const {
-    return partColors.empty() ? idPaletteColor("") : partColors[partOf(triangle)];
+    return partColors.empty() ? idPaletteLinear("") : partColors[partOf(triangle)];
 }
 
 glm::vec3 HighAttributes::materialColorOf(uint32_t triangle) const {
-    return materialColors.empty() ? idPaletteColor("") : materialColors[materialOf(triangle)];
+    return materialColors.empty() ? idPaletteLinear("") : materialColors[materialOf(triangle)];
 }
 
 glm::vec3 HighAttributes::baseColorAt(uint32_t triangle, glm::vec3 w) const {

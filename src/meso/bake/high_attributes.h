@@ -18,13 +18,15 @@ namespace meso {
 // differ). sRGB-encoded values in [0, 1], each a multiple of 1/255, so 8-bit files hold them
 // exactly.
 glm::vec3 idPaletteColor(std::string_view name);
+// The same colour, linear: what id maps hold before they are written sRGB-encoded.
+glm::vec3 idPaletteLinear(std::string_view name);
 
 struct HighAttributes {
     const Mesh* mesh = nullptr;           // the high mesh as read; outlives the bake
     std::vector<float> meanCurvature;     // per vertex (mesh/curvature.h), for curvature maps
     std::vector<Image> baseColorTextures; // per material: linear colour, or empty (factor only)
     Bounds bounds;                        // of the whole high mesh, for position maps
-    std::vector<glm::vec3> partColors, materialColors; // idPaletteColor per part / material
+    std::vector<glm::vec3> partColors, materialColors; // idPaletteLinear per part / material
     // The file's vertex colours are sRGB-encoded (OBJ and PLY colours, as Blender and scanners
     // write them); glTF's COLOR_0 is linear by its specification.
     bool srgbVertexColors = false;
@@ -34,8 +36,8 @@ struct HighAttributes {
     float curvatureAt(uint32_t triangle, glm::vec3 w) const;
     glm::vec3 vertexColorAt(uint32_t triangle, glm::vec3 w) const; // first colour set
     glm::vec3 baseColorAt(uint32_t triangle, glm::vec3 w) const;
-    glm::vec3 partColorOf(uint32_t triangle) const;     // sRGB-encoded palette colour
-    glm::vec3 materialColorOf(uint32_t triangle) const; // sRGB-encoded palette colour
+    glm::vec3 partColorOf(uint32_t triangle) const;     // idPaletteLinear of its part
+    glm::vec3 materialColorOf(uint32_t triangle) const; // idPaletteLinear of its material
     uint32_t partOf(uint32_t triangle) const;
     uint32_t materialOf(uint32_t triangle) const;
 };

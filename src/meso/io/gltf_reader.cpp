@@ -26,8 +26,13 @@ namespace {
 constexpr uint32_t kNone = 0xFFFFFFFFu;
 
 // Images are not decoded here: the mesh needs only their names.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-               const unsigned char*, int, void*) {
+// Images are decoded only when a bake needs them: an embedded one (a buffer view or a data:
+// URI) keeps its encoded bytes in `image` for MeshMaterial::baseColorTextureBytes, a file
+// keeps its path.
+bool keepEmbeddedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                       const unsigned char* bytes, int size, void*) {
+    if (image->bufferView >= 0 || image->uri.rfind("data:", 0) == 0)
+        image->image.assign(bytes, bytes + std::max(0, size));
     return true;
 }
 
@@ -334,10 +339,10 @@ private:
 
     MeshMaterial material(int index) const {
         if (index < 0 || size_t(index) >= mModel.materials.size())
-            return MeshMaterial{"default", glm::vec4(1.0f), {}};
+            return MeshMaterial{"default", glm::vec4(1.0f), {}, {}};
         const tinygltf::Material& m = mModel.materials[size_t(index)];
         MeshMaterial out{
-            m.name.empty() ? "material " + std::to_string(index) : m.name, glm::vec4(1.0f), {}};
+            m.name.empty() ? "material " + std::to_string(index) : m.name, glm::vec4(1.0f), {}, {}};
         const std::vector<double>& f = m.pbrMetallicRoughness.baseColorFactor;
         if (f.size() == 4)
             out.baseColorFactor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
@@ -345,8 +350,12 @@ private:
         if (texture >= 0 && size_t(texture) < mModel.textures.size()) {
             const int source = mModel.textures[size_t(texture)].source;
             if (source >= 0 && size_t(source) < mModel.images.size()) {
-                const std::string& uri = mModel.images[size_t(source)].uri;
-                if (!uri.empty() && uri.rfind("data:", 0) != 0) {
+                const tinygltf::Image& image = mModel.images[size_t(source)];
+                const std::string& uri = image.uri;
+                if (!image.image.empty()) {
+                    out.baseColorTexture = mPath + "#image " + std::to_string(source);
+                    out.baseColorTextureBytes = image.image;
+                } else if (!uri.empty() && uri.rfind("data:", 0) != 0) {
                     const std::string decoded = percentDecoded(uri);
                     out.baseColorTexture = (std::filesystem::path(mPath).parent_path() / decoded)
                                                .lexically_normal()
@@ -515,7 +524,7 @@ std::optional<InPlaceGlb> inPlaceGlb(std::span<const unsigned char> file) {
 Result<Mesh> parseGltf(std::span<const char> bytes, const std::string& path,
                        bool allowExternalFiles) {
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(skipImage, nullptr);
+    loader.SetImageLoader(keepEmbeddedImage, nullptr);
     if (!allowExternalFiles) {
         tinygltf::FsCallbacks none{};
         none.FileExists = [](const std::string&, void*) { return false; };

@@ -82,6 +82,7 @@ std::vector<char> encodeMesh(const Mesh& mesh) {
         w.string(m.name);
         w.raw(&m.baseColorFactor, sizeof m.baseColorFactor);
         w.string(m.baseColorTexture);
+        w.array(m.baseColorTextureBytes);
     }
     w.array(mesh.triangleMaterial);
     w.count(mesh.colorSets.size());
@@ -104,7 +105,7 @@ Result<Mesh> decodeMesh(std::span<const char> bytes, const std::string& path) {
     if (ok) mesh.materials.resize(n);
     for (MeshMaterial& m : mesh.materials)
         ok = ok && r.string(m.name) && r.raw(&m.baseColorFactor, sizeof m.baseColorFactor) &&
-             r.string(m.baseColorTexture);
+             r.string(m.baseColorTexture) && r.array(m.baseColorTextureBytes);
     ok = ok && r.array(mesh.triangleMaterial) && r.count(n) && n <= bytes.size();
     if (ok) mesh.colorSets.resize(n);
     for (auto& set : mesh.colorSets) ok = ok && r.array(set);

@@ -12,7 +12,7 @@ std::vector<MeshMaterial> parseMtl(std::span<const char> text, const std::string
     while (scan.nextLine()) {
         std::string_view keyword = scan.word();
         if (keyword == "newmtl") {
-            materials.push_back(MeshMaterial{std::string(scan.rest()), glm::vec4(1.0f), {}});
+            materials.push_back(MeshMaterial{std::string(scan.rest()), glm::vec4(1.0f), {}, {}});
             continue;
         }
         if (materials.empty()) continue;

@@ -331,7 +331,7 @@ std::vector<MeshMaterial> resolveMaterials(const std::vector<ObjChunk>& chunks,
     for (const std::string& name : names) {
         const auto it = defined.find(name);
         materials.push_back(it != defined.end() ? it->second
-                                                : MeshMaterial{name, glm::vec4(1.0f), {}});
+                                                : MeshMaterial{name, glm::vec4(1.0f), {}, {}});
     }
     return materials;
 }

@@ -25,6 +25,9 @@ struct MeshMaterial {
     glm::vec4 baseColorFactor{1.0f}; // linear RGBA: OBJ Kd (and d), glTF baseColorFactor
     std::string baseColorTexture;    // OBJ map_Kd, glTF baseColorTexture; a path resolved
                                      // against the mesh file's folder, or empty
+    // A texture the file embeds (a GLB buffer view, a data: URI): its encoded bytes (PNG or
+    // JPEG), with baseColorTexture naming it as "<mesh file>#image <n>" for messages.
+    std::vector<uint8_t> baseColorTextureBytes;
 };
 
 struct Mesh {
