@@ -12,6 +12,11 @@
 //                              the pair cut into 8 named parts (octants of the triangles'
 //                              centroids): scene build + ray stage with one scene (--match none)
 //                              against one scene per part (--match name), in one run
+//   bench_bake secondary DIR [SIZE] [RAYS]
+//                              the ray stage of ao + bent-normal and of thickness (RAYS
+//                              secondary rays per hit) against a bare Embree loop casting the
+//                              same rays (rtcIntersect16 primaries, then rtcOccluded1 /
+//                              rtcIntersect1 per secondary ray from arrays made beforehand)
 //   bench_bake compare-normals A B
 //                              angles between two tangent-space normal maps where A is not black
 // bench/bake.sh times whole `meso bake` runs (and Blender's, where installed) on the pair.
@@ -20,6 +25,7 @@
 #include <meso/bake/cage.h>
 #include <meso/bake/low_surface.h>
 #include <meso/bake/ray_scene.h>
+#include <meso/bake/secondary_rays.h>
 #include <meso/bake/texel_sampler.h>
 #include <meso/core/parallel.h>
 #include <meso/io/image_io.h>
@@ -264,6 +270,112 @@ int rays(const std::string& dir, int size, int samples, int repeat = 0,
     return 0;
 }
 
+// The bare loop's secondary half: every ray of `all` cast one by one (rtcOccluded1, or
+// rtcIntersect1 when `nearest`), results stored into an array touched beforehand.
+uint64_t bareSecondary(const RayScene& scene, const std::vector<BakeRay>& all, bool nearest,
+                       std::vector<float>& result) {
+    RTCScene native = static_cast<RTCScene>(scene.nativeScene());
+    std::atomic<uint64_t> blocked{0};
+    parallelFor(all.size(), 4096, [&](size_t begin, size_t end) {
+        uint64_t local = 0;
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        for (size_t r = begin; r < end; ++r) {
+            const BakeRay& ray = all[r];
+            RTCRayHit rh;
+            rh.ray.org_x = ray.origin.x, rh.ray.org_y = ray.origin.y, rh.ray.org_z = ray.origin.z;
+            rh.ray.dir_x = ray.direction.x, rh.ray.dir_y = ray.direction.y;
+            rh.ray.dir_z = ray.direction.z;
+            rh.ray.tnear = ray.tNear, rh.ray.tfar = ray.tFar, rh.ray.time = 0;
+            rh.ray.mask = ~0u, rh.ray.id = 0, rh.ray.flags = 0;
+            if (nearest) {
+                rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                rtcIntersect1(native, &context, &rh);
+                const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+                local += hit;
+                result[r] = hit ? rh.ray.tfar : -1.0f;
+            } else {
+                rtcOccluded1(native, &context, &rh.ray);
+                const bool hit = rh.ray.tfar < 0;
+                local += hit;
+                result[r] = hit ? 1.0f : 0.0f;
+            }
+        }
+        blocked += local;
+    });
+    return blocked.load();
+}
+
+// The ray stage of maps with secondary rays against a bare loop casting the same rays.
+int secondary(const std::string& dir, int size, int raysPerHit) {
+    Result<Mesh> lowRead = readMesh(dir + "/low.obj");
+    Result<Mesh> high = readMesh(dir + "/high.obj");
+    if (!lowRead || !high) {
+        std::fprintf(stderr, "error: run `bench_bake make-pair %s` first\n", dir.c_str());
+        return 3;
+    }
+    Result<Mesh> low = withTangents(*lowRead, TangentMethod::kMikkTSpace);
+    Result<RayScene> scene = RayScene::build(*high, dir + "/high.obj");
+    if (!low || !scene) return 3;
+    const CageCorners cage = extrudedCage(*lowRead, 0.02f);
+    const float diagonal = glm::length(scene->bounds().extent());
+    BakeOptions options;
+    options.width = options.height = size;
+    options.aoRays = raysPerHit;
+    options.aoDistanceMeshUnits = options.thicknessDistanceMeshUnits = 0.1f * diagonal;
+    const std::vector<BakeRay> primary = bakeRays(*low, cage, options);
+    std::vector<float> hitDistance(primary.size(), 0.0f);
+    std::vector<uint32_t> hitTriangle(primary.size(), 0);
+    // The secondary rays of every primary hit, as the baker makes them (seeded by ray index
+    // here, by texel there: the same distribution and count).
+    std::vector<BakeHit> hits(primary.size());
+    for (size_t i = 0; i < primary.size(); i += 16)
+        scene->intersect16(&primary[i], &hits[i], int(std::min<size_t>(16, primary.size() - i)));
+    const SecondaryRays rays{raysPerHit, options.aoDistanceMeshUnits,
+                             1e-5f * glm::length(scene->bounds().extent())};
+    std::vector<BakeRay> occlusion, thickness;
+    for (size_t i = 0; i < hits.size(); ++i)
+        if (hits[i].hit) {
+            occlusionRaysOf(*scene, hits[i], rays, hash32(uint32_t(i)), occlusion);
+            thicknessRaysOf(*scene, hits[i], rays, hash32(uint32_t(i)) ^ 0x5bd1e995u, thickness);
+        }
+    std::vector<float> results(std::max(occlusion.size(), thickness.size()), 0.0f);
+
+    struct Case {
+        const char* name;
+        std::vector<BakeMap> maps;
+        const std::vector<BakeRay>* secondaries;
+        bool nearest;
+    };
+    const Case cases[] = {
+        {"ao + bent-normal", {BakeMap::kAmbientOcclusion, BakeMap::kBentNormal}, &occlusion, false},
+        {"thickness", {BakeMap::kThickness}, &thickness, true},
+    };
+    std::printf("%-34s %6s %12s %8s %8s %8s %8s\n", "case (fastest of 3)", "size", "rays", "wall s",
+                "ratio", "cpu s", "ratio");
+    for (const Case& c : cases) {
+        options.maps = c.maps;
+        Timing bake, bare;
+        BakeStats stats;
+        for (int round = 0; round < 3; ++round) {
+            stats = bake.measure([&] { return bakeMaps(*low, cage, *scene, options).stats; });
+            bare.measure([&] {
+                return bareLoop(*scene, primary, hitDistance, hitTriangle) +
+                       bareSecondary(*scene, *c.secondaries, c.nearest, results);
+            });
+        }
+        const double count = double(primary.size() + c.secondaries->size());
+        std::printf("%-34s %6d %12.0f %8.3f %8s %8.3f %8s\n",
+                    fmt::format("bare embree, {} rays/hit", raysPerHit).c_str(), size, count,
+                    bare.wall, "1.00", bare.cpu, "1.00");
+        std::printf("%-34s %6d %12.0f %8.3f %8.2f %8.3f %8.2f\n",
+                    fmt::format("baker {}", c.name).c_str(), size,
+                    double(stats.rays + stats.aoRays + stats.thicknessRays), bake.wall,
+                    bake.wall / bare.wall, bake.cpu, bake.cpu / bare.cpu);
+    }
+    return 0;
+}
+
 // Names each triangle's part by the octant of its centroid: part<k>_low / part<k>_high.
 void cutIntoOctants(Mesh& mesh, const char* suffix) {
     mesh.partNames.clear();
@@ -355,6 +467,9 @@ int main(int argc, char** argv) {
     const std::string dir = argc > 2 ? argv[2] : "build/bench_bake";
     if (job == "make-pair") return makePair(dir);
     if (job == "compare-normals" && argc > 3) return compareNormals(argv[2], argv[3]);
+    if (job == "secondary")
+        return secondary(dir, argc > 3 ? std::atoi(argv[3]) : 1024,
+                         argc > 4 ? std::atoi(argv[4]) : 16);
     if (job == "rays")
         return rays(dir, argc > 3 ? std::atoi(argv[3]) : 2048, argc > 4 ? std::atoi(argv[4]) : 1);
     if (job == "groups") return groups(dir, argc > 3 ? std::atoi(argv[3]) : 2048);
@@ -363,6 +478,7 @@ int main(int argc, char** argv) {
                     argc > 6 && std::string(argv[6]) == "sampling");
     std::fprintf(stderr, "usage: bench_bake make-pair DIR | rays DIR [SIZE] [SAMPLES] | "
                          "repeat DIR SIZE SAMPLES N [bake|sampling] | groups DIR [SIZE] | "
+                         "secondary DIR [SIZE] [RAYS] | "
                          "compare-normals A.png B.png\n");
     return 2;
 }

@@ -42,14 +42,42 @@ void forCosineDirections(glm::vec3 n, glm::vec3 g, int count, uint32_t seed, Vis
     }
 }
 
+// A hit's shading normal n, its face normal turned towards `side`·n, and the rays' origin.
+struct RayBase {
+    glm::vec3 n, g, origin;
+};
+
+RayBase rayBase(const RayScene& high, const BakeHit& hit, float offset, float side) {
+    RayBase b;
+    b.n = side * high.shadingNormal(hit);
+    b.g = high.faceNormal(hit.triangle);
+    if (glm::dot(b.g, b.n) < 0) b.g = -b.g;
+    b.origin = high.hitPosition(hit) + offset * b.g;
+    return b;
+}
+
 } // namespace
+
+void occlusionRaysOf(const RayScene& high, const BakeHit& hit, const SecondaryRays& rays,
+                     uint32_t seed, std::vector<BakeRay>& out) {
+    const RayBase b = rayBase(high, hit, rays.offset, 1.0f);
+    forCosineDirections(b.n, b.g, rays.count, seed, [&](glm::vec3 d) {
+        out.push_back(BakeRay{b.origin, d, 0.0f, rays.distance});
+    });
+}
+
+void thicknessRaysOf(const RayScene& high, const BakeHit& hit, const SecondaryRays& rays,
+                     uint32_t seed, std::vector<BakeRay>& out) {
+    const RayBase b = rayBase(high, hit, rays.offset, -1.0f);
+    forCosineDirections(b.n, b.g, rays.count, seed, [&](glm::vec3 d) {
+        out.push_back(
+            BakeRay{b.origin, d, 0.0f, rays.distance / std::max(0.01f, glm::dot(d, b.n))});
+    });
+}
 
 Occlusion castOcclusionRays(const RayScene& high, const BakeHit& hit, const SecondaryRays& rays,
                             uint32_t seed, bool wantBent) {
-    const glm::vec3 n = high.shadingNormal(hit);
-    glm::vec3 g = high.faceNormal(hit.triangle);
-    if (glm::dot(g, n) < 0) g = -g;
-    const glm::vec3 origin = high.hitPosition(hit) + rays.offset * g;
+    const auto [n, g, origin] = rayBase(high, hit, rays.offset, 1.0f);
     int open = 0;
     glm::vec3 occludedSum(0.0f);
     forCosineDirections(n, g, rays.count, seed, [&](glm::vec3 d) {
@@ -70,10 +98,7 @@ Occlusion castOcclusionRays(const RayScene& high, const BakeHit& hit, const Seco
 
 float castThicknessRays(const RayScene& high, const BakeHit& hit, const SecondaryRays& rays,
                         uint32_t seed) {
-    const glm::vec3 inward = -high.shadingNormal(hit);
-    glm::vec3 g = high.faceNormal(hit.triangle);
-    if (glm::dot(g, inward) < 0) g = -g;
-    const glm::vec3 origin = high.hitPosition(hit) + rays.offset * g;
+    const auto [inward, g, origin] = rayBase(high, hit, rays.offset, -1.0f);
     // Depths count from the hit itself, not from the offset origin.
     const float originDepth = rays.offset * glm::dot(g, inward);
     double depthSum = 0;

@@ -8,6 +8,7 @@
 #include <meso/bake/ray_scene.h>
 
 #include <cstdint>
+#include <vector>
 
 namespace meso {
 
@@ -37,6 +38,13 @@ Occlusion castOcclusionRays(const RayScene& high, const BakeHit& hit, const Seco
 // also with ignoreBackfaces. In mesh units, in [0, distance].
 float castThicknessRays(const RayScene& high, const BakeHit& hit, const SecondaryRays& rays,
                         uint32_t seed);
+
+// The rays castOcclusionRays and castThicknessRays cast from a hit, in their order, appended
+// to `out` (for the benchmark's bare Embree loop, which casts the same rays).
+void occlusionRaysOf(const RayScene& high, const BakeHit& hit, const SecondaryRays& rays,
+                     uint32_t seed, std::vector<BakeRay>& out);
+void thicknessRaysOf(const RayScene& high, const BakeHit& hit, const SecondaryRays& rays,
+                     uint32_t seed, std::vector<BakeRay>& out);
 
 uint32_t hash32(uint32_t x);
 
