@@ -456,6 +456,59 @@ TEST(BakeAttributeMaps, IdsColoursAndTexturesLandOnTheirCodes) {
     EXPECT_EQ(read("position").info.bitsPerChannel, 16);
 }
 
+// Writes `mesh` as OBJ in two parts: the triangles above y = 0 as `north`, the rest `south`.
+void writeTwoPartObj(const std::string& path, const Mesh& mesh, const std::string& north,
+                     const std::string& south) {
+    std::ofstream out(path);
+    out.precision(9);
+    for (const glm::vec3& p : mesh.positions)
+        out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    for (const glm::vec2& t : mesh.uvSets[0]) out << "vt " << t.x << ' ' << t.y << '\n';
+    for (const bool top : {true, false}) {
+        out << "o " << (top ? north : south) << '\n';
+        for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+            const uint32_t* i = &mesh.indices[3 * t];
+            if ((mesh.positions[i[0]].y + mesh.positions[i[1]].y + mesh.positions[i[2]].y > 0) !=
+                top)
+                continue;
+            out << "f " << i[0] + 1 << '/' << i[0] + 1 << ' ' << i[1] + 1 << '/' << i[1] + 1 << ' '
+                << i[2] + 1 << '/' << i[2] + 1 << '\n';
+        }
+    }
+}
+
+TEST(BakeGroupsCommand, ListedGroupsBakeAsNameMatchingAndBadOnesWriteNothing) {
+    const ScratchDir dir("bake_cmd_groups");
+    const std::string low = dir / "low.obj", high = dir / "high.obj";
+    writeTwoPartObj(low, makeUvSphere(24, 12, 1.0f), "cap_low", "base_low");
+    writeTwoPartObj(high, makeUvSphere(96, 48, 1.02f), "cap_high", "base_high");
+    const std::string common =
+        "bake --high '" + high + "' --low '" + low + "' --extrude 0.1 --size 64 -q ";
+    ASSERT_EQ(runMeso(common + "--match name -o '" + (dir / "a.png") + "'").exitCode, 0);
+    writeFile(dir / "job.json",
+              "{\"high\": \"high.obj\", \"low\": \"low.obj\", \"output\": "
+              "\"b.png\", \"size\": 64, \"extrude\": 0.1, \"groups\": ["
+              "{\"name\": \"cap\", \"low\": [\"cap_low\"], \"high\": [\"cap_high\"]},"
+              "{\"name\": \"base\", \"low\": \"base_low\", \"high\": \"base_high\"}]}");
+    const CommandResult r = runMeso("bake --job '" + (dir / "job.json") + "' -q");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(readBytes(dir / "a.png"), readBytes(dir / "b.png"));
+
+    CommandResult bad =
+        runMeso(common + "-o '" + (dir / "c.png") +
+                "' --groups '[{\"low\": [\"cap_low\"], \"high\": [\"top_high\"]}]'");
+    EXPECT_EQ(bad.exitCode, 3);
+    EXPECT_NE(bad.err.find("names high part 'top_high', which the high mesh does not have"),
+              std::string::npos)
+        << bad.err;
+    EXPECT_NE(bad.err.find("high.obj"), std::string::npos) << bad.err;
+    bad = runMeso(common + "-o '" + (dir / "c.png") +
+                  "' --groups '[{\"low\": [\"cap_low\"], \"hihg\": [\"cap_high\"]}]'");
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("unknown key 'hihg'"), std::string::npos) << bad.err;
+    EXPECT_EQ(listFiles(dir.path()), "a.png b.png high.obj job.json low.obj");
+}
+
 TEST(BakeAttributeMaps, VertexColorWithoutColoursIsRefused) {
     const Pair pair("bake_cmd_no_colours");
     const CommandResult r =

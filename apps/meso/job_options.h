@@ -39,11 +39,15 @@ public:
                         CLI::Option* o = sub.add_option(name, mFlags.*member, f.help);
                         if (!f.choices.empty()) o->check(CLI::IsMember(f.choices));
                         return o;
-                    } else
+                    } else if constexpr (std::is_same_v<T, nlohmann::json>)
+                        return sub.add_option(name, mJsonTexts[f.key], f.help);
+                    else
                         return sub.add_option(name, mFlags.*member, f.help);
                 },
                 f.member);
-            if (!std::holds_alternative<bool Job::*>(f.member)) option->capture_default_str();
+            if (!std::holds_alternative<bool Job::*>(f.member) &&
+                !std::holds_alternative<nlohmann::json Job::*>(f.member))
+                option->capture_default_str();
             mOptions[f.key] = option;
         }
         sub.add_option("--job", mJobFile,
@@ -59,9 +63,25 @@ public:
         Job job;
         if (!mJobFile.empty())
             if (Status s = readJobFile(job, mJobFile, mFields); !s) return s.error();
-        for (const JobField<Job>& f : mFields)
-            if (mOptions.at(f.key)->count() > 0)
-                std::visit([&](auto member) { job.*member = mFlags.*member; }, f.member);
+        for (const JobField<Job>& f : mFields) {
+            if (mOptions.at(f.key)->count() == 0) continue;
+            if (auto* json = std::get_if<nlohmann::json Job::*>(&f.member)) {
+                // A JSON file, or the JSON itself.
+                Result<nlohmann::json> value = parseJsonArgument(mJsonTexts.at(f.key), f.key);
+                if (!value) return value.error();
+                nlohmann::json object = {{f.key, *value}};
+                if (Status s = applyJobJson(job, object, mFields, "--" + std::string(f.key), {});
+                    !s)
+                    return s.error();
+                continue;
+            }
+            std::visit(
+                [&](auto member) {
+                    using T = std::remove_cvref_t<decltype(job.*member)>;
+                    if constexpr (!std::is_same_v<T, nlohmann::json>) job.*member = mFlags.*member;
+                },
+                f.member);
+        }
         if (!mSaveFile.empty())
             if (Status s = writeJobFile(job, mSaveFile, mFields); !s) return s.error();
         return job;
@@ -71,7 +91,20 @@ private:
     JobFields<Job> mFields;
     Job mFlags; // the values the flags parse into
     std::map<std::string, CLI::Option*> mOptions;
+    std::map<std::string, std::string> mJsonTexts; // structured options as given
     std::string mJobFile, mSaveFile;
+
+    static Result<nlohmann::json> parseJsonArgument(const std::string& text,
+                                                    const std::string& key) {
+        const size_t first = text.find_first_not_of(" \t\n");
+        if (first != std::string::npos && (text[first] == '[' || text[first] == '{')) {
+            nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+            if (j.is_discarded())
+                return usageError("--" + key + " is neither a JSON file nor valid JSON text");
+            return j;
+        }
+        return detail::readJsonFile(text);
+    }
 };
 
 // A subcommand that adds `fields` as flags and runs `run(job, hooks)` (a jobs/ call): reports

@@ -94,6 +94,77 @@ matchPartsByName(const Mesh& low, const Mesh& high, const std::string& lowPath,
     return groups;
 }
 
+Result<std::vector<BakeGroup>> explicitGroups(const Mesh& low, const Mesh& high,
+                                              const std::vector<BakeGroupSpec>& specs,
+                                              const std::string& lowPath,
+                                              const std::string& highPath,
+                                              const std::function<void(const std::string&)>& warn) {
+    if (!low.hasParts())
+        return inputError(lowPath, "bake groups name parts (OBJ o / g, glTF node names), and "
+                                   "the low mesh has none");
+    if (!high.hasParts())
+        return inputError(highPath, "bake groups name parts (OBJ o / g, glTF node names), and "
+                                    "the high mesh has none");
+    const auto partIndex = [](const Mesh& mesh, const std::string& name) -> int {
+        for (size_t p = 0; p < mesh.partNames.size(); ++p)
+            if (mesh.partNames[p] == name) return int(p);
+        return -1;
+    };
+    const std::vector<glm::vec3> highNormals =
+        high.hasNormals() ? high.normals : computeVertexNormals(high);
+    std::vector<int> lowGroup(low.partNames.size(), -1);
+    std::vector<BakeGroup> groups;
+    for (const BakeGroupSpec& spec : specs) {
+        BakeGroup g;
+        g.name = spec.name;
+        g.extrude = spec.extrude, g.maxFront = spec.maxFront, g.maxBack = spec.maxBack;
+        std::vector<uint8_t> lowParts(low.partNames.size(), 0), highParts(high.partNames.size(), 0);
+        for (const std::string& name : spec.lowParts) {
+            const int p = partIndex(low, name);
+            if (p < 0)
+                return inputError(lowPath, fmt::format("bake group '{}' names low part '{}', which "
+                                                       "the low mesh does not have",
+                                                       spec.name, name));
+            if (lowGroup[size_t(p)] >= 0)
+                return inputError(lowPath,
+                                  fmt::format("low part '{}' is in two bake groups ('{}' "
+                                              "and '{}')",
+                                              name, groups[size_t(lowGroup[size_t(p)])].name,
+                                              spec.name));
+            lowGroup[size_t(p)] = int(groups.size());
+            lowParts[size_t(p)] = 1;
+        }
+        for (const std::string& name : spec.highParts) {
+            const int p = partIndex(high, name);
+            if (p < 0)
+                return inputError(highPath, fmt::format("bake group '{}' names high part '{}', "
+                                                        "which the high mesh does not have",
+                                                        spec.name, name));
+            highParts[size_t(p)] = 1;
+        }
+        g.lowTriangles.assign(low.triangleCount(), 0);
+        for (size_t t = 0; t < low.triangleCount(); ++t)
+            g.lowTriangles[t] = lowParts[low.trianglePart.empty() ? 0 : low.trianglePart[t]];
+        g.high.positions = high.positions;
+        g.high.normals = highNormals;
+        for (size_t t = 0; t < high.triangleCount(); ++t)
+            if (highParts[high.trianglePart.empty() ? 0 : high.trianglePart[t]]) {
+                g.high.indices.insert(g.high.indices.end(),
+                                      high.indices.begin() + std::ptrdiff_t(3 * t),
+                                      high.indices.begin() + std::ptrdiff_t(3 * t + 3));
+                g.highTriangles.push_back(uint32_t(t));
+            }
+        groups.push_back(std::move(g));
+    }
+    std::vector<std::string> ungrouped;
+    for (size_t p = 0; p < low.partNames.size(); ++p)
+        if (lowGroup[p] < 0) ungrouped.push_back(low.partNames[p]);
+    if (!ungrouped.empty() && warn)
+        warn(fmt::format("{} low part(s) are in no bake group and are not baked: {} ('{}')",
+                         ungrouped.size(), fmt::join(ungrouped, ", "), lowPath));
+    return groups;
+}
+
 BakeOutput bakeGroupedMaps(const Mesh& low, const CageCorners& cage,
                            const std::vector<BakeGroup>& groups,
                            const std::vector<RayScene>& scenes, const BakeOptions& options) {
@@ -104,10 +175,17 @@ BakeOutput bakeGroupedMaps(const Mesh& low, const CageCorners& cage,
     BakeOutput out = emptyBakeOutput(options);
     BakeHeights heights = emptyBakeHeights(options);
     for (size_t g = 0; g < groups.size(); ++g) {
+        const BakeGroup& group = groups[g];
         BakeOptions groupOptions = options;
-        groupOptions.lowTriangles = groups[g].lowTriangles;
-        groupOptions.highTriangles = groups[g].highTriangles;
-        bakeMapsInto(low, cage, scenes[g], groupOptions, out, heights);
+        groupOptions.lowTriangles = group.lowTriangles;
+        groupOptions.highTriangles = group.highTriangles;
+        if (group.maxFront >= 0) groupOptions.maxFrontMeshUnits = group.maxFront;
+        if (group.maxBack >= 0) groupOptions.maxBackMeshUnits = group.maxBack;
+        if (group.extrude >= 0)
+            bakeMapsInto(low, extrudedCage(low, group.extrude), scenes[g], groupOptions, out,
+                         heights);
+        else
+            bakeMapsInto(low, cage, scenes[g], groupOptions, out, heights);
     }
     normalizeBakedHeights(out, heights, options);
     return out;

@@ -27,7 +27,26 @@ struct BakeGroup {
     std::vector<uint8_t> lowTriangles;   // per low triangle: 1 when it belongs to the group
     Mesh high;                           // the group's high triangles (all of the high positions)
     std::vector<uint32_t> highTriangles; // per triangle of `high`, its index in the whole mesh
+    // The group's own cage distances (explicit groups); < 0: the bake's.
+    float extrude = -1, maxFront = -1, maxBack = -1;
 };
+
+// A bake group as a job lists it: part names of the low and the high mesh, as the files name
+// them, and optional cage distances.
+struct BakeGroupSpec {
+    std::string name;
+    std::vector<std::string> lowParts, highParts;
+    float extrude = -1, maxFront = -1, maxBack = -1;
+};
+
+// The groups `specs` names. Errors (input, naming the file): a part name the mesh does not
+// have, a low part in two groups, a mesh without parts. Low parts in no group are named in one
+// warning and stay unbaked.
+Result<std::vector<BakeGroup>> explicitGroups(const Mesh& low, const Mesh& high,
+                                              const std::vector<BakeGroupSpec>& specs,
+                                              const std::string& lowPath,
+                                              const std::string& highPath,
+                                              const std::function<void(const std::string&)>& warn);
 
 // Pairs the parts of `low` and `high` by base name. Errors (input, naming the file): a mesh
 // without parts, or no pair at all. Low parts without a high partner are named in one warning
@@ -38,7 +57,9 @@ matchPartsByName(const Mesh& low, const Mesh& high, const std::string& lowPath,
 
 // Bakes each group's low triangles against its own scene and joins the maps: texel by texel
 // the group that covers it (groups do not share low triangles). Height maps are brought to the
-// range of all groups' hits together. `scenes[g]` is built from groups[g].high.
+// range of all groups' hits together. `scenes[g]` is built from groups[g].high. A group with
+// its own extrude gets a cage extruded from `low` by it; its max-front / max-back replace the
+// options'.
 BakeOutput bakeGroupedMaps(const Mesh& low, const CageCorners& cage,
                            const std::vector<BakeGroup>& groups,
                            const std::vector<RayScene>& scenes, const BakeOptions& options);

@@ -190,5 +190,70 @@ TEST(BakeGroups, HeightMapsShareOneRangeAcrossGroups) {
         }
 }
 
+TEST(BakeGroups, ExplicitGroupsBakeAsNameMatchingDoes) {
+    TwoParts p;
+    const std::vector<BakeGroupSpec> specs = {{"crate", {"Crate_LOW"}, {"crate_high"}, -1, -1, -1},
+                                              {"lid", {"lid_lo"}, {"Lid_HI"}, -1, -1, -1}};
+    Result<std::vector<BakeGroup>> listed = explicitGroups(p.low, p.high, specs, "low", "high", {});
+    Result<std::vector<BakeGroup>> named = matchPartsByName(p.low, p.high, "low", "high", {});
+    ASSERT_TRUE(listed.ok() && named.ok());
+    std::vector<RayScene> listedScenes, namedScenes;
+    for (const BakeGroup& g : *listed) listedScenes.push_back(sceneOf(g.high));
+    for (const BakeGroup& g : *named) namedScenes.push_back(sceneOf(g.high));
+    const BakeOutput a = bakeGroupedMaps(p.low, p.cage, *listed, listedScenes, groupOptions());
+    const BakeOutput b = bakeGroupedMaps(p.low, p.cage, *named, namedScenes, groupOptions());
+    for (size_t m = 0; m < a.maps.size(); ++m) EXPECT_TRUE(a.maps[m] == b.maps[m]) << m;
+}
+
+TEST(BakeGroups, AGroupsOwnDistancesApplyToItsPartOnly) {
+    // The lid's group accepts no hit behind its low surface and its own cage is tiny, so the
+    // lid's texels whose high surface lies below the low one miss; the crate's are unchanged.
+    TwoParts p;
+    const std::vector<BakeGroupSpec> plain = {{"crate", {"Crate_LOW"}, {"crate_high"}, -1, -1, -1},
+                                              {"lid", {"lid_lo"}, {"Lid_HI"}, -1, -1, -1}};
+    std::vector<BakeGroupSpec> own = plain;
+    own[1].extrude = 0.001f, own[1].maxFront = 0.2f, own[1].maxBack = 0.0f;
+    BakeOptions o = groupOptions();
+    o.maps = {BakeMap::kMissMask};
+    auto bake = [&](const std::vector<BakeGroupSpec>& specs) {
+        Result<std::vector<BakeGroup>> groups =
+            explicitGroups(p.low, p.high, specs, "low", "high", {});
+        EXPECT_TRUE(groups.ok());
+        std::vector<RayScene> scenes;
+        for (const BakeGroup& g : *groups) scenes.push_back(sceneOf(g.high));
+        return bakeGroupedMaps(p.low, p.cage, *groups, scenes, o);
+    };
+    const BakeOutput before = bake(plain), after = bake(own);
+    EXPECT_GT(after.stats.misses, before.stats.misses + 100);
+    // The crate's half of the atlas (u < 0.5) is unchanged.
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 32; ++x)
+            EXPECT_EQ(after.maps[0].at(x, y, 0), before.maps[0].at(x, y, 0)) << x << "," << y;
+}
+
+TEST(BakeGroups, ExplicitGroupsNamingMissingPartsAreErrors) {
+    TwoParts p;
+    std::vector<std::string> warnings;
+    const auto warn = [&](const std::string& w) { warnings.push_back(w); };
+    Result<std::vector<BakeGroup>> g =
+        explicitGroups(p.low, p.high, {{"crate", {"Crate_LOW"}, {"crate_hi"}, -1, -1, -1}},
+                       "low.obj", "high.obj", warn);
+    ASSERT_FALSE(g.ok());
+    EXPECT_EQ(g.error().file, "high.obj");
+    EXPECT_NE(g.error().problem.find("'crate_hi'"), std::string::npos) << g.error().problem;
+    g = explicitGroups(p.low, p.high,
+                       {{"a", {"Crate_LOW"}, {"crate_high"}, -1, -1, -1},
+                        {"b", {"Crate_LOW"}, {"Lid_HI"}, -1, -1, -1}},
+                       "low.obj", "high.obj", warn);
+    ASSERT_FALSE(g.ok());
+    EXPECT_NE(g.error().problem.find("in two bake groups"), std::string::npos);
+    // A low part in no group is named in a warning.
+    g = explicitGroups(p.low, p.high, {{"crate", {"Crate_LOW"}, {"crate_high"}, -1, -1, -1}},
+                       "low.obj", "high.obj", warn);
+    ASSERT_TRUE(g.ok());
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("lid_lo"), std::string::npos) << warnings[0];
+}
+
 } // namespace
 } // namespace meso

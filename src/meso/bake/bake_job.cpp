@@ -99,6 +99,9 @@ const JobField<BakeJob> kBakeJobFields[] = {
      "bake groups: 'name' lets a low part's rays hit only the high parts of its base name "
      "(suffix _low/_high/_lo/_hi removed, any case)",
      {"none", "name"}},
+    {"groups", &BakeJob::groups,
+     "explicit bake groups, a JSON file or text: [{\"name\": N, \"low\": [parts], "
+     "\"high\": [parts], \"extrude\" / \"max-front\" / \"max-back\": D}, ...]"},
     {"ignore-backfaces", &BakeJob::ignoreBackfaces,
      "rays pass through high triangles whose front faces away from them (floating detail)"},
 };
@@ -309,6 +312,48 @@ Result<HighAttributes> loadHighAttributes(const BakeJob& job, const Mesh& high,
     return attributes;
 }
 
+// The job's explicit groups. Errors (usage, naming `source`): an entry that is not an object
+// with "low" and "high" lists of part names, an unknown key, a distance that is not a number.
+Result<std::vector<BakeGroupSpec>> groupSpecsOf(const nlohmann::json& groups,
+                                                const std::string& source) {
+    std::vector<BakeGroupSpec> specs;
+    for (size_t i = 0; i < groups.size(); ++i) {
+        const nlohmann::json& g = groups[i];
+        const std::string where = fmt::format("bake group {}", i + 1);
+        if (!g.is_object()) return usageError(where + " is not a JSON object", source);
+        BakeGroupSpec spec;
+        spec.name = fmt::format("group {}", i + 1);
+        for (const auto& [key, value] : g.items()) {
+            if (key == "name" && value.is_string())
+                spec.name = value.get<std::string>();
+            else if (key == "low" || key == "high") {
+                std::vector<std::string>& parts = key == "low" ? spec.lowParts : spec.highParts;
+                for (const nlohmann::json& part :
+                     value.is_array() ? value : nlohmann::json{value}) {
+                    if (!part.is_string())
+                        return usageError(where + ": \"" + key + "\" lists part names", source);
+                    parts.push_back(part.get<std::string>());
+                }
+            } else if (key == "extrude" || key == "max-front" || key == "max-back") {
+                if (!value.is_number() || value.get<double>() < 0)
+                    return usageError(where + ": \"" + key + "\" takes a distance >= 0", source);
+                (key == "extrude"     ? spec.extrude
+                 : key == "max-front" ? spec.maxFront
+                                      : spec.maxBack) = value.get<float>();
+            } else
+                return usageError(fmt::format("{}: unknown key '{}' (name, low, high, extrude, "
+                                              "max-front, max-back)",
+                                              where, key),
+                                  source);
+        }
+        if (spec.lowParts.empty() || spec.highParts.empty())
+            return usageError(where + " ('" + spec.name + "') needs \"low\" and \"high\" parts",
+                              source);
+        specs.push_back(std::move(spec));
+    }
+    return specs;
+}
+
 // Normal-map metadata, green flip, quantization and the write of one map.
 class MapWriter {
 public:
@@ -457,6 +502,11 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
     }
     if (job.bits != 8 && job.bits != 16 && job.bits != 32)
         return usageError(fmt::format("--bits {} is not 8, 16 or 32", job.bits), source);
+    if (!job.groups.is_array()) return usageError("--groups takes a list of groups", source);
+    if (!job.groups.empty() && job.match == "name")
+        return usageError("--groups lists the bake groups itself: leave out --match name", source);
+    if (Result<std::vector<BakeGroupSpec>> specs = groupSpecsOf(job.groups, source); !specs)
+        return specs.error();
     if (job.aoRays < 0) return usageError("--ao-rays must not be negative", source);
     if (job.map.empty()) return usageError("the bake needs at least one --map", source);
     const std::vector<BakeMap> maps = mapsOf(job);
@@ -525,9 +575,11 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     std::optional<RayScene> scene;
     std::vector<BakeGroup> groups;
     std::vector<RayScene> groupScenes;
-    if (job.match == "name") {
+    if (job.match == "name" || !job.groups.empty()) {
         Result<std::vector<BakeGroup>> matched =
-            matchPartsByName(low->tangent, *high, job.low, job.high, warn);
+            job.groups.empty() ? matchPartsByName(low->tangent, *high, job.low, job.high, warn)
+                               : explicitGroups(low->tangent, *high, *groupSpecsOf(job.groups, {}),
+                                                job.low, job.high, warn);
         if (!matched) return matched.error();
         groups = std::move(*matched);
         for (const BakeGroup& g : groups) {

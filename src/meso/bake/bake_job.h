@@ -42,6 +42,9 @@ struct BakeJob {
     bool udim = false;
     bool ignoreBackfaces = false; // primary rays pass through high triangles seen from behind
     std::string match = "none";   // none: every low part hits every high part; name: bake groups
+    // Explicit bake groups (Marmoset's): a list of {"name", "low": [parts], "high": [parts]}
+    // with optional "extrude", "max-front", "max-back" of the group's own; empty: none.
+    nlohmann::json groups = nlohmann::json::array();
 };
 
 // The table behind the JSON form and the command line's flags.

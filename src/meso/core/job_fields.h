@@ -19,8 +19,10 @@ namespace meso {
 
 template <class Job>
 struct JobField {
+    // nlohmann::json: a structured option (a list of objects, such as a bake's groups), which
+    // the command line takes as a JSON file or inline JSON text.
     using Member = std::variant<std::string Job::*, std::vector<std::string> Job::*, int Job::*,
-                                float Job::*, double Job::*, bool Job::*>;
+                                float Job::*, double Job::*, bool Job::*, nlohmann::json Job::*>;
     const char* key; // long flag without "--" and JSON key, e.g. "max-front"
     Member member;
     const char* help;                      // one line for --help
@@ -147,6 +149,9 @@ Status applyJobJson(Job& job, const nlohmann::json& json, JobFields<Job> fields,
                         values.push_back(field->isPath ? detail::pathFromJson(v, baseDir) : v);
                     }
                     job.*member = std::move(values);
+                } else if constexpr (std::is_same_v<T, nlohmann::json>) {
+                    if (!value.is_array()) return detail::jobTypeError(key, "a list", source);
+                    job.*member = value;
                 } else if constexpr (std::is_same_v<T, bool>) {
                     if (!value.is_boolean())
                         return detail::jobTypeError(key, "true or false", source);
