@@ -509,6 +509,23 @@ TEST(BakeGroupsCommand, ListedGroupsBakeAsNameMatchingAndBadOnesWriteNothing) {
     EXPECT_EQ(listFiles(dir.path()), "a.png b.png high.obj job.json low.obj");
 }
 
+TEST(BakeGroupsCommand, ALowPartWithoutUvsIsNamed) {
+    const ScratchDir dir("bake_cmd_part_without_uvs");
+    // Part b_low's face has no vt, as an exporter writes a part that was never unwrapped.
+    const std::string obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 0.5 0\nvt 0.5 1\n"
+                            "o a_low\nf 1/1 2/2 3/3\no b_low\nf 1 3 4\n";
+    writeFile(dir / "low.obj", obj);
+    std::string high = obj;
+    for (size_t at; (at = high.find("_low")) != std::string::npos;) high.replace(at, 4, "_high");
+    writeFile(dir / "high.obj", high);
+    const CommandResult r =
+        runMeso("bake --high '" + (dir / "high.obj") + "' --low '" + (dir / "low.obj") + "' -o '" +
+                (dir / "n.png") + "' --size 32 --match name");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("low part 'b_low' has no UVs"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("'a_low' has no UVs"), std::string::npos) << r.err;
+}
+
 TEST(BakeAttributeMaps, VertexColorWithoutColoursIsRefused) {
     const Pair pair("bake_cmd_no_colours");
     const CommandResult r =

@@ -29,6 +29,26 @@ std::vector<std::string> triangleBaseNames(const Mesh& mesh) {
     return names;
 }
 
+// The triangles `triangles` of `high` as a mesh of only the vertices they use (in first-use
+// order), with `normals` (the whole mesh's), so each group's scene copies its own part only.
+Mesh groupMesh(const Mesh& high, const std::vector<glm::vec3>& normals,
+               const std::vector<uint32_t>& triangles) {
+    Mesh part;
+    std::vector<uint32_t> remap(high.positions.size(), ~0u);
+    part.indices.reserve(3 * triangles.size());
+    for (uint32_t t : triangles)
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t v = high.indices[3 * size_t(t) + size_t(k)];
+            if (remap[v] == ~0u) {
+                remap[v] = uint32_t(part.positions.size());
+                part.positions.push_back(high.positions[v]);
+                part.normals.push_back(normals[v]);
+            }
+            part.indices.push_back(remap[v]);
+        }
+    return part;
+}
+
 } // namespace
 
 std::string partBaseName(std::string_view name) {
@@ -63,19 +83,13 @@ matchPartsByName(const Mesh& low, const Mesh& high, const std::string& lowPath,
             BakeGroup g;
             g.name = lowNames[t];
             g.lowTriangles.assign(low.triangleCount(), 0);
-            g.high.positions = high.positions;
-            g.high.normals = highNormals;
             groups.push_back(std::move(g));
         }
     for (size_t t = 0; t < lowNames.size(); ++t) groups[index[lowNames[t]]].lowTriangles[t] = 1;
     for (size_t t = 0; t < highNames.size(); ++t)
-        if (auto it = index.find(highNames[t]); it != index.end()) {
-            BakeGroup& g = groups[it->second];
-            g.high.indices.insert(g.high.indices.end(),
-                                  high.indices.begin() + std::ptrdiff_t(3 * t),
-                                  high.indices.begin() + std::ptrdiff_t(3 * t + 3));
-            g.highTriangles.push_back(uint32_t(t));
-        }
+        if (auto it = index.find(highNames[t]); it != index.end())
+            groups[it->second].highTriangles.push_back(uint32_t(t));
+    for (BakeGroup& g : groups) g.high = groupMesh(high, highNormals, g.highTriangles);
     std::vector<std::string> unmatched;
     std::erase_if(groups, [&](const BakeGroup& g) {
         if (!g.high.indices.empty()) return false;
@@ -145,15 +159,10 @@ Result<std::vector<BakeGroup>> explicitGroups(const Mesh& low, const Mesh& high,
         g.lowTriangles.assign(low.triangleCount(), 0);
         for (size_t t = 0; t < low.triangleCount(); ++t)
             g.lowTriangles[t] = lowParts[low.trianglePart.empty() ? 0 : low.trianglePart[t]];
-        g.high.positions = high.positions;
-        g.high.normals = highNormals;
         for (size_t t = 0; t < high.triangleCount(); ++t)
-            if (highParts[high.trianglePart.empty() ? 0 : high.trianglePart[t]]) {
-                g.high.indices.insert(g.high.indices.end(),
-                                      high.indices.begin() + std::ptrdiff_t(3 * t),
-                                      high.indices.begin() + std::ptrdiff_t(3 * t + 3));
+            if (highParts[high.trianglePart.empty() ? 0 : high.trianglePart[t]])
                 g.highTriangles.push_back(uint32_t(t));
-            }
+        g.high = groupMesh(high, highNormals, g.highTriangles);
         groups.push_back(std::move(g));
     }
     std::vector<std::string> ungrouped;

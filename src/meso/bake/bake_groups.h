@@ -23,9 +23,9 @@ namespace meso {
 std::string partBaseName(std::string_view name);
 
 struct BakeGroup {
-    std::string name;                    // the base name
-    std::vector<uint8_t> lowTriangles;   // per low triangle: 1 when it belongs to the group
-    Mesh high;                           // the group's high triangles (all of the high positions)
+    std::string name;                  // the base name
+    std::vector<uint8_t> lowTriangles; // per low triangle: 1 when it belongs to the group
+    Mesh high; // the group's high triangles, with only the vertices they use
     std::vector<uint32_t> highTriangles; // per triangle of `high`, its index in the whole mesh
     // The group's own cage distances (explicit groups); < 0: the bake's.
     float extrude = -1, maxFront = -1, maxBack = -1;

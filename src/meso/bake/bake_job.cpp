@@ -198,6 +198,22 @@ Result<LowMeshes> loadLow(const BakeJob& job, int statsResolution,
                              found.outsideTriangles, job.low));
         low.tiles = found.tiles;
     }
+    // A part exported without UVs (its faces had none) has only zero-area UV triangles.
+    if (read->hasParts() && read->trianglePart.size() == read->triangleCount()) {
+        std::vector<double> uvArea(read->partNames.size(), 0.0);
+        const std::vector<glm::vec2>& uv = read->uvSets[0];
+        for (size_t t = 0; t < read->triangleCount(); ++t) {
+            const glm::vec2 a = uv[read->indices[3 * t]], b = uv[read->indices[3 * t + 1]],
+                            c = uv[read->indices[3 * t + 2]];
+            const glm::vec2 e1 = b - a, e2 = c - a;
+            uvArea[read->trianglePart[t]] += std::abs(double(e1.x * e2.y - e1.y * e2.x));
+        }
+        for (size_t p = 0; p < uvArea.size(); ++p)
+            if (!(uvArea[p] > 0))
+                warn(fmt::format("low part '{}' has no UVs (all its UV triangles have zero "
+                                 "area): it is not baked ('{}')",
+                                 read->partNames[p], job.low));
+    }
     Result<Mesh> withFrames = withTangents(*read, TangentMethod::kMikkTSpace, 0, job.low);
     if (!withFrames) return withFrames.error();
     if (!job.udim) {
@@ -243,7 +259,11 @@ PadBlend padBlendOf(BakeMap m) {
     return isIdMap(m) ? PadBlend::kFirst : PadBlend::kMean;
 }
 
-bool readsAttributes(BakeMap m) { return m == BakeMap::kCurvature || isColorMap(m); }
+// Position maps read the whole high mesh's bounds from the attributes (a group's scene holds
+// only its part).
+bool readsAttributes(BakeMap m) {
+    return m == BakeMap::kCurvature || m == BakeMap::kPosition || isColorMap(m);
+}
 
 // A material's base-colour texture, linear. An embedded one (GLB) is decoded through a
 // temporary file named by its signature, which is removed afterwards.
