@@ -34,8 +34,12 @@ fi
 (cd tests/reference && npm ci --no-audit --no-fund --loglevel=error)
 
 # ccache (when installed) keys objects by paths relative to the checkout, so a fresh clone
-# reuses what any other checkout of meso on this machine compiled.
+# reuses what any other checkout of meso on this machine compiled. The sanitized and fuzz
+# builds compile with -g, which makes ccache hash the checkout's folder too unless told not
+# to; their debug info then names source files relative to the checkout that compiled them,
+# which is all a sanitizer's stack trace needs.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
+export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-true}
 JOBS=${MESO_JOBS:-$(nproc)}
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$JOBS"

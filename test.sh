@@ -9,8 +9,12 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 # ccache (when installed) keys objects by paths relative to the checkout, so a fresh clone
-# reuses what any other checkout of meso on this machine compiled.
+# reuses what any other checkout of meso on this machine compiled. The sanitized and fuzz
+# builds compile with -g, which makes ccache hash the checkout's folder too unless told not
+# to; their debug info then names source files relative to the checkout that compiled them,
+# which is all a sanitizer's stack trace needs.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
+export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-true}
 if [[ "${1:-}" == "--fuzz" ]]; then
   exec tests/fuzz/smoke.sh "${2:-20}"
 fi
