@@ -28,7 +28,7 @@ find_package(ZLIB REQUIRED)
 find_package(assimp REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
-# The readers and what they stand on.
+# The readers and what they stand on (and the parsers of job and scene files).
 add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/core/atomic_file.cpp ${MESO_ROOT}/src/meso/core/check.cpp
   ${MESO_ROOT}/src/meso/core/huge_pages.cpp ${MESO_ROOT}/src/meso/core/image.cpp
@@ -45,7 +45,9 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/maps/block_compression.cpp ${MESO_ROOT}/src/meso/maps/bc4_bc5.cpp
   ${MESO_ROOT}/src/meso/maps/bc7.cpp ${MESO_ROOT}/src/meso/maps/bc1_bc3.cpp
   ${MESO_ROOT}/src/meso/io/block_texture.cpp
-  ${MESO_ROOT}/src/meso/maps/normal_map_detect.cpp)
+  ${MESO_ROOT}/src/meso/maps/normal_map_detect.cpp
+  ${MESO_ROOT}/src/meso/core/job_fields.cpp ${MESO_ROOT}/src/meso/bake/bake_job_fields.cpp
+  ${MESO_ROOT}/src/meso/bake/bake_maps.cpp ${MESO_ROOT}/src/meso/render/scene_file.cpp)
 target_include_directories(meso_readers PUBLIC ${MESO_ROOT}/src)
 target_include_directories(meso_readers SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_compile_definitions(meso_readers PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="fuzz")

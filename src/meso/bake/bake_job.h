@@ -8,6 +8,7 @@
 // so a bake saved as a preset replays byte for byte: `meso bake --job preset.json`.
 #pragma once
 
+#include <meso/bake/bake_groups.h>
 #include <meso/bake/baker.h>
 #include <meso/core/image.h>
 #include <meso/core/job_fields.h>
@@ -75,6 +76,16 @@ struct RunBakeOptions {
     // Called once the totals are known, also when the bake is then refused (every ray missed).
     std::function<void(const nlohmann::json&)> summary;
 };
+
+// The maps of the job, each once, in the order first named.
+std::vector<BakeMap> bakeJobMaps(const BakeJob& job);
+// The job's listed groups (BakeJob::groups). Errors (usage, naming `source`): an entry that is
+// not an object with "low" and "high" part names, an unknown key, a distance that is not a
+// number >= 0.
+Result<std::vector<BakeGroupSpec>> bakeGroupSpecs(const BakeJob& job,
+                                                  const std::string& source = {});
+// .exr, .tif and .tiff hold floats.
+bool isFloatImageExtension(const std::string& path);
 
 // Checks the job's values without touching any file (usage errors naming `source`).
 Status validateBakeJob(const BakeJob& job, const std::string& source = {});

@@ -80,7 +80,10 @@ void readAll(const std::string& folder) {
     ASSERT_TRUE(fs::is_directory(root)) << root;
     size_t files = 0;
     for (const fs::directory_entry& target : fs::directory_iterator(root)) {
-        if (!target.is_directory()) continue;
+        // Job and scene files are read by tests/job_and_scene_inputs_test.cpp (above io).
+        if (!target.is_directory() || target.path().filename() == "job" ||
+            target.path().filename() == "scene")
+            continue;
         for (const fs::directory_entry& input : fs::directory_iterator(target.path())) {
             SCOPED_TRACE(input.path().string());
             EXPECT_TRUE(readsCleanly(target.path().filename().string(), input.path()));

@@ -15,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace meso::render {
@@ -57,6 +58,8 @@ struct SceneDescription {
 
 // Reads a JSON scene file. Errors name the file and the key ("camera.yaw: expected a number").
 Result<SceneDescription> readSceneFile(const std::string& path);
+// The same from the file's text; `path` names it in errors and resolves relative paths.
+Result<SceneDescription> parseSceneJson(std::string_view text, const std::string& path);
 
 // The light's position where the scene does not place it: above and to the left of the eye,
 // 1.5 × the eye's distance from the target.
