@@ -77,7 +77,8 @@ void thicknessRaysOf(const RayScene& high, const BakeHit& hit, const SecondaryRa
 
 Occlusion castOcclusionRays(const RayScene& high, const BakeHit& hit, const SecondaryRays& rays,
                             uint32_t seed, bool wantBent) {
-    const auto [n, g, origin] = rayBase(high, hit, rays.offset, 1.0f);
+    const RayBase base = rayBase(high, hit, rays.offset, 1.0f);
+    const glm::vec3 n = base.n, g = base.g, origin = base.origin;
     int open = 0;
     glm::vec3 occludedSum(0.0f);
     forCosineDirections(n, g, rays.count, seed, [&](glm::vec3 d) {
@@ -98,7 +99,8 @@ Occlusion castOcclusionRays(const RayScene& high, const BakeHit& hit, const Seco
 
 float castThicknessRays(const RayScene& high, const BakeHit& hit, const SecondaryRays& rays,
                         uint32_t seed) {
-    const auto [inward, g, origin] = rayBase(high, hit, rays.offset, -1.0f);
+    const RayBase base = rayBase(high, hit, rays.offset, -1.0f);
+    const glm::vec3 inward = base.n, g = base.g, origin = base.origin;
     // Depths count from the hit itself, not from the offset origin.
     const float originDepth = rays.offset * glm::dot(g, inward);
     double depthSum = 0;

@@ -115,7 +115,10 @@ Status applyJobJson(Job& job, const nlohmann::json& json, JobFields<Job> fields,
     if (!json.is_object()) return usageError("a job is a JSON object of options", source);
     std::vector<std::string> known(ignored.begin(), ignored.end());
     for (const JobField<Job>& f : fields) known.push_back(f.key);
-    for (const auto& [key, value] : json.items()) {
+    for (const auto& entry : json.items()) {
+        // Named references, not structured bindings: lambdas below capture them (clang 14).
+        const std::string& key = entry.key();
+        const nlohmann::json& value = entry.value();
         if (Status s = detail::checkJobKey(key, known, source); !s) return s;
         const JobField<Job>* field = nullptr;
         for (const JobField<Job>& f : fields)
