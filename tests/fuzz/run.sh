@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs one fuzz target for a while and prints its figures.
 # Usage: tests/fuzz/run.sh TARGET SECONDS [libFuzzer options...]
-#   TARGET: obj, mtl, ply, stl, gltf, png, textures or assimp (tests/fuzz/fuzz_TARGET.cpp)
+#   TARGET: obj, mtl, ply, stl, gltf, png, textures, assimp, job or scene (tests/fuzz/fuzz_TARGET.cpp)
 # Builds build-fuzz/ with clang (ASan + UBSan + libFuzzer) if needed. The corpus grows in
 # build-fuzz/corpus/TARGET (seeded from tests/fuzz/seeds/TARGET); a crash or hang is saved as
 # build-fuzz/artifacts/TARGET-crash-* / -timeout-*: keep it in tests/fuzz/regressions/TARGET once
