@@ -55,8 +55,8 @@ TEST(JobAndSceneInputs, SceneFilesParseOrNameTheirProblem) {
         ++parsed;
     }
     EXPECT_GE(parsed, 2u);
-    Result<render::SceneDescription> pom = render::readSceneFile(
-        sourcePath("tests/fuzz/seeds/scene/pom_sphere.json"));
+    Result<render::SceneDescription> pom =
+        render::readSceneFile(sourcePath("tests/fuzz/seeds/scene/pom_sphere.json"));
     ASSERT_TRUE(pom.ok());
     EXPECT_EQ(pom->technique, "pom");
     EXPECT_EQ(pom->width, 640);

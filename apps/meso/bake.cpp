@@ -1,6 +1,7 @@
 // meso bake: the maps of a high mesh (normals, heights, AO and bent normals, thickness,
-// curvature, positions, ids, colours) in a low mesh's UV atlas. Option parsing and the summary's printing only; the bake is runBakeJob
-// (src/meso/bake/bake_job.h), which the batch runner and the Python module call as well.
+// curvature, positions, ids, colours) in a low mesh's UV atlas. Option parsing and the summary's
+// printing only; the bake is runBakeJob (src/meso/bake/bake_job.h), which the batch runner and the
+// Python module call as well.
 #include "command.h"
 #include "job_options.h"
 

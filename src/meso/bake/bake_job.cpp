@@ -370,8 +370,8 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     if (job.match == "name" || !job.groups.empty()) {
         Result<std::vector<BakeGroup>> matched =
             job.groups.empty() ? matchPartsByName(low->tangent, *high, job.low, job.high, warn)
-                               : explicitGroups(low->tangent, *high, *bakeGroupSpecs(job),
-                                                job.low, job.high, warn);
+                               : explicitGroups(low->tangent, *high, *bakeGroupSpecs(job), job.low,
+                                                job.high, warn);
         if (!matched) return matched.error();
         groups = std::move(*matched);
         for (const BakeGroup& g : groups) {

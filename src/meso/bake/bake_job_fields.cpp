@@ -99,7 +99,6 @@ BakeMap parseMap(const std::string& name) {
     return BakeMap::kNormal;
 }
 
-
 std::vector<BakeMap> mapsOfJob(const BakeJob& job) {
     std::vector<BakeMap> maps;
     for (const std::string& m : job.map) {
@@ -112,7 +111,7 @@ std::vector<BakeMap> mapsOfJob(const BakeJob& job) {
 // The job's explicit groups. Errors (usage, naming `source`): an entry that is not an object
 // with "low" and "high" lists of part names, an unknown key, a distance that is not a number.
 Result<std::vector<BakeGroupSpec>> groupSpecsOfJson(const nlohmann::json& groups,
-                                                const std::string& source) {
+                                                    const std::string& source) {
     std::vector<BakeGroupSpec> specs;
     for (size_t i = 0; i < groups.size(); ++i) {
         const nlohmann::json& g = groups[i];

@@ -24,7 +24,6 @@
 
 namespace meso {
 
-
 namespace {
 
 // Where a packet's tangent-space normals go: one array per component.
