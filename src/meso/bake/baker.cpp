@@ -264,6 +264,20 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
             }
         }
     };
+    // writeTexel for the maps of the one-sample path, without the full set of values.
+    auto writeFastTexel = [&](size_t texel, glm::vec3 tangentNormal, float height,
+                              float missShare) {
+        if (wantHeight) heights[texel] = height;
+        for (const MapTarget& target : targets) {
+            float* px = target.data + texel * size_t(target.channels);
+            if (target.kind == BakeMap::kNormal)
+                for (int c = 0; c < 3; ++c) px[c] = 0.5f * tangentNormal[c] + 0.5f;
+            else if (target.kind == BakeMap::kMissMask)
+                px[0] = missShare;
+            else // height, displacement
+                px[0] = height;
+        }
+    };
     // The id of a texel whose samples disagree: the most common one, the first seen on ties.
     auto mostCommon = [](const glm::vec3* colors, int count) {
         int best = 0, bestVotes = 0;
@@ -312,12 +326,10 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
                     if (out.coverage[texel]) continue; // an earlier scene's (bake groups)
                     out.coverage[texel] = uint8_t(1 + hit);
                     // Only normal, height, displacement and miss maps take this path.
-                    TexelValues v;
-                    if (hit && packetTangents)
-                        v.tangentNormal = glm::vec3(tangentX[i], tangentY[i], tangentZ[i]);
-                    v.height = sampleHeights[i];
-                    v.missShare = hit ? 0.0f : 1.0f;
-                    writeTexel(texel, v);
+                    const glm::vec3 tangentNormal =
+                        hit && packetTangents ? glm::vec3(tangentX[i], tangentY[i], tangentZ[i])
+                                              : glm::vec3(0, 0, 1);
+                    writeFastTexel(texel, tangentNormal, sampleHeights[i], hit ? 0.0f : 1.0f);
                 }
                 stats.rays = stats.coveredTexels = n;
                 stats.hits = hitCount;
