@@ -35,6 +35,8 @@
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 
+#include <optional>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -206,19 +208,35 @@ uint64_t sampleAll(const UvRasterizer& raster, const LowSurface& surface, bool w
     return sampled.load();
 }
 
-// repeat > 0: runs only the baker's ray stage (or texel sampling alone) that many times.
-int rays(const std::string& dir, int size, int samples, int repeat = 0,
-         bool repeatSampling = false) {
+// The benchmark pair as the ray benchmarks use it: the low mesh with MikkTSpace tangents, the
+// high mesh's scene and a cage of 0.02; nothing (after one error line) if it is missing.
+struct BenchPair {
+    Mesh low;
+    RayScene scene;
+    CageCorners cage;
+};
+
+std::optional<BenchPair> loadBenchPair(const std::string& dir) {
     Result<Mesh> lowRead = readMesh(dir + "/low.obj");
     Result<Mesh> high = readMesh(dir + "/high.obj");
     if (!lowRead || !high) {
         std::fprintf(stderr, "error: run `bench_bake make-pair %s` first\n", dir.c_str());
-        return 3;
+        return std::nullopt;
     }
     Result<Mesh> low = withTangents(*lowRead, TangentMethod::kMikkTSpace);
     Result<RayScene> scene = RayScene::build(*high, dir + "/high.obj");
-    if (!low || !scene) return 3;
-    const CageCorners cage = extrudedCage(*lowRead, 0.02f);
+    if (!low || !scene) return std::nullopt;
+    return BenchPair{std::move(*low), std::move(*scene), extrudedCage(*lowRead, 0.02f)};
+}
+
+// repeat > 0: runs only the baker's ray stage (or texel sampling alone) that many times.
+int rays(const std::string& dir, int size, int samples, int repeat = 0,
+         bool repeatSampling = false) {
+    std::optional<BenchPair> pair = loadBenchPair(dir);
+    if (!pair) return 3;
+    const Mesh* low = &pair->low;
+    const RayScene* scene = &pair->scene;
+    const CageCorners& cage = pair->cage;
     BakeOptions options;
     options.width = options.height = size;
     options.samplesPerTexel = samples;
@@ -308,16 +326,11 @@ uint64_t bareSecondary(const RayScene& scene, const std::vector<BakeRay>& all, b
 
 // The ray stage of maps with secondary rays against a bare loop casting the same rays.
 int secondary(const std::string& dir, int size, int raysPerHit) {
-    Result<Mesh> lowRead = readMesh(dir + "/low.obj");
-    Result<Mesh> high = readMesh(dir + "/high.obj");
-    if (!lowRead || !high) {
-        std::fprintf(stderr, "error: run `bench_bake make-pair %s` first\n", dir.c_str());
-        return 3;
-    }
-    Result<Mesh> low = withTangents(*lowRead, TangentMethod::kMikkTSpace);
-    Result<RayScene> scene = RayScene::build(*high, dir + "/high.obj");
-    if (!low || !scene) return 3;
-    const CageCorners cage = extrudedCage(*lowRead, 0.02f);
+    std::optional<BenchPair> pair = loadBenchPair(dir);
+    if (!pair) return 3;
+    const Mesh* low = &pair->low;
+    const RayScene* scene = &pair->scene;
+    const CageCorners& cage = pair->cage;
     const float diagonal = glm::length(scene->bounds().extent());
     BakeOptions options;
     options.width = options.height = size;

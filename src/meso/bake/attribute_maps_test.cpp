@@ -69,6 +69,23 @@ Bake bakeOntoPlane(const Mesh& high, std::vector<BakeMap> maps, int size, BakeOp
     return b;
 }
 
+// Bakes `options` of `high` onto `low` (tangents added) through a cage `cage` mesh units out.
+BakeOutput bakeOnto(const Mesh& high, const Mesh& low, float cage, const BakeOptions& options) {
+    const Mesh withFrames = withMikkTangents(low);
+    Result<RayScene> scene = RayScene::build(high, "high");
+    EXPECT_TRUE(scene.ok());
+    return bakeMaps(withFrames, extrudedCage(withFrames, cage), *scene, options);
+}
+
+// The mean of map 0 over the texels whose rays hit.
+double meanOverHits(const BakeOutput& out) {
+    double sum = 0;
+    size_t count = 0;
+    for (size_t t = 0; t < out.coverage.size(); ++t)
+        if (out.coverage[t] == 2) sum += out.maps[0].values()[t], ++count;
+    return count ? sum / double(count) : 0.0;
+}
+
 float degreesBetween(glm::vec3 a, glm::vec3 b) {
     const float c = std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f);
     return std::acos(c) * 180.0f / std::numbers::pi_v<float>;
@@ -123,21 +140,14 @@ TEST(BakeThickness, SlabOfWidthWGivesW) {
 
 TEST(BakeThickness, BallOfRadiusRGivesR) {
     // Under cosine weighting the depth 2R·cos²θ averages to R.
-    const Mesh high = test::makeUvSphere(256, 128, 1.0f);
-    const Mesh low = withMikkTangents(test::makeUvSphere(24, 12, 1.0f));
-    Result<RayScene> scene = RayScene::build(high, "high");
-    ASSERT_TRUE(scene.ok());
     BakeOptions options;
     options.width = options.height = 32;
     options.maps = {BakeMap::kThickness};
     options.aoRays = 64;
     options.thicknessDistanceMeshUnits = 4.0f;
-    const BakeOutput out = bakeMaps(low, extrudedCage(low, 0.05f), *scene, options);
-    double sum = 0;
-    int count = 0;
-    for (size_t t = 0; t < out.coverage.size(); ++t)
-        if (out.coverage[t] == 2) sum += 4.0 * out.maps[0].values()[t], ++count;
-    EXPECT_NEAR(sum / count, 1.0, 0.01);
+    const BakeOutput out = bakeOnto(test::makeUvSphere(256, 128, 1.0f),
+                                    test::makeUvSphere(24, 12, 1.0f), 0.05f, options);
+    EXPECT_NEAR(4.0 * meanOverHits(out), 1.0, 0.01);
 }
 
 TEST(BakeOcclusion, OpenPlaneIsFullyOpenWithItsNormalAsBentNormal) {
@@ -221,19 +231,16 @@ TEST(BakeOcclusion, HemisphericalCavityFloorSeesHalfItsHemisphere) {
         }
     }
     // A small low patch just above the floor at (0.5, 0.5, −1).
-    Mesh low = withMikkTangents(flatGrid(1, 0.49f, 0.49f, 0.51f, 0.51f, -0.99f));
-    Result<RayScene> scene = RayScene::build(bowl, "bowl");
-    ASSERT_TRUE(scene.ok());
     BakeOptions options;
     options.width = options.height = 8;
     options.maps = {BakeMap::kAmbientOcclusion};
     options.aoRays = 1024;
     options.aoDistanceMeshUnits = 2.0f;
-    const BakeOutput out = bakeMaps(low, extrudedCage(low, 0.05f), *scene, options);
+    const BakeOutput out =
+        bakeOnto(bowl, flatGrid(1, 0.49f, 0.49f, 0.51f, 0.51f, -0.99f), 0.05f, options);
     ASSERT_EQ(out.stats.misses, 0u);
-    double sum = 0;
-    for (float v : out.maps[0].values()) sum += v;
-    EXPECT_NEAR(sum / double(out.maps[0].pixelCount()), 0.5, 0.01);
+    ASSERT_EQ(out.stats.coveredTexels, 64u);
+    EXPECT_NEAR(meanOverHits(out), 0.5, 0.01);
 }
 
 TEST(BakePosition, PlaneGivesItsPositionInTheHighBounds) {
