@@ -291,7 +291,6 @@ constexpr int kBarrelCodes[3] = {68, 124, 184};
 TEST(BakeIds, PaletteIsStableAndExactInEightBits) {
     // Fixed forever: the same name gives the same colour in every bake and every version.
     EXPECT_EQ(glm::round(idPaletteColor("barrel") * 255.0f), idPaletteColor("barrel") * 255.0f);
-    EXPECT_EQ(idPaletteColor("barrel"), idPaletteColor("barrel"));
     EXPECT_NE(idPaletteColor("barrel"), idPaletteColor("grip"));
     // Written through the sRGB curve, the linear form lands on the same codes.
     const glm::vec3 linear = idPaletteLinear("barrel");

@@ -164,9 +164,7 @@ PadBlend padBlendOf(BakeMap m) {
 
 // Position maps read the whole high mesh's bounds from the attributes (a group's scene holds
 // only its part).
-bool readsAttributes(BakeMap m) {
-    return m == BakeMap::kCurvature || m == BakeMap::kPosition || isColorMap(m);
-}
+bool readsAttributes(BakeMap m) { return m == BakeMap::kPosition || readsHighAttributes(m); }
 
 // A material's base-colour texture, linear. An embedded one (GLB) is decoded through a
 // temporary file named by its signature, which is removed afterwards.

@@ -42,4 +42,6 @@ bool isColorMap(BakeMap map) {
 
 bool isIdMap(BakeMap map) { return map == BakeMap::kMaterialId || map == BakeMap::kPartId; }
 
+bool readsHighAttributes(BakeMap map) { return map == BakeMap::kCurvature || isColorMap(map); }
+
 } // namespace meso

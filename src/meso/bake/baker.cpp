@@ -70,10 +70,14 @@ void checkInputs(const Mesh& low, const CageCorners& cage, const BakeOptions& op
                "UDIM tiles are 1001 to 2000");
     MESO_CHECK(options.lowTriangles.empty() || options.lowTriangles.size() == low.triangleCount(),
                "the triangle mask needs one flag per low triangle");
-    const bool needsAttributes =
-        std::any_of(options.maps.begin(), options.maps.end(),
-                    [](BakeMap m) { return m == BakeMap::kCurvature || isColorMap(m); });
-    MESO_CHECK(!needsAttributes || options.attributes, "these maps need the high attributes");
+    MESO_CHECK(options.attributes ||
+                   std::none_of(options.maps.begin(), options.maps.end(), readsHighAttributes),
+               "these maps need the high attributes");
+    MESO_CHECK(std::find(options.maps.begin(), options.maps.end(), BakeMap::kCurvature) ==
+                       options.maps.end() ||
+                   options.attributes->meanCurvature.size() ==
+                       options.attributes->mesh->vertexCount(),
+               "curvature maps need the attributes made with curvature");
     MESO_CHECK(cage.positions.size() == low.indices.size() &&
                    cage.smoothNormals.size() == low.indices.size(),
                "the cage needs one entry per corner");
@@ -191,10 +195,14 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
     const bool wantTangent = wants(BakeMap::kNormal);
     const bool wantObject = wants(BakeMap::kObjectNormal);
     // Maps read from the hit's surface beyond its normal (high_attributes.h, the position).
+    const bool wantCurvature = wants(BakeMap::kCurvature);
+    const bool wantPosition = wants(BakeMap::kPosition);
+    const bool wantVertexColor = wants(BakeMap::kVertexColor);
+    const bool wantBaseColor = wants(BakeMap::kBaseColor);
+    const bool wantMaterialId = wants(BakeMap::kMaterialId);
+    const bool wantPartId = wants(BakeMap::kPartId);
     const bool wantAttributes =
-        std::any_of(options.maps.begin(), options.maps.end(), [](BakeMap m) {
-            return m == BakeMap::kCurvature || m == BakeMap::kPosition || isColorMap(m);
-        });
+        wantPosition || std::any_of(options.maps.begin(), options.maps.end(), readsHighAttributes);
     // The object-space map needs each hit's unit normal: that path shades sample by sample.
     const bool packetTangents = wantTangent && !wantObject;
     MESO_CHECK(out.maps.size() == options.maps.size() &&
@@ -390,15 +398,16 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
                         const uint32_t t = options.highTriangles.empty()
                                                ? hit.triangle
                                                : options.highTriangles[hit.triangle];
-                        positionSum += (high.hitPosition(hit) - positionBounds.min) * positionScale;
-                        if (attributes) {
-                            if (!attributes->meanCurvature.empty())
-                                curvatureSum += attributes->curvatureAt(t, hit.barycentric);
-                            vertexColorSum += attributes->vertexColorAt(t, hit.barycentric);
-                            baseColorSum += attributes->baseColorAt(t, hit.barycentric);
-                            materialIds.push_back(attributes->materialColorOf(t));
-                            partIds.push_back(attributes->partColorOf(t));
-                        }
+                        const glm::vec3& w = hit.barycentric;
+                        if (wantPosition)
+                            positionSum +=
+                                (high.hitPosition(hit) - positionBounds.min) * positionScale;
+                        // checkInputs: `attributes` is set for these maps.
+                        if (wantCurvature) curvatureSum += attributes->curvatureAt(t, w);
+                        if (wantVertexColor) vertexColorSum += attributes->vertexColorAt(t, w);
+                        if (wantBaseColor) baseColorSum += attributes->baseColorAt(t, w);
+                        if (wantMaterialId) materialIds.push_back(attributes->materialColorOf(t));
+                        if (wantPartId) partIds.push_back(attributes->partColorOf(t));
                     }
                 }
                 stats.rays += uint64_t(samples);

@@ -52,6 +52,8 @@ int channelCount(BakeMap map);
 // and sampled without blending).
 bool isColorMap(BakeMap map);
 bool isIdMap(BakeMap map);
+// Maps that read BakeOptions::attributes (curvature and the colour maps).
+bool readsHighAttributes(BakeMap map);
 
 struct BakeOptions {
     int width = 1024, height = 1024;
