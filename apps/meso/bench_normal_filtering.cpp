@@ -33,12 +33,14 @@ struct NormalFilteringBenchOptions {
     int frames = 3;
     int samples = 64;
     float lodBias = render::kMatchedLodBias;
+    std::vector<std::string> techniques;
     std::string docs;
     std::string images;
 };
 
+// "-" where either side is missing (a technique left out by --techniques) or zero.
 std::string ratio(double numerator, double denominator) {
-    return denominator > 0 ? fmt::format("{:.2f}", numerator / denominator) : "-";
+    return numerator > 0 && denominator > 0 ? fmt::format("{:.2f}", numerator / denominator) : "-";
 }
 
 // The ratios the goals name: box / vmf, box / lean, toksvig / vmf, toksvig / lean.
@@ -132,7 +134,8 @@ std::string markdown(const render::NormalFilteringReport& report, const std::str
         s += fmt::format(" {:.1f} ({}×) |\n", sc.truthMilliseconds,
                          ratio(sc.truthMilliseconds, sc.milliseconds[0]));
     }
-    s += "\nBytes per texel, whole chain × 4/3: as uploaded (RGBA32F per texture; texture-space's "
+    s += "\nBytes per texel, whole chain × 4/3: as uploaded (RGBA32F per texture; vmf: level 0 "
+         "RGBA32F and two RGBA32UI chains of lobe pairs; texture-space's "
          "lit atlas RGBA16F) and the channels it needs as half floats:\n\n| technique | bytes "
          "(GPU) | bytes (half) |\n|---|---:|---:|\n";
     for (size_t i = 0; i < techniques.size(); ++i)
@@ -205,6 +208,10 @@ RunCommand addBenchNormalFilteringSuite(CLI::App& bench, const GlobalOptions& gl
                     "levels added to the level of detail of every filtered technique (default "
                     "-0.79: the trilinear kernel's variance matches the pixel's box)")
         ->check(CLI::Range(-4.0, 4.0));
+    app->add_option("--techniques", options->techniques,
+                    "techniques to compare, box first (default: box, toksvig, lean, vmf, "
+                    "texture-space)")
+        ->delimiter(',');
     app->add_option("--docs", options->docs,
                     "project root: rewrite docs/PERFORMANCE.md's table and docs/images/ strips");
     app->add_option("--images", options->images,
@@ -214,6 +221,7 @@ RunCommand addBenchNormalFilteringSuite(CLI::App& bench, const GlobalOptions& gl
         o.frames = options->frames;
         o.truthSamples = options->samples;
         o.lodBias = options->lodBias;
+        if (!options->techniques.empty()) o.techniques = options->techniques;
         if (options->quick) {
             o.planeWidth = 160, o.planeHeight = 90, o.planeMapSize = 256;
             o.sphereSize = 96, o.sphereMapWidth = 256;

@@ -7,14 +7,12 @@
 // the distribution a texel stores, in the same units, so an unfiltered texel (one normal) gives
 // pow(n.h, s) and a filtered one keeps the reflected energy in a wider, lower lobe.
 // The chain's textures sit at the units MESO_TEXTURE_FILTERED_0 .. 3 of bindings.h, uploaded with
-// the normal map's row order, so they are sampled with the mesh's UVs like the maps.
+// the normal map's row order, so they are sampled with the mesh's UVs like the maps; the first is
+// declared here, the others by the techniques that use them (their types differ).
 #include "lib/lighting.glsl"
 #include "normal_filtering/footprint.glsl"
 
 layout(binding = MESO_TEXTURE_FILTERED_0) uniform sampler2D uFiltered0;
-layout(binding = MESO_TEXTURE_FILTERED_1) uniform sampler2D uFiltered1;
-layout(binding = MESO_TEXTURE_FILTERED_2) uniform sampler2D uFiltered2;
-layout(binding = MESO_TEXTURE_FILTERED_3) uniform sampler2D uFiltered3;
 
 const float kPi = 3.14159265358979;
 
@@ -30,11 +28,13 @@ float toksvigLobe(vec3 average, vec3 h, float s) {
     return c > 0.0 ? (1.0 + e) / (1.0 + s) * pow(c, e) : 0.0;
 }
 
-// The concentration of a vMF lobe whose mean resultant length is r (Banerjee et al. 2005,
-// eq. 4.4); r is clamped below 1, so a single normal is a lobe of kappa ~ 1e5.
-float vmfConcentration(float r) {
-    const float rc = clamp(r, 1e-6, 0.99999);
-    return rc * (3.0 - rc * rc) / (1.0 - rc * rc);
+// The concentration of a vMF lobe whose mean resultant length is r = 1 - spread (Banerjee et al.
+// 2005, eq. 4.4), r (3 - r^2) / (1 - r^2) with 1 - r^2 = spread (2 - spread), so that r near 1
+// keeps its precision; r is clamped below 1, so a single normal is a lobe of kappa ~ 1e5.
+float vmfConcentrationOfSpread(float spread) {
+    const float sc = clamp(spread, 1e-5, 1.0 - 1e-6);
+    const float r = 1.0 - sc;
+    return r * (3.0 - r * r) / (sc * (2.0 - sc));
 }
 
 // The mean of exp(s (n.h - 1)) ~ pow(n.h, s) over normals n ~ vMF(mu, kappa). The product of
@@ -43,11 +43,13 @@ float vmfConcentration(float r) {
 //   kappa sinh(R) / (R sinh(kappa)) e^-s,  R = |kappa mu + s h|,
 // written with R - kappa = (s^2 + 2 kappa s mu.h) / (R + kappa) so that float keeps it exact.
 // The factor (1 - e^-2R) / (1 - e^-2kappa) is 1 to float precision once both exponents pass
-// 2 * 9 (R >= kappa here when mu.h >= 0): then two of the three exp calls are skipped.
+// 2 * 9 (R >= kappa here when mu.h >= 0): then two of the three exp calls are skipped, by a
+// branch rather than a select, so that SIMD lanes that all hold sharp lobes skip them.
 float vmfLobe(vec3 mu, float kappa, vec3 h, float s) {
     const float R = length(kappa * mu + s * h);
     const float excess = (s * s + 2.0 * kappa * s * dot(mu, h)) / (R + kappa) - s;
-    const float tails = min(R, kappa) >= 9.0 ? 1.0 : (1.0 - exp(-2.0 * R)) / (1.0 - exp(-2.0 * kappa));
+    float tails = 1.0;
+    if (min(R, kappa) < 9.0) tails = (1.0 - exp(-2.0 * R)) / (1.0 - exp(-2.0 * kappa));
     return kappa / R * exp(excess) * tails;
 }
 

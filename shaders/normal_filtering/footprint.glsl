@@ -37,21 +37,23 @@ vec4 sampleFootprint(sampler2D map, Footprint f) {
     return sum / float(f.probes);
 }
 
-// The two levels a trilinear lookup at `lod` reads and the weight of the finer one.
-void trilinearLevels(sampler2D map, float lod, out int fine, out int coarse, out float fineWeight) {
-    const float top = float(textureQueryLevels(map) - 1);
+// The two levels a trilinear lookup at `lod` reads in a texture of `levelCount` levels, and the
+// weight of the finer one.
+void trilinearLevels(int levelCount, float lod, out int fine, out int coarse, out float fineWeight) {
+    const float top = float(levelCount - 1);
     const float clamped = clamp(lod, 0.0, top);
     fine = int(floor(clamped));
     coarse = min(fine + 1, int(top));
     fineWeight = coarse == fine ? 1.0 : 1.0 - (clamped - float(fine));
 }
 
-// The 2 x 2 texels a bilinear lookup of `level` at `uv` reads (repeat wrapping, the addressing
-// of texture()), with their weights in the order (x0, y0), (x1, y0), (x0, y1), (x1, y1).
-void bilinearTexels(sampler2D map, int level, vec2 uv, out ivec2 texels[4], out vec4 weights) {
+// The 2 x 2 texels a bilinear lookup of `level` at `uv` reads in a texture whose level 0 is
+// `size0` (repeat wrapping, the addressing of texture()), with their weights in the order
+// (x0, y0), (x1, y0), (x0, y1), (x1, y1).
+void bilinearTexels(ivec2 size0, int level, vec2 uv, out ivec2 texels[4], out vec4 weights) {
     // Level sizes from level 0 (GL's floor rule), not textureSize(map, level): the level
     // differs between the pixels of a quad, and a per-pixel level query is where drivers slip.
-    const ivec2 size = max(textureSize(map, 0) >> level, ivec2(1));
+    const ivec2 size = max(size0 >> level, ivec2(1));
     const vec2 p = uv * vec2(size) - 0.5;
     const vec2 base = floor(p), t = p - base;
     const ivec2 i0 = ivec2(base);

@@ -6,6 +6,8 @@
 #include "lib/maps.glsl"
 #include "normal_filtering/filtered_lobes.glsl"
 
+layout(binding = MESO_TEXTURE_FILTERED_1) uniform sampler2D uFiltered1;
+
 in vec3 vLightTangent;
 in vec3 vViewTangent;
 in vec2 vUv;

@@ -40,7 +40,8 @@ inline constexpr int kTexturePresentRight = 1;
 inline constexpr int kTextureMaxMip = 4; // maxmip: the height map's maximum mipmap, R32F
 inline constexpr int kTextureLit = 4;    // texture-space: the lit atlas, mip-mapped, RGBA16F
 // Normal filtering (toksvig, lean, vmf, box): the textures of the filtered chain
-// (src/meso/filter/normal_mips.h), RGBA32F with every level, sampled with the mesh's UVs.
+// (src/meso/filter/normal_mips.h), RGBA32F with every level, sampled with the mesh's UVs;
+// vmf: level 0 as RGBA32F, then its lobes as two RGBA32UI chains (render/vmf_lobe_pairs.h).
 inline constexpr int kTextureFiltered0 = 4;
 inline constexpr int kTextureFilteredCount = 4; // units kTextureFiltered0 .. + 3
 // Displacement techniques: the height map's central differences per texel, RG32F (shading).

@@ -87,6 +87,11 @@ void Texture::setLevel(int level, const Image& image) {
                         formatOfChannels(image.channels()), GL_FLOAT, image.data());
 }
 
+void Texture::setLevelUint(int level, int width, int height, const uint32_t* texels) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(mId, level, 0, 0, width, height, GL_RGBA_INTEGER, GL_UNSIGNED_INT, texels);
+}
+
 void Texture::setFilter(unsigned minFilter, unsigned magFilter) {
     glTextureParameteri(mId, GL_TEXTURE_MIN_FILTER, GLint(minFilter));
     glTextureParameteri(mId, GL_TEXTURE_MAG_FILTER, GLint(magFilter));

@@ -10,6 +10,8 @@
 
 #include <meso/core/image.h>
 
+#include <cstdint>
+
 namespace meso::render {
 
 enum class TextureKind {
@@ -47,6 +49,8 @@ public:
 
     // Uploads `image` (1 to 4 float channels, rows as stored) into level `level` at (0, 0).
     void setLevel(int level, const Image& image);
+    // Uploads width × height RGBA texels of 32-bit unsigned integers (an RGBA32UI texture).
+    void setLevelUint(int level, int width, int height, const uint32_t* texels);
     void setFilter(unsigned minFilter, unsigned magFilter);
     void setMaxLevel(int level);
     void generateMipmaps();

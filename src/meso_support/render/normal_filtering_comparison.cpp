@@ -114,18 +114,19 @@ double rmse(const Image& a, const Image& truth, const Image& texels, double lo, 
     return count ? std::sqrt(sum / double(3 * count)) : 0;
 }
 
-// Textures and channels each technique keeps per texel (the chain of normal_mips.h, or the lit
-// atlas of texture-space).
+// Bytes per level-0 texel each technique uploads (its whole chain: × 4/3) and the channels it
+// needs (the chain of normal_mips.h, or the lit atlas of texture-space).
 struct Storage {
-    int textures;
+    double uploadedBytes;
     int channels;
 };
 Storage storageOf(const std::string& technique) {
-    if (technique == "toksvig" || technique == "box") return {1, 3};
-    if (technique == "lean") return {2, 5};
-    if (technique == "vmf") return {4, 16};
-    if (technique == "texture-space") return {1, 3}; // RGBA16F lit atlas, relit every frame
-    return {1, 3};                                   // the normal map's own chain
+    const double chain = 4.0 / 3.0;
+    if (technique == "lean") return {2 * 16 * chain, 5}; // two RGBA32F chains
+    // Level 0 as RGBA32F, then two RGBA32UI chains of lobe pairs (render/vmf_lobe_pairs.h).
+    if (technique == "vmf") return {16 + 2 * 16 * chain, 16};
+    if (technique == "texture-space") return {8 * chain, 3}; // RGBA16F lit atlas, relit every frame
+    return {16 * chain, 3};                                  // box, toksvig: one RGBA32F chain
 }
 
 } // namespace
@@ -196,10 +197,8 @@ Result<NormalFilteringReport> runNormalFilteringComparison(const NormalFiltering
     }
     for (const std::string& technique : options.techniques) {
         const Storage s = storageOf(technique);
-        const double chain = 4.0 / 3.0;
-        report.bytesPerTexel.push_back(s.textures * (technique == "texture-space" ? 8 : 16) *
-                                       chain);
-        report.halfBytesPerTexel.push_back(s.channels * 2 * chain);
+        report.bytesPerTexel.push_back(s.uploadedBytes);
+        report.halfBytesPerTexel.push_back(s.channels * 2 * 4.0 / 3.0);
     }
     return report;
 }

@@ -59,7 +59,7 @@ struct NormalFilteringReport {
     NormalFilteringOptions options;
     std::vector<NormalFilteringScene> scenes;
     std::vector<NormalFilteringRow> rows;
-    std::vector<double> bytesPerTexel;     // per technique: as stored on the GPU (RGBA32F)
+    std::vector<double> bytesPerTexel;     // per technique: as uploaded to the GPU
     std::vector<double> halfBytesPerTexel; // per technique: the channels it needs, half floats
 };
 

@@ -9,8 +9,9 @@
 // All but supersampled sample through shaders/normal_filtering/footprint.glsl (16x anisotropic
 // trilinear taps), so they differ only in what their texels store and how that is shaded.
 // The chains are built on the CPU in prepare() from the scene's normal map, in GL row order
-// (texture.h: row 0 is v = 0, as the map's texture holds it), and uploaded as RGBA32F textures
-// with explicit levels at units kTextureFiltered0.. of bindings.h.
+// (texture.h: row 0 is v = 0, as the map's texture holds it), and uploaded with explicit levels
+// at units kTextureFiltered0.. of bindings.h: RGBA32F textures, except vmf's lobes, which go as
+// two RGBA32UI textures of lobe pairs (render/vmf_lobe_pairs.h) after its level 0 (RGBA32F).
 #include <meso/render/techniques/techniques.h>
 
 #include <meso/filter/normal_mips.h>
@@ -18,6 +19,7 @@
 #include <meso/render/gpu_mesh.h>
 #include <meso/render/shader_technique.h>
 #include <meso/render/texture.h>
+#include <meso/render/vmf_lobe_pairs.h>
 
 #include <epoxy/gl.h>
 
@@ -50,6 +52,10 @@ public:
         options.lobes = mLobes;
         const NormalMipChain chain = buildNormalMips(*normals, options);
         mTextures.clear();
+        if (mMethod == MipMethod::kVmf) {
+            uploadLobePairs(chain);
+            return {};
+        }
         for (const MipTexture& texture : chain.textures) {
             const Image& base = texture.levels[0];
             Texture& t = mTextures.emplace_back(base.width(), base.height(),
@@ -68,6 +74,23 @@ public:
     }
 
 private:
+    // Level 0 as floats (vmf.frag filters it bilinearly: one normal per texel), then the lobe
+    // pairs of every level, fetched texel by texel (integer textures filter nearest).
+    void uploadLobePairs(const NormalMipChain& chain) {
+        const Image& base = chain.textures[0].levels[0];
+        Texture& normals = mTextures.emplace_back(base.width(), base.height(), 1, GL_RGBA32F);
+        normals.setLevel(0, base);
+        const std::vector<VmfLobePairLevel> levels = packVmfLobePairs(chain);
+        for (int pair = 0; pair < 2; ++pair) {
+            Texture& t = mTextures.emplace_back(base.width(), base.height(), int(levels.size()),
+                                                GL_RGBA32UI);
+            for (size_t l = 0; l < levels.size(); ++l)
+                t.setLevelUint(int(l), levels[l].width, levels[l].height,
+                               levels[l].texels[size_t(pair)].data());
+            t.setFilter(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST);
+        }
+    }
+
     TechniqueInfo mInfo;
     MipMethod mMethod;
     int mLobes;
