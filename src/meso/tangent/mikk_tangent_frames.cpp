@@ -6,7 +6,7 @@
 //
 // Stages, each parallel over triangles or welded vertices where the reference's order does
 // not matter, and sequential where it does:
-//   1. weld vertices (position, normal, UV compared with float ==) into ids;
+//   1. weld vertices (position, normal, UV compared with float ==) into ids (mikk_welding.h);
 //   2. split faces into triangles (quads along the shorter UV diagonal), mark triangles with
 //      two equal corner positions as degenerate;
 //   3. per healthy triangle: ∂P/∂s and ∂P/∂t (eq. 18, 19), their magnitudes and orientation;
@@ -23,13 +23,12 @@
 #include <meso/core/check.h>
 #include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
+#include <meso/tangent/mikk_welding.h>
 
 #include <algorithm>
-#include <bit>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 namespace meso {
 
@@ -93,62 +92,6 @@ struct Context {
     glm::vec3 normal(size_t corner) const { return mesh.normals[mesh.indices[slot(corner)]]; }
     bool healthy(size_t t) const { return (flags[t] & kDegenerate) == 0; }
 };
-
-// ---- 1. welding -------------------------------------------------------------------------------
-
-inline uint32_t floatBits(float x) { return std::bit_cast<uint32_t>(x + 0.0f); } // -0 → +0
-
-inline uint64_t mix(uint64_t h, uint32_t v) {
-    h ^= v;
-    h *= 0x100000001b3ull;
-    h ^= h >> 29;
-    return h;
-}
-
-// Welded id per vertex: vertices whose position, normal and UV compare equal share an id; ids
-// are numbered in order of first vertex.
-std::vector<int32_t> weldVertices(const TangentMeshView& mesh, int32_t& count) {
-    const size_t n = mesh.positions.size();
-    std::vector<uint64_t> hashes;
-    assignHugePages(hashes, n, uint64_t(0));
-    parallelFor(n, 1 << 14, [&](size_t begin, size_t end) {
-        for (size_t v = begin; v < end; ++v) {
-            const glm::vec3 p = mesh.positions[v], q = mesh.normals[v];
-            const glm::vec2 u = mesh.uvs[v];
-            uint64_t h = 0xcbf29ce484222325ull;
-            for (float x : {p.x, p.y, p.z, q.x, q.y, q.z, u.x, u.y}) h = mix(h, floatBits(x));
-            hashes[v] = h * 0x9e3779b97f4a7c15ull;
-        }
-    });
-    size_t capacity = 16;
-    while (capacity < 2 * n) capacity *= 2;
-    const size_t mask = capacity - 1;
-    std::vector<int32_t> table, ids;
-    assignHugePages(table, capacity, kNone);
-    assignHugePages(ids, n, 0);
-    count = 0;
-    auto same = [&](size_t a, size_t b) {
-        return mesh.positions[a] == mesh.positions[b] && mesh.normals[a] == mesh.normals[b] &&
-               mesh.uvs[a] == mesh.uvs[b];
-    };
-    for (size_t v = 0; v < n; ++v) {
-        size_t h = size_t(hashes[v] >> 20) & mask;
-        while (true) {
-            const int32_t e = table[h];
-            if (e == kNone) {
-                table[h] = int32_t(v);
-                ids[v] = count++;
-                break;
-            }
-            if (hashes[size_t(e)] == hashes[v] && same(size_t(e), v)) {
-                ids[v] = ids[size_t(e)];
-                break;
-            }
-            h = (h + 1) & mask;
-        }
-    }
-    return ids;
-}
 
 // ---- 2. triangles -----------------------------------------------------------------------------
 
@@ -595,7 +538,7 @@ std::vector<glm::vec4> mikkTSpaceTangents(const TangentMeshView& mesh) {
                    mesh.uvs.size() == mesh.positions.size(),
                "MikkTSpace needs one normal and one UV per vertex");
     Context c(mesh);
-    const std::vector<int32_t> weldedIds = weldVertices(mesh, c.weldedCount);
+    const std::vector<int32_t> weldedIds = weldMikkVertices(mesh, c.weldedCount);
     buildTriangles(c);
     markDegenerate(c, weldedIds);
     computeDerivatives(c);
