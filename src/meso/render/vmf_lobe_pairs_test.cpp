@@ -35,6 +35,13 @@ DecodedNormals randomBumps(int size, uint32_t seed) {
     return d;
 }
 
+NormalMipChain fourLobeChain(const DecodedNormals& normals) {
+    NormalMipOptions options;
+    options.method = MipMethod::kVmf;
+    options.lobes = 4;
+    return buildNormalMips(normals, options);
+}
+
 } // namespace
 
 TEST(VmfLobeCompaction, MergesNearParallelLobesByTheirMoments) {
@@ -69,10 +76,7 @@ TEST(VmfLobeCompaction, KeepsLobesFartherApartSortedByWeight) {
 }
 
 TEST(VmfLobePairs, DecodeAsTheChainStoresThem) {
-    NormalMipOptions options;
-    options.method = MipMethod::kVmf;
-    options.lobes = 4;
-    const NormalMipChain chain = buildNormalMips(randomBumps(16, 5), options);
+    const NormalMipChain chain = fourLobeChain(randomBumps(16, 5));
     const std::vector<VmfLobePairLevel> packed = packVmfLobePairs(chain, 0.0f);
     ASSERT_EQ(packed.size(), chain.textures[0].levels.size());
     for (size_t l = 0; l < packed.size(); ++l) {
@@ -101,10 +105,7 @@ TEST(VmfLobePairs, DecodeAsTheChainStoresThem) {
 }
 
 TEST(VmfLobePairs, MergingKeepsEveryTexelsMeanNormal) {
-    NormalMipOptions options;
-    options.method = MipMethod::kVmf;
-    options.lobes = 4;
-    const NormalMipChain chain = buildNormalMips(randomBumps(16, 7), options);
+    const NormalMipChain chain = fourLobeChain(randomBumps(16, 7));
     const std::vector<VmfLobePairLevel> packed = packVmfLobePairs(chain, 0.2f);
     int merged = 0;
     for (size_t l = 1; l < packed.size(); ++l)
