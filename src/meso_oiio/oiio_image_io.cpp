@@ -5,8 +5,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
+#include <exception>
+#include <filesystem>
+#include <limits>
 #include <memory>
+#include <vector>
 
 namespace meso {
 
@@ -28,20 +33,170 @@ std::string withReason(const std::string& what, const std::string& why) {
     return what + (why.empty() ? "" : ": " + why);
 }
 
-Result<LoadedImage> readImage(const std::string& path) {
-    // Data maps keep alpha as stored: never premultiply on read.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(path, &config);
+// OpenImageIO's name for the format that a file's first bytes announce, among those meso
+// documents (TGA has no signature); empty for others.
+std::string formatBySignature(const std::string& path) {
+    unsigned char head[10] = {};
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (!file) return {};
+    const size_t n = std::fread(head, 1, sizeof head, file);
+    std::fclose(file);
+    const auto starts = [&](const char* magic, size_t length) {
+        return n >= length && std::memcmp(head, magic, length) == 0;
+    };
+    if (starts("II*\0", 4) || starts("MM\0*", 4) || starts("II+\0", 4) || starts("MM\0+", 4))
+        return "tiff";
+    if (starts("\x76\x2f\x31\x01", 4)) return "openexr";
+    if (starts("\xff\xd8\xff", 3)) return "jpeg";
+    if (starts("#?RADIANCE", 10) || starts("#?RGBE", 6)) return "hdr";
+    return {};
+}
+
+// The reader of the format the file's signature names, else of its extension's format, opened.
+// Never OpenImageIO's fallback, which hands a file that reader cannot open to every reader it
+// has: a damaged TIFF would reach FFmpeg, LibRaw, DCMTK, OpenVDB and twenty more decoders meso
+// never means to use.
+Result<std::unique_ptr<OIIO::ImageInput>> openInput(const std::string& path,
+                                                    const OIIO::ImageSpec& config) {
+    static const bool kNoFallback = OIIO::attribute("try_all_readers", 0);
+    (void)kNoFallback;
+    const std::string format = formatBySignature(path);
+    auto input = OIIO::ImageInput::create(format.empty() ? path : format);
     if (!input) return inputError(path, withReason("cannot read image", lastOiioError()));
-    const OIIO::ImageSpec& spec = input->spec();
-    if (spec.width <= 0 || spec.height <= 0) return inputError(path, "image has no pixels");
+    OIIO::ImageSpec spec;
+    if (!input->open(path, spec, config))
+        return inputError(path, withReason("cannot read image", input->geterror()));
+    return input;
+}
+
+// The most that meso decodes at a time, as a band of rows.
+constexpr int64_t kBandBytes = int64_t(64) << 20;
+
+// The header's sizes, before meso allocates for them: OpenImageIO passes them on as the file
+// states them (and its TIFF reader decodes strips that lie past the end of the file as if they
+// were there). A volume (depth > 1) would decode more slices than meso's 2D buffer holds.
+Status checkSize(const std::string& path, const OIIO::ImageSpec& spec) {
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        return inputError(path, "image has no pixels");
+    if (spec.depth > 1)
+        return inputError(path, "image is a volume of " + std::to_string(spec.depth) +
+                                    " slices; meso reads 2D images");
     if (spec.width > kMaxImageSide || spec.height > kMaxImageSide)
         return inputError(path, "image is " + std::to_string(spec.width) + "x" +
                                     std::to_string(spec.height) + ", larger than 32768 on a side");
+    const uint64_t channels = uint64_t(std::min(spec.nchannels, 4));
+    const uint64_t imageBytes = uint64_t(spec.width) * uint64_t(spec.height) * channels * 4u;
+    if (imageBytes > kMaxImageBytes) return inputError(path, "image is larger than 4 GiB decoded");
+    std::error_code error;
+    const uint64_t fileBytes = std::filesystem::file_size(path, error);
+    if (!error && imageBytes > kMinRatioCheckedBytes &&
+        imageBytes / kMaxDecodedPerFileByte > fileBytes)
+        return inputError(path, "image claims " + std::to_string(spec.width) + "x" +
+                                    std::to_string(spec.height) + " pixels in " +
+                                    std::to_string(fileBytes) + " bytes; the file is damaged");
+    // A row of tiles is decoded at a time; real files use tiles of 16 to 512 pixels on a side.
+    const uint64_t tileRowBytes =
+        uint64_t(spec.tile_width > 0 ? std::max(spec.tile_height, 1) : 0) * uint64_t(spec.width) *
+        spec.pixel_bytes(true);
+    if (tileRowBytes > uint64_t(4 * kBandBytes))
+        return inputError(path, "image tiles of " + std::to_string(spec.tile_width) + "x" +
+                                    std::to_string(spec.tile_height) +
+                                    " make rows of tiles over 256 MB");
+    return {};
+}
+
+// OpenImageIO's TGA reader allocates the whole image before it decodes a byte. A TGA pixel
+// takes at least 2 bytes per 128 (an RLE packet: 1 byte of count, 1 of value), so a file that
+// claims more pixels than 64 per byte of it is damaged.
+Status checkTgaHolds(const std::string& path, const OIIO::ImageInput& input) {
+    if (std::strcmp(input.format_name(), "targa") != 0) return {};
+    std::error_code error;
+    const uint64_t bytes = std::filesystem::file_size(path, error);
+    const uint64_t pixels = uint64_t(input.spec().width) * uint64_t(input.spec().height);
+    if (!error && pixels > 64 * bytes)
+        return inputError(path, "TGA file of " + std::to_string(bytes) + " bytes cannot hold " +
+                                    std::to_string(input.spec().width) + "x" +
+                                    std::to_string(input.spec().height) + " pixels");
+    return {};
+}
+
+// The current subimage's `level` (checked by checkSize) as float32, decoded in bands (of about
+// 64 MB) of the file's own pixel types, each converted as it arrives. OpenImageIO's read_image
+// to FLOAT converts through a 64 MB buffer of its own whatever the image's size; and the image
+// is allocated (and zeroed) only once its first band has decoded. Errors say "cannot decode
+// <what>".
+Result<Image> decodeLevel(OIIO::ImageInput& input, int level, const std::string& path,
+                          const std::string& what) {
+    const OIIO::ImageSpec& spec = input.spec();
     const int channels = std::min(spec.nchannels, 4);
-    if (uint64_t(spec.width) * uint64_t(spec.height) * uint64_t(channels) * 4u > kMaxImageBytes)
-        return inputError(path, "image is larger than 4 GiB decoded");
+    const bool perChannel = !spec.channelformats.empty(); // OpenEXR may mix half and float
+    const int64_t pixelBytes = int64_t(spec.pixel_bytes(0, channels, true));
+    const int64_t rowBytes = int64_t(spec.width) * pixelBytes;
+    // A tiled file goes one row of tiles at a time (as read_image does); scan lines in bands of
+    // whole strips where strips are of a sane size, so that none is decoded twice.
+    const bool tiled = spec.tile_width > 0 && spec.tile_height > 0;
+    const int64_t strip = spec.get_int_attribute("tiff:RowsPerStrip", 1);
+    // OpenImageIO 2.4 reads a range of whole TIFF strips through a buffer of a whole strip per
+    // strip, sized in 32-bit arithmetic (width x channels x rows per strip) before it reads one:
+    // a damaged file whose strips claim more rows than the image has makes it ask for up to
+    // petabytes, and throw. Such a file is read a scan line at a time, a path that sizes nothing.
+    const bool oddStrips =
+        strip < 1 || strip > spec.height ||
+        int64_t(spec.width) * spec.nchannels * strip > int64_t(std::numeric_limits<int>::max());
+    const auto bandRows = [&](int64_t budget) {
+        if (tiled) return std::min<int64_t>(spec.tile_height, spec.height);
+        if (oddStrips) return int64_t(1);
+        const int64_t rows = std::clamp<int64_t>(budget / rowBytes, 1, spec.height);
+        const int64_t whole = std::min<int64_t>((rows + strip - 1) / strip * strip, spec.height);
+        return strip > 1 && whole * rowBytes <= 4 * kBandBytes ? whole : rows;
+    };
+    // The first band is small: a damaged header that claims gigabytes costs about a megabyte.
+    const int64_t fullRows = bandRows(kBandBytes);
+    int64_t rows = bandRows(int64_t(1) << 20);
+    // Not zeroed: the decoder writes every byte that is converted.
+    std::unique_ptr<unsigned char[]> band(new unsigned char[size_t(rows * rowBytes)]);
+    const OIIO::stride_t outPixel = channels * OIIO::stride_t(sizeof(float));
+    Image image;
+    for (int y = 0; y < spec.height; y += int(rows)) {
+        if (!image.empty() && rows < fullRows) {
+            rows = fullRows;
+            band.reset(new unsigned char[size_t(rows * rowBytes)]);
+        }
+        const int n = int(std::min<int64_t>(rows, spec.height - y));
+        const int y0 = spec.y + y;
+        const bool ok =
+            tiled ? input.read_tiles(0, level, spec.x, spec.x + spec.width, y0, y0 + n, spec.z,
+                                     spec.z + 1, 0, channels, OIIO::TypeDesc::UNKNOWN, band.get())
+                  : input.read_scanlines(0, level, y0, y0 + n, spec.z, 0, channels,
+                                         OIIO::TypeDesc::UNKNOWN, band.get());
+        if (!ok) return inputError(path, withReason("cannot decode " + what, input.geterror()));
+        if (image.empty()) image = Image(spec.width, spec.height, channels);
+        // One conversion for the band, or one per channel where the types differ.
+        size_t offset = 0;
+        for (int c = 0; c < channels; c += perChannel ? 1 : channels) {
+            const OIIO::TypeDesc type = perChannel ? spec.channelformats[size_t(c)] : spec.format;
+            if (!OIIO::convert_image(
+                    perChannel ? 1 : channels, spec.width, n, 1, band.get() + offset, type,
+                    pixelBytes, rowBytes, OIIO::AutoStride, image.row(y).data() + c,
+                    OIIO::TypeDesc::FLOAT, outPixel, outPixel * spec.width, OIIO::AutoStride))
+                return inputError(path, "cannot decode " + what + ": no conversion from " +
+                                            std::string(type.c_str()));
+            offset += type.size();
+        }
+    }
+    return image;
+}
+
+Result<LoadedImage> readImageFile(const std::string& path) {
+    // Data maps keep alpha as stored: never premultiply on read.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    Result<std::unique_ptr<OIIO::ImageInput>> opened = openInput(path, config);
+    if (!opened) return opened.error();
+    const std::unique_ptr<OIIO::ImageInput>& input = *opened;
+    const OIIO::ImageSpec& spec = input->spec();
+    MESO_TRY(checkSize(path, spec));
+    MESO_TRY(checkTgaHolds(path, *input));
 
     LoadedImage loaded;
     loaded.info.format = input->format_name();
@@ -62,9 +217,9 @@ Result<LoadedImage> readImage(const std::string& path) {
             for (const auto& [key, value] : j.items())
                 if (value.is_string()) loaded.info.metadata.emplace(key, value.get<std::string>());
     }
-    loaded.image = Image(spec.width, spec.height, channels);
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, loaded.image.data()))
-        return inputError(path, withReason("cannot decode image", input->geterror()));
+    Result<Image> image = decodeLevel(*input, 0, path, "image");
+    if (!image) return image.error();
+    loaded.image = std::move(*image);
     input->close();
     return loaded;
 }
@@ -136,21 +291,40 @@ Status writeImage(const std::string& temporaryPath, const std::string& reportedP
     return {};
 }
 
-Result<std::vector<Image>> readLevels(const std::string& path) {
-    auto input = OIIO::ImageInput::open(path);
-    if (!input) return inputError(path, withReason("cannot read image", lastOiioError()));
+Result<std::vector<Image>> readLevelsFile(const std::string& path) {
+    Result<std::unique_ptr<OIIO::ImageInput>> opened = openInput(path, OIIO::ImageSpec());
+    if (!opened) return opened.error();
+    const std::unique_ptr<OIIO::ImageInput>& input = *opened;
     std::vector<Image> levels;
     for (int level = 0; input->seek_subimage(0, level); ++level) {
         const OIIO::ImageSpec& spec = input->spec();
-        const int channels = std::min(spec.nchannels, 4);
-        Image image(spec.width, spec.height, channels);
-        if (!input->read_image(0, level, 0, channels, OIIO::TypeDesc::FLOAT, image.data()))
-            return inputError(path, "cannot decode mip level " + std::to_string(level) + ": " +
-                                        input->geterror());
-        levels.push_back(std::move(image));
+        MESO_TRY(checkSize(path, spec));
+        MESO_TRY(checkTgaHolds(path, *input));
+        Result<Image> image =
+            decodeLevel(*input, level, path, "mip level " + std::to_string(level));
+        if (!image) return image.error();
+        levels.push_back(std::move(*image));
     }
     if (levels.empty()) return inputError(path, "image has no levels");
     return levels;
+}
+
+// An exception out of OpenImageIO or a codec under it (std::bad_alloc for a size a damaged file
+// states) becomes the file's error instead of ending meso.
+Result<LoadedImage> readImage(const std::string& path) {
+    try {
+        return readImageFile(path);
+    } catch (const std::exception& e) {
+        return inputError(path, withReason("cannot read image", e.what()));
+    }
+}
+
+Result<std::vector<Image>> readLevels(const std::string& path) {
+    try {
+        return readLevelsFile(path);
+    } catch (const std::exception& e) {
+        return inputError(path, withReason("cannot read image", e.what()));
+    }
 }
 
 constexpr OiioBackend kBackend = {kOiioBackendVersion, readImage, writeImage, readLevels};

@@ -26,6 +26,11 @@ find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(assimp REQUIRED)
+find_package(OpenImageIO REQUIRED)
+# Debian's OpenImageIO config names /usr/include/opencv4, which meso never needs.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _oiio_includes EXCLUDE REGEX "opencv")
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_includes}")
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 # The readers and what they stand on (and the parsers of job and scene files).
@@ -55,6 +60,15 @@ target_compile_options(meso_readers PRIVATE ${MESO_FUZZ_FLAGS})
 target_link_libraries(meso_readers PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
   Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB assimp::assimp)
 
+# readImage and the OpenImageIO module's source, for fuzz_images only: the other targets would
+# otherwise load OpenImageIO's ~260 shared libraries at every start.
+add_library(meso_images STATIC
+  ${MESO_ROOT}/src/meso/io/image_io.cpp ${MESO_ROOT}/src/meso/io/exr_header.cpp
+  ${MESO_ROOT}/src/meso/io/oiio_backend.cpp
+  ${MESO_ROOT}/src/meso_oiio/oiio_image_io.cpp)
+target_compile_options(meso_images PRIVATE ${MESO_FUZZ_FLAGS})
+target_link_libraries(meso_images PUBLIC meso_readers PRIVATE OpenImageIO::OpenImageIO)
+
 # One target per tests/fuzz/fuzz_<reader>.cpp.
 file(GLOB MESO_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(source ${MESO_FUZZ_SOURCES})
@@ -64,3 +78,4 @@ foreach(source ${MESO_FUZZ_SOURCES})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${name} PRIVATE meso_readers)
 endforeach()
+target_link_libraries(fuzz_images PRIVATE meso_images)

@@ -1,8 +1,9 @@
 // Every input the fuzzers ever broke a reader with (tests/fuzz/regressions/<target>/), and every
-// seed, read again through the reader it broke: each must give a Mesh or an Error, never a
-// crash (the sanitized suite also catches memory errors and undefined behaviour here).
+// seed, read again through the reader it broke: each must give a Mesh (or image) or an Error,
+// never a crash (the sanitized suite also catches memory errors and undefined behaviour here).
 #include <meso/io/assimp_reader.h>
 #include <meso/io/gltf_reader.h>
+#include <meso/io/image_io.h>
 #include <meso/io/mapped_file.h>
 #include <meso/io/mtl_reader.h>
 #include <meso/io/obj_reader.h>
@@ -68,6 +69,21 @@ bool readsCleanly(const std::string& target, const fs::path& file) {
         Result<Mesh> mesh = readMeshAssimpIsolated(copy, 20.0);
         if (!mesh) {
             EXPECT_EQ(mesh.error().code, ExitCode::kInput);
+        }
+    } else if (target == "images") {
+        // The first byte picks the extension and the colour space (fuzz_images.cpp).
+        static const char* kExtensions[] = {".tif", ".exr", ".tga", ".hdr", ".jpg"};
+        if (bytes.empty()) return true;
+        static const test::ScratchDir dir("fuzz-images");
+        const uint8_t pick = uint8_t(bytes[0]);
+        const std::string copy = dir / ("input" + std::string(kExtensions[pick % 5]));
+        std::FILE* f = std::fopen(copy.c_str(), "wb");
+        std::fwrite(bytes.data() + 1, 1, bytes.size() - 1, f);
+        std::fclose(f);
+        Result<LoadedImage> image =
+            readImage(copy, pick / 5 % 2 ? ColorSpace::kSrgb : ColorSpace::kLinear);
+        if (!image) {
+            EXPECT_EQ(image.error().code, ExitCode::kInput) << image.error().message();
         }
     } else {
         ADD_FAILURE() << "no reader for fuzz target " << target;

@@ -25,6 +25,11 @@ enum class ColorSpace { kLinear, kSrgb };
 // Largest images meso decodes: either side over 32768, or over 4 GiB as float32, is refused.
 inline constexpr int kMaxImageSide = 32768;
 inline constexpr uint64_t kMaxImageBytes = 4ull << 30;
+// An image over 64 MB as float32 that declares more than 65536 float32 bytes per byte of its
+// file is refused as damaged (codecs reach about 4000 on flat images; fax-coded or DWA-coded
+// flat images, which go further, are the files this refuses).
+inline constexpr uint64_t kMaxDecodedPerFileByte = 65536;
+inline constexpr uint64_t kMinRatioCheckedBytes = 64ull << 20;
 
 struct ImageFileInfo {
     std::string format;     // OpenImageIO's format name: "png", "openexr", "tiff", ...

@@ -160,6 +160,74 @@ TEST(ImageIo, ImageOverFourGibDecodedIsRefused) {
         << r.error().message();
 }
 
+// An 18-byte TGA header claiming `side` x `side` RGB pixels, with no pixel data behind it.
+std::string tgaHeaderOnly(const std::string& name, int side) {
+    const unsigned char header[18] = {0,
+                                      0,
+                                      2,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      0,
+                                      uint8_t(side),
+                                      uint8_t(side >> 8),
+                                      uint8_t(side),
+                                      uint8_t(side >> 8),
+                                      24,
+                                      0};
+    const std::string path = (scratch() / name).string();
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(header), 18);
+    return path;
+}
+
+TEST(ImageIo, ImageClaimingFarMoreThanItsFileHoldsIsRefused) {
+    // 8000 x 8000 RGB (768 MB as float32) in 18 bytes.
+    Result<LoadedImage> r = readImage(tgaHeaderOnly("claims.tga", 8000));
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().problem.find("the file is damaged"), std::string::npos)
+        << r.error().message();
+}
+
+TEST(ImageIo, TgaClaimingMorePixelsThanItsBytesCanHoldIsRefused) {
+    // 1000 x 1000 in 18 bytes: RLE holds at most 64 pixels a byte, and OpenImageIO's TGA
+    // reader would allocate the whole image first.
+    Result<LoadedImage> r = readImage(tgaHeaderOnly("short.tga", 1000));
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().problem.find("cannot hold"), std::string::npos) << r.error().message();
+}
+
+TEST(ImageIo, FileReadsByItsSignatureWhateverItsExtension) {
+    const std::string tiff = (scratch() / "named.tif").string();
+    ASSERT_TRUE(writeImage(tiff, gradient(9, 5, 3), {}).ok());
+    const std::string misnamed = (scratch() / "tiff-named.tga").string();
+    fs::copy_file(tiff, misnamed, fs::copy_options::overwrite_existing);
+    Result<LoadedImage> r = readImage(misnamed);
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    EXPECT_EQ(r->info.format, "tiff");
+    EXPECT_EQ(maxDifference(r->image, readImage(tiff)->image), 0.0f);
+}
+
+TEST(ImageIo, DamagedExrIsRefusedBeforeOpenExrReadsIt) {
+    const std::string path = (scratch() / "damaged.exr").string();
+    ASSERT_TRUE(writeImage(path, gradient(16, 16, 3), {}).ok());
+    std::string bytes = test::readBytes(path);
+    // The channel list's size becomes a gigabyte.
+    const std::string attribute("channels\0chlist\0", 16);
+    const size_t at = bytes.find(attribute);
+    ASSERT_NE(at, std::string::npos);
+    bytes.replace(at + attribute.size(), 4, std::string("\0\0\0\x40", 4));
+    std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+    Result<LoadedImage> r = readImage(path);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().problem.find("OpenEXR attribute 'channels'"), std::string::npos)
+        << r.error().message();
+}
+
 TEST(ImageIo, UnknownOutputExtensionWritesNothing) {
     const std::string path = (scratch() / "out.xyz").string();
     const Status s = writeImage(path, gradient(2, 2, 1), {});

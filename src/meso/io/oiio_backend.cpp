@@ -2,9 +2,14 @@
 
 #include <meso/io/module_loader.h>
 
+// Defined where a program links the module's source itself (the fuzz targets): then no module
+// is loaded. The module proper keeps its copy to itself (RTLD_LOCAL), so this stays null in meso.
+extern "C" const meso::OiioBackend* meso_oiio_backend() __attribute__((weak));
+
 namespace meso {
 
 Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors) {
+    if (meso_oiio_backend) return meso_oiio_backend();
 #ifdef MESO_OIIO_MODULE_BUILD_PATH
     const char* buildPath = MESO_OIIO_MODULE_BUILD_PATH;
 #else

@@ -4,6 +4,8 @@
 // libraries whose loading costs about 0.4 s per process; a run that only touches PNG files
 // (png_file.h) or meshes never pays it. Both sides are built from this tree by one compiler,
 // so the table passes meso's own C++ types.
+// A file goes to the one reader its signature names (TIFF, OpenEXR, JPEG, HDR), else to its
+// extension's: never to every reader OpenImageIO has.
 #pragma once
 
 #include <meso/io/image_io.h>
@@ -27,7 +29,8 @@ struct OiioWriteRequest {
 struct OiioBackend {
     int version;
     // Reads the first image as linear float32 (at most 4 channels) with no range or sRGB
-    // processing; the caller checks sizes and values.
+    // processing. Refuses volumes, images over image_io.h's caps, and headers that claim more
+    // pixels than their file can hold; the caller checks values.
     Result<LoadedImage> (*readImage)(const std::string& path);
     // Writes one image, or every level of a chain into one file (EXR mip levels, TIFF
     // subimages), to `temporaryPath`; errors name `reportedPath`.
