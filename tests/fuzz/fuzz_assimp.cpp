@@ -1,7 +1,11 @@
 // The formats Assimp reads for meso (FBX, DAE, 3DS, OFF, X, ...), through the isolation meso
 // uses: the first byte picks the extension, the rest is the file. Assimp may crash or hang in
 // its child; what this target checks is that meso itself never does. Each run forks, so it is
-// slow: hundreds of runs a second.
+// slow: tens of runs a second.
+// With MESO_FUZZ_IN_PROCESS set (tests/fuzz/run.sh assimp-inprocess), Assimp and meso's
+// conversion of its scene run in this process, with no fork: thousands of runs a second, under
+// libFuzzer's -fork=1, which starts a new fuzzing process after each crash or hang. Those are
+// then Assimp's crashes (or meso's, which run.sh tells apart by the crash's stack).
 #include <meso/io/assimp_backend.h>
 #include <meso/io/assimp_reader.h>
 #include <meso/io/child_reader.h>
@@ -11,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <unistd.h>
 
@@ -18,6 +23,7 @@
 // keeps it, and assimp_reader.cpp then reads through it without loading meso_assimp.so.
 extern "C" const meso::AssimpBackend* meso_assimp_backend();
 static const meso::AssimpBackend* const kLinkedBackend = meso_assimp_backend();
+static const bool kInProcess = std::getenv("MESO_FUZZ_IN_PROCESS") != nullptr;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     static const char* kExtensions[] = {".fbx", ".dae", ".3ds",  ".off",
@@ -35,7 +41,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         __sanitizer_set_death_callback(nullptr);
         return meso::readMeshAssimp(p);
     };
-    (void)meso::readMeshInChild(path, quietChild, "the Assimp importer", 5.0);
+    if (kInProcess)
+        (void)meso::readMeshAssimp(path);
+    else
+        (void)meso::readMeshInChild(path, quietChild, "the Assimp importer", 5.0);
     std::remove(path.c_str());
     return 0;
 }

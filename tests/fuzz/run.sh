@@ -1,43 +1,92 @@
 #!/usr/bin/env bash
 # Runs one fuzz target for a while and prints its figures.
 # Usage: tests/fuzz/run.sh TARGET SECONDS [libFuzzer options...]
-#   TARGET: obj, mtl, ply, stl, gltf, png, textures, assimp, job or scene (tests/fuzz/fuzz_TARGET.cpp)
+#   TARGET: obj, mtl, ply, stl, gltf, png, textures, images, assimp, job or scene
+#   (tests/fuzz/fuzz_TARGET.cpp), or assimp-inprocess: fuzz_assimp with Assimp in the fuzzer's
+#   own process (no fork per run) under libFuzzer's -fork=1, which restarts after each crash.
 # Builds build-fuzz/ with clang (ASan + UBSan + libFuzzer) if needed. The corpus grows in
 # build-fuzz/corpus/TARGET (seeded from tests/fuzz/seeds/TARGET); a crash or hang is saved as
 # build-fuzz/artifacts/TARGET-crash-* / -timeout-*: keep it in tests/fuzz/regressions/TARGET once
 # it is fixed. Prints "TARGET executions E crashes C hangs H seconds S" as its last line and exits
 # non-zero if it found a crash or a hang.
+# assimp-inprocess counts only crashes and hangs whose stack reaches meso's code before Assimp's
+# as meso's; those inside Assimp are counted apart, after checking that each one, read as meso
+# reads it (in a forked child), leaves meso running.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 TARGET=${1:?usage: tests/fuzz/run.sh TARGET SECONDS}
 SECONDS_TO_RUN=${2:?usage: tests/fuzz/run.sh TARGET SECONDS}
 shift 2
-tests/fuzz/build.sh "fuzz_$TARGET"
-CORPUS=build-fuzz/corpus/$TARGET
+BINARY=$TARGET
+MODE=()
+ENVIRONMENT=()
+if [[ $TARGET == assimp-inprocess ]]; then
+  BINARY=assimp
+  MODE=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
+  ENVIRONMENT=(MESO_FUZZ_IN_PROCESS=1)
+fi
+tests/fuzz/build.sh "fuzz_$BINARY"
+CORPUS=build-fuzz/corpus/$BINARY
 ARTIFACTS=build-fuzz/artifacts
 mkdir -p "$CORPUS" "$ARTIFACTS" build-fuzz/work
-cp -n tests/fuzz/seeds/"$TARGET"/* "$CORPUS"/ 2>/dev/null || true
+cp -n tests/fuzz/seeds/"$BINARY"/* "$CORPUS"/ 2>/dev/null || true
 LOG=build-fuzz/$TARGET.log
-# The seeds and regression inputs run first (a regression that crashes again fails at once).
+# The seeds and regression inputs run first (a regression that crashes again fails at once),
+# as meso reads them (for assimp, in its forked child).
 regressions=()
-[[ -d tests/fuzz/regressions/$TARGET ]] && regressions=(tests/fuzz/regressions/"$TARGET"/*)
+[[ -d tests/fuzz/regressions/$BINARY ]] && regressions=(tests/fuzz/regressions/"$BINARY"/*)
 if ((${#regressions[@]})); then
-  (cd build-fuzz/work && ASAN_OPTIONS=detect_leaks=0 ../fuzz_"$TARGET" "${regressions[@]/#/../../}" >/dev/null 2>&1) \
-    || { echo "$TARGET: a regression input fails again (run build-fuzz/fuzz_$TARGET on tests/fuzz/regressions/$TARGET)"; exit 1; }
+  (cd build-fuzz/work && ASAN_OPTIONS=detect_leaks=0 ../fuzz_"$BINARY" "${regressions[@]/#/../../}" >/dev/null 2>&1) \
+    || { echo "$TARGET: a regression input fails again (run build-fuzz/fuzz_$BINARY on tests/fuzz/regressions/$BINARY)"; exit 1; }
 fi
 status=0
 touch build-fuzz/work/$TARGET.start
 # detect_leaks=0: the readers' errors are values, but third-party parsers keep caches.
-(cd build-fuzz/work && ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
-  ../fuzz_"$TARGET" -max_total_time="$SECONDS_TO_RUN" -timeout=10 -rss_limit_mb=2560 \
-  -max_len=65536 -print_final_stats=1 -artifact_prefix="../artifacts/$TARGET-" "$@" "../corpus/$TARGET" \
-  >"../$TARGET.log" 2>&1) || status=$?
-executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$LOG" | grep -o '[0-9]*$' | tail -1)
+(cd build-fuzz/work && env "${ENVIRONMENT[@]}" ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
+  ../fuzz_"$BINARY" -max_total_time="$SECONDS_TO_RUN" -timeout=10 -rss_limit_mb=2560 \
+  -max_len=65536 -print_final_stats=1 -artifact_prefix="../artifacts/$TARGET-" "${MODE[@]}" "$@" \
+  "../corpus/$BINARY" >"../$TARGET.log" 2>&1) || status=$?
 # Only what this run saved counts.
-new=$(find "$ARTIFACTS" -newer "build-fuzz/work/$TARGET.start" -type f -printf '%f\n')
-crashes=$(grep -c "^$TARGET-\(crash\|leak\|oom\)-" <<<"$new" || true)
-hangs=$(grep -c "^$TARGET-\(timeout\|slow-unit\)-" <<<"$new" || true)
-echo "$TARGET executions ${executions:-0} crashes $crashes hangs $hangs seconds $SECONDS_TO_RUN"
+new=$(find "$ARTIFACTS" -newer "build-fuzz/work/$TARGET.start" -type f -name "$TARGET-*" -printf '%f\n')
+if ((${#MODE[@]} == 0)); then
+  executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$LOG" | grep -o '[0-9]*$' | tail -1)
+  crashes=$(grep -c "^$TARGET-\(crash\|leak\|oom\)-" <<<"$new" || true)
+  hangs=$(grep -c "^$TARGET-\(timeout\|slow-unit\)-" <<<"$new" || true)
+  echo "$TARGET executions ${executions:-0} crashes $crashes hangs $hangs seconds $SECONDS_TO_RUN"
+else
+  # -fork=1 sums the jobs' runs on lines "#RUNS: cov: ...".
+  executions=$(grep -o '^#[0-9]*:' "$LOG" | tr -dc '0-9\n' | tail -1)
+  crashes=0 hangs=0 assimpCrashes=0 assimpHangs=0 survived=1
+  saved=()
+  for artifact in $new; do [[ $artifact == $TARGET-slow-unit-* ]] || saved+=("../artifacts/$artifact"); done
+  # Meso must survive every one as it reads it: Assimp in a child, which may crash or hang.
+  if ((${#saved[@]})); then
+    (cd build-fuzz/work && ASAN_OPTIONS=detect_leaks=0 ../fuzz_assimp "${saved[@]}" >/dev/null 2>&1) \
+      || { echo "$TARGET: meso itself fails on one of the saved inputs (run build-fuzz/fuzz_assimp on them)" >&2; survived=0; }
+  fi
+  for artifact in $new; do
+    [[ $artifact == $TARGET-slow-unit-* ]] && continue
+    # Whose crash: the first frame of the report that is Assimp's or meso's (a hang's report
+    # is the stack it hung in).
+    owner=$(cd build-fuzz/work && env "${ENVIRONMENT[@]}" ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
+      timeout 60 ../fuzz_assimp -timeout=10 -rss_limit_mb=2560 "../artifacts/$artifact" 2>&1 \
+      | grep -m1 -o -E 'libassimp|/src/meso[^ ]*' || true)
+    if [[ $owner == libassimp ]]; then
+      [[ $artifact == $TARGET-timeout-* ]] && assimpHangs=$((assimpHangs + 1)) || assimpCrashes=$((assimpCrashes + 1))
+    else
+      [[ $artifact == $TARGET-timeout-* ]] && hangs=$((hangs + 1)) || crashes=$((crashes + 1))
+      if [[ -n $owner ]]; then
+        echo "$TARGET: $ARTIFACTS/$artifact fails in meso's code ($owner)" >&2
+      else
+        echo "$TARGET: $ARTIFACTS/$artifact shows no stack on a rerun alone: see by hand whose it is" >&2
+      fi
+    fi
+  done
+  echo "$TARGET assimp-crashes $assimpCrashes assimp-hangs $assimpHangs (meso survives each in its child)"
+  echo "$TARGET executions ${executions:-0} crashes $crashes hangs $hangs seconds $SECONDS_TO_RUN"
+  # libFuzzer's own status is non-zero whenever a job crashed, which is Assimp's here.
+  status=$((survived ? 0 : 1))
+fi
 if ((status != 0 || crashes > 0 || hangs > 0)); then
   echo "$TARGET: see $LOG and $ARTIFACTS/" >&2
   tail -30 "$LOG" >&2
