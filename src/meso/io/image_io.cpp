@@ -4,7 +4,6 @@
 #include <meso/core/check.h>
 #include <meso/core/text.h>
 #include <meso/io/block_texture.h>
-#include <meso/io/exr_header.h>
 #include <meso/io/oiio_backend.h>
 #include <meso/io/png_file.h>
 
@@ -87,8 +86,7 @@ Result<LoadedImage> readImageAs(const std::string& path, ColorSpace space, bool 
             return readPngFile(path, codes8);
         }
         if (hasBlockTextureSignature(path)) return readBlockTextureImage(path);
-        MESO_TRY(checkExrHeaderFile(path));
-        const Result<const OiioBackend*> backend = oiioBackend(path);
+        const Result<const OiioBackend*> backend = oiioBackendToRead(path);
         if (!backend) return backend.error();
         return (*backend)->readImage(path);
     }();

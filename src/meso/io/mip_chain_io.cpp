@@ -5,7 +5,6 @@
 #include <meso/core/atomic_file.h>
 
 #include <meso/io/block_texture.h>
-#include <meso/io/exr_header.h>
 #include <meso/io/oiio_backend.h>
 
 #include <algorithm>
@@ -90,8 +89,7 @@ Result<std::vector<Image>> readMipLevels(const std::string& path) {
         if (!image) return image.error();
         return std::vector<Image>{std::move(image->image)};
     }
-    MESO_TRY(checkExrHeaderFile(path));
-    const Result<const OiioBackend*> backend = oiioBackend(path);
+    const Result<const OiioBackend*> backend = oiioBackendToRead(path);
     if (!backend) return backend.error();
     return (*backend)->readLevels(path);
 }

@@ -1,5 +1,6 @@
 #include <meso/io/oiio_backend.h>
 
+#include <meso/io/exr_header.h>
 #include <meso/io/module_loader.h>
 
 // Defined where a program links the module's source itself (the fuzz targets): then no module
@@ -20,6 +21,11 @@ Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors) {
         kOiioBackendVersion);
     if (!loaded.table) return Error{pathForErrors, {}, loaded.problem, ExitCode::kMissingFeature};
     return static_cast<const OiioBackend*>(loaded.table);
+}
+
+Result<const OiioBackend*> oiioBackendToRead(const std::string& path) {
+    MESO_TRY(checkExrHeaderFile(path));
+    return oiioBackend(path);
 }
 
 } // namespace meso

@@ -47,4 +47,8 @@ inline constexpr int kOiioBackendVersion = 1;
 // error of kind kMissingFeature, naming `pathForErrors`, if it is nowhere or does not load.
 Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors);
 
+// oiioBackend for reading the file at `path`, once it passes the checks meso makes before
+// OpenImageIO sees a file (checkExrHeaderFile of exr_header.h): every reader's one way in.
+Result<const OiioBackend*> oiioBackendToRead(const std::string& path);
+
 } // namespace meso
