@@ -42,6 +42,14 @@ NormalMipChain fourLobeChain(const DecodedNormals& normals) {
     return buildNormalMips(normals, options);
 }
 
+// Calls visit(level, x, y) for every texel of the packed levels from `firstLevel` on.
+template <typename Visit>
+void forEachTexel(const std::vector<VmfLobePairLevel>& packed, size_t firstLevel, Visit visit) {
+    for (size_t l = firstLevel; l < packed.size(); ++l)
+        for (int y = 0; y < packed[l].height; ++y)
+            for (int x = 0; x < packed[l].width; ++x) visit(l, x, y);
+}
+
 } // namespace
 
 TEST(VmfLobeCompaction, MergesNearParallelLobesByTheirMoments) {
@@ -79,24 +87,21 @@ TEST(VmfLobePairs, DecodeAsTheChainStoresThem) {
     const NormalMipChain chain = fourLobeChain(randomBumps(16, 5));
     const std::vector<VmfLobePairLevel> packed = packVmfLobePairs(chain, 0.0f);
     ASSERT_EQ(packed.size(), chain.textures[0].levels.size());
-    for (size_t l = 0; l < packed.size(); ++l) {
+    for (size_t l = 0; l < packed.size(); ++l)
         EXPECT_EQ(packed[l].width, chain.textures[0].levels[l].width());
-        for (int y = 0; y < packed[l].height; ++y)
-            for (int x = 0; x < packed[l].width; ++x) {
-                const std::vector<VmfLobe> want =
-                    compactVmfLobes(vmfLobesAt(chain, int(l), x, y), 0.0f);
-                const std::vector<VmfLobe> got = unpackVmfLobePair(packed[l], x, y);
-                for (size_t j = 0; j < 4; ++j) {
-                    // Half floats: weights to 2^-11 relative, 1 - r to 2^-11 relative (so a
-                    // single normal's r = 1 stays exactly 1); 16-bit octahedral directions.
-                    EXPECT_NEAR(got[j].weight, want[j].weight, 1e-3f * want[j].weight);
-                    if (want[j].weight == 0) continue;
-                    EXPECT_NEAR(1 - got[j].meanLength, 1 - want[j].meanLength,
-                                1e-3f * (1 - want[j].meanLength) + 1e-7f);
-                    EXPECT_LT(angleBetween(got[j].meanDirection, want[j].meanDirection), 1e-4f);
-                }
-            }
-    }
+    forEachTexel(packed, 0, [&](size_t l, int x, int y) {
+        const std::vector<VmfLobe> want = compactVmfLobes(vmfLobesAt(chain, int(l), x, y), 0.0f);
+        const std::vector<VmfLobe> got = unpackVmfLobePair(packed[l], x, y);
+        for (size_t j = 0; j < 4; ++j) {
+            // Half floats: weights to 2^-11 relative, 1 - r to 2^-11 relative (so a single
+            // normal's r = 1 stays exactly 1); 16-bit octahedral directions.
+            EXPECT_NEAR(got[j].weight, want[j].weight, 1e-3f * want[j].weight);
+            if (want[j].weight == 0) continue;
+            EXPECT_NEAR(1 - got[j].meanLength, 1 - want[j].meanLength,
+                        1e-3f * (1 - want[j].meanLength) + 1e-7f);
+            EXPECT_LT(angleBetween(got[j].meanDirection, want[j].meanDirection), 1e-4f);
+        }
+    });
     // Level 0 holds one normal per texel: one lobe, r = 1 exactly.
     const std::vector<VmfLobe> top = unpackVmfLobePair(packed[0], 3, 4);
     EXPECT_EQ(top[0].weight, 1.0f);
@@ -107,19 +112,17 @@ TEST(VmfLobePairs, DecodeAsTheChainStoresThem) {
 TEST(VmfLobePairs, MergingKeepsEveryTexelsMeanNormal) {
     const NormalMipChain chain = fourLobeChain(randomBumps(16, 7));
     const std::vector<VmfLobePairLevel> packed = packVmfLobePairs(chain, 0.2f);
+    const auto count = [](const std::vector<VmfLobe>& lobes) {
+        return std::count_if(lobes.begin(), lobes.end(),
+                             [](const VmfLobe& v) { return v.weight > 0; });
+    };
     int merged = 0;
-    for (size_t l = 1; l < packed.size(); ++l)
-        for (int y = 0; y < packed[l].height; ++y)
-            for (int x = 0; x < packed[l].width; ++x) {
-                const std::vector<VmfLobe> want = vmfLobesAt(chain, int(l), x, y);
-                const std::vector<VmfLobe> got = unpackVmfLobePair(packed[l], x, y);
-                EXPECT_LT(glm::length(moment(got) - moment(want)), 2e-3f);
-                const auto count = [](const std::vector<VmfLobe>& lobes) {
-                    return std::count_if(lobes.begin(), lobes.end(),
-                                         [](const VmfLobe& v) { return v.weight > 0; });
-                };
-                merged += int(count(want) - count(got));
-            }
+    forEachTexel(packed, 1, [&](size_t l, int x, int y) {
+        const std::vector<VmfLobe> want = vmfLobesAt(chain, int(l), x, y);
+        const std::vector<VmfLobe> got = unpackVmfLobePair(packed[l], x, y);
+        EXPECT_LT(glm::length(moment(got) - moment(want)), 2e-3f);
+        merged += int(count(want) - count(got));
+    });
     EXPECT_GT(merged, 0); // 11° merges some of the random bumps' lobes
 }
 
