@@ -43,6 +43,7 @@ target_include_directories(meso_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # programs that do not sit in bin/.
 target_compile_definitions(meso_io PRIVATE
   MESO_OIIO_MODULE_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso_oiio.so"
+  MESO_IMAGE_READER_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso-image-reader"
   MESO_ASSIMP_MODULE_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso_assimp.so")
 # Every program that links the io module may load them (io/module_loader.h).
 add_dependencies(meso_io meso_oiio meso_assimp)

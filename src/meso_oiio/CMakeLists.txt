@@ -14,3 +14,14 @@ target_compile_options(meso_oiio PRIVATE ${MESO_WARNINGS})
 target_compile_definitions(meso_oiio PRIVATE GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
 target_link_libraries(meso_oiio PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
   fmt::fmt glm::glm)
+
+# meso-image-reader: the same code in a process of its own, where meso decodes these formats
+# (src/meso/io/image_reader_process.h), beside the module in lib/meso/.
+add_executable(meso-image-reader image_reader_main.cpp oiio_image_io.cpp)
+set_target_properties(meso-image-reader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/meso)
+target_compile_options(meso-image-reader PRIVATE ${MESO_WARNINGS})
+target_compile_definitions(meso-image-reader PRIVATE GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
+target_link_libraries(meso-image-reader PRIVATE meso_io OpenImageIO::OpenImageIO
+  nlohmann_json::nlohmann_json fmt::fmt glm::glm)
+# Every program that reads images may start it.
+add_dependencies(meso meso-image-reader)

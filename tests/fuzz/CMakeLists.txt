@@ -15,7 +15,10 @@ if(MESO_CCACHE)
 endif()
 
 set(MESO_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-set(MESO_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+# MESO_FUZZ_SANITIZERS=undefined builds without ASan, so that glibc's own heap checks
+# (libc_malloc_debug.so) can watch the uninstrumented codecs: see tests/fuzz/README.md.
+set(MESO_FUZZ_SANITIZERS "address,undefined" CACHE STRING "sanitizers beside libFuzzer")
+set(MESO_FUZZ_FLAGS -fsanitize=fuzzer-no-link,${MESO_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
 
 find_package(Threads REQUIRED)
@@ -64,7 +67,8 @@ target_link_libraries(meso_readers PUBLIC glm::glm fmt::fmt nlohmann_json::nlohm
 # otherwise load OpenImageIO's ~260 shared libraries at every start.
 add_library(meso_images STATIC
   ${MESO_ROOT}/src/meso/io/image_io.cpp ${MESO_ROOT}/src/meso/io/exr_header.cpp
-  ${MESO_ROOT}/src/meso/io/oiio_backend.cpp
+  ${MESO_ROOT}/src/meso/io/oiio_backend.cpp ${MESO_ROOT}/src/meso/io/image_reader_process.cpp
+  ${MESO_ROOT}/src/meso/io/image_stream.cpp
   ${MESO_ROOT}/src/meso_oiio/oiio_image_io.cpp)
 target_compile_options(meso_images PRIVATE ${MESO_FUZZ_FLAGS})
 target_link_libraries(meso_images PUBLIC meso_readers PRIVATE OpenImageIO::OpenImageIO)
@@ -75,7 +79,7 @@ foreach(source ${MESO_FUZZ_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_compile_options(${name} PRIVATE ${MESO_FUZZ_FLAGS})
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,${MESO_FUZZ_SANITIZERS})
   target_link_libraries(${name} PRIVATE meso_readers)
 endforeach()
 target_link_libraries(fuzz_images PRIVATE meso_images)

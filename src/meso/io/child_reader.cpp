@@ -46,22 +46,29 @@ bool writeAll(int fd, const char* data, size_t size) {
     _exit(writeAll(fd, out.data(), out.size()) ? 0 : 1);
 }
 
-std::string secondsText(double seconds) {
-    std::ostringstream text;
-    text << seconds;
-    return text.str();
+} // namespace
+
+double defaultChildTimeout(const std::string& path) {
+    std::error_code error;
+    const double megabytes = double(std::filesystem::file_size(path, error)) / 1e6;
+    return 60.0 + 2.0 * (error ? 0.0 : megabytes);
 }
 
-} // namespace
+Error childCrashError(const std::string& path, const std::string& importer, int status) {
+    return inputError(path,
+                      importer + " crashed on this file (" + strsignal(WTERMSIG(status)) + ")");
+}
+
+Error childTimeoutError(const std::string& path, const std::string& importer, double seconds) {
+    std::ostringstream text;
+    text << importer << " did not finish in " << seconds << " s on this file";
+    return inputError(path, text.str());
+}
 
 Result<Mesh> readMeshInChild(const std::string& path, const MeshFileReader& reader,
                              const std::string& importer, double timeoutSeconds) {
     MESO_TRY(checkReadableFile(path));
-    if (timeoutSeconds <= 0) {
-        std::error_code error;
-        const double megabytes = double(std::filesystem::file_size(path, error)) / 1e6;
-        timeoutSeconds = 60.0 + 2.0 * (error ? 0.0 : megabytes);
-    }
+    if (timeoutSeconds <= 0) timeoutSeconds = defaultChildTimeout(path);
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) return inputError(path, "cannot start " + importer);
     std::fflush(nullptr); // the child must not write the parent's buffered output again
@@ -110,12 +117,8 @@ Result<Mesh> readMeshInChild(const std::string& path, const MeshFileReader& read
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
-    if (timedOut)
-        return inputError(path, importer + " did not finish in " + secondsText(timeoutSeconds) +
-                                    " s on this file");
-    if (WIFSIGNALED(status))
-        return inputError(path,
-                          importer + " crashed on this file (" + strsignal(WTERMSIG(status)) + ")");
+    if (timedOut) return childTimeoutError(path, importer, timeoutSeconds);
+    if (WIFSIGNALED(status)) return childCrashError(path, importer, status);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || reply.empty())
         return inputError(path, importer + " failed on this file");
     if (reply[0] == 'E') {

@@ -19,4 +19,10 @@ using MeshFileReader = std::function<Result<Mesh>(const std::string& path)>;
 Result<Mesh> readMeshInChild(const std::string& path, const MeshFileReader& reader,
                              const std::string& importer, double timeoutSeconds = 0);
 
+// What every reader child is allowed: a minute plus two seconds per MB of the file.
+double defaultChildTimeout(const std::string& path);
+// The errors for a child that ended by a signal (a waitpid status) or did not finish in time.
+Error childCrashError(const std::string& path, const std::string& importer, int status);
+Error childTimeoutError(const std::string& path, const std::string& importer, double seconds);
+
 } // namespace meso

@@ -86,9 +86,7 @@ Result<LoadedImage> readImageAs(const std::string& path, ColorSpace space, bool 
             return readPngFile(path, codes8);
         }
         if (hasBlockTextureSignature(path)) return readBlockTextureImage(path);
-        const Result<const OiioBackend*> backend = oiioBackendToRead(path);
-        if (!backend) return backend.error();
-        return (*backend)->readImage(path);
+        return readImageThroughOiio(path);
     }();
     if (!loaded) return loaded;
     if (loaded->info.isFloat)

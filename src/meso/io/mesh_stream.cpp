@@ -1,6 +1,6 @@
 #include <meso/io/mesh_stream.h>
 
-#include <cstring>
+#include <meso/io/byte_stream.h>
 
 namespace meso {
 
@@ -8,65 +8,11 @@ namespace {
 
 constexpr uint64_t kMagic = 0x3168736d6f73656dull; // "mesomsh1"
 
-class Writer {
-public:
-    explicit Writer(std::vector<char>& out) : mOut(out) {}
-    void raw(const void* data, size_t size) {
-        if (size == 0) return;
-        const size_t at = mOut.size();
-        mOut.resize(at + size);
-        std::memcpy(mOut.data() + at, data, size);
-    }
-    void count(uint64_t n) { raw(&n, sizeof n); }
-    template <class T>
-    void array(const std::vector<T>& v) {
-        count(v.size());
-        if (!v.empty()) raw(v.data(), v.size() * sizeof(T));
-    }
-    void string(const std::string& s) {
-        count(s.size());
-        raw(s.data(), s.size());
-    }
-
-private:
-    std::vector<char>& mOut;
-};
-
-class Reader {
-public:
-    explicit Reader(std::span<const char> in) : mIn(in) {}
-    bool raw(void* data, size_t size) {
-        if (size > mIn.size() - mPos) return false;
-        if (size) std::memcpy(data, mIn.data() + mPos, size);
-        mPos += size;
-        return true;
-    }
-    bool count(uint64_t& n) { return raw(&n, sizeof n); }
-    template <class T>
-    bool array(std::vector<T>& v) {
-        uint64_t n = 0;
-        if (!count(n) || n > (mIn.size() - mPos) / sizeof(T)) return false;
-        v.resize(n);
-        return raw(v.data(), n * sizeof(T));
-    }
-    bool string(std::string& s) {
-        uint64_t n = 0;
-        if (!count(n) || n > mIn.size() - mPos) return false;
-        s.resize(n);
-        return raw(s.data(), n);
-    }
-    bool done() const { return mPos == mIn.size(); }
-
-private:
-    std::span<const char> mIn;
-    size_t mPos = 0;
-};
-
 } // namespace
 
 std::vector<char> encodeMesh(const Mesh& mesh) {
     std::vector<char> out;
-    Writer w(out);
+    ByteWriter w(out);
     w.count(kMagic);
     w.array(mesh.positions);
     w.array(mesh.normals);
@@ -91,7 +37,7 @@ std::vector<char> encodeMesh(const Mesh& mesh) {
 }
 
 Result<Mesh> decodeMesh(std::span<const char> bytes, const std::string& path) {
-    Reader r(bytes);
+    ByteReader r(bytes);
     Mesh mesh;
     uint64_t magic = 0, n = 0;
     bool ok = r.count(magic) && magic == kMagic && r.array(mesh.positions) &&

@@ -89,9 +89,7 @@ Result<std::vector<Image>> readMipLevels(const std::string& path) {
         if (!image) return image.error();
         return std::vector<Image>{std::move(image->image)};
     }
-    const Result<const OiioBackend*> backend = oiioBackendToRead(path);
-    if (!backend) return backend.error();
-    return (*backend)->readLevels(path);
+    return readLevelsThroughOiio(path);
 }
 
 } // namespace meso

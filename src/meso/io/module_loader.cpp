@@ -20,7 +20,9 @@ std::filesystem::path executableDirectory() {
     return std::filesystem::path(std::string(self, size_t(n))).parent_path();
 }
 
-LoadedModule load(const ModuleSpec& spec, int version) {
+} // namespace
+
+std::filesystem::path findModuleFile(const ModuleSpec& spec, std::string& tried) {
     std::vector<std::filesystem::path> candidates;
     if (const char* path = std::getenv(spec.environment); path && *path) {
         candidates.push_back(path); // an explicit choice: nothing else is tried
@@ -29,14 +31,21 @@ LoadedModule load(const ModuleSpec& spec, int version) {
             candidates.push_back(dir / ".." / "lib" / "meso" / spec.file);
         if (spec.buildPath) candidates.push_back(spec.buildPath);
     }
-    const std::string what = spec.what;
-    std::string tried;
+    tried.clear();
     for (const auto& candidate : candidates) {
         std::error_code error;
-        if (!std::filesystem::exists(candidate, error)) {
-            tried += (tried.empty() ? "" : ", ") + candidate.lexically_normal().string();
-            continue;
-        }
+        if (std::filesystem::exists(candidate, error)) return candidate;
+        tried += (tried.empty() ? "" : ", ") + candidate.lexically_normal().string();
+    }
+    return {};
+}
+
+namespace {
+
+LoadedModule load(const ModuleSpec& spec, int version) {
+    const std::string what = spec.what;
+    std::string tried;
+    if (const std::filesystem::path candidate = findModuleFile(spec, tried); !candidate.empty()) {
         void* handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!handle) return {nullptr, "cannot load the " + what + " module: " + dlerror()};
         using Entry = const void* (*)();

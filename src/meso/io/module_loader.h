@@ -4,6 +4,7 @@
 // returning a table whose first member is its version.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 namespace meso {
@@ -20,6 +21,11 @@ struct LoadedModule {
     const void* table = nullptr; // the entry's result; null when `problem` says why
     std::string problem;
 };
+
+// Where the module's file is: $environment alone where it is set; otherwise ../lib/meso/<file>
+// beside the running executable, then buildPath. Empty, with `tried` listing the places looked
+// in, if none exists. (Also finds meso's helper programs, which sit beside the modules.)
+std::filesystem::path findModuleFile(const ModuleSpec& spec, std::string& tried);
 
 // Loads the module and calls its entry, once per module file for the process (later calls
 // return the first result). `version` must match the table's first int.

@@ -1,7 +1,11 @@
 #include <meso/io/oiio_backend.h>
 
 #include <meso/io/exr_header.h>
+#include <meso/io/image_reader_process.h>
 #include <meso/io/module_loader.h>
+
+#include <cstdlib>
+#include <string_view>
 
 // Defined where a program links the module's source itself (the fuzz targets): then no module
 // is loaded. The module proper keeps its copy to itself (RTLD_LOCAL), so this stays null in meso.
@@ -23,9 +27,46 @@ Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors) {
     return static_cast<const OiioBackend*>(loaded.table);
 }
 
-Result<const OiioBackend*> oiioBackendToRead(const std::string& path) {
+namespace {
+
+bool readInProcess() {
+    static const bool inProcess = [] {
+        const char* choice = std::getenv("MESO_IMAGE_READER");
+        return meso_oiio_backend || (choice && std::string_view(choice) == "in-process");
+    }();
+    return inProcess;
+}
+
+} // namespace
+
+Result<LoadedImage> readImageThroughOiio(const std::string& path) {
     MESO_TRY(checkExrHeaderFile(path));
-    return oiioBackend(path);
+    if (readInProcess()) {
+        const Result<const OiioBackend*> backend = oiioBackend(path);
+        if (!backend) return backend.error();
+        return (*backend)->readImage(path);
+    }
+    Result<ImageReply> reply = askImageReader(ImageReaderOp::kReadImage, path);
+    if (!reply) return reply.error();
+    if (reply->error) return *reply->error;
+    if (reply->images.size() != 1)
+        return inputError(path, "the image reader handed back a damaged reply");
+    return LoadedImage{std::move(reply->images[0]), std::move(reply->info), {}};
+}
+
+Result<std::vector<Image>> readLevelsThroughOiio(const std::string& path) {
+    MESO_TRY(checkExrHeaderFile(path));
+    if (readInProcess()) {
+        const Result<const OiioBackend*> backend = oiioBackend(path);
+        if (!backend) return backend.error();
+        return (*backend)->readLevels(path);
+    }
+    Result<ImageReply> reply = askImageReader(ImageReaderOp::kReadLevels, path);
+    if (!reply) return reply.error();
+    if (reply->error) return *reply->error;
+    if (reply->images.empty())
+        return inputError(path, "the image reader handed back a damaged reply");
+    return std::move(reply->images);
 }
 
 } // namespace meso

@@ -47,8 +47,11 @@ inline constexpr int kOiioBackendVersion = 1;
 // error of kind kMissingFeature, naming `pathForErrors`, if it is nowhere or does not load.
 Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors);
 
-// oiioBackend for reading the file at `path`, once it passes the checks meso makes before
-// OpenImageIO sees a file (checkExrHeaderFile of exr_header.h): every reader's one way in.
-Result<const OiioBackend*> oiioBackendToRead(const std::string& path);
+// Every reader's one way in: the file's first image or every level, once it passes the checks
+// meso makes before OpenImageIO sees a file (checkExrHeaderFile of exr_header.h), decoded in
+// meso's image reader process (image_reader_process.h). In meso's own process instead where the
+// program links the module's source (the fuzz targets) or $MESO_IMAGE_READER is "in-process".
+Result<LoadedImage> readImageThroughOiio(const std::string& path);
+Result<std::vector<Image>> readLevelsThroughOiio(const std::string& path);
 
 } // namespace meso

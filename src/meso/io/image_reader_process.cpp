@@ -1,0 +1,223 @@
+#include <meso/io/image_reader_process.h>
+
+#include <meso/io/child_reader.h>
+#include <meso/io/module_loader.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <mutex>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/mman.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <utility>
+
+extern char** environ;
+
+namespace meso {
+
+namespace {
+
+constexpr const char* kReaderName = "the image reader";
+
+// A descriptor closed when it goes out of scope.
+struct Descriptor {
+    int fd = -1;
+    Descriptor() = default;
+    explicit Descriptor(int f) : fd(f) {}
+    Descriptor(Descriptor&& other) noexcept : fd(std::exchange(other.fd, -1)) {}
+    Descriptor& operator=(Descriptor&& other) noexcept {
+        if (this != &other) reset(std::exchange(other.fd, -1));
+        return *this;
+    }
+    ~Descriptor() { reset(); }
+    void reset(int f = -1) {
+        if (fd >= 0) ::close(fd);
+        fd = f;
+    }
+};
+
+// The reader: its process, the socket it takes requests on, and the shared memory file it
+// writes pixels into (its descriptors 0 and 3).
+struct ReaderProcess {
+    pid_t pid = -1;
+    Descriptor socket;
+    Descriptor pixels;
+};
+
+bool sendAll(int fd, const char* data, size_t size) {
+    while (size > 0) {
+        // MSG_NOSIGNAL: a reader that died must not take meso down with SIGPIPE.
+        const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        data += n, size -= size_t(n);
+    }
+    return true;
+}
+
+// Reads exactly `size` bytes before `deadline`. kFailed: the reader closed its end (it died).
+enum class Receive { kDone, kFailed, kTimedOut };
+Receive receiveAll(int fd, char* data, size_t size,
+                   std::chrono::steady_clock::time_point deadline) {
+    while (size > 0) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                              deadline - std::chrono::steady_clock::now())
+                              .count();
+        if (left <= 0) return Receive::kTimedOut;
+        pollfd p{fd, POLLIN, 0};
+        const int ready = ::poll(&p, 1, int(std::min<long long>(left, 1000)));
+        if (ready < 0 && errno != EINTR) return Receive::kFailed;
+        if (ready <= 0) continue;
+        const ssize_t n = ::recv(fd, data, size, 0);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return Receive::kFailed;
+        data += n, size -= size_t(n);
+    }
+    return Receive::kDone;
+}
+
+bool readPixels(int fd, std::vector<Image>& images) {
+    off_t offset = 0;
+    for (Image& image : images) {
+        char* out = reinterpret_cast<char*>(image.data());
+        size_t size = image.values().size() * sizeof(float);
+        while (size > 0) {
+            const ssize_t n = ::pread(fd, out, size, offset);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) return false;
+            out += n, size -= size_t(n), offset += n;
+        }
+    }
+    return true;
+}
+
+// A descriptor number of at least 10, so that the reader's 0 and 3 can be set from it.
+int highDescriptor(int fd) {
+    if (fd < 0) return fd;
+    const int high = ::fcntl(fd, F_DUPFD_CLOEXEC, 10);
+    ::close(fd);
+    return high;
+}
+
+Result<ReaderProcess> startReader(const std::string& path) {
+#ifdef MESO_IMAGE_READER_BUILD_PATH
+    const char* buildPath = MESO_IMAGE_READER_BUILD_PATH;
+#else
+    const char* buildPath = nullptr;
+#endif
+    std::string tried;
+    const std::filesystem::path program = findModuleFile(
+        {"meso-image-reader", "", "MESO_IMAGE_READER", buildPath, "OpenImageIO"}, tried);
+    if (program.empty())
+        return Error{path,
+                     {},
+                     "this format needs meso's image reader, meso-image-reader, which is not "
+                     "installed (looked in " +
+                         tried + ")",
+                     ExitCode::kMissingFeature};
+    int ends[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
+        return inputError(path, "cannot start " + std::string(kReaderName));
+    ReaderProcess reader;
+    reader.socket.reset(highDescriptor(ends[0]));
+    const Descriptor childEnd(highDescriptor(ends[1]));
+    reader.pixels.reset(highDescriptor(::memfd_create("meso-image-pixels", MFD_CLOEXEC)));
+    if (reader.socket.fd < 0 || childEnd.fd < 0 || reader.pixels.fd < 0)
+        return inputError(path, "cannot start " + std::string(kReaderName));
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, childEnd.fd, 0);
+    posix_spawn_file_actions_adddup2(&actions, reader.pixels.fd, 3);
+    // The codecs' own messages would break the one-line error rule: they go nowhere.
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    const std::string programText = program.string();
+    char* argv[] = {const_cast<char*>(programText.c_str()), nullptr};
+    const int failed =
+        ::posix_spawn(&reader.pid, programText.c_str(), &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (failed != 0)
+        return inputError(path,
+                          "cannot start " + std::string(kReaderName) + " (" + programText + ")");
+    return reader;
+}
+
+void stopReader(ReaderProcess& reader) {
+    if (reader.pid > 0) {
+        ::kill(reader.pid, SIGKILL);
+        while (::waitpid(reader.pid, nullptr, 0) < 0 && errno == EINTR) {
+        }
+    }
+    reader = ReaderProcess{};
+}
+
+// Why the reader stopped answering: the signal it died of, or an exit.
+Error readerLost(ReaderProcess& reader, const std::string& path) {
+    int status = 0;
+    pid_t waited = 0;
+    while ((waited = ::waitpid(reader.pid, &status, 0)) < 0 && errno == EINTR) {
+    }
+    reader.pid = -1;
+    stopReader(reader);
+    if (waited > 0 && WIFSIGNALED(status)) return childCrashError(path, kReaderName, status);
+    return inputError(path, std::string(kReaderName) + " failed on this file");
+}
+
+} // namespace
+
+Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path,
+                                  double timeoutSeconds) {
+    static std::mutex mutex;
+    static ReaderProcess reader;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (timeoutSeconds <= 0) timeoutSeconds = defaultChildTimeout(path);
+    const std::vector<char> request = encodeImageRequest(op, path);
+    const uint64_t requestSize = request.size();
+    // A reader left from an earlier file may have been ended from outside: one fresh start.
+    for (int attempt = 0;; ++attempt) {
+        if (reader.pid < 0) {
+            Result<ReaderProcess> started = startReader(path);
+            if (!started) return started.error();
+            reader = std::move(*started);
+        }
+        if (sendAll(reader.socket.fd, reinterpret_cast<const char*>(&requestSize),
+                    sizeof requestSize) &&
+            sendAll(reader.socket.fd, request.data(), request.size()))
+            break;
+        if (attempt > 0) return readerLost(reader, path);
+        stopReader(reader);
+    }
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(timeoutSeconds));
+    uint64_t headerSize = 0;
+    Receive received = receiveAll(reader.socket.fd, reinterpret_cast<char*>(&headerSize),
+                                  sizeof headerSize, deadline);
+    std::vector<char> header;
+    if (received == Receive::kDone && headerSize > (uint64_t(1) << 30)) received = Receive::kFailed;
+    if (received == Receive::kDone) {
+        header.resize(size_t(headerSize));
+        received = receiveAll(reader.socket.fd, header.data(), header.size(), deadline);
+    }
+    if (received == Receive::kTimedOut) {
+        stopReader(reader);
+        return childTimeoutError(path, kReaderName, timeoutSeconds);
+    }
+    if (received == Receive::kFailed) return readerLost(reader, path);
+    Result<ImageReply> reply = decodeImageReplyHeader(header, path);
+    const bool pixelsRead = reply && readPixels(reader.pixels.fd, reply->images);
+    // The pages go back at once; the reader grows the file again for the next image.
+    if (::ftruncate(reader.pixels.fd, 0) != 0 || !reply || !pixelsRead) {
+        stopReader(reader);
+        if (!reply) return reply.error();
+        return inputError(path, std::string(kReaderName) + " handed back a damaged reply");
+    }
+    return reply;
+}
+
+} // namespace meso

@@ -1,0 +1,101 @@
+#include <meso/io/image_stream.h>
+
+#include <meso/io/byte_stream.h>
+
+namespace meso {
+
+namespace {
+
+constexpr uint64_t kRequestMagic = 0x3171696f73656dull; // "mesoiq1"
+constexpr uint64_t kReplyMagic = 0x3172696f73656dull;   // "mesoir1"
+
+} // namespace
+
+std::vector<char> encodeImageRequest(ImageReaderOp op, const std::string& path) {
+    std::vector<char> out;
+    ByteWriter w(out);
+    w.count(kRequestMagic);
+    w.raw(&op, sizeof op);
+    w.string(path);
+    return out;
+}
+
+bool decodeImageRequest(std::span<const char> bytes, ImageReaderOp& op, std::string& path) {
+    ByteReader r(bytes);
+    uint64_t magic = 0;
+    return r.count(magic) && magic == kRequestMagic && r.raw(&op, sizeof op) && r.string(path) &&
+           r.done();
+}
+
+std::vector<char> encodeImageReplyHeader(const ImageReply& reply) {
+    std::vector<char> out;
+    ByteWriter w(out);
+    w.count(kReplyMagic);
+    w.count(reply.error ? 1 : 0);
+    if (reply.error) {
+        w.string(reply.error->file);
+        w.string(reply.error->place);
+        w.string(reply.error->problem);
+        w.count(uint64_t(reply.error->code));
+        return out;
+    }
+    const ImageFileInfo& info = reply.info;
+    w.string(info.format);
+    w.count(uint64_t(info.bitsPerChannel));
+    w.count(info.isFloat ? 1 : 0);
+    w.string(info.colorSpaceTag);
+    w.count(info.metadata.size());
+    for (const auto& [key, value] : info.metadata) w.string(key), w.string(value);
+    w.string(info.blockFormat);
+    w.count(uint64_t(info.mipLevels));
+    w.count(reply.images.size());
+    for (const Image& image : reply.images) {
+        w.count(uint64_t(image.width()));
+        w.count(uint64_t(image.height()));
+        w.count(uint64_t(image.channels()));
+    }
+    return out;
+}
+
+Result<ImageReply> decodeImageReplyHeader(std::span<const char> bytes, const std::string& path) {
+    const Error damaged = inputError(path, "the image reader handed back a damaged reply");
+    ByteReader r(bytes);
+    ImageReply reply;
+    uint64_t magic = 0, failed = 0;
+    if (!r.count(magic) || magic != kReplyMagic || !r.count(failed)) return damaged;
+    if (failed) {
+        Error error;
+        uint64_t code = 0;
+        if (!r.string(error.file) || !r.string(error.place) || !r.string(error.problem) ||
+            !r.count(code) || code > uint64_t(ExitCode::kMissingFeature) || !r.done())
+            return damaged;
+        error.code = ExitCode(int(code));
+        reply.error = std::move(error);
+        return reply;
+    }
+    ImageFileInfo& info = reply.info;
+    uint64_t bits = 0, isFloat = 0, entries = 0, levels = 0, count = 0;
+    bool ok = r.string(info.format) && r.count(bits) && r.count(isFloat) &&
+              r.string(info.colorSpaceTag) && r.count(entries) && entries <= bytes.size();
+    for (uint64_t i = 0; ok && i < entries; ++i) {
+        std::string key, value;
+        ok = r.string(key) && r.string(value);
+        info.metadata.emplace(std::move(key), std::move(value));
+    }
+    ok = ok && r.string(info.blockFormat) && r.count(levels) && r.count(count) &&
+         count <= bytes.size() && bits <= 64 && levels <= 64;
+    for (uint64_t i = 0; ok && i < count; ++i) {
+        uint64_t width = 0, height = 0, channels = 0;
+        ok = r.count(width) && r.count(height) && r.count(channels) && width >= 1 && height >= 1 &&
+             width <= uint64_t(kMaxImageSide) && height <= uint64_t(kMaxImageSide) &&
+             channels >= 1 && channels <= 4 && width * height * channels * 4 <= kMaxImageBytes;
+        if (ok) reply.images.emplace_back(int(width), int(height), int(channels));
+    }
+    if (!ok || !r.done()) return damaged;
+    info.bitsPerChannel = int(bits);
+    info.isFloat = isFloat != 0;
+    info.mipLevels = int(levels);
+    return reply;
+}
+
+} // namespace meso

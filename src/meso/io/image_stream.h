@@ -1,0 +1,45 @@
+// What the image reader process (image_reader_process.h) and meso say to each other: a request
+// names a file, a reply carries the file's error or its images. A reply's header travels as a
+// byte stream (byte_stream.h) and its pixels as float32 in a shared memory file, so that a
+// large image is copied once each way instead of through a pipe's small buffer. Both ends are
+// the same build of meso.
+#pragma once
+
+#include <meso/core/image.h>
+#include <meso/core/result.h>
+#include <meso/io/image_io.h>
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace meso {
+
+enum class ImageReaderOp : char {
+    kReadImage = 'I',  // the first image (OiioBackend::readImage)
+    kReadLevels = 'L', // every mip level (OiioBackend::readLevels)
+    // For the tests of containment: the reader ends by SIGSEGV, or never answers.
+    kCrashForTest = 'C',
+    kHangForTest = 'H',
+};
+
+std::vector<char> encodeImageRequest(ImageReaderOp op, const std::string& path);
+// False on a malformed request.
+bool decodeImageRequest(std::span<const char> bytes, ImageReaderOp& op, std::string& path);
+
+// A reply: an error, or the file's info and its images (one, or every level).
+struct ImageReply {
+    std::optional<Error> error;
+    ImageFileInfo info;
+    std::vector<Image> images;
+};
+
+// The header: everything but the pixels, which follow in the images' order, each image's
+// values as Image::values() holds them.
+std::vector<char> encodeImageReplyHeader(const ImageReply& reply);
+// The reply with its images sized (and zeroed) for the pixels still to be read, or an error
+// naming `path` if the header is damaged (a reader that died while writing it).
+Result<ImageReply> decodeImageReplyHeader(std::span<const char> bytes, const std::string& path);
+
+} // namespace meso
