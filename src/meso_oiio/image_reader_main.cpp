@@ -1,8 +1,9 @@
 // meso-image-reader: decodes the images meso reads through OpenImageIO, in a process of its own
 // (io/image_reader_process.h). Requests arrive on descriptor 0 (a socket), each as a 64-bit
 // length and an encoded request (io/image_stream.h); each reply is a length and a header on
-// the same socket, its pixels written from offset 0 of the shared memory file on descriptor 3.
-// It ends when meso closes the socket.
+// the same socket. The reply's images stay here, for meso to copy, until it releases them or
+// asks for the next file; on kCopyPixels they are written from offset 0 of the shared memory
+// file on descriptor 3. It ends when meso closes the socket.
 #include <meso/io/image_stream.h>
 #include <meso/io/oiio_backend.h>
 
@@ -76,6 +77,7 @@ meso::ImageReply answer(meso::ImageReaderOp op, const std::string& path) {
 
 int main() {
     constexpr int kSocket = 0, kPixels = 3;
+    meso::ImageReply held; // the last reply, until meso has its pixels
     for (;;) {
         uint64_t size = 0;
         if (!receiveAll(kSocket, reinterpret_cast<char*>(&size), sizeof size) || size > (1u << 20))
@@ -86,12 +88,18 @@ int main() {
         if (!receiveAll(kSocket, request.data(), request.size()) ||
             !meso::decodeImageRequest(request, op, path))
             return 1;
+        if (op == meso::ImageReaderOp::kCopyPixels) {
+            const char done = writePixels(kPixels, held.images) ? 1 : 0;
+            if (!sendAll(kSocket, &done, 1)) return 0;
+            continue;
+        }
+        held = {};
+        if (op == meso::ImageReaderOp::kRelease) continue;
         if (op == meso::ImageReaderOp::kCrashForTest) std::raise(SIGSEGV);
         if (op == meso::ImageReaderOp::kHangForTest)
             for (;;) ::pause();
-        const meso::ImageReply reply = answer(op, path);
-        if (!writePixels(kPixels, reply.images)) return 1;
-        const std::vector<char> header = meso::encodeImageReplyHeader(reply);
+        held = answer(op, path);
+        const std::vector<char> header = meso::encodeImageReplyHeader(held);
         const uint64_t headerSize = header.size();
         if (!sendAll(kSocket, reinterpret_cast<const char*>(&headerSize), sizeof headerSize) ||
             !sendAll(kSocket, header.data(), header.size()))

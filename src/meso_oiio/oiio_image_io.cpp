@@ -21,13 +21,15 @@ namespace {
 // description, after this prefix.
 constexpr const char* kDescriptionPrefix = "meso-metadata:";
 
-std::string lastOiioError() {
-    std::string message = OIIO::geterror();
-    // OpenImageIO errors can span lines; the CLI prints one.
-    std::replace(message.begin(), message.end(), '\n', ' ');
+// OpenImageIO gathers one line per failure (a damaged TIFF gives one per strip); meso's error
+// is one line: the first.
+std::string firstLine(std::string message) {
+    message.erase(std::min(message.find('\n'), message.size()));
     while (!message.empty() && message.back() == ' ') message.pop_back();
     return message;
 }
+
+std::string lastOiioError() { return firstLine(OIIO::geterror()); }
 
 std::string withReason(const std::string& what, const std::string& why) {
     return what + (why.empty() ? "" : ": " + why);
@@ -65,7 +67,7 @@ Result<std::unique_ptr<OIIO::ImageInput>> openInput(const std::string& path,
     if (!input) return inputError(path, withReason("cannot read image", lastOiioError()));
     OIIO::ImageSpec spec;
     if (!input->open(path, spec, config))
-        return inputError(path, withReason("cannot read image", input->geterror()));
+        return inputError(path, withReason("cannot read image", firstLine(input->geterror())));
     return input;
 }
 
@@ -150,6 +152,8 @@ Result<Image> decodeLevel(OIIO::ImageInput& input, int level, const std::string&
         const int64_t whole = std::min<int64_t>((rows + strip - 1) / strip * strip, spec.height);
         return strip > 1 && whole * rowBytes <= 4 * kBandBytes ? whole : rows;
     };
+    // What opening the file left in the error record is not a failure of the decode.
+    (void)input.geterror();
     // The first band is small: a damaged header that claims gigabytes costs about a megabyte.
     const int64_t fullRows = bandRows(kBandBytes);
     int64_t rows = bandRows(int64_t(1) << 20);
@@ -169,7 +173,11 @@ Result<Image> decodeLevel(OIIO::ImageInput& input, int level, const std::string&
                                      spec.z + 1, 0, channels, OIIO::TypeDesc::UNKNOWN, band.get())
                   : input.read_scanlines(0, level, y0, y0 + n, spec.z, 0, channels,
                                          OIIO::TypeDesc::UNKNOWN, band.get());
-        if (!ok) return inputError(path, withReason("cannot decode " + what, input.geterror()));
+        // OpenImageIO's TIFF reader goes on past a strip it cannot read (zeros in its place)
+        // and reports failure only at the end: a failure recorded in a band ends the decode.
+        if (!ok || input.has_error())
+            return inputError(path,
+                              withReason("cannot decode " + what, firstLine(input.geterror())));
         if (image.empty()) image = Image(spec.width, spec.height, channels);
         // One conversion for the band, or one per channel where the types differ.
         size_t offset = 0;
@@ -282,12 +290,14 @@ Status writeImage(const std::string& temporaryPath, const std::string& reportedP
         const auto append = output->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel
                                                        : OIIO::ImageOutput::AppendSubimage;
         if (!output->open(temporaryPath, spec, i == 0 ? OIIO::ImageOutput::Create : append))
-            return outputError(reportedPath, "cannot open for writing: " + output->geterror());
+            return outputError(reportedPath,
+                               "cannot open for writing: " + firstLine(output->geterror()));
         if (!output->write_image(OIIO::TypeDesc::FLOAT, levels[i].data()))
-            return outputError(reportedPath, "cannot write image: " + output->geterror());
+            return outputError(reportedPath,
+                               "cannot write image: " + firstLine(output->geterror()));
     }
     if (!output->close())
-        return outputError(reportedPath, "cannot finish image: " + output->geterror());
+        return outputError(reportedPath, "cannot finish image: " + firstLine(output->geterror()));
     return {};
 }
 

@@ -9,9 +9,11 @@
 # build-fuzz/artifacts/TARGET-crash-* / -timeout-*: keep it in tests/fuzz/regressions/TARGET once
 # it is fixed. Prints "TARGET executions E crashes C hangs H seconds S" as its last line and exits
 # non-zero if it found a crash or a hang.
-# assimp-inprocess counts only crashes and hangs whose stack reaches meso's code before Assimp's
-# as meso's; those inside Assimp are counted apart, after checking that each one, read as meso
-# reads it (in a forked child), leaves meso running.
+# assimp-inprocess and images fuzz a library that meso runs in a process of its own (Assimp in a
+# forked child, the image codecs in meso-image-reader), under -fork=1 with crashes ignored. They
+# count only crashes and hangs whose stack reaches meso's code before the library's as meso's;
+# those inside the library are counted apart, after checking that each one, read as meso reads
+# it (through its child; for images, build/'s meso-image-reader), leaves meso running.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 TARGET=${1:?usage: tests/fuzz/run.sh TARGET SECONDS}
@@ -20,11 +22,22 @@ shift 2
 BINARY=$TARGET
 MODE=()
 ENVIRONMENT=()
+# The two targets that fuzz a library meso contains in a process of its own: its crashes and
+# hangs are that library's, counted apart once meso, reading the input in its child, survives.
+# LIBRARY matches a frame of that library in a report; REPLAY is how meso reads the input.
 if [[ $TARGET == assimp-inprocess ]]; then
   BINARY=assimp
-  MODE=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
   ENVIRONMENT=(MESO_FUZZ_IN_PROCESS=1)
+  LIBRARY_NAME=assimp LIBRARY='libassimp'
+  REPLAY=()
+elif [[ $TARGET == images ]]; then
+  LIBRARY_NAME=codec
+  LIBRARY='lib(tiff|OpenEXR|OpenEXRCore|Iex|IlmThread|Imath|OpenImageIO|OpenImageIO_Util|jpeg|z|deflate|jbig|lzma|zstd|Lerc|webp|png16)[-.0-9_]*[.]so'
+  READER=$PWD/build/lib/meso/meso-image-reader
+  [[ -x $READER ]] || { echo "images: build meso first (./setup.sh): $READER is missing" >&2; exit 1; }
+  REPLAY=(MESO_IMAGE_READER="$READER")
 fi
+[[ -n ${LIBRARY:-} ]] && MODE=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
 tests/fuzz/build.sh "fuzz_$BINARY"
 CORPUS=build-fuzz/corpus/$BINARY
 ARTIFACTS=build-fuzz/artifacts
@@ -56,23 +69,23 @@ if ((${#MODE[@]} == 0)); then
 else
   # -fork=1 sums the jobs' runs on lines "#RUNS: cov: ...".
   executions=$(grep -o '^#[0-9]*:' "$LOG" | tr -dc '0-9\n' | tail -1)
-  crashes=0 hangs=0 assimpCrashes=0 assimpHangs=0 survived=1
+  crashes=0 hangs=0 libraryCrashes=0 libraryHangs=0 survived=1
   saved=()
   for artifact in $new; do [[ $artifact == $TARGET-slow-unit-* ]] || saved+=("../artifacts/$artifact"); done
-  # Meso must survive every one as it reads it: Assimp in a child, which may crash or hang.
+  # Meso must survive every one as it reads it: the library in a child, which may crash or hang.
   if ((${#saved[@]})); then
-    (cd build-fuzz/work && ASAN_OPTIONS=detect_leaks=0 ../fuzz_assimp "${saved[@]}" >/dev/null 2>&1) \
-      || { echo "$TARGET: meso itself fails on one of the saved inputs (run build-fuzz/fuzz_assimp on them)" >&2; survived=0; }
+    (cd build-fuzz/work && env "${REPLAY[@]}" ASAN_OPTIONS=detect_leaks=0 ../fuzz_"$BINARY" "${saved[@]}" >/dev/null 2>&1) \
+      || { echo "$TARGET: meso itself fails on one of the saved inputs (run build-fuzz/fuzz_$BINARY on them)" >&2; survived=0; }
   fi
   for artifact in $new; do
     [[ $artifact == $TARGET-slow-unit-* ]] && continue
-    # Whose crash: the first frame of the report that is Assimp's or meso's (a hang's report
-    # is the stack it hung in).
+    # Whose crash: the first frame of the report that is the library's or meso's (a hang's
+    # report is the stack it hung in).
     owner=$(cd build-fuzz/work && env "${ENVIRONMENT[@]}" ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
-      timeout 60 ../fuzz_assimp -timeout=10 -rss_limit_mb=2560 "../artifacts/$artifact" 2>&1 \
-      | grep -m1 -o -E 'libassimp|/src/meso[^ ]*' || true)
-    if [[ $owner == libassimp ]]; then
-      [[ $artifact == $TARGET-timeout-* ]] && assimpHangs=$((assimpHangs + 1)) || assimpCrashes=$((assimpCrashes + 1))
+      timeout 60 ../fuzz_"$BINARY" -timeout=10 -rss_limit_mb=2560 "../artifacts/$artifact" 2>&1 \
+      | grep -m1 -o -E "$LIBRARY|/src/meso[^ ]*" || true)
+    if [[ -n $owner && $owner != */src/meso* ]]; then
+      [[ $artifact == $TARGET-timeout-* ]] && libraryHangs=$((libraryHangs + 1)) || libraryCrashes=$((libraryCrashes + 1))
     else
       [[ $artifact == $TARGET-timeout-* ]] && hangs=$((hangs + 1)) || crashes=$((crashes + 1))
       if [[ -n $owner ]]; then
@@ -82,9 +95,9 @@ else
       fi
     fi
   done
-  echo "$TARGET assimp-crashes $assimpCrashes assimp-hangs $assimpHangs (meso survives each in its child)"
+  echo "$TARGET $LIBRARY_NAME-crashes $libraryCrashes $LIBRARY_NAME-hangs $libraryHangs (meso survives each in its child)"
   echo "$TARGET executions ${executions:-0} crashes $crashes hangs $hangs seconds $SECONDS_TO_RUN"
-  # libFuzzer's own status is non-zero whenever a job crashed, which is Assimp's here.
+  # libFuzzer's own status is non-zero whenever a job crashed, which is the library's here.
   status=$((survived ? 0 : 1))
 fi
 if ((status != 0 || crashes > 0 || hangs > 0)); then

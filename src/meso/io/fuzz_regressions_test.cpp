@@ -84,6 +84,8 @@ bool readsCleanly(const std::string& target, const fs::path& file) {
             readImage(copy, pick / 5 % 2 ? ColorSpace::kSrgb : ColorSpace::kLinear);
         if (!image) {
             EXPECT_EQ(image.error().code, ExitCode::kInput) << image.error().message();
+            EXPECT_EQ(image.error().message().find('\n'), std::string::npos)
+                << image.error().message();
         }
     } else {
         ADD_FAILURE() << "no reader for fuzz target " << target;

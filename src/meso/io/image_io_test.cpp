@@ -228,6 +228,25 @@ TEST(ImageIo, DamagedExrIsRefusedBeforeOpenExrReadsIt) {
         << r.error().message();
 }
 
+TEST(ImageIo, TiffWhoseStripsCannotBeReadStopsAtTheFirstBand) {
+    // 11016 x 1800 x 12 channels in 4859 bytes, just inside the size-per-byte cap; every strip's
+    // byte count runs past the end. OpenImageIO decodes such strips as zeros and fails only at
+    // the end (1.4 s and 317 MB); meso stops at the first band's failure, with its first line.
+    const std::string bytes =
+        test::readBytes(test::sourcePath("tests/fuzz/regressions/images/"
+                                         "tiff_unreadable_strips_decoded_as_zeros"));
+    const std::string path = (scratch() / "unreadable-strips.tif").string();
+    std::ofstream(path, std::ios::binary)
+        .write(bytes.data() + 1, std::streamsize(bytes.size() - 1));
+    Result<LoadedImage> r = readImage(path);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().message().find('\n'), std::string::npos) << r.error().message();
+    EXPECT_NE(r.error().problem.find("cannot decode image: TIFFReadRawStrip failed reading line "
+                                     "y=0,"),
+              std::string::npos)
+        << r.error().message();
+}
+
 TEST(ImageIo, UnknownOutputExtensionWritesNothing) {
     const std::string path = (scratch() / "out.xyz").string();
     const Status s = writeImage(path, gradient(2, 2, 1), {});

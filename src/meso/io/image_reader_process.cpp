@@ -1,8 +1,11 @@
 #include <meso/io/image_reader_process.h>
 
+#include <meso/core/parallel.h>
 #include <meso/io/child_reader.h>
 #include <meso/io/module_loader.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -12,6 +15,7 @@
 #include <spawn.h>
 #include <sys/mman.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <utility>
@@ -79,6 +83,44 @@ Receive receiveAll(int fd, char* data, size_t size,
         data += n, size -= size_t(n);
     }
     return Receive::kDone;
+}
+
+bool sendRequest(int fd, ImageReaderOp op, const std::string& path) {
+    const std::vector<char> request = encodeImageRequest(op, path);
+    const uint64_t size = request.size();
+    return sendAll(fd, reinterpret_cast<const char*>(&size), sizeof size) &&
+           sendAll(fd, request.data(), request.size());
+}
+
+// The pixels straight out of the reader's images: one copy, into pages the images need anyway.
+// In blocks on every core: where the kernel has no huge pages free, faulting in meso's pages
+// costs more than the copy.
+bool copyFromReader(pid_t pid, ImageReply& reply) {
+    constexpr size_t kBlockBytes = size_t(8) << 20;
+    for (size_t i = 0; i < reply.images.size(); ++i) {
+        char* const out = reinterpret_cast<char*>(reply.images[i].data());
+        const uint64_t from = reply.pixelAddresses[i];
+        const size_t bytes = reply.images[i].values().size() * sizeof(float);
+        std::atomic<bool> failed = false;
+        parallelFor((bytes + kBlockBytes - 1) / kBlockBytes, 1, [&](size_t first, size_t last) {
+            for (size_t block = first; block < last && !failed; ++block) {
+                size_t at = block * kBlockBytes;
+                const size_t end = std::min(bytes, at + kBlockBytes);
+                while (at < end) {
+                    const iovec local{out + at, end - at};
+                    const iovec remote{reinterpret_cast<void*>(uintptr_t(from + at)), end - at};
+                    const ssize_t n = ::process_vm_readv(pid, &local, 1, &remote, 1, 0);
+                    if (n <= 0) {
+                        failed = true;
+                        return;
+                    }
+                    at += size_t(n);
+                }
+            }
+        });
+        if (failed) return false;
+    }
+    return true;
 }
 
 bool readPixels(int fd, std::vector<Image>& images) {
@@ -170,14 +212,12 @@ Error readerLost(ReaderProcess& reader, const std::string& path) {
 
 } // namespace
 
-Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path,
-                                  double timeoutSeconds) {
+Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, double timeoutSeconds,
+                                  PixelCopy copy) {
     static std::mutex mutex;
     static ReaderProcess reader;
     const std::lock_guard<std::mutex> lock(mutex);
     if (timeoutSeconds <= 0) timeoutSeconds = defaultChildTimeout(path);
-    const std::vector<char> request = encodeImageRequest(op, path);
-    const uint64_t requestSize = request.size();
     // A reader left from an earlier file may have been ended from outside: one fresh start.
     for (int attempt = 0;; ++attempt) {
         if (reader.pid < 0) {
@@ -185,10 +225,7 @@ Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path,
             if (!started) return started.error();
             reader = std::move(*started);
         }
-        if (sendAll(reader.socket.fd, reinterpret_cast<const char*>(&requestSize),
-                    sizeof requestSize) &&
-            sendAll(reader.socket.fd, request.data(), request.size()))
-            break;
+        if (sendRequest(reader.socket.fd, op, path)) break;
         if (attempt > 0) return readerLost(reader, path);
         stopReader(reader);
     }
@@ -210,13 +247,31 @@ Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path,
     }
     if (received == Receive::kFailed) return readerLost(reader, path);
     Result<ImageReply> reply = decodeImageReplyHeader(header, path);
-    const bool pixelsRead = reply && readPixels(reader.pixels.fd, reply->images);
-    // The pages go back at once; the reader grows the file again for the next image.
-    if (::ftruncate(reader.pixels.fd, 0) != 0 || !reply || !pixelsRead) {
+    if (!reply) {
         stopReader(reader);
-        if (!reply) return reply.error();
+        return reply.error();
+    }
+    if (reply->error || (copy == PixelCopy::kDirect && copyFromReader(reader.pid, *reply))) {
+        sendRequest(reader.socket.fd, ImageReaderOp::kRelease, {});
+        return reply;
+    }
+    // Where reading another process's memory is not allowed: through the shared memory file.
+    char done = 0;
+    received = sendRequest(reader.socket.fd, ImageReaderOp::kCopyPixels, {})
+                   ? receiveAll(reader.socket.fd, &done, 1, deadline)
+                   : Receive::kFailed;
+    if (received == Receive::kTimedOut) {
+        stopReader(reader);
+        return childTimeoutError(path, kReaderName, timeoutSeconds);
+    }
+    if (received == Receive::kFailed) return readerLost(reader, path);
+    const bool pixelsRead = done == 1 && readPixels(reader.pixels.fd, reply->images);
+    // The pages go back at once; the reader grows the file again for the next image.
+    if (::ftruncate(reader.pixels.fd, 0) != 0 || !pixelsRead) {
+        stopReader(reader);
         return inputError(path, std::string(kReaderName) + " handed back a damaged reply");
     }
+    sendRequest(reader.socket.fd, ImageReaderOp::kRelease, {});
     return reply;
 }
 

@@ -22,7 +22,11 @@ namespace meso {
 // start; kMissingFeature if meso-image-reader is not installed. $MESO_IMAGE_READER names the
 // reader's full path where it is set; otherwise it is looked for in ../lib/meso/ beside the
 // running executable, then in the build tree.
+// kDirect: out of the reader's memory, else through the shared memory file (image_stream.h);
+// kSharedMemory: through the file only.
+enum class PixelCopy { kDirect, kSharedMemory };
+
 Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path,
-                                  double timeoutSeconds = 0);
+                                  double timeoutSeconds = 0, PixelCopy copy = PixelCopy::kDirect);
 
 } // namespace meso

@@ -70,6 +70,18 @@ TEST(ImageReaderProcess, HandsTheImageBackAsMesoWouldReadIt) {
     EXPECT_EQ(reply->info.metadata.at("space"), "tangent");
 }
 
+TEST(ImageReaderProcess, PixelsThroughSharedMemoryAreTheSame) {
+    // The path where the system refuses process_vm_readv, taken on purpose; then the direct one.
+    for (const PixelCopy copy : {PixelCopy::kSharedMemory, PixelCopy::kDirect}) {
+        Result<ImageReply> reply =
+            askImageReader(ImageReaderOp::kReadImage, metadataExr(), 0, copy);
+        ASSERT_TRUE(reply.ok()) << reply.error().message();
+        ASSERT_FALSE(reply->error) << reply->error->message();
+        ASSERT_EQ(reply->images.size(), 1u);
+        EXPECT_TRUE(sameValues(reply->images[0], readInThisProcess(metadataExr())->image));
+    }
+}
+
 TEST(ImageReaderProcess, HandsEveryLevelBack) {
     const std::string path = scratch() / "levels.exr";
     MipChainOutput chain{
@@ -84,6 +96,12 @@ TEST(ImageReaderProcess, HandsEveryLevelBack) {
     ASSERT_EQ(reply->images.size(), chain.levels.size());
     for (size_t i = 0; i < chain.levels.size(); ++i)
         EXPECT_TRUE(sameValues(reply->images[i], chain.levels[i])) << "level " << i;
+    Result<ImageReply> shared =
+        askImageReader(ImageReaderOp::kReadLevels, path, 0, PixelCopy::kSharedMemory);
+    ASSERT_TRUE(shared.ok() && !shared->error);
+    ASSERT_EQ(shared->images.size(), chain.levels.size());
+    for (size_t i = 0; i < chain.levels.size(); ++i)
+        EXPECT_TRUE(sameValues(shared->images[i], chain.levels[i])) << "level " << i;
 }
 
 TEST(ImageReaderProcess, HandsTheFilesErrorBack) {

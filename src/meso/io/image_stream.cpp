@@ -53,6 +53,7 @@ std::vector<char> encodeImageReplyHeader(const ImageReply& reply) {
         w.count(uint64_t(image.width()));
         w.count(uint64_t(image.height()));
         w.count(uint64_t(image.channels()));
+        w.count(uint64_t(reinterpret_cast<uintptr_t>(image.data())));
     }
     return out;
 }
@@ -85,11 +86,13 @@ Result<ImageReply> decodeImageReplyHeader(std::span<const char> bytes, const std
     ok = ok && r.string(info.blockFormat) && r.count(levels) && r.count(count) &&
          count <= bytes.size() && bits <= 64 && levels <= 64;
     for (uint64_t i = 0; ok && i < count; ++i) {
-        uint64_t width = 0, height = 0, channels = 0;
-        ok = r.count(width) && r.count(height) && r.count(channels) && width >= 1 && height >= 1 &&
-             width <= uint64_t(kMaxImageSide) && height <= uint64_t(kMaxImageSide) &&
-             channels >= 1 && channels <= 4 && width * height * channels * 4 <= kMaxImageBytes;
+        uint64_t width = 0, height = 0, channels = 0, address = 0;
+        ok = r.count(width) && r.count(height) && r.count(channels) && r.count(address) &&
+             width >= 1 && height >= 1 && width <= uint64_t(kMaxImageSide) &&
+             height <= uint64_t(kMaxImageSide) && channels >= 1 && channels <= 4 &&
+             width * height * channels * 4 <= kMaxImageBytes;
         if (ok) reply.images.emplace_back(int(width), int(height), int(channels));
+        reply.pixelAddresses.push_back(address);
     }
     if (!ok || !r.done()) return damaged;
     info.bitsPerChannel = int(bits);

@@ -1,8 +1,10 @@
 // What the image reader process (image_reader_process.h) and meso say to each other: a request
 // names a file, a reply carries the file's error or its images. A reply's header travels as a
-// byte stream (byte_stream.h) and its pixels as float32 in a shared memory file, so that a
-// large image is copied once each way instead of through a pipe's small buffer. Both ends are
-// the same build of meso.
+// byte stream (byte_stream.h) with the address of each image's pixels in the reader, which meso
+// copies straight into its own images (process_vm_readv: one copy, and no pages touched but
+// the images'); where the system forbids that, the reader writes them into a shared memory
+// file on request. The reader keeps the images until meso releases them. Both ends are the
+// same build of meso.
 #pragma once
 
 #include <meso/core/image.h>
@@ -19,6 +21,8 @@ namespace meso {
 enum class ImageReaderOp : char {
     kReadImage = 'I',  // the first image (OiioBackend::readImage)
     kReadLevels = 'L', // every mip level (OiioBackend::readLevels)
+    kCopyPixels = 'P', // the last reply's pixels into the shared memory file, then one byte
+    kRelease = 'R',    // the last reply's images are no longer needed (no answer)
     // For the tests of containment: the reader ends by SIGSEGV, or never answers.
     kCrashForTest = 'C',
     kHangForTest = 'H',
@@ -33,10 +37,11 @@ struct ImageReply {
     std::optional<Error> error;
     ImageFileInfo info;
     std::vector<Image> images;
+    std::vector<uint64_t> pixelAddresses; // in the reader, one per image (header only)
 };
 
-// The header: everything but the pixels, which follow in the images' order, each image's
-// values as Image::values() holds them.
+// The header: everything but the pixels, with their addresses; in the shared memory file they
+// follow in the images' order, each image's values as Image::values() holds them.
 std::vector<char> encodeImageReplyHeader(const ImageReply& reply);
 // The reply with its images sized (and zeroed) for the pixels still to be read, or an error
 // naming `path` if the header is damaged (a reader that died while writing it).

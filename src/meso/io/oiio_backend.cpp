@@ -29,10 +29,13 @@ Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors) {
 
 namespace {
 
+// A program that links the module's source reads in its own process unless $MESO_IMAGE_READER
+// names a reader (the fuzz target replays its findings through one that way).
 bool readInProcess() {
     static const bool inProcess = [] {
         const char* choice = std::getenv("MESO_IMAGE_READER");
-        return meso_oiio_backend || (choice && std::string_view(choice) == "in-process");
+        if (choice && std::string_view(choice) == "in-process") return true;
+        return meso_oiio_backend && !(choice && *choice);
     }();
     return inProcess;
 }

@@ -50,7 +50,8 @@ Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors);
 // Every reader's one way in: the file's first image or every level, once it passes the checks
 // meso makes before OpenImageIO sees a file (checkExrHeaderFile of exr_header.h), decoded in
 // meso's image reader process (image_reader_process.h). In meso's own process instead where the
-// program links the module's source (the fuzz targets) or $MESO_IMAGE_READER is "in-process".
+// program links the module's source (the fuzz targets; unless $MESO_IMAGE_READER names a
+// reader) or where $MESO_IMAGE_READER is "in-process".
 Result<LoadedImage> readImageThroughOiio(const std::string& path);
 Result<std::vector<Image>> readLevelsThroughOiio(const std::string& path);
 
