@@ -49,6 +49,7 @@ struct Descriptor {
 // writes pixels into (its descriptors 0 and 3).
 struct ReaderProcess {
     pid_t pid = -1;
+    pid_t owner = -1; // the process that started it
     Descriptor socket;
     Descriptor pixels;
 };
@@ -166,6 +167,7 @@ Result<ReaderProcess> startReader(const std::string& path) {
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
         return inputError(path, "cannot start " + std::string(kReaderName));
     ReaderProcess reader;
+    reader.owner = ::getpid();
     reader.socket.reset(highDescriptor(ends[0]));
     const Descriptor childEnd(highDescriptor(ends[1]));
     reader.pixels.reset(highDescriptor(::memfd_create("meso-image-pixels", MFD_CLOEXEC)));
@@ -218,6 +220,13 @@ Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, dou
     static ReaderProcess reader;
     const std::lock_guard<std::mutex> lock(mutex);
     if (timeoutSeconds <= 0) timeoutSeconds = defaultChildTimeout(path);
+    // A process forked from the one that started the reader (a worker pool) must not talk to
+    // it over the same socket: it starts its own, leaving its parent's untouched.
+    if (reader.pid > 0 && reader.owner != ::getpid()) {
+        reader.socket.reset();
+        reader.pixels.reset();
+        reader = ReaderProcess{};
+    }
     // A reader left from an earlier file may have been ended from outside: one fresh start.
     for (int attempt = 0;; ++attempt) {
         if (reader.pid < 0) {

@@ -9,6 +9,8 @@
 #include <cstring>
 #include <fstream>
 #include <thread>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace meso {
 
@@ -152,6 +154,34 @@ TEST(ImageReaderProcess, ThreadsTakeTurns) {
         });
     for (std::thread& thread : threads) thread.join();
     EXPECT_EQ(same, std::vector<int>(4, 5));
+}
+
+TEST(ImageReaderProcess, AForkedProcessStartsItsOwnReader) {
+    // The parent's reader is running; a forked child (a worker pool) and the parent read at the
+    // same time, each getting its own image whole.
+    ASSERT_TRUE(readImageThroughOiio(metadataExr()).ok());
+    const Result<LoadedImage> expected = readInThisProcess(metadataExr());
+    ASSERT_TRUE(expected.ok());
+    std::fflush(nullptr);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        bool same = true;
+        for (int i = 0; i < 20; ++i) {
+            const Result<LoadedImage> read = readImageThroughOiio(metadataExr());
+            same = same && read.ok() && sameValues(read->image, expected->image);
+        }
+        ::_exit(same ? 0 : 1);
+    }
+    int same = 0;
+    for (int i = 0; i < 20; ++i) {
+        const Result<LoadedImage> read = readImageThroughOiio(metadataExr());
+        same += read.ok() && sameValues(read->image, expected->image);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+    EXPECT_EQ(same, 20);
 }
 
 TEST(ImageStream, ReplyHeaderRoundTripsAndRefusesDamage) {
