@@ -121,6 +121,8 @@ Result<std::vector<Image>> decodeBlockTexture(const BlockTexture& texture,
                 "mip level " + std::to_string(l) + (error.place.empty() ? "" : ", " + error.place);
             return error;
         }
+        if (texture.opaqueBc1)
+            for (size_t i = 3; i < decoded->values().size(); i += 4) decoded->values()[i] = 1.0f;
         images.push_back(texture.format == BlockFormat::kBc5 ? rgbCodesFromBc5(*decoded)
                                                              : std::move(*decoded));
     }

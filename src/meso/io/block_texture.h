@@ -21,6 +21,9 @@ struct BlockTexture {
     bool srgb = false;                           // bc7 colour whose codes carry the sRGB curve
     std::vector<BlockImage> levels;              // level 0 first, each max(1, floor(size / 2^l))
     std::map<std::string, std::string> metadata; // meso's "meso:<key>" entries, unprefixed
+    // bc1 stored as RGB only (KTX2's BC1_RGB formats): the transparent-black code of its
+    // three-colour blocks is opaque black, as a GPU samples it.
+    bool opaqueBc1 = false;
 };
 
 // Levels of a full chain of a width × height texture: 1 + floor(log2(max(width, height))).

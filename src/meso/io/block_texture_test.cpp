@@ -156,6 +156,37 @@ TEST(BlockContainerErrors, UnsupportedKtx2FormatNamesIt) {
         << loaded.error().message();
 }
 
+// BC1's three-colour blocks spend code 3 on transparent black; KTX2's BC1_RGB formats store no
+// alpha, so a GPU samples that code as opaque black (Vulkan's BC1_RGB_UNORM_BLOCK).
+TEST(BlockContainerColour, Ktx2Bc1RgbHasNoTransparentTexels) {
+    const std::string path = at("bc1.ktx2");
+    ImageWriteOptions options;
+    options.blockFormat = BlockFormat::kBc4; // 8 bytes a block, as BC1's
+    ASSERT_TRUE(writeImage(path, Image(4, 4, 1), options));
+    std::vector<uint8_t> bytes = fileBytes(path);
+    const size_t level = size_t(bytes[80]) | size_t(bytes[81]) << 8; // level 0's offset
+    // color0 = black <= color1 = white: three-colour mode; codes 0, 1, 2, 3 in each row.
+    const uint8_t block[8] = {0x00, 0x00, 0xFF, 0xFF, 0xE4, 0xE4, 0xE4, 0xE4};
+    std::copy(std::begin(block), std::end(block), bytes.begin() + std::ptrdiff_t(level));
+    for (const uint8_t vk : {uint8_t(131), uint8_t(133)}) { // BC1_RGB_UNORM, BC1_RGBA_UNORM
+        SCOPED_TRACE(int(vk));
+        bytes[12] = vk;
+        writeBytes(path, bytes);
+        const Result<LoadedImage> loaded = readImage(path);
+        ASSERT_TRUE(loaded) << loaded.error().message();
+        const Image& image = loaded->image;
+        ASSERT_EQ(image.channels(), 4);
+        for (int y = 0; y < 4; ++y) {
+            EXPECT_EQ(image.at(0, y, 0), 0.0f);                    // code 0: black
+            EXPECT_EQ(image.at(1, y, 0), 1.0f);                    // code 1: white
+            EXPECT_NEAR(image.at(2, y, 0), 0.5f, 1.0f / 255);      // code 2: the mean
+            EXPECT_EQ(image.at(3, y, 0), 0.0f);                    // code 3: black ...
+            EXPECT_EQ(image.at(3, y, 3), vk == 131 ? 1.0f : 0.0f); // ... opaque only for RGB
+            for (int x = 0; x < 3; ++x) EXPECT_EQ(image.at(x, y, 3), 1.0f);
+        }
+    }
+}
+
 TEST(BlockContainerErrors, UnsupportedDxgiFormatNamesIt) {
     const std::string path = at("bc6h.dds");
     ASSERT_TRUE(writeImage(path, colour(4, 4), {}));

@@ -47,7 +47,8 @@ Status checkPngStructure(const std::string& path) {
 Result<LoadedImage> readBlockTextureImage(const std::string& path) {
     Result<BlockTexture> texture = readBlockTexture(path);
     if (!texture) return texture.error();
-    const BlockTexture first{texture->format, texture->srgb, {texture->levels[0]}, {}};
+    const BlockTexture first{
+        texture->format, texture->srgb, {texture->levels[0]}, {}, texture->opaqueBc1};
     Result<std::vector<Image>> levels = decodeBlockTexture(first, path);
     if (!levels) return levels.error();
     LoadedImage loaded;

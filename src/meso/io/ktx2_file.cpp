@@ -178,6 +178,7 @@ Result<BlockTexture> parseKtx2File(std::span<const uint8_t> bytes, const std::st
     BlockTexture texture;
     texture.format = known->format;
     texture.srgb = known->srgb;
+    texture.opaqueBc1 = known->vk == 131 || known->vk == 132; // VK_FORMAT_BC1_RGB_*
     for (int l = 0; l < levelCount; ++l) {
         BlockImage level;
         level.format = texture.format;
