@@ -16,6 +16,9 @@ GLenum internalFormat(const BlockTexture& texture, bool colourSlot) {
     case BlockFormat::kBc7:
         return texture.srgb ? GL_COMPRESSED_SRGB_ALPHA_BPTC_UNORM : GL_COMPRESSED_RGBA_BPTC_UNORM;
     case BlockFormat::kBc1:
+        // The RGB forms sample code 3 of three-colour blocks as opaque black (opaqueBc1).
+        if (texture.opaqueBc1)
+            return srgbS3tc ? GL_COMPRESSED_SRGB_S3TC_DXT1_EXT : GL_COMPRESSED_RGB_S3TC_DXT1_EXT;
         return srgbS3tc ? GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT : GL_COMPRESSED_RGBA_S3TC_DXT1_EXT;
     case BlockFormat::kBc2:
         return srgbS3tc ? GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT : GL_COMPRESSED_RGBA_S3TC_DXT3_EXT;
