@@ -4,53 +4,17 @@
 // the same socket. The reply's images stay here, for meso to copy, until it releases them or
 // asks for the next file; on kCopyPixels they are written from offset 0 of the shared memory
 // file on descriptor 3. It ends when meso closes the socket.
+#include <meso/io/descriptor_io.h>
 #include <meso/io/image_stream.h>
 #include <meso/io/oiio_backend.h>
 
-#include <cerrno>
 #include <csignal>
 #include <cstdint>
-#include <sys/socket.h>
 #include <unistd.h>
 
 extern "C" const meso::OiioBackend* meso_oiio_backend();
 
 namespace {
-
-bool receiveAll(int fd, char* data, size_t size) {
-    while (size > 0) {
-        const ssize_t n = ::recv(fd, data, size, 0);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        data += n, size -= size_t(n);
-    }
-    return true;
-}
-
-bool sendAll(int fd, const char* data, size_t size) {
-    while (size > 0) {
-        const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        data += n, size -= size_t(n);
-    }
-    return true;
-}
-
-bool writePixels(int fd, const std::vector<meso::Image>& images) {
-    off_t offset = 0;
-    for (const meso::Image& image : images) {
-        const char* in = reinterpret_cast<const char*>(image.data());
-        size_t size = image.values().size() * sizeof(float);
-        while (size > 0) {
-            const ssize_t n = ::pwrite(fd, in, size, offset);
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) return false;
-            in += n, size -= size_t(n), offset += n;
-        }
-    }
-    return true;
-}
 
 meso::ImageReply answer(meso::ImageReaderOp op, const std::string& path) {
     const meso::OiioBackend* backend = meso_oiio_backend();
@@ -80,17 +44,19 @@ int main() {
     meso::ImageReply held; // the last reply, until meso has its pixels
     for (;;) {
         uint64_t size = 0;
-        if (!receiveAll(kSocket, reinterpret_cast<char*>(&size), sizeof size) || size > (1u << 20))
+        if (meso::receiveAll(kSocket, reinterpret_cast<char*>(&size), sizeof size) !=
+                meso::Receive::kDone ||
+            size > (1u << 20))
             return 0;
         std::vector<char> request(size);
         meso::ImageReaderOp op{};
         std::string path;
-        if (!receiveAll(kSocket, request.data(), request.size()) ||
+        if (meso::receiveAll(kSocket, request.data(), request.size()) != meso::Receive::kDone ||
             !meso::decodeImageRequest(request, op, path))
             return 1;
         if (op == meso::ImageReaderOp::kCopyPixels) {
-            const char done = writePixels(kPixels, held.images) ? 1 : 0;
-            if (!sendAll(kSocket, &done, 1)) return 0;
+            const char done = meso::writeImagePixels(kPixels, held.images) ? 1 : 0;
+            if (!meso::sendAll(kSocket, &done, 1)) return 0;
             continue;
         }
         held = {};
@@ -101,8 +67,9 @@ int main() {
         held = answer(op, path);
         const std::vector<char> header = meso::encodeImageReplyHeader(held);
         const uint64_t headerSize = header.size();
-        if (!sendAll(kSocket, reinterpret_cast<const char*>(&headerSize), sizeof headerSize) ||
-            !sendAll(kSocket, header.data(), header.size()))
+        if (!meso::sendAll(kSocket, reinterpret_cast<const char*>(&headerSize),
+                           sizeof headerSize) ||
+            !meso::sendAll(kSocket, header.data(), header.size()))
             return 0;
     }
 }

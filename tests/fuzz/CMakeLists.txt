@@ -68,7 +68,7 @@ target_link_libraries(meso_readers PUBLIC glm::glm fmt::fmt nlohmann_json::nlohm
 add_library(meso_images STATIC
   ${MESO_ROOT}/src/meso/io/image_io.cpp ${MESO_ROOT}/src/meso/io/exr_header.cpp
   ${MESO_ROOT}/src/meso/io/oiio_backend.cpp ${MESO_ROOT}/src/meso/io/image_reader_process.cpp
-  ${MESO_ROOT}/src/meso/io/image_stream.cpp
+  ${MESO_ROOT}/src/meso/io/image_stream.cpp ${MESO_ROOT}/src/meso/io/descriptor_io.cpp
   ${MESO_ROOT}/src/meso_oiio/oiio_image_io.cpp)
 target_compile_options(meso_images PRIVATE ${MESO_FUZZ_FLAGS})
 target_link_libraries(meso_images PUBLIC meso_readers PRIVATE OpenImageIO::OpenImageIO)

@@ -2,6 +2,7 @@
 
 #include <meso/core/parallel.h>
 #include <meso/io/child_reader.h>
+#include <meso/io/descriptor_io.h>
 #include <meso/io/module_loader.h>
 
 #include <algorithm>
@@ -11,7 +12,6 @@
 #include <csignal>
 #include <fcntl.h>
 #include <mutex>
-#include <poll.h>
 #include <spawn.h>
 #include <sys/mman.h>
 #include <sys/socket.h>
@@ -54,38 +54,6 @@ struct ReaderProcess {
     Descriptor pixels;
 };
 
-bool sendAll(int fd, const char* data, size_t size) {
-    while (size > 0) {
-        // MSG_NOSIGNAL: a reader that died must not take meso down with SIGPIPE.
-        const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        data += n, size -= size_t(n);
-    }
-    return true;
-}
-
-// Reads exactly `size` bytes before `deadline`. kFailed: the reader closed its end (it died).
-enum class Receive { kDone, kFailed, kTimedOut };
-Receive receiveAll(int fd, char* data, size_t size,
-                   std::chrono::steady_clock::time_point deadline) {
-    while (size > 0) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-                              deadline - std::chrono::steady_clock::now())
-                              .count();
-        if (left <= 0) return Receive::kTimedOut;
-        pollfd p{fd, POLLIN, 0};
-        const int ready = ::poll(&p, 1, int(std::min<long long>(left, 1000)));
-        if (ready < 0 && errno != EINTR) return Receive::kFailed;
-        if (ready <= 0) continue;
-        const ssize_t n = ::recv(fd, data, size, 0);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return Receive::kFailed;
-        data += n, size -= size_t(n);
-    }
-    return Receive::kDone;
-}
-
 bool sendRequest(int fd, ImageReaderOp op, const std::string& path) {
     const std::vector<char> request = encodeImageRequest(op, path);
     const uint64_t size = request.size();
@@ -120,21 +88,6 @@ bool copyFromReader(pid_t pid, ImageReply& reply) {
             }
         });
         if (failed) return false;
-    }
-    return true;
-}
-
-bool readPixels(int fd, std::vector<Image>& images) {
-    off_t offset = 0;
-    for (Image& image : images) {
-        char* out = reinterpret_cast<char*>(image.data());
-        size_t size = image.values().size() * sizeof(float);
-        while (size > 0) {
-            const ssize_t n = ::pread(fd, out, size, offset);
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) return false;
-            out += n, size -= size_t(n), offset += n;
-        }
     }
     return true;
 }
@@ -274,7 +227,7 @@ Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, dou
         return childTimeoutError(path, kReaderName, timeoutSeconds);
     }
     if (received == Receive::kFailed) return readerLost(reader, path);
-    const bool pixelsRead = done == 1 && readPixels(reader.pixels.fd, reply->images);
+    const bool pixelsRead = done == 1 && readImagePixels(reader.pixels.fd, reply->images);
     // The pages go back at once; the reader grows the file again for the next image.
     if (::ftruncate(reader.pixels.fd, 0) != 0 || !pixelsRead) {
         stopReader(reader);

@@ -2,12 +2,33 @@
 
 #include <meso/io/byte_stream.h>
 
+#include <cerrno>
+#include <unistd.h>
+
 namespace meso {
 
 namespace {
 
 constexpr uint64_t kRequestMagic = 0x3171696f73656dull; // "mesoiq1"
 constexpr uint64_t kReplyMagic = 0x3172696f73656dull;   // "mesoir1"
+
+// Hands each image's values, in order, to step(image, at, left, offset), which moves what it can
+// of bytes [at, at + left) of the image at file offset `offset` and says how many (pread, pwrite).
+template <class Images, class Step>
+bool forEachPixelRange(Images& images, Step step) {
+    off_t offset = 0;
+    for (auto& image : images) {
+        const size_t size = image.values().size() * sizeof(float);
+        for (size_t at = 0; at < size;) {
+            const ssize_t n = step(image, at, size - at, offset + off_t(at));
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) return false;
+            at += size_t(n);
+        }
+        offset += off_t(size);
+    }
+    return true;
+}
 
 } // namespace
 
@@ -99,6 +120,18 @@ Result<ImageReply> decodeImageReplyHeader(std::span<const char> bytes, const std
     info.isFloat = isFloat != 0;
     info.mipLevels = int(levels);
     return reply;
+}
+
+bool writeImagePixels(int fd, const std::vector<Image>& images) {
+    return forEachPixelRange(images, [&](const Image& image, size_t at, size_t left, off_t offset) {
+        return ::pwrite(fd, reinterpret_cast<const char*>(image.data()) + at, left, offset);
+    });
+}
+
+bool readImagePixels(int fd, std::vector<Image>& images) {
+    return forEachPixelRange(images, [&](Image& image, size_t at, size_t left, off_t offset) {
+        return ::pread(fd, reinterpret_cast<char*>(image.data()) + at, left, offset);
+    });
 }
 
 } // namespace meso

@@ -47,4 +47,8 @@ std::vector<char> encodeImageReplyHeader(const ImageReply& reply);
 // naming `path` if the header is damaged (a reader that died while writing it).
 Result<ImageReply> decodeImageReplyHeader(std::span<const char> bytes, const std::string& path);
 
+// The images' pixels into, or out of, the shared memory file `fd` from offset 0, in order.
+bool writeImagePixels(int fd, const std::vector<Image>& images);
+bool readImagePixels(int fd, std::vector<Image>& images);
+
 } // namespace meso

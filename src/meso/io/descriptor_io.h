@@ -1,0 +1,21 @@
+// Whole transfers over a socket or file descriptor, retried across interrupts and short counts:
+// what meso and its reader processes (image_reader_process.h) use to talk.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <optional>
+
+namespace meso {
+
+// All `size` bytes, or false. MSG_NOSIGNAL: a peer that died must not end this process with
+// SIGPIPE.
+bool sendAll(int socket, const char* data, size_t size);
+
+// All `size` bytes (before `deadline`, where one is given). kFailed: the peer closed its end
+// (it died) or the socket failed.
+enum class Receive { kDone, kFailed, kTimedOut };
+Receive receiveAll(int socket, char* data, size_t size,
+                   std::optional<std::chrono::steady_clock::time_point> deadline = {});
+
+} // namespace meso
