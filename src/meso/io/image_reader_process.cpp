@@ -153,8 +153,10 @@ void stopReader(ReaderProcess& reader) {
     reader = ReaderProcess{};
 }
 
-// Why the reader stopped answering: the signal it died of, or an exit.
+// Why the reader stopped answering: the signal it died of, or an exit. Killed first, in case
+// it still runs: a reader already dead keeps the status it died with.
 Error readerLost(ReaderProcess& reader, const std::string& path) {
+    ::kill(reader.pid, SIGKILL);
     int status = 0;
     pid_t waited = 0;
     while ((waited = ::waitpid(reader.pid, &status, 0)) < 0 && errno == EINTR) {
@@ -180,6 +182,11 @@ Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, dou
         reader.pixels.reset();
         reader = ReaderProcess{};
     }
+    // The reader keeps the directory it started in: it gets the full path, and its errors name
+    // the file as the caller did.
+    std::error_code error;
+    const std::filesystem::path full = std::filesystem::absolute(path, error);
+    const std::string absolute = error ? path : full.string();
     // A reader left from an earlier file may have been ended from outside: one fresh start.
     for (int attempt = 0;; ++attempt) {
         if (reader.pid < 0) {
@@ -187,7 +194,7 @@ Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, dou
             if (!started) return started.error();
             reader = std::move(*started);
         }
-        if (sendRequest(reader.socket.fd, op, path)) break;
+        if (sendRequest(reader.socket.fd, op, absolute)) break;
         if (attempt > 0) return readerLost(reader, path);
         stopReader(reader);
     }
@@ -213,6 +220,7 @@ Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, dou
         stopReader(reader);
         return reply.error();
     }
+    if (reply->error && reply->error->file == absolute) reply->error->file = path;
     if (reply->error || (copy == PixelCopy::kDirect && copyFromReader(reader.pid, *reply))) {
         sendRequest(reader.socket.fd, ImageReaderOp::kRelease, {});
         return reply;

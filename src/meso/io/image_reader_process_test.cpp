@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 #include <sys/wait.h>
@@ -116,6 +117,23 @@ TEST(ImageReaderProcess, HandsTheFilesErrorBack) {
     ASSERT_FALSE(direct.ok());
     EXPECT_EQ(reply->error->message(), direct.error().message());
     EXPECT_EQ(reply->error->code, ExitCode::kInput);
+}
+
+TEST(ImageReaderProcess, RelativePathsFollowTheCallersDirectory) {
+    // The reader starts (or already runs) in this directory; the caller then moves.
+    ASSERT_TRUE(readImageThroughOiio(metadataExr()).ok());
+    const std::filesystem::path before = std::filesystem::current_path();
+    std::filesystem::current_path(std::filesystem::path(metadataExr()).parent_path());
+    const Result<LoadedImage> read = readImageThroughOiio("metadata.exr");
+    const Result<LoadedImage> missing = readImageThroughOiio("no-such.exr");
+    std::ofstream("damaged-here.tif", std::ios::binary) << std::string("II*\0garbage", 11);
+    const Result<LoadedImage> damaged = readImageThroughOiio("damaged-here.tif");
+    std::filesystem::current_path(before);
+    ASSERT_TRUE(read.ok()) << read.error().message();
+    EXPECT_EQ(read->image.width(), 37);
+    ASSERT_FALSE(damaged.ok());
+    EXPECT_EQ(damaged.error().file, "damaged-here.tif");
+    ASSERT_FALSE(missing.ok());
 }
 
 TEST(ImageReaderProcess, ACrashBecomesTheFilesErrorAndTheNextFileReads) {
