@@ -1,9 +1,9 @@
 // meso-image-reader: decodes the images meso reads through OpenImageIO, in a process of its own
 // (io/image_reader_process.h). Requests arrive on descriptor 0 (a socket), each as a 64-bit
 // length and an encoded request (io/image_stream.h); each reply is a length and a header on
-// the same socket. The reply's images stay here, for meso to copy, until it releases them or
-// asks for the next file; on kCopyPixels they are written from offset 0 of the shared memory
-// file on descriptor 3. It ends when meso closes the socket.
+// the same socket. It starts by sending kImageReaderHello. The reply's images stay here, for
+// meso to copy, until it releases them; on kCopyPixels they are written from offset 0 of the
+// shared memory file on descriptor 3. It ends when meso closes the socket.
 #include <meso/io/descriptor_io.h>
 #include <meso/io/image_stream.h>
 #include <meso/io/oiio_backend.h>
@@ -42,6 +42,9 @@ meso::ImageReply answer(meso::ImageReaderOp op, const std::string& path) {
 int main() {
     constexpr int kSocket = 0, kPixels = 3;
     meso::ImageReply held; // the last reply, until meso has its pixels
+    bool crashOnRelease = false;
+    const uint64_t hello = meso::kImageReaderHello;
+    if (!meso::sendAll(kSocket, reinterpret_cast<const char*>(&hello), sizeof hello)) return 0;
     for (;;) {
         uint64_t size = 0;
         if (meso::receiveAll(kSocket, reinterpret_cast<char*>(&size), sizeof size) !=
@@ -59,12 +62,19 @@ int main() {
             if (!meso::sendAll(kSocket, &done, 1)) return 0;
             continue;
         }
+        // Freed before the answer: a heap a codec damaged shows here, charged to its file.
         held = {};
-        if (op == meso::ImageReaderOp::kRelease) continue;
+        if (op == meso::ImageReaderOp::kRelease && crashOnRelease) std::raise(SIGSEGV);
+        if (op == meso::ImageReaderOp::kRelease) {
+            const char done = 1;
+            if (!meso::sendAll(kSocket, &done, 1)) return 0;
+            continue;
+        }
         if (op == meso::ImageReaderOp::kCrashForTest) std::raise(SIGSEGV);
         if (op == meso::ImageReaderOp::kHangForTest)
             for (;;) ::pause();
-        held = answer(op, path);
+        crashOnRelease = op == meso::ImageReaderOp::kCrashOnReleaseForTest;
+        held = answer(crashOnRelease ? meso::ImageReaderOp::kReadImage : op, path);
         const std::vector<char> header = meso::encodeImageReplyHeader(held);
         const uint64_t headerSize = header.size();
         if (!meso::sendAll(kSocket, reinterpret_cast<const char*>(&headerSize),

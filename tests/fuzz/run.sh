@@ -34,7 +34,9 @@ elif [[ $TARGET == images ]]; then
   LIBRARY_NAME=codec
   LIBRARY='lib(tiff|OpenEXR|OpenEXRCore|Iex|IlmThread|Imath|OpenImageIO|OpenImageIO_Util|jpeg|z|deflate|jbig|lzma|zstd|Lerc|webp|png16)[-.0-9_]*[.]so'
   READER=$PWD/build/lib/meso/meso-image-reader
-  [[ -x $READER ]] || { echo "images: build meso first (./setup.sh): $READER is missing" >&2; exit 1; }
+  [[ -f build/build.ninja ]] || { echo "images: build meso first (./setup.sh): build/ is missing" >&2; exit 1; }
+  # The replay's reader must be this tree's.
+  cmake --build build --target meso-image-reader >/dev/null || exit 1
   REPLAY=(MESO_IMAGE_READER="$READER")
 fi
 [[ -n ${LIBRARY:-} ]] && MODE=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
@@ -55,7 +57,7 @@ fi
 status=0
 touch build-fuzz/work/$TARGET.start
 # detect_leaks=0: the readers' errors are values, but third-party parsers keep caches.
-(cd build-fuzz/work && env "${ENVIRONMENT[@]}" ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
+(cd build-fuzz/work && env -u MESO_IMAGE_READER "${ENVIRONMENT[@]}" ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
   ../fuzz_"$BINARY" -max_total_time="$SECONDS_TO_RUN" -timeout=10 -rss_limit_mb=2560 \
   -max_len=65536 -print_final_stats=1 -artifact_prefix="../artifacts/$TARGET-" "${MODE[@]}" "$@" \
   "../corpus/$BINARY" >"../$TARGET.log" 2>&1) || status=$?
@@ -81,7 +83,7 @@ else
     [[ $artifact == $TARGET-slow-unit-* ]] && continue
     # Whose crash: the first frame of the report that is the library's or meso's (a hang's
     # report is the stack it hung in).
-    owner=$(cd build-fuzz/work && env "${ENVIRONMENT[@]}" ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
+    owner=$(cd build-fuzz/work && env -u MESO_IMAGE_READER "${ENVIRONMENT[@]}" ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
       timeout 60 ../fuzz_"$BINARY" -timeout=10 -rss_limit_mb=2560 "../artifacts/$artifact" 2>&1 \
       | grep -m1 -o -E "$LIBRARY|/src/meso[^ ]*" || true)
     if [[ -n $owner && $owner != */src/meso* ]]; then

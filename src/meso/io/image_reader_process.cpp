@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <fcntl.h>
 #include <mutex>
 #include <spawn.h>
@@ -50,9 +51,35 @@ struct Descriptor {
 struct ReaderProcess {
     pid_t pid = -1;
     pid_t owner = -1; // the process that started it
+    int served = 0;   // files it has answered
     Descriptor socket;
     Descriptor pixels;
 };
+
+// The one reader of this process and the lock its requests take turns on. A fork waits for the
+// request in flight; the child starts with no reader (its parent's descriptors closed, so the
+// parent's reader still ends when the parent closes its end).
+struct ReaderState {
+    std::mutex mutex;
+    ReaderProcess reader;
+};
+
+ReaderState* gState = nullptr;
+
+ReaderState& readerState() {
+    static ReaderState* state = [] {
+        gState = new ReaderState; // never destroyed: the reader outlives static destruction
+        ::pthread_atfork([] { gState->mutex.lock(); }, [] { gState->mutex.unlock(); },
+                         [] {
+                             gState->reader.socket.reset();
+                             gState->reader.pixels.reset();
+                             gState->reader = ReaderProcess{};
+                             gState->mutex.unlock();
+                         });
+        return gState;
+    }();
+    return *state;
+}
 
 bool sendRequest(int fd, ImageReaderOp op, const std::string& path) {
     const std::vector<char> request = encodeImageRequest(op, path);
@@ -100,7 +127,8 @@ int highDescriptor(int fd) {
     return high;
 }
 
-Result<ReaderProcess> startReader(const std::string& path) {
+Result<ReaderProcess> startReader(const std::string& path,
+                                  std::chrono::steady_clock::time_point deadline) {
 #ifdef MESO_IMAGE_READER_BUILD_PATH
     const char* buildPath = MESO_IMAGE_READER_BUILD_PATH;
 #else
@@ -122,7 +150,7 @@ Result<ReaderProcess> startReader(const std::string& path) {
     ReaderProcess reader;
     reader.owner = ::getpid();
     reader.socket.reset(highDescriptor(ends[0]));
-    const Descriptor childEnd(highDescriptor(ends[1]));
+    Descriptor childEnd(highDescriptor(ends[1]));
     reader.pixels.reset(highDescriptor(::memfd_create("meso-image-pixels", MFD_CLOEXEC)));
     if (reader.socket.fd < 0 || childEnd.fd < 0 || reader.pixels.fd < 0)
         return inputError(path, "cannot start " + std::string(kReaderName));
@@ -133,15 +161,46 @@ Result<ReaderProcess> startReader(const std::string& path) {
     // The codecs' own messages would break the one-line error rule: they go nowhere.
     posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    // Nothing else of this process's: no other descriptors, no blocked or ignored signals.
+    posix_spawn_file_actions_addclosefrom_np(&actions, 4);
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t signals;
+    sigemptyset(&signals);
+    posix_spawnattr_setsigmask(&attributes, &signals);
+    sigfillset(&signals);
+    posix_spawnattr_setsigdefault(&attributes, &signals);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
     const std::string programText = program.string();
     char* argv[] = {const_cast<char*>(programText.c_str()), nullptr};
     const int failed =
-        ::posix_spawn(&reader.pid, programText.c_str(), &actions, nullptr, argv, environ);
+        ::posix_spawn(&reader.pid, programText.c_str(), &actions, &attributes, argv, environ);
+    posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
+    // Only the reader holds its end: its exit must reach this one as the end of the stream.
+    childEnd.reset();
     if (failed != 0)
         return inputError(path,
                           "cannot start " + std::string(kReaderName) + " (" + programText + ")");
-    return reader;
+    // Its hello says it runs and speaks this build's protocol: a reader that cannot start (a
+    // library missing) or belongs to another build is this machine's problem, not the file's.
+    uint64_t hello = 0;
+    const Receive received =
+        receiveAll(reader.socket.fd, reinterpret_cast<char*>(&hello), sizeof hello, deadline);
+    if (received == Receive::kDone && hello == kImageReaderHello) return reader;
+    ::kill(reader.pid, SIGKILL);
+    int status = 0;
+    while (::waitpid(reader.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    std::string why = "did not start in time";
+    if (received == Receive::kDone)
+        why = "belongs to another meso build";
+    else if (received == Receive::kFailed && WIFEXITED(status))
+        why = "could not start (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+    else if (received == Receive::kFailed && WIFSIGNALED(status))
+        why = std::string("could not start (") + strsignal(WTERMSIG(status)) + ")";
+    return Error{
+        path, {}, "meso's image reader " + programText + " " + why, ExitCode::kMissingFeature};
 }
 
 void stopReader(ReaderProcess& reader) {
@@ -155,9 +214,9 @@ void stopReader(ReaderProcess& reader) {
 
 // Why the reader stopped answering: the signal it died of, or an exit. Killed first, in case
 // it still runs: a reader already dead keeps the status it died with.
-Error readerLost(ReaderProcess& reader, const std::string& path) {
+Error readerLost(ReaderProcess& reader, const std::string& path, int& status) {
     ::kill(reader.pid, SIGKILL);
-    int status = 0;
+    status = 0;
     pid_t waited = 0;
     while ((waited = ::waitpid(reader.pid, &status, 0)) < 0 && errno == EINTR) {
     }
@@ -167,16 +226,115 @@ Error readerLost(ReaderProcess& reader, const std::string& path) {
     return inputError(path, std::string(kReaderName) + " failed on this file");
 }
 
+struct Exchange {
+    ImageReaderOp op;
+    const std::string& path;    // as the caller named it, for errors
+    const std::string absolute; // as the reader gets it
+    double timeoutSeconds;
+    PixelCopy copy;
+};
+
+// The reader's words about `absolute` name the file as the caller did.
+void nameAsCaller(Error& error, const Exchange& exchange) {
+    if (error.file == exchange.absolute) error.file = exchange.path;
+    for (std::string* text : {&error.problem, &error.place})
+        for (size_t at = 0; (at = text->find(exchange.absolute, at)) != std::string::npos;
+             at += exchange.path.size())
+            text->replace(at, exchange.absolute.size(), exchange.path);
+}
+
+// One request and its reply, with a reader started first where none runs; `crashed` says
+// whether the reader died of a signal on the way.
+Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exchange,
+                                      bool& crashed) {
+    const std::string& path = exchange.path;
+    crashed = false;
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(exchange.timeoutSeconds));
+    const auto lost = [&]() -> Error {
+        int status = 0;
+        Error why = readerLost(reader, path, status);
+        crashed = WIFSIGNALED(status);
+        return why;
+    };
+    const auto timedOut = [&]() -> Error {
+        stopReader(reader);
+        return childTimeoutError(path, kReaderName, exchange.timeoutSeconds);
+    };
+    // A reader left from an earlier file may have been ended from outside: one fresh start.
+    for (int attempt = 0;; ++attempt) {
+        if (reader.pid < 0) {
+            Result<ReaderProcess> started = startReader(path, deadline);
+            if (!started) return started.error();
+            reader = std::move(*started);
+        }
+        if (sendRequest(reader.socket.fd, exchange.op, exchange.absolute)) break;
+        if (attempt > 0) return lost();
+        stopReader(reader);
+    }
+    uint64_t headerSize = 0;
+    Receive received = receiveAll(reader.socket.fd, reinterpret_cast<char*>(&headerSize),
+                                  sizeof headerSize, deadline);
+    std::vector<char> header;
+    // A header is names and sizes: kilobytes. More is a reader gone wrong.
+    if (received == Receive::kDone && headerSize > (uint64_t(16) << 20))
+        received = Receive::kFailed;
+    if (received == Receive::kDone) {
+        header.resize(size_t(headerSize));
+        received = receiveAll(reader.socket.fd, header.data(), header.size(), deadline);
+    }
+    if (received == Receive::kTimedOut) return timedOut();
+    if (received == Receive::kFailed) return lost();
+    Result<ImageReply> reply = decodeImageReplyHeader(header, path);
+    if (!reply) {
+        stopReader(reader);
+        return reply.error();
+    }
+    if (reply->error) nameAsCaller(*reply->error, exchange);
+    const size_t expected = exchange.op == ImageReaderOp::kReadLevels ? kMaxReplyImages : 1;
+    if (!reply->error && (reply->images.empty() || reply->images.size() > expected)) {
+        stopReader(reader);
+        return inputError(path, std::string(kReaderName) + " handed back a damaged reply");
+    }
+    const bool direct =
+        exchange.copy == PixelCopy::kDirect && !reply->error && copyFromReader(reader.pid, *reply);
+    if (!reply->error && !direct) {
+        // Where reading another process's memory is not allowed: the shared memory file.
+        char done = 0;
+        received = sendRequest(reader.socket.fd, ImageReaderOp::kCopyPixels, {})
+                       ? receiveAll(reader.socket.fd, &done, 1, deadline)
+                       : Receive::kFailed;
+        if (received == Receive::kTimedOut) return timedOut();
+        if (received == Receive::kFailed) return lost();
+        const bool pixelsRead = done == 1 && readImagePixels(reader.pixels.fd, reply->images);
+        // The pages go back at once; the reader grows the file again for the next image.
+        if (::ftruncate(reader.pixels.fd, 0) != 0 || !pixelsRead) {
+            stopReader(reader);
+            return inputError(path, std::string(kReaderName) + " handed back a damaged reply");
+        }
+    }
+    // The reader frees the file's images and answers: a heap that its codec damaged shows
+    // there, and the crash is this file's.
+    char released = 0;
+    received = sendRequest(reader.socket.fd, ImageReaderOp::kRelease, {})
+                   ? receiveAll(reader.socket.fd, &released, 1, deadline)
+                   : Receive::kFailed;
+    if (received == Receive::kTimedOut) return timedOut();
+    if (received == Receive::kFailed || released != 1) return lost();
+    ++reader.served;
+    return reply;
+}
+
 } // namespace
 
 Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, double timeoutSeconds,
                                   PixelCopy copy) {
-    static std::mutex mutex;
-    static ReaderProcess reader;
-    const std::lock_guard<std::mutex> lock(mutex);
+    ReaderState& state = readerState();
+    const std::lock_guard<std::mutex> lock(state.mutex);
+    ReaderProcess& reader = state.reader;
     if (timeoutSeconds <= 0) timeoutSeconds = defaultChildTimeout(path);
-    // A process forked from the one that started the reader (a worker pool) must not talk to
-    // it over the same socket: it starts its own, leaving its parent's untouched.
+    // A process forked without fork() (a raw clone) must not share its parent's reader either.
     if (reader.pid > 0 && reader.owner != ::getpid()) {
         reader.socket.reset();
         reader.pixels.reset();
@@ -186,62 +344,13 @@ Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, dou
     // the file as the caller did.
     std::error_code error;
     const std::filesystem::path full = std::filesystem::absolute(path, error);
-    const std::string absolute = error ? path : full.string();
-    // A reader left from an earlier file may have been ended from outside: one fresh start.
-    for (int attempt = 0;; ++attempt) {
-        if (reader.pid < 0) {
-            Result<ReaderProcess> started = startReader(path);
-            if (!started) return started.error();
-            reader = std::move(*started);
-        }
-        if (sendRequest(reader.socket.fd, op, absolute)) break;
-        if (attempt > 0) return readerLost(reader, path);
-        stopReader(reader);
-    }
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(timeoutSeconds));
-    uint64_t headerSize = 0;
-    Receive received = receiveAll(reader.socket.fd, reinterpret_cast<char*>(&headerSize),
-                                  sizeof headerSize, deadline);
-    std::vector<char> header;
-    if (received == Receive::kDone && headerSize > (uint64_t(1) << 30)) received = Receive::kFailed;
-    if (received == Receive::kDone) {
-        header.resize(size_t(headerSize));
-        received = receiveAll(reader.socket.fd, header.data(), header.size(), deadline);
-    }
-    if (received == Receive::kTimedOut) {
-        stopReader(reader);
-        return childTimeoutError(path, kReaderName, timeoutSeconds);
-    }
-    if (received == Receive::kFailed) return readerLost(reader, path);
-    Result<ImageReply> reply = decodeImageReplyHeader(header, path);
-    if (!reply) {
-        stopReader(reader);
-        return reply.error();
-    }
-    if (reply->error && reply->error->file == absolute) reply->error->file = path;
-    if (reply->error || (copy == PixelCopy::kDirect && copyFromReader(reader.pid, *reply))) {
-        sendRequest(reader.socket.fd, ImageReaderOp::kRelease, {});
-        return reply;
-    }
-    // Where reading another process's memory is not allowed: through the shared memory file.
-    char done = 0;
-    received = sendRequest(reader.socket.fd, ImageReaderOp::kCopyPixels, {})
-                   ? receiveAll(reader.socket.fd, &done, 1, deadline)
-                   : Receive::kFailed;
-    if (received == Receive::kTimedOut) {
-        stopReader(reader);
-        return childTimeoutError(path, kReaderName, timeoutSeconds);
-    }
-    if (received == Receive::kFailed) return readerLost(reader, path);
-    const bool pixelsRead = done == 1 && readImagePixels(reader.pixels.fd, reply->images);
-    // The pages go back at once; the reader grows the file again for the next image.
-    if (::ftruncate(reader.pixels.fd, 0) != 0 || !pixelsRead) {
-        stopReader(reader);
-        return inputError(path, std::string(kReaderName) + " handed back a damaged reply");
-    }
-    sendRequest(reader.socket.fd, ImageReaderOp::kRelease, {});
+    const Exchange exchange{op, path, error ? path : full.string(), timeoutSeconds, copy};
+    // A crash in a reader that had served other files may be their damage showing late: the
+    // file is tried once more in a fresh reader before it is blamed.
+    const bool servedBefore = reader.pid > 0 && reader.served > 0;
+    bool crashed = false;
+    Result<ImageReply> reply = exchangeWithReader(reader, exchange, crashed);
+    if (crashed && servedBefore) reply = exchangeWithReader(reader, exchange, crashed);
     return reply;
 }
 

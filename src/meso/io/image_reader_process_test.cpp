@@ -149,6 +149,44 @@ TEST(ImageReaderProcess, ACrashBecomesTheFilesErrorAndTheNextFileReads) {
     EXPECT_EQ(next->image.width(), 37);
 }
 
+TEST(ImageReaderProcess, ACrashWhileFreeingTheImageIsThatFilesError) {
+    // Where a codec damaged the heap, the reader often dies freeing that file's images: the
+    // file is blamed (tried twice, in two readers), not the next one.
+    ASSERT_TRUE(readImageThroughOiio(metadataExr()).ok());
+    Result<ImageReply> crashed =
+        askImageReader(ImageReaderOp::kCrashOnReleaseForTest, metadataExr());
+    ASSERT_FALSE(crashed.ok());
+    EXPECT_EQ(crashed.error().problem.rfind("the image reader crashed on this file (", 0), 0u)
+        << crashed.error().problem;
+    Result<LoadedImage> next = readImageThroughOiio(metadataExr());
+    ASSERT_TRUE(next.ok()) << next.error().message();
+}
+
+TEST(ImageReaderProcess, AReaderThatCannotStartIsAMissingFeature) {
+    // A reader that exits at once (a library missing), then one of another build (a wrong
+    // hello): exit code 5 with the reason, never a damaged-file error.
+    const std::string other = scratch() / "other-build-reader";
+    std::ofstream(other) << "#!/bin/sh\nprintf 'notmeso!' >&0\nsleep 5\n";
+    std::filesystem::permissions(other, std::filesystem::perms::owner_all);
+    const struct {
+        const char* program;
+        const char* why;
+    } cases[] = {{"/bin/false", "could not start (exit status 1)"},
+                 {nullptr, "belongs to another meso build"}};
+    for (const auto& c : cases) {
+        ::setenv("MESO_IMAGE_READER", c.program ? c.program : other.c_str(), 1);
+        // The running reader ends (a crash), and the file is tried in a fresh one.
+        Result<ImageReply> reply = askImageReader(ImageReaderOp::kCrashForTest, metadataExr());
+        Result<LoadedImage> next = readImageThroughOiio(metadataExr());
+        ::unsetenv("MESO_IMAGE_READER");
+        ASSERT_FALSE(next.ok());
+        EXPECT_EQ(next.error().code, ExitCode::kMissingFeature);
+        EXPECT_NE(next.error().problem.find(c.why), std::string::npos) << next.error().problem;
+    }
+    Result<LoadedImage> read = readImageThroughOiio(metadataExr());
+    ASSERT_TRUE(read.ok()) << read.error().message();
+}
+
 TEST(ImageReaderProcess, AHangIsKilledAndTheNextFileReads) {
     Result<ImageReply> hung = askImageReader(ImageReaderOp::kHangForTest, metadataExr(), 0.5);
     ASSERT_FALSE(hung.ok());

@@ -105,13 +105,15 @@ Result<ImageReply> decodeImageReplyHeader(std::span<const char> bytes, const std
         info.metadata.emplace(std::move(key), std::move(value));
     }
     ok = ok && r.string(info.blockFormat) && r.count(levels) && r.count(count) &&
-         count <= bytes.size() && bits <= 64 && levels <= 64;
+         count <= kMaxReplyImages && bits <= 64 && levels <= 64;
+    uint64_t total = 0; // a chain's levels together hold less than 4/3 of its level 0
     for (uint64_t i = 0; ok && i < count; ++i) {
         uint64_t width = 0, height = 0, channels = 0, address = 0;
         ok = r.count(width) && r.count(height) && r.count(channels) && r.count(address) &&
              width >= 1 && height >= 1 && width <= uint64_t(kMaxImageSide) &&
              height <= uint64_t(kMaxImageSide) && channels >= 1 && channels <= 4 &&
-             width * height * channels * 4 <= kMaxImageBytes;
+             width * height * channels * 4 <= kMaxImageBytes &&
+             (total += width * height * channels * 4) <= kMaxImageBytes / 3 * 4;
         if (ok) reply.images.emplace_back(int(width), int(height), int(channels));
         reply.pixelAddresses.push_back(address);
     }

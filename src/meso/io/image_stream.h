@@ -18,14 +18,23 @@
 
 namespace meso {
 
+// The reader's first 8 bytes once it runs: this value, which changes with the protocol, so a
+// reader of another meso build is told apart from a file it cannot read.
+inline constexpr uint64_t kImageReaderHello = 0x3268696f73656dull; // "mesoih2"
+
+// Most images one reply holds (a mip chain's levels).
+inline constexpr size_t kMaxReplyImages = 64;
+
 enum class ImageReaderOp : char {
     kReadImage = 'I',  // the first image (OiioBackend::readImage)
     kReadLevels = 'L', // every mip level (OiioBackend::readLevels)
     kCopyPixels = 'P', // the last reply's pixels into the shared memory file, then one byte
-    kRelease = 'R',    // the last reply's images are no longer needed (no answer)
-    // For the tests of containment: the reader ends by SIGSEGV, or never answers.
+    kRelease = 'R',    // the last reply's images are freed, then one byte
+    // For the tests of containment: the reader ends by SIGSEGV, never answers, or reads the
+    // image and ends by SIGSEGV when it is released.
     kCrashForTest = 'C',
     kHangForTest = 'H',
+    kCrashOnReleaseForTest = 'X',
 };
 
 std::vector<char> encodeImageRequest(ImageReaderOp op, const std::string& path);
