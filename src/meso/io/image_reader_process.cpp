@@ -12,7 +12,9 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <deque>
 #include <mutex>
+#include <thread>
 #include <spawn.h>
 #include <sys/mman.h>
 #include <sys/socket.h>
@@ -56,29 +58,66 @@ struct ReaderProcess {
     Descriptor pixels;
 };
 
-// The one reader of this process and the lock its requests take turns on. A fork waits for the
-// request in flight; the child starts with no reader (its parent's descriptors closed, so the
-// parent's reader still ends when the parent closes its end).
-struct ReaderState {
+// The readers of this process, one per request in flight up to the core count, each with the
+// lock its requests take turns on. A fork waits for the requests in flight; the child starts
+// with none (its parent's descriptors closed, so the parent's readers still end when the parent
+// closes its ends).
+struct ReaderSlot {
     std::mutex mutex;
     ReaderProcess reader;
 };
 
-ReaderState* gState = nullptr;
+struct ReaderPool {
+    std::mutex mutex;             // guards `slots` and `next`
+    std::deque<ReaderSlot> slots; // a deque: slots never move
+    size_t next = 0;              // where a request waits when every reader is busy
+};
 
-ReaderState& readerState() {
-    static ReaderState* state = [] {
-        gState = new ReaderState; // never destroyed: the reader outlives static destruction
-        ::pthread_atfork([] { gState->mutex.lock(); }, [] { gState->mutex.unlock(); },
-                         [] {
-                             gState->reader.socket.reset();
-                             gState->reader.pixels.reset();
-                             gState->reader = ReaderProcess{};
-                             gState->mutex.unlock();
-                         });
-        return gState;
+ReaderPool* gPool = nullptr;
+
+ReaderPool& readerPool() {
+    static ReaderPool* pool = [] {
+        gPool = new ReaderPool; // never destroyed: readers outlive static destruction
+        ::pthread_atfork(
+            [] {
+                gPool->mutex.lock();
+                for (ReaderSlot& slot : gPool->slots) slot.mutex.lock();
+            },
+            [] {
+                for (ReaderSlot& slot : gPool->slots) slot.mutex.unlock();
+                gPool->mutex.unlock();
+            },
+            [] {
+                for (ReaderSlot& slot : gPool->slots) {
+                    slot.reader.socket.reset();
+                    slot.reader.pixels.reset();
+                    slot.reader = ReaderProcess{};
+                    slot.mutex.unlock();
+                }
+                gPool->mutex.unlock();
+            });
+        return gPool;
     }();
-    return *state;
+    return *pool;
+}
+
+// A free reader's slot, locked: an idle one, else a new one while there are fewer than cores,
+// else the next busy one in turn (waited for).
+ReaderSlot& acquireReader() {
+    ReaderPool& pool = readerPool();
+    std::unique_lock<std::mutex> lock(pool.mutex);
+    for (ReaderSlot& slot : pool.slots)
+        if (slot.mutex.try_lock()) return slot;
+    const size_t most = std::max(1u, std::thread::hardware_concurrency());
+    if (pool.slots.size() < most) {
+        ReaderSlot& slot = pool.slots.emplace_back();
+        slot.mutex.lock();
+        return slot;
+    }
+    ReaderSlot& slot = pool.slots[pool.next++ % pool.slots.size()];
+    lock.unlock();
+    slot.mutex.lock();
+    return slot;
 }
 
 bool sendRequest(int fd, ImageReaderOp op, const std::string& path) {
@@ -330,9 +369,9 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
 
 Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, double timeoutSeconds,
                                   PixelCopy copy) {
-    ReaderState& state = readerState();
-    const std::lock_guard<std::mutex> lock(state.mutex);
-    ReaderProcess& reader = state.reader;
+    ReaderSlot& slot = acquireReader();
+    const std::lock_guard<std::mutex> lock(slot.mutex, std::adopt_lock);
+    ReaderProcess& reader = slot.reader;
     if (timeoutSeconds <= 0) timeoutSeconds = defaultChildTimeout(path);
     // A process forked without fork() (a raw clone) must not share its parent's reader either.
     if (reader.pid > 0 && reader.owner != ::getpid()) {

@@ -5,9 +5,9 @@
 // there becomes one input Error naming the file, and meso goes on.
 //
 // The reader is started (posix_spawn, so that no state of this process's threads is inherited)
-// at the first such file and serves every later one; OpenImageIO's ~260 libraries load once,
-// in the reader, instead of in meso. A reader that crashed or hung is killed and the next file
-// starts a fresh one. Requests from several threads take turns.
+// at the first such file and serves every later one; OpenImageIO's ~260 libraries load in the
+// reader instead of in meso. A reader that crashed or hung is killed and the next file starts a
+// fresh one. Threads that read at once get a reader each, up to the core count, then take turns.
 #pragma once
 
 #include <meso/io/image_stream.h>

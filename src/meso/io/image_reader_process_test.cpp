@@ -196,7 +196,7 @@ TEST(ImageReaderProcess, AHangIsKilledAndTheNextFileReads) {
     EXPECT_EQ(next->image.height(), 21);
 }
 
-TEST(ImageReaderProcess, ThreadsTakeTurns) {
+TEST(ImageReaderProcess, ThreadsReadAtOnceEachWhole) {
     const Result<LoadedImage> expected = readInThisProcess(metadataExr());
     ASSERT_TRUE(expected.ok());
     std::vector<int> same(4, 0);
