@@ -288,9 +288,6 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
                                       bool& crashed) {
     const std::string& path = exchange.path;
     crashed = false;
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(exchange.timeoutSeconds));
     const auto lost = [&]() -> Error {
         int status = 0;
         Error why = readerLost(reader, path, status);
@@ -304,7 +301,9 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
     // A reader left from an earlier file may have been ended from outside: one fresh start.
     for (int attempt = 0;; ++attempt) {
         if (reader.pid < 0) {
-            Result<ReaderProcess> started = startReader(path, deadline);
+            // A start has its own minute, however short the file's time.
+            Result<ReaderProcess> started =
+                startReader(path, std::chrono::steady_clock::now() + std::chrono::seconds(60));
             if (!started) return started.error();
             reader = std::move(*started);
         }
@@ -312,6 +311,9 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
         if (attempt > 0) return lost();
         stopReader(reader);
     }
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(exchange.timeoutSeconds));
     uint64_t headerSize = 0;
     Receive received = receiveAll(reader.socket.fd, reinterpret_cast<char*>(&headerSize),
                                   sizeof headerSize, deadline);
