@@ -275,6 +275,7 @@ struct Exchange {
 
 // The reader's words about `absolute` name the file as the caller did.
 void nameAsCaller(Error& error, const Exchange& exchange) {
+    if (exchange.absolute.empty() || exchange.absolute == exchange.path) return;
     if (error.file == exchange.absolute) error.file = exchange.path;
     for (std::string* text : {&error.problem, &error.place})
         for (size_t at = 0; (at = text->find(exchange.absolute, at)) != std::string::npos;
