@@ -52,8 +52,7 @@ struct Descriptor {
 // writes pixels into (its descriptors 0 and 3).
 struct ReaderProcess {
     pid_t pid = -1;
-    pid_t owner = -1; // the process that started it
-    int served = 0;   // files it has answered
+    int served = 0; // files it has answered
     Descriptor socket;
     Descriptor pixels;
 };
@@ -73,30 +72,28 @@ struct ReaderPool {
     size_t next = 0;              // where a request waits when every reader is busy
 };
 
-ReaderPool* gPool = nullptr;
-
 ReaderPool& readerPool() {
     static ReaderPool* pool = [] {
-        gPool = new ReaderPool; // never destroyed: readers outlive static destruction
+        auto* created = new ReaderPool; // never destroyed: readers outlive static destruction
         ::pthread_atfork(
             [] {
-                gPool->mutex.lock();
-                for (ReaderSlot& slot : gPool->slots) slot.mutex.lock();
+                readerPool().mutex.lock();
+                for (ReaderSlot& slot : readerPool().slots) slot.mutex.lock();
             },
             [] {
-                for (ReaderSlot& slot : gPool->slots) slot.mutex.unlock();
-                gPool->mutex.unlock();
+                for (ReaderSlot& slot : readerPool().slots) slot.mutex.unlock();
+                readerPool().mutex.unlock();
             },
             [] {
-                for (ReaderSlot& slot : gPool->slots) {
+                for (ReaderSlot& slot : readerPool().slots) {
                     slot.reader.socket.reset();
                     slot.reader.pixels.reset();
                     slot.reader = ReaderProcess{};
                     slot.mutex.unlock();
                 }
-                gPool->mutex.unlock();
+                readerPool().mutex.unlock();
             });
-        return gPool;
+        return created;
     }();
     return *pool;
 }
@@ -187,7 +184,6 @@ Result<ReaderProcess> startReader(const std::string& path,
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
         return inputError(path, "cannot start " + std::string(kReaderName));
     ReaderProcess reader;
-    reader.owner = ::getpid();
     reader.socket.reset(highDescriptor(ends[0]));
     Descriptor childEnd(highDescriptor(ends[1]));
     reader.pixels.reset(highDescriptor(::memfd_create("meso-image-pixels", MFD_CLOEXEC)));
@@ -376,12 +372,6 @@ Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, dou
     const std::lock_guard<std::mutex> lock(slot.mutex, std::adopt_lock);
     ReaderProcess& reader = slot.reader;
     if (timeoutSeconds <= 0) timeoutSeconds = defaultChildTimeout(path);
-    // A process forked without fork() (a raw clone) must not share its parent's reader either.
-    if (reader.pid > 0 && reader.owner != ::getpid()) {
-        reader.socket.reset();
-        reader.pixels.reset();
-        reader = ReaderProcess{};
-    }
     // The reader keeps the directory it started in: it gets the full path, and its errors name
     // the file as the caller did.
     std::error_code error;

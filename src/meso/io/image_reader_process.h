@@ -17,7 +17,8 @@
 
 namespace meso {
 
-// The reader's reply for `path`, or an input Error if the reader crashed, hung (past
+// The reader's reply for `path` (where it carries no error: one image for kReadImage, 1 to
+// kMaxReplyImages for kReadLevels), or an input Error if the reader crashed, hung (past
 // timeoutSeconds; 0: a minute plus two seconds per MB of file, as for meshes) or could not
 // start; kMissingFeature if meso-image-reader is not installed. $MESO_IMAGE_READER names the
 // reader's full path where it is set; otherwise it is looked for in ../lib/meso/ beside the

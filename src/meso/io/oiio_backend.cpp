@@ -42,6 +42,17 @@ bool readInProcess() {
 
 } // namespace
 
+namespace {
+
+// The reader's reply, the file's error as its own.
+Result<ImageReply> readerReply(ImageReaderOp op, const std::string& path) {
+    Result<ImageReply> reply = askImageReader(op, path);
+    if (reply && reply->error) return *reply->error;
+    return reply;
+}
+
+} // namespace
+
 Result<LoadedImage> readImageThroughOiio(const std::string& path) {
     MESO_TRY(checkExrHeaderFile(path));
     if (readInProcess()) {
@@ -49,11 +60,9 @@ Result<LoadedImage> readImageThroughOiio(const std::string& path) {
         if (!backend) return backend.error();
         return (*backend)->readImage(path);
     }
-    Result<ImageReply> reply = askImageReader(ImageReaderOp::kReadImage, path);
+    // askImageReader hands back exactly one image for kReadImage.
+    Result<ImageReply> reply = readerReply(ImageReaderOp::kReadImage, path);
     if (!reply) return reply.error();
-    if (reply->error) return *reply->error;
-    if (reply->images.size() != 1)
-        return inputError(path, "the image reader handed back a damaged reply");
     return LoadedImage{std::move(reply->images[0]), std::move(reply->info), {}};
 }
 
@@ -64,11 +73,8 @@ Result<std::vector<Image>> readLevelsThroughOiio(const std::string& path) {
         if (!backend) return backend.error();
         return (*backend)->readLevels(path);
     }
-    Result<ImageReply> reply = askImageReader(ImageReaderOp::kReadLevels, path);
+    Result<ImageReply> reply = readerReply(ImageReaderOp::kReadLevels, path);
     if (!reply) return reply.error();
-    if (reply->error) return *reply->error;
-    if (reply->images.empty())
-        return inputError(path, "the image reader handed back a damaged reply");
     return std::move(reply->images);
 }
 
