@@ -69,10 +69,25 @@ nlohmann::json describeMesh(const Mesh& mesh) {
         for (size_t m = 0; m < mesh.materials.size(); ++m) {
             const MeshMaterial& material = mesh.materials[m];
             const glm::vec4& f = material.baseColorFactor;
-            materials.push_back({{"name", material.name},
-                                 {"triangles", counts[m]},
-                                 {"base_color_factor", {f.x, f.y, f.z, f.w}},
-                                 {"base_color_texture", material.baseColorTexture}});
+            const glm::vec3& e = material.emissiveFactor;
+            nlohmann::json entry = {{"name", material.name},
+                                    {"triangles", counts[m]},
+                                    {"base_color_factor", {f.x, f.y, f.z, f.w}},
+                                    {"base_color_texture", material.baseColorTexture.path},
+                                    {"metallic_factor", material.metallicFactor},
+                                    {"roughness_factor", material.roughnessFactor},
+                                    {"emissive_factor", {e.x, e.y, e.z}}};
+            // The other textures, where the material names them.
+            for (const auto& [key, texture] :
+                 {std::pair{"metallic_roughness_texture", &material.metallicRoughnessTexture},
+                  {"metallic_texture", &material.metallicTexture},
+                  {"roughness_texture", &material.roughnessTexture},
+                  {"emissive_texture", &material.emissiveTexture},
+                  {"opacity_texture", &material.opacityTexture},
+                  {"occlusion_texture", &material.occlusionTexture},
+                  {"normal_texture", &material.normalTexture}})
+                if (!texture->empty()) entry[key] = texture->path;
+            materials.push_back(std::move(entry));
         }
         j["materials"] = materials;
     }

@@ -9,14 +9,35 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <initializer_list>
 #include <unordered_map>
 
 namespace meso {
 
 namespace {
 
+// The first texture of the first type the material has, as a file beside the mesh ("*N" names
+// a texture inside the file, which meso does not take from Assimp).
+MaterialTexture textureOf(const aiMaterial* m, std::initializer_list<aiTextureType> types,
+                          const std::string& path) {
+    MaterialTexture out;
+    for (aiTextureType type : types) {
+        aiString texture;
+        if (m->GetTexture(type, 0, &texture) != AI_SUCCESS || texture.length == 0) continue;
+        if (texture.C_Str()[0] == '*') return out;
+        out.path = (std::filesystem::path(path).parent_path() / texture.C_Str())
+                       .lexically_normal()
+                       .string();
+        return out;
+    }
+    return out;
+}
+
+// Assimp's material keys in glTF's terms (mesh.h); FBX and the other formats Assimp reads.
 MeshMaterial materialOf(const aiMaterial* m, const std::string& path) {
-    MeshMaterial out{"default", glm::vec4(1.0f), {}, {}};
+    MeshMaterial out;
+    out.name = "default";
+    out.metallicFactor = 0; // what FBX's Phong and Lambert materials are
     if (!m) return out;
     aiString name;
     if (m->Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0) out.name = name.C_Str();
@@ -24,13 +45,26 @@ MeshMaterial materialOf(const aiMaterial* m, const std::string& path) {
     if (m->Get(AI_MATKEY_BASE_COLOR, color) == AI_SUCCESS ||
         m->Get(AI_MATKEY_COLOR_DIFFUSE, color) == AI_SUCCESS)
         out.baseColorFactor = glm::vec4(color.r, color.g, color.b, color.a);
-    aiString texture;
-    if ((m->GetTexture(aiTextureType_BASE_COLOR, 0, &texture) == AI_SUCCESS ||
-         m->GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS) &&
-        texture.length > 0 && texture.C_Str()[0] != '*') // "*N" names a texture inside the file
-        out.baseColorTexture = (std::filesystem::path(path).parent_path() / texture.C_Str())
-                                   .lexically_normal()
-                                   .string();
+    float value = 0;
+    if (m->Get(AI_MATKEY_OPACITY, value) == AI_SUCCESS) out.baseColorFactor.w = value;
+    if (m->Get(AI_MATKEY_METALLIC_FACTOR, value) == AI_SUCCESS) out.metallicFactor = value;
+    if (m->Get(AI_MATKEY_ROUGHNESS_FACTOR, value) == AI_SUCCESS) out.roughnessFactor = value;
+    aiColor3D emissive;
+    if (m->Get(AI_MATKEY_COLOR_EMISSIVE, emissive) == AI_SUCCESS)
+        out.emissiveFactor = glm::vec3(emissive.r, emissive.g, emissive.b);
+    if (m->Get(AI_MATKEY_EMISSIVE_INTENSITY, value) == AI_SUCCESS) out.emissiveFactor *= value;
+    out.baseColorTexture = textureOf(m, {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}, path);
+    out.metallicTexture = textureOf(m, {aiTextureType_METALNESS}, path);
+    out.roughnessTexture = textureOf(m, {aiTextureType_DIFFUSE_ROUGHNESS}, path);
+    out.emissiveTexture =
+        textureOf(m, {aiTextureType_EMISSION_COLOR, aiTextureType_EMISSIVE}, path);
+    if (!out.emissiveTexture.empty() && out.emissiveFactor == glm::vec3(0.0f))
+        out.emissiveFactor = glm::vec3(1.0f);
+    out.opacityTexture = textureOf(m, {aiTextureType_OPACITY}, path);
+    out.occlusionTexture =
+        textureOf(m, {aiTextureType_AMBIENT_OCCLUSION, aiTextureType_LIGHTMAP}, path);
+    out.normalTexture = textureOf(m, {aiTextureType_NORMALS, aiTextureType_NORMAL_CAMERA}, path);
+    if (out.baseColorFactor.w < 1 || !out.opacityTexture.empty()) out.alphaMode = AlphaMode::kBlend;
     return out;
 }
 

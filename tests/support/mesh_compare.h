@@ -40,7 +40,7 @@ inline void expectSameMesh(const Mesh& a, const Mesh& b) {
     for (size_t m = 0; m < a.materials.size(); ++m) {
         EXPECT_EQ(a.materials[m].name, b.materials[m].name);
         EXPECT_EQ(a.materials[m].baseColorFactor, b.materials[m].baseColorFactor);
-        EXPECT_EQ(a.materials[m].baseColorTexture, b.materials[m].baseColorTexture);
+        EXPECT_EQ(a.materials[m].baseColorTexture.path, b.materials[m].baseColorTexture.path);
     }
     EXPECT_TRUE(sameBytes(a.triangleMaterial, b.triangleMaterial, "triangle materials"));
     ASSERT_EQ(a.colorSets.size(), b.colorSets.size());

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <support/test_materials.h>
 
 namespace meso {
 namespace {
@@ -264,8 +265,8 @@ TEST(BakeIds, MultiSampleTexelsTakeTheirMostCommonId) {
     Mesh high = flatGrid(4, 0, 0, 0.575f, 1, 0.02f);
     append(high, flatGrid(4, 0.575f, 0, 1, 1, 0.02f));
     high.partNames = {"left", "right"};
-    high.materials = {MeshMaterial{"left", glm::vec4(1.0f), "", {}},
-                      MeshMaterial{"right", glm::vec4(1.0f), "", {}}};
+    high.materials = {namedMaterial("left", glm::vec4(1.0f), ""),
+                      namedMaterial("right", glm::vec4(1.0f), "")};
     for (size_t t = 0; t < high.triangleCount(); ++t) {
         high.trianglePart.push_back(t < 32 ? 0 : 1);
         high.triangleMaterial.push_back(t < 32 ? 0 : 1);
@@ -324,8 +325,7 @@ TEST(BakeBaseColor, CheckerMovesFromTheHighUvsIntoTheLowOnes) {
     Mesh high = flatGrid(4, 0, 0, 1, 1, 0.02f);
     for (size_t v = 0; v < high.positions.size(); ++v)
         high.uvSets[0][v] = 2.0f * glm::vec2(high.positions[v].y, high.positions[v].x);
-    high.materials = {
-        MeshMaterial{"checker", glm::vec4(0.5f, 1.0f, 1.0f, 1.0f), "checker.png", {}}};
+    high.materials = {namedMaterial("checker", glm::vec4(0.5f, 1.0f, 1.0f, 1.0f), "checker.png")};
     high.triangleMaterial.assign(high.triangleCount(), 0);
     // 16² texels in 4 × 4 cells of 4² texels: bilinear sampling is exact half a texel away
     // from a cell edge.
@@ -333,7 +333,9 @@ TEST(BakeBaseColor, CheckerMovesFromTheHighUvsIntoTheLowOnes) {
     for (int y = 0; y < 16; ++y)
         for (int x = 0; x < 16; ++x)
             for (int c = 0; c < 3; ++c) checker.at(x, y, c) = (x / 4 + y / 4) % 2 ? 0.8f : 0.2f;
-    const HighAttributes attributes = makeHighAttributes(high, {checker}, false);
+    std::vector<MaterialImages> images(1);
+    images[0].baseColor = checker;
+    const HighAttributes attributes = makeHighAttributes(high, std::move(images), false);
     const int size = 64;
     const Bake b = bakeOntoPlane(high, {BakeMap::kBaseColor}, size, {}, &attributes);
     int checked = 0;

@@ -67,12 +67,12 @@ int paddingTexels(const BakeJob& job) {
 }
 
 // Every output of the job for `tiles` (-1: the atlas), the glTF last.
-std::vector<std::string> outputsOf(const BakeJob& job, const std::vector<BakeMap>& maps,
-                                   const std::vector<int>& tiles) {
+std::vector<std::string> outputsOf(const BakeJob& job, const std::vector<int>& tiles) {
     std::vector<std::string> paths;
+    const std::vector<BakeFile> files = bakeJobFiles(job);
     for (int tile : tiles)
-        for (BakeMap m : maps) paths.push_back(bakeOutputPath(job, m, tile));
-    if (!job.gltf.empty()) paths.push_back(job.gltf);
+        for (const BakeFile& f : files) paths.push_back(bakeTilePath(f.path, tile));
+    if (const std::string gltf = bakeJobGltfPath(job); !gltf.empty()) paths.push_back(gltf);
     return paths;
 }
 
@@ -159,40 +159,71 @@ bool wantsAny(const std::vector<BakeMap>& maps, bool (*test)(BakeMap)) {
     return std::any_of(maps.begin(), maps.end(), test);
 }
 
-PadBlend padBlendOf(BakeMap m) {
-    if (m == BakeMap::kNormal || m == BakeMap::kObjectNormal || m == BakeMap::kBentNormal)
-        return PadBlend::kUnitVectors;
-    return isIdMap(m) ? PadBlend::kFirst : PadBlend::kMean;
-}
-
 // Position maps read the whole high mesh's bounds from the attributes (a group's scene holds
 // only its part).
-bool readsAttributes(BakeMap m) { return m == BakeMap::kPosition || readsHighAttributes(m); }
+bool readsAttributes(BakeMap m) { return bakeMapRow(m).highNeeds != kNeedsNothing; }
+bool isUnitVectorMap(BakeMap m) { return bakeMapRow(m).unitVectors; }
 
-// A material's base-colour texture, linear. An embedded one (GLB) is decoded through a
-// temporary file named by its signature, which is removed afterwards.
-Result<LoadedImage> readBaseColorTexture(const MeshMaterial& material) {
-    const std::vector<uint8_t>& bytes = material.baseColorTextureBytes;
-    if (bytes.empty()) return readImage(material.baseColorTexture, ColorSpace::kSrgb);
+bool hasNormalTexture(const Mesh& high) {
+    return std::any_of(high.materials.begin(), high.materials.end(),
+                       [](const MeshMaterial& m) { return !m.normalTexture.empty(); });
+}
+
+// A material's texture: colour ones linear, data ones as stored. An embedded one (GLB) is
+// decoded through a temporary file named by its signature, which is removed afterwards.
+Result<LoadedImage> readMaterialTexture(const MaterialTexture& texture, ColorSpace space) {
+    const std::vector<uint8_t>& bytes = texture.bytes;
+    if (bytes.empty()) return readImage(texture.path, space);
     const bool png = bytes.size() > 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N';
     const bool jpeg = bytes.size() > 3 && bytes[0] == 0xFF && bytes[1] == 0xD8;
     if (!png && !jpeg)
-        return inputError(material.baseColorTexture, "the embedded image is neither PNG nor JPEG");
+        return inputError(texture.path, "the embedded image is neither PNG nor JPEG");
     const std::filesystem::path scratch =
         std::filesystem::temp_directory_path() / fmt::format("meso-texture-{}-{}{}", ::getpid(),
                                                              static_cast<const void*>(&bytes),
                                                              png ? ".png" : ".jpg");
     const std::span<const char> data(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     if (Status s = writeFileAtomically(scratch, data); !s) return s.error();
-    Result<LoadedImage> image = readImage(scratch.string(), ColorSpace::kSrgb);
+    Result<LoadedImage> image = readImage(scratch.string(), space);
     std::error_code ignored;
     std::filesystem::remove(scratch, ignored);
-    if (!image) return inputError(material.baseColorTexture, image.error().message());
+    if (!image) return inputError(texture.path, image.error().message());
     return image;
 }
 
+// The textures a material channel reads, with what they are called in messages and how they
+// are decoded.
+struct ChannelTexture {
+    BakeMap map;
+    MaterialTexture MeshMaterial::*texture;
+    Image MaterialImages::*image;
+    const char* what;
+    ColorSpace space;
+};
+constexpr ChannelTexture kChannelTextures[] = {
+    {BakeMap::kBaseColor, &MeshMaterial::baseColorTexture, &MaterialImages::baseColor,
+     "base-colour", ColorSpace::kSrgb},
+    {BakeMap::kOpacity, &MeshMaterial::baseColorTexture, &MaterialImages::baseColor, "base-colour",
+     ColorSpace::kSrgb},
+    {BakeMap::kOpacity, &MeshMaterial::opacityTexture, &MaterialImages::opacity, "opacity",
+     ColorSpace::kLinear},
+    {BakeMap::kRoughness, &MeshMaterial::metallicRoughnessTexture,
+     &MaterialImages::metallicRoughness, "metallic-roughness", ColorSpace::kLinear},
+    {BakeMap::kRoughness, &MeshMaterial::roughnessTexture, &MaterialImages::roughness, "roughness",
+     ColorSpace::kLinear},
+    {BakeMap::kMetallic, &MeshMaterial::metallicRoughnessTexture,
+     &MaterialImages::metallicRoughness, "metallic-roughness", ColorSpace::kLinear},
+    {BakeMap::kMetallic, &MeshMaterial::metallicTexture, &MaterialImages::metallic, "metallic",
+     ColorSpace::kLinear},
+    {BakeMap::kEmissive, &MeshMaterial::emissiveTexture, &MaterialImages::emissive, "emissive",
+     ColorSpace::kSrgb},
+    {BakeMap::kOcclusion, &MeshMaterial::occlusionTexture, &MaterialImages::occlusion, "occlusion",
+     ColorSpace::kLinear},
+};
+
 // The high mesh's attributes that the job's maps read, with their textures; what the mesh
-// lacks is an error where the map would be meaningless, else a warning.
+// lacks is an error where the map would be meaningless, else a warning (a missing texture:
+// its factor is used).
 Result<HighAttributes> loadHighAttributes(const BakeJob& job, const Mesh& high,
                                           const std::vector<BakeMap>& maps,
                                           const std::function<void(const std::string&)>& warn) {
@@ -206,31 +237,46 @@ Result<HighAttributes> loadHighAttributes(const BakeJob& job, const Mesh& high,
     if (wants(BakeMap::kPartId) && !high.hasParts())
         warn(fmt::format("the high mesh has no named parts: its part-id map is one colour ('{}')",
                          job.high));
-    if ((wants(BakeMap::kMaterialId) || wants(BakeMap::kBaseColor)) && !high.hasMaterials())
-        warn(fmt::format("the high mesh has no materials: its {} map is one colour ('{}')",
-                         wants(BakeMap::kMaterialId) ? "material-id" : "base-color", job.high));
-    std::vector<Image> textures(high.materials.size());
-    if (wants(BakeMap::kBaseColor))
-        for (size_t m = 0; m < high.materials.size(); ++m) {
-            const MeshMaterial& material = high.materials[m];
-            if (material.baseColorTexture.empty()) continue;
+    if (!high.hasMaterials())
+        for (BakeMap m : maps)
+            if (bakeMapRow(m).highNeeds & kNeedsMaterials)
+                warn(fmt::format("the high mesh has no materials: its {} map is one {} ('{}')",
+                                 toString(m), isColorMap(m) ? "colour" : "value", job.high));
+    if (wants(BakeMap::kOcclusion) &&
+        std::none_of(high.materials.begin(), high.materials.end(),
+                     [](const MeshMaterial& m) { return !m.occlusionTexture.empty(); }))
+        warn(fmt::format("no material of the high mesh has an occlusion texture: its occlusion "
+                         "map is white (1); --map ao traces the occlusion ('{}')",
+                         job.high));
+    std::vector<MaterialImages> images(high.materials.size());
+    const bool normals = !job.ignoreHighNormalTextures && wantsAny(maps, isUnitVectorMap);
+    for (size_t m = 0; m < high.materials.size(); ++m) {
+        const MeshMaterial& material = high.materials[m];
+        // Each texture once, however many maps read it.
+        const auto load = [&](const MaterialTexture& texture, Image& image, const char* what,
+                              ColorSpace space) {
+            if (texture.empty() || !image.empty()) return;
             if (!high.hasUvs()) {
-                warn(fmt::format("material '{}' has a base-colour texture but the high mesh has "
-                                 "no UVs: its factor is used ('{}')",
-                                 material.name, job.high));
-                continue;
+                warn(fmt::format("material '{}' has a {} texture but the high mesh has no UVs: "
+                                 "its factor is used ('{}')",
+                                 material.name, what, job.high));
+                return;
             }
-            Result<LoadedImage> texture = readBaseColorTexture(material);
-            if (!texture) {
-                warn(fmt::format("cannot read the base-colour texture of material '{}': {}; its "
-                                 "factor is used",
-                                 material.name, texture.error().message()));
-                continue;
+            Result<LoadedImage> read = readMaterialTexture(texture, space);
+            if (!read) {
+                warn(fmt::format("cannot read the {} texture of material '{}': {}; its factor "
+                                 "is used",
+                                 what, material.name, read.error().message()));
+                return;
             }
-            textures[m] = std::move(texture->image);
-        }
+            image = std::move(read->image);
+        };
+        for (const ChannelTexture& c : kChannelTextures)
+            if (wants(c.map)) load(material.*c.texture, images[m].*c.image, c.what, c.space);
+        if (normals) load(material.normalTexture, images[m].normal, "normal", ColorSpace::kLinear);
+    }
     HighAttributes attributes =
-        makeHighAttributes(high, std::move(textures), wants(BakeMap::kCurvature));
+        makeHighAttributes(high, std::move(images), wants(BakeMap::kCurvature), normals);
     const std::string ext = lowerExtension(job.high);
     attributes.srgbVertexColors = ext != ".gltf" && ext != ".glb";
     return attributes;
@@ -245,22 +291,20 @@ public:
     Status write(const std::string& path, BakeMap map, int tile, Image& image, float lo, float hi) {
         const bool tangentSpace =
             map == BakeMap::kNormal || (map == BakeMap::kBentNormal && mJob.space == "tangent");
-        if (tangentSpace && mJob.y == "dx")
+        const bool directX = bakeJobGreen(mJob) == "dx";
+        if (tangentSpace && directX)
             for (size_t i = 0; i < image.pixelCount(); ++i)
                 image.data()[3 * i + 1] = 1.0f - image.data()[3 * i + 1];
         if (mRun.keepImages) mResult.images.push_back({map, tile, path, image});
         if (!mRun.writeFiles) return {};
-        ImageWriteOptions write;
-        write.bits = map == BakeMap::kDisplacement ? 32 : mJob.bits;
-        if (map == BakeMap::kPosition) write.bits = std::max(16, write.bits);
+        const int minimumBits = bakeMapRow(map).minimumBits;
+        ImageWriteOptions write =
+            writeOptions(path, minimumBits == 32 ? 32 : std::max(minimumBits, mJob.bits));
         // Colour maps are written sRGB-encoded, rounded (ids land on their palette codes).
         if (isColorMap(map)) write.space = ColorSpace::kSrgb;
-        if (mJob.format != "auto") write.blockFormat = parseBlockFormat(mJob.format);
-        write.bc7Quality = parseBc7Quality(mJob.bc7Quality).value_or(Bc7Quality::kDefault);
-        write.zstdLevel = lowerExtension(path) == ".ktx2" ? mJob.zstd : 0;
         write.metadata["map"] = toString(map);
         if (tangentSpace) {
-            write.metadata["green"] = mJob.y == "dx" ? "-y (DirectX)" : "+y (OpenGL)";
+            write.metadata["green"] = directX ? "-y (DirectX)" : "+y (OpenGL)";
             write.metadata["tangent_space"] = "mikktspace, bitangent " + mJob.bitangent;
         }
         if (map == BakeMap::kBentNormal) write.metadata["space"] = mJob.space;
@@ -273,9 +317,37 @@ public:
                                                                 "height_max mesh units"
                                                               : "mesh units";
         }
-        if (write.bits == 8 && !isColorMap(map))
-            image = ditheredTo8Bit(std::move(image), Dither::kOrdered);
-        // Every file waits under its temporary name until all of the bake's are written.
+        return stageImage(path, image, write, !isColorMap(map));
+    }
+
+    // A packed file (bake_outputs.h): sRGB-encoded and rounded where it holds colour, else
+    // linear data, dithered to 8 bits.
+    Status writePacked(const std::string& path, const PackSpec& pack, Image& image) {
+        if (!mRun.writeFiles) return {};
+        ImageWriteOptions write = writeOptions(path, mJob.bits);
+        if (pack.srgb) write.space = ColorSpace::kSrgb;
+        std::string channels;
+        for (const PackChannel& c : pack.channels)
+            channels += (channels.empty() ? "" : ",") + toString(c);
+        write.metadata["map"] = "packed";
+        write.metadata["channels"] = channels;
+        return stageImage(path, image, write, !pack.srgb);
+    }
+
+    // The options every file of the job shares.
+    ImageWriteOptions writeOptions(const std::string& path, int bits) const {
+        ImageWriteOptions write;
+        write.bits = bits;
+        if (mJob.format != "auto") write.blockFormat = parseBlockFormat(mJob.format);
+        write.bc7Quality = parseBc7Quality(mJob.bc7Quality).value_or(Bc7Quality::kDefault);
+        write.zstdLevel = lowerExtension(path) == ".ktx2" ? mJob.zstd : 0;
+        return write;
+    }
+
+    // Every file waits under its temporary name until all of the bake's are written.
+    Status stageImage(const std::string& path, Image& image, const ImageWriteOptions& write,
+                      bool dither) {
+        if (write.bits == 8 && dither) image = ditheredTo8Bit(std::move(image), Dither::kOrdered);
         mFiles.push_back(std::make_unique<AtomicFile>(path));
         return writeImage(mFiles.back()->temporaryPath().string(), image, write);
     }
@@ -354,19 +426,50 @@ nlohmann::json summaryJson(const BakeJobResult& r, const double (&seconds)[5], b
     return j;
 }
 
-// The low mesh's glTF material: every baked map glTF has a slot for, where it went to a PNG
-// (validateBakeJob makes sure the normal map did). Occlusion reads R, which a grey PNG holds.
-GltfMaterial bakedGltfMaterial(const BakeJob& job) {
+// The low mesh's glTF material: every file glTF has a slot for, where it is a PNG
+// (validateBakeJob makes sure the normal map is). Base colour: the base-color map, or a pack of
+// its R, G, B (and opacity in A: alpha as the high's materials blend or mask); occlusion: a file
+// with ao or occlusion in R; metallic-roughness: a pack with roughness in G and metallic in B
+// (glTF reads those channels of it); emission: the emissive map.
+GltfMaterial bakedGltfMaterial(const BakeJob& job, const Mesh* high) {
     GltfMaterial material;
-    const std::vector<BakeMap> maps = bakeJobMaps(job);
-    const auto png = [&](BakeMap map) {
-        const bool baked = std::find(maps.begin(), maps.end(), map) != maps.end();
-        const std::string path = bakeOutputPath(job, map);
-        return baked && lowerExtension(path) == ".png" ? path : std::string();
+    const auto channelIs = [](const BakeFile& f, size_t i, std::initializer_list<BakeMap> maps) {
+        if (f.map) return i == 0 && std::find(maps.begin(), maps.end(), *f.map) != maps.end();
+        if (i >= f.pack.channels.size()) return false;
+        const PackChannel& c = f.pack.channels[i];
+        return c.map && !c.inverted && std::find(maps.begin(), maps.end(), *c.map) != maps.end();
     };
-    material.normalTexture = png(BakeMap::kNormal);
-    material.occlusionTexture = png(BakeMap::kAmbientOcclusion);
-    material.baseColorTexture = png(BakeMap::kBaseColor);
+    bool alpha = false;
+    for (const BakeFile& f : bakeJobFiles(job)) {
+        if (lowerExtension(f.path) != ".png") continue;
+        if (f.map == BakeMap::kNormal) material.normalTexture = f.path;
+        if (f.map == BakeMap::kEmissive)
+            material.emissiveTexture = f.path, material.emissiveFactor = glm::vec3(1.0f);
+        if ((f.map == BakeMap::kBaseColor ||
+             (!f.map && f.pack.srgb && f.pack.channels[0].map == BakeMap::kBaseColor)) &&
+            material.baseColorTexture.empty()) {
+            material.baseColorTexture = f.path;
+            alpha = channelIs(f, 3, {BakeMap::kOpacity});
+        }
+        if (material.occlusionTexture.empty() &&
+            channelIs(f, 0, {BakeMap::kAmbientOcclusion, BakeMap::kOcclusion}))
+            material.occlusionTexture = f.path;
+        if (material.metallicRoughnessTexture.empty() && !f.map &&
+            channelIs(f, 1, {BakeMap::kRoughness}) && channelIs(f, 2, {BakeMap::kMetallic})) {
+            material.metallicRoughnessTexture = f.path;
+            material.metallicFactor = material.roughnessFactor = 1;
+        }
+    }
+    if (alpha && high) {
+        const auto mode = [&](AlphaMode m) {
+            return std::find_if(high->materials.begin(), high->materials.end(),
+                                [&](const MeshMaterial& x) { return x.alphaMode == m; });
+        };
+        if (const auto mask = mode(AlphaMode::kMask); mask != high->materials.end())
+            material.alphaMode = GltfAlphaMode::kMask, material.alphaCutoff = mask->alphaCutoff;
+        else if (mode(AlphaMode::kBlend) != high->materials.end())
+            material.alphaMode = GltfAlphaMode::kBlend;
+    }
     return material;
 }
 
@@ -406,6 +509,7 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     const int height = job.height > 0 ? job.height : job.size;
     const int padding = paddingTexels(job);
     const std::vector<BakeMap> maps = bakeJobMaps(job);
+    const std::vector<BakeFile> files = bakeJobFiles(job);
 
     std::vector<std::string> inputs{job.high, job.low};
     if (!job.cage.empty()) inputs.push_back(job.cage);
@@ -427,20 +531,23 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     result.estimatedPeakBytes = memory ? memory->estimate.peak() : 0;
     // UDIM names need the UVs first.
     if (!job.udim && run.writeFiles)
-        if (Status s = checkOutputs(outputsOf(job, maps, {-1}), inputs); !s) return s.error();
+        if (Status s = checkOutputs(outputsOf(job, {-1}), inputs); !s) return s.error();
 
     const int statsResolution = std::min(1024, std::max(width, height));
     Result<LowMeshes> low = loadLow(job, statsResolution, warn);
     if (!low) return low.error();
     const std::vector<int>& tiles = low->tiles;
     if (job.udim) result.udimTiles = tiles;
-    result.outputs = outputsOf(job, maps, tiles);
+    result.outputs = outputsOf(job, tiles);
     if (job.udim && run.writeFiles)
         if (Status s = checkOutputs(result.outputs, inputs); !s) return s.error();
     Result<Mesh> high = readMesh(job.high);
     if (!high) return high.error();
     std::optional<HighAttributes> attributes;
-    if (wantsAny(maps, readsAttributes)) {
+    // Maps of normals read the high's normal textures where its materials have them.
+    if (wantsAny(maps, readsAttributes) ||
+        (!job.ignoreHighNormalTextures && wantsAny(maps, isUnitVectorMap) &&
+         hasNormalTexture(*high))) {
         Result<HighAttributes> loaded = loadHighAttributes(job, *high, maps, warn);
         if (!loaded) return loaded.error();
         attributes.emplace(std::move(*loaded));
@@ -673,14 +780,24 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
             padImage(baked.maps[m],
                      m != padded.back() ? std::span<uint8_t>(copy)
                                         : std::span<uint8_t>(baked.coverage),
-                     padding, padBlendOf(maps[m]));
+                     padding, bakeMapRow(maps[m]).pad);
         }
         seconds[3] += clock.lap();
-        for (size_t m = 0; m < maps.size(); ++m) {
-            if (maps[m] == BakeMap::kHeight && shareHeightRange) continue;
-            if (Status s =
-                    writer.write(bakeOutputPath(job, maps[m], tile), maps[m], tile, baked.maps[m],
-                                 baked.heightMinMeshUnits, baked.heightMaxMeshUnits);
+        // Packed files first: writing a map quantizes its image in place.
+        const auto imageOf = [&](BakeMap map) -> const Image& {
+            return baked.maps[size_t(std::find(maps.begin(), maps.end(), map) - maps.begin())];
+        };
+        for (const BakeFile& f : files) {
+            if (f.map) continue;
+            Image packed = composePackedImage(f.pack, width, height, imageOf);
+            if (Status s = writer.writePacked(bakeTilePath(f.path, tile), f.pack, packed); !s)
+                return s.error();
+        }
+        for (const BakeFile& f : files) {
+            if (!f.map || (*f.map == BakeMap::kHeight && shareHeightRange)) continue;
+            const size_t m = size_t(std::find(maps.begin(), maps.end(), *f.map) - maps.begin());
+            if (Status s = writer.write(bakeTilePath(f.path, tile), maps[m], tile, baked.maps[m],
+                                        baked.heightMinMeshUnits, baked.heightMaxMeshUnits);
                 !s)
                 return s.error();
         }
@@ -706,20 +823,21 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
         }
         seconds[4] += clock.lap();
     }
-    if (!job.gltf.empty() && run.writeFiles) {
-        // The .glb embeds the normal map's bytes, read from where it waits; a .gltf names it
-        // by its final name (the temporary lies in the same folder).
+    if (const std::string gltfPath = bakeJobGltfPath(job); !gltfPath.empty() && run.writeFiles) {
+        // The .glb embeds the maps' bytes, read from where they wait; a .gltf names them by
+        // their final names (the temporaries lie in the same folder).
         GltfWriteOptions gltf;
-        gltf.material = bakedGltfMaterial(job);
+        gltf.material = bakedGltfMaterial(job, attributes ? attributes->mesh : nullptr);
         for (const std::string* texture :
              {&gltf.material.normalTexture, &gltf.material.occlusionTexture,
-              &gltf.material.baseColorTexture})
+              &gltf.material.baseColorTexture, &gltf.material.metallicRoughnessTexture,
+              &gltf.material.emissiveTexture})
             if (const std::string staged = writer.stagedPath(*texture); !staged.empty())
                 gltf.stagedTextures[*texture] = staged;
-        const AtomicFile& staged = writer.stage(job.gltf);
+        const AtomicFile& staged = writer.stage(gltfPath);
         if (Status s = writeGltf(staged.temporaryPath().string(), low->tangent, gltf); !s) {
             Error e = s.error();
-            if (e.file == staged.temporaryPath().string()) e.file = job.gltf;
+            if (e.file == staged.temporaryPath().string()) e.file = gltfPath;
             return e;
         }
         seconds[4] += clock.lap();

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <meso/bake/bake_groups.h>
+#include <meso/bake/bake_outputs.h>
 #include <meso/bake/bake_memory.h>
 #include <meso/bake/baker.h>
 #include <meso/core/image.h>
@@ -29,6 +30,11 @@ namespace meso {
 struct BakeJob {
     std::string high, low, output, cage, gltf;
     std::vector<std::string> map{"normal"};
+    // Packed files, "NAME=R,G,B[,A]" each (bake_outputs.h): their maps are baked too.
+    std::vector<std::string> pack;
+    // An engine's files and conventions (bake_outputs.h), or "none". With a preset, --map and
+    // --pack add files beside the preset's; a listed map the preset writes is written once.
+    std::string preset = "none";
     int size = 1024, width = 0, height = 0; // width / height 0: size
     int samples = 1;                        // a perfect square
     // Reach of the rays, depths along the low surface's normal (ray_directions.h): front
@@ -54,6 +60,8 @@ struct BakeJob {
     bool allowMisses = false;
     bool udim = false;
     bool ignoreBackfaces = false; // primary rays pass through high triangles seen from behind
+    // Normal, object-normal and bent-normal maps leave out the high materials' normal textures.
+    bool ignoreHighNormalTextures = false;
     // The most memory the bake may take ("12G", "800M", bytes); empty: what the machine has
     // available (bake_memory.h). A bake whose estimate exceeds it stops before reading a mesh.
     std::string memoryLimit;
@@ -101,8 +109,28 @@ struct RunBakeOptions {
     std::function<void(const nlohmann::json&)> summary;
 };
 
-// The maps of the job, each once, in the order first named.
+// The maps the job bakes, each once: those it lists, then those its packs and preset read, in
+// the order first named.
 std::vector<BakeMap> bakeJobMaps(const BakeJob& job);
+
+// A file the job writes: one map as baked (`map`), or a packed file (`pack`).
+struct BakeFile {
+    std::string path; // of the [0, 1]² atlas; bakeTilePath gives a UDIM tile's
+    std::optional<BakeMap> map;
+    PackSpec pack;
+};
+// Every image file of the job, in order: the preset's, the listed maps', the packs'. Names:
+// `output` itself for a job of one map file; else the preset's (prefix + stem + suffix), stem
+// + "_<map>" per listed map (displacement in .exr where the output's format holds no floats),
+// stem + "_<name>" per pack. Packs that do not parse are left out (validateBakeJob reports them).
+std::vector<BakeFile> bakeJobFiles(const BakeJob& job);
+// `path` of UDIM tile `tile`: "<UDIM>" in the name replaced, or ".<tile>" before the extension.
+std::string bakeTilePath(const std::string& path, int tile);
+// The green convention normal maps are written in: the preset's, else --y ("gl" or "dx").
+std::string bakeJobGreen(const BakeJob& job);
+// The glTF file the job writes: --gltf, else OUT's stem + ".gltf" for a preset that writes one,
+// else empty.
+std::string bakeJobGltfPath(const BakeJob& job);
 // The job's listed groups (BakeJob::groups). Errors (usage, naming `source`): an entry that is
 // not an object with "low" and "high" part names, an unknown key, a distance that is not a
 // number >= 0.
@@ -134,9 +162,8 @@ Result<BakeJobMemory> estimateBakeJobMemory(const BakeJob& job);
 // estimate, and its reader's error follows). Nothing is written unless the whole bake succeeds.
 Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& options = {});
 
-// The file each map of the job goes to: `output` itself for one map, its stem + "_<map>" for
-// several (displacement in .exr where the output's format holds no floats); a UDIM tile
-// replaces "<UDIM>" in the name or goes before the extension (low.1001.png).
+// The file a map of the job goes to (bakeJobFiles' name for it; a map baked only for packs gets
+// the name a listed one would have); a UDIM tile as bakeTilePath says (low.1001.png).
 std::string bakeOutputPath(const BakeJob& job, BakeMap map, int udimTile = -1);
 
 } // namespace meso

@@ -18,13 +18,6 @@ namespace meso {
 
 namespace {
 
-constexpr BakeMap kAllMaps[] = {
-    BakeMap::kNormal,       BakeMap::kObjectNormal,     BakeMap::kHeight,
-    BakeMap::kDisplacement, BakeMap::kAmbientOcclusion, BakeMap::kMissMask,
-    BakeMap::kCurvature,    BakeMap::kThickness,        BakeMap::kBentNormal,
-    BakeMap::kPosition,     BakeMap::kMaterialId,       BakeMap::kPartId,
-    BakeMap::kVertexColor,  BakeMap::kBaseColor};
-
 const JobField<BakeJob> kBakeJobFields[] = {
     {"high", &BakeJob::high, "the fine mesh whose detail is baked", {}, true},
     {"low", &BakeJob::low, "the coarse mesh with UVs the maps belong to", {}, true},
@@ -36,6 +29,12 @@ const JobField<BakeJob> kBakeJobFields[] = {
      false,
      "-o"},
     {"map", &BakeJob::map, "maps to bake, several allowed", bakeMapNames()},
+    {"pack", &BakeJob::pack,
+     "a packed file NAME=R,G,B[,A] of map channels, '1-MAP' and constants (e.g. "
+     "orm=ao,roughness,metallic), written as OUT's name + _NAME; several allowed"},
+    {"preset", &BakeJob::preset,
+     "the files, names, packing, green and colour spaces an engine imports as they are",
+     enginePresetNames()},
     {"size", &BakeJob::size, "square target size in texels"},
     {"width", &BakeJob::width, "target width (overrides --size)"},
     {"height", &BakeJob::height, "target height (overrides --size)"},
@@ -110,24 +109,34 @@ const JobField<BakeJob> kBakeJobFields[] = {
      "\"high\": [parts], \"extrude\" / \"max-front\" / \"max-back\": D}, ...]"},
     {"ignore-backfaces", &BakeJob::ignoreBackfaces,
      "rays pass through high triangles whose front faces away from them (floating detail)"},
+    {"ignore-high-normal-textures", &BakeJob::ignoreHighNormalTextures,
+     "normal, object-normal and bent-normal maps leave out the normal textures of the high "
+     "mesh's materials (which they include by default)"},
     {"memory-limit", &BakeJob::memoryLimit,
      "most memory the bake may take, e.g. 8G or 800M (default: what the machine has "
      "available); a bake estimated above it stops before reading the meshes (exit 5)"},
 };
 
-BakeMap parseMap(const std::string& name) {
-    for (BakeMap m : kAllMaps)
-        if (name == toString(m)) return m;
-    return BakeMap::kNormal;
-}
+BakeMap parseMap(const std::string& name) { return parseBakeMap(name).value_or(BakeMap::kNormal); }
 
-std::vector<BakeMap> mapsOfJob(const BakeJob& job) {
+// The listed maps, each once.
+std::vector<BakeMap> listedMaps(const BakeJob& job) {
     std::vector<BakeMap> maps;
     for (const std::string& m : job.map) {
         const BakeMap map = parseMap(m);
         if (std::find(maps.begin(), maps.end(), map) == maps.end()) maps.push_back(map);
     }
     return maps;
+}
+
+// A preset file's content: one map as baked, or a pack.
+BakeFile presetFile(const EngineFile& file) {
+    BakeFile out;
+    if (const std::optional<BakeMap> map = parseBakeMap(file.channels))
+        out.map = map;
+    else if (Result<PackSpec> pack = parsePackSpec(fmt::format("{}={}", "p", file.channels)))
+        out.pack = std::move(*pack);
+    return out;
 }
 
 // The job's explicit groups. Errors (usage, naming `source`): an entry that is not an object
@@ -185,7 +194,83 @@ bool isFloatImageExtension(const std::string& path) {
     return ext == ".exr" || ext == ".tif" || ext == ".tiff";
 }
 
-std::vector<BakeMap> bakeJobMaps(const BakeJob& job) { return mapsOfJob(job); }
+std::vector<BakeMap> bakeJobMaps(const BakeJob& job) {
+    std::vector<BakeMap> maps = listedMaps(job);
+    const auto add = [&](BakeMap m) {
+        if (std::find(maps.begin(), maps.end(), m) == maps.end()) maps.push_back(m);
+    };
+    for (const BakeFile& f : bakeJobFiles(job)) {
+        if (f.map) add(*f.map);
+        for (const PackChannel& c : f.pack.channels)
+            if (c.map) add(*c.map);
+    }
+    return maps;
+}
+
+std::string bakeTilePath(const std::string& path, int tile) {
+    if (tile < 0) return path;
+    std::filesystem::path p(path);
+    std::string stem = p.stem().string();
+    const std::string name = std::to_string(tile);
+    if (const size_t token = stem.find("<UDIM>"); token != std::string::npos)
+        stem.replace(token, 6, name);
+    else
+        stem += "." + name;
+    return (p.parent_path() / (stem + p.extension().string())).string();
+}
+
+std::string bakeJobGreen(const BakeJob& job) {
+    const EnginePreset* preset = findEnginePreset(job.preset);
+    return preset ? preset->green : job.y;
+}
+
+std::string bakeJobGltfPath(const BakeJob& job) {
+    if (!job.gltf.empty()) return job.gltf;
+    const EnginePreset* preset = findEnginePreset(job.preset);
+    if (!preset || !preset->gltf || job.output.empty()) return {};
+    const std::filesystem::path p(job.output);
+    return (p.parent_path() / (p.stem().string() + ".gltf")).string();
+}
+
+std::vector<BakeFile> bakeJobFiles(const BakeJob& job) {
+    const std::filesystem::path p(job.output);
+    const std::string stem = p.stem().string(), ext = p.extension().string();
+    const auto named = [&](const std::string& name, const std::string& extension) {
+        return (p.parent_path() / (name + extension)).string();
+    };
+    std::vector<BakeFile> files;
+    const EnginePreset* preset = findEnginePreset(job.preset);
+    if (preset)
+        for (const EngineFile& f : preset->files) {
+            BakeFile file = presetFile(f);
+            file.path = named(preset->prefix + stem + f.suffix, ext);
+            files.push_back(std::move(file));
+        }
+    const std::vector<BakeMap> listed = listedMaps(job);
+    std::vector<BakeMap> own; // listed maps the preset does not write already
+    for (BakeMap m : listed)
+        if (std::none_of(files.begin(), files.end(), [&](const BakeFile& f) { return f.map == m; }))
+            own.push_back(m);
+    std::vector<PackSpec> packs;
+    for (const std::string& text : job.pack)
+        if (Result<PackSpec> pack = parsePackSpec(text)) packs.push_back(std::move(*pack));
+    const bool single = !preset && packs.empty() && own.size() == 1;
+    for (BakeMap m : own) {
+        BakeFile file;
+        file.map = m;
+        const std::string mapExt =
+            m == BakeMap::kDisplacement && !isFloatImageExtension(job.output) ? ".exr" : ext;
+        file.path = single ? job.output : named(stem + "_" + toString(m), mapExt);
+        files.push_back(std::move(file));
+    }
+    for (PackSpec& pack : packs) {
+        BakeFile file;
+        file.path = named(stem + "_" + pack.name, ext);
+        file.pack = std::move(pack);
+        files.push_back(std::move(file));
+    }
+    return files;
+}
 
 Result<std::vector<BakeGroupSpec>> bakeGroupSpecs(const BakeJob& job, const std::string& source) {
     if (!job.groups.is_array()) return usageError("--groups takes a list of groups", source);
@@ -196,28 +281,19 @@ JobFields<BakeJob> bakeJobFields() { return kBakeJobFields; }
 
 std::vector<std::string> bakeMapNames() {
     std::vector<std::string> names;
-    for (BakeMap m : kAllMaps) names.push_back(toString(m));
+    for (const BakeMapRow& row : bakeMapTable()) names.push_back(row.name);
     return names;
 }
 
 std::string bakeOutputPath(const BakeJob& job, BakeMap map, int udimTile) {
-    const size_t mapCount = bakeJobMaps(job).size();
-    std::filesystem::path p(job.output);
-    std::string ext = p.extension().string();
-    if (mapCount > 1 && map == BakeMap::kDisplacement && !isFloatImageExtension(job.output))
-        ext = ".exr";
-    std::string stem = p.stem().string();
-    if (mapCount > 1) stem += std::string("_") + toString(map);
-    if (udimTile >= 0) {
-        const std::string tile = std::to_string(udimTile);
-        const size_t token = stem.find("<UDIM>");
-        if (token != std::string::npos)
-            stem.replace(token, 6, tile);
-        else
-            stem += "." + tile;
-    }
-    if (mapCount == 1 && udimTile < 0) return job.output;
-    return (p.parent_path() / (stem + ext)).string();
+    for (const BakeFile& f : bakeJobFiles(job))
+        if (f.map == map) return bakeTilePath(f.path, udimTile);
+    // Baked for packs only: the name a listed map would have.
+    const std::filesystem::path p(job.output);
+    return bakeTilePath(
+        (p.parent_path() / (p.stem().string() + "_" + toString(map) + p.extension().string()))
+            .string(),
+        udimTile);
 }
 
 Status validateBakeJob(const BakeJob& job, const std::string& source) {
@@ -263,7 +339,24 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
     if (Result<std::vector<BakeGroupSpec>> specs = bakeGroupSpecs(job, source); !specs)
         return specs.error();
     if (job.aoRays < 0) return usageError("--ao-rays must not be negative", source);
-    if (job.map.empty()) return usageError("the bake needs at least one --map", source);
+    for (const std::string& text : job.pack)
+        if (Result<PackSpec> pack = parsePackSpec(text, source); !pack) return pack.error();
+    const EnginePreset* preset = findEnginePreset(job.preset);
+    if (job.map.empty() && job.pack.empty() && !preset)
+        return usageError("the bake needs at least one --map, --pack or --preset", source);
+    if (preset && job.y == "dx" && std::string(preset->green) == "gl")
+        return usageError(fmt::format("--y dx conflicts with --preset {}, whose engine imports "
+                                      "OpenGL (+Y) normal maps: leave out --y",
+                                      job.preset),
+                          source);
+    const std::vector<BakeFile> files = bakeJobFiles(job);
+    for (size_t i = 0; i < files.size(); ++i)
+        for (size_t j = 0; j < i; ++j)
+            if (files[i].path == files[j].path)
+                return usageError(fmt::format("two of the bake's files would be '{}': give the "
+                                              "packs other names",
+                                              files[i].path),
+                                  source);
     const std::vector<BakeMap> maps = bakeJobMaps(job);
     if (job.format != "auto" && !isBlockTextureExtension(job.output))
         return usageError("--format " + job.format + " needs a .dds or .ktx2 output", source);
@@ -272,16 +365,23 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
     if (job.zstd > 0 && lowerExtension(job.output) != ".ktx2")
         return usageError("--zstd needs a .ktx2 output", source);
     // Found before any mesh is read or ray cast, so a bake never stops half-written on them.
-    for (BakeMap m : maps) {
-        const std::string path = bakeOutputPath(job, m);
-        if (lowerExtension(path) == ".hdr" && channelCount(m) != 3)
-            return usageError(fmt::format("Radiance HDR holds three channels and the {} map has "
-                                          "{}: name another output format (.exr holds any)",
-                                          toString(m), channelCount(m)),
+    for (const BakeFile& f : files) {
+        const int channels = f.map ? channelCount(*f.map) : int(f.pack.channels.size());
+        const std::string what =
+            f.map ? fmt::format("the {} map", toString(*f.map)) : "the packed file " + f.path;
+        if (lowerExtension(f.path) == ".hdr" && channels != 3)
+            return usageError(fmt::format("Radiance HDR holds three channels and {} has {}: name "
+                                          "another output format (.exr holds any)",
+                                          what, channels),
+                              source);
+        if (!f.map && job.format == "bc5")
+            return usageError(fmt::format("--format bc5 cannot hold {} (bc5 holds tangent-space "
+                                          "normal maps only): use --format bc7 or auto",
+                                          what),
                               source);
     }
     if (job.format != "auto")
-        for (BakeMap m : maps)
+        for (BakeMap m : listedMaps(job))
             if (!blockFormatHoldsMap(*parseBlockFormat(job.format), m, job.space))
                 return usageError(fmt::format("--format {} cannot hold the {} map ({} holds "
                                               "tangent-space normal maps only): bake it in "
@@ -290,14 +390,16 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
                                   source);
     if (job.bits == 32 && !isFloatImageExtension(job.output))
         return usageError("--bits 32 writes floats: name an .exr or .tif output", source);
-    if (maps.size() == 1 && maps[0] == BakeMap::kDisplacement && !isFloatImageExtension(job.output))
+    if (files.size() == 1 && files[0].map == BakeMap::kDisplacement &&
+        !isFloatImageExtension(job.output))
         return usageError(
             "a displacement map holds mesh units as floats: name an .exr or .tif output", source);
-    if (!job.gltf.empty()) {
-        if (std::find(maps.begin(), maps.end(), BakeMap::kNormal) == maps.end())
+    if (!bakeJobGltfPath(job).empty()) {
+        if (std::none_of(files.begin(), files.end(),
+                         [](const BakeFile& f) { return f.map == BakeMap::kNormal; }))
             return usageError("--gltf binds the normal map: add --map normal", source);
         if (lowerExtension(bakeOutputPath(job, BakeMap::kNormal)) != ".png" || job.bits == 32)
-            return usageError("--gltf needs the normal map as an 8- or 16-bit .png", source);
+            return usageError("--gltf needs the maps as 8- or 16-bit .png files", source);
         if (job.udim)
             return usageError("--gltf binds one normal map, and glTF has no UDIM tiles: leave "
                               "out --udim or --gltf",

@@ -66,6 +66,15 @@ void castPacket(const LowSurface& surface, const RayDirections& directions, cons
                             tangents->y, tangents->z);
 }
 
+// `v` turned by the rotation that takes unit `from` to unit `to` (Rodrigues' formula with the
+// unnormalized axis from × to); `v` itself where the two are opposite.
+glm::vec3 rotatedLike(glm::vec3 v, glm::vec3 from, glm::vec3 to) {
+    const glm::vec3 axis = glm::cross(from, to);
+    const float c = glm::dot(from, to);
+    if (!(c > -0.9999f)) return v;
+    return v * c + glm::cross(axis, v) + axis * (glm::dot(axis, v) / (1.0f + c));
+}
+
 glm::vec3 safeNormalize(glm::vec3 v, glm::vec3 fallback) {
     const float length = glm::length(v);
     return length > 0 && std::isfinite(length) ? v * (1.0f / length) : fallback;
@@ -209,17 +218,30 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
     const bool wantBaseColor = wants(BakeMap::kBaseColor);
     const bool wantMaterialId = wants(BakeMap::kMaterialId);
     const bool wantPartId = wants(BakeMap::kPartId);
+    // The material channels the maps read (high_attributes.h).
+    const unsigned materialChannels = (wantBaseColor ? kChannelBaseColor : 0u) |
+                                      (wants(BakeMap::kOpacity) ? kChannelOpacity : 0u) |
+                                      (wants(BakeMap::kRoughness) ? kChannelRoughness : 0u) |
+                                      (wants(BakeMap::kMetallic) ? kChannelMetallic : 0u) |
+                                      (wants(BakeMap::kEmissive) ? kChannelEmissive : 0u) |
+                                      (wants(BakeMap::kOcclusion) ? kChannelOcclusion : 0u);
+    const HighAttributes* attributes = options.attributes;
+    // The high's normal textures turn the hit's normal for every map made of normals.
+    const bool texturedNormals =
+        attributes && attributes->hasNormalTextures() && (wantTangent || wantObject || wantBent);
     const bool wantAttributes =
-        wantPosition || std::any_of(options.maps.begin(), options.maps.end(), readsHighAttributes);
-    // The object-space map needs each hit's unit normal: that path shades sample by sample.
-    const bool packetTangents = wantTangent && !wantObject;
+        wantPosition || texturedNormals ||
+        std::any_of(options.maps.begin(), options.maps.end(), readsHighAttributes);
+    // The object-space map needs each hit's unit normal, a textured normal the hit's material:
+    // those paths shade sample by sample.
+    const bool packetTangents = wantTangent && !wantObject && !texturedNormals;
     MESO_CHECK(out.maps.size() == options.maps.size() &&
                    out.coverage.size() == size_t(options.width) * size_t(options.height) &&
                    heights.size() == (wantHeight ? out.coverage.size() : 0),
                "bakeMapsInto takes emptyBakeOutput's and emptyBakeHeights' arrays");
     const SecondaryRays occlusionRays{options.aoRays, options.aoDistanceMeshUnits, aoOffset};
     const SecondaryRays thicknessRays{options.aoRays, options.thicknessDistanceMeshUnits, aoOffset};
-    const HighAttributes* attributes = options.attributes;
+    const TexelScales scales{options.curvatureScaleMeshUnits, options.thicknessDistanceMeshUnits};
     const Bounds positionBounds = attributes ? attributes->bounds : bounds;
     // A flat side of the bounds maps to 0.
     glm::vec3 positionScale(0.0f);
@@ -243,43 +265,13 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
     std::vector<MapTarget> targets;
     for (size_t m = 0; m < options.maps.size(); ++m)
         targets.push_back({options.maps[m], out.maps[m].data(), out.maps[m].channels()});
-    // What one covered texel holds, before encoding.
-    struct TexelValues {
-        glm::vec3 tangentNormal{0, 0, 1}, objectNormal{0.0f}, bentNormal{0, 0, 1};
-        float height = 0, ao = 1, missShare = 0, curvature = 0, thickness = 0;
-        glm::vec3 position{0.0f}, vertexColor{0.0f}, baseColor{0.0f};
-        glm::vec3 materialColor{0.0f}, partColor{0.0f};
-    };
     // A covered texel's values into every map (heights are normalized below, once the range
     // is known) and into the height scratch.
     auto writeTexel = [&](size_t texel, const TexelValues& v) {
         if (wantHeight) heights[texel] = v.height;
-        for (const MapTarget& target : targets) {
-            float* px = target.data + texel * size_t(target.channels);
-            auto put3 = [px](glm::vec3 value) {
-                px[0] = value.x, px[1] = value.y, px[2] = value.z;
-            };
-            switch (target.kind) {
-            case BakeMap::kNormal: put3(0.5f * v.tangentNormal + 0.5f); break;
-            case BakeMap::kObjectNormal: put3(0.5f * v.objectNormal + 0.5f); break;
-            case BakeMap::kHeight:
-            case BakeMap::kDisplacement: px[0] = v.height; break;
-            case BakeMap::kAmbientOcclusion: px[0] = v.ao; break;
-            case BakeMap::kMissMask: px[0] = v.missShare; break;
-            case BakeMap::kCurvature:
-                px[0] = 0.5f + 0.5f * v.curvature * options.curvatureScaleMeshUnits;
-                break;
-            case BakeMap::kThickness:
-                px[0] = v.thickness / options.thicknessDistanceMeshUnits;
-                break;
-            case BakeMap::kBentNormal: put3(0.5f * v.bentNormal + 0.5f); break;
-            case BakeMap::kPosition: put3(v.position); break;
-            case BakeMap::kMaterialId: put3(v.materialColor); break;
-            case BakeMap::kPartId: put3(v.partColor); break;
-            case BakeMap::kVertexColor: put3(v.vertexColor); break;
-            case BakeMap::kBaseColor: put3(v.baseColor); break;
-            }
-        }
+        for (const MapTarget& target : targets)
+            bakeMapRow(target.kind)
+                .encode(v, scales, target.data + texel * size_t(target.channels));
     };
     // writeTexel for the maps of the one-sample path, without the full set of values.
     auto writeFastTexel = [&](size_t texel, glm::vec3 tangentNormal, float height,
@@ -375,7 +367,9 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
                 const size_t texel = size_t(s0.y) * size_t(options.width) + size_t(s0.x);
                 glm::vec3 tangentSum(0.0f), objectSum(0.0f), bentSum(0.0f);
                 glm::vec3 positionSum(0.0f), vertexColorSum(0.0f), baseColorSum(0.0f);
+                glm::vec3 emissiveSum(0.0f);
                 float heightSum = 0, aoSum = 0, curvatureSum = 0, thicknessSum = 0;
+                float roughnessSum = 0, metallicSum = 0, opacitySum = 0, occlusionSum = 0;
                 materialIds.clear(), partIds.clear();
                 int hitCount = 0;
                 const size_t last = first + size_t(samples);
@@ -388,11 +382,18 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
                 for (size_t i = first; i < last && needHits; ++i) {
                     if (!hitFlags[i]) continue;
                     const BakeHit& hit = hits[i];
+                    // The hit's triangle in the attributes' mesh (a group's scene holds a part).
+                    const uint32_t t = options.highTriangles.empty()
+                                           ? hit.triangle
+                                           : options.highTriangles[hit.triangle];
+                    const glm::vec3& w = hit.barycentric;
                     // The tangent-space solve is scale-invariant: only the object-space map
                     // needs the unit normal.
                     glm::vec3 normal = high.interpolatedNormal(hit);
                     if (wantObject || !(glm::dot(normal, normal) > 0))
                         normal = high.shadingNormal(hit);
+                    const glm::vec3 surfaceNormal = normal;
+                    if (texturedNormals) normal = attributes->texturedNormal(t, w, normal);
                     objectSum += normal;
                     if (wantTangent && !packetTangents)
                         tangentSum += objectToTangentFast(
@@ -401,10 +402,12 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
                     const uint32_t seed =
                         hash32(uint32_t(texel) * 0x9e3779b9u + uint32_t(i - first));
                     if (wantAo || wantBent) {
-                        const Occlusion o =
-                            castOcclusionRays(high, hit, occlusionRays, seed, wantBent);
+                        Occlusion o = castOcclusionRays(high, hit, occlusionRays, seed, wantBent);
                         aoSum += o.open;
                         stats.aoRays += uint64_t(options.aoRays);
+                        // A normal texture turns the open direction as it turns the normal.
+                        if (wantBent && texturedNormals && normal != surfaceNormal)
+                            o.bent = rotatedLike(o.bent, glm::normalize(surfaceNormal), normal);
                         if (wantBent)
                             bentSum +=
                                 options.bentNormalObjectSpace
@@ -419,17 +422,19 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
                         stats.thicknessRays += uint64_t(options.aoRays);
                     }
                     if (wantAttributes) {
-                        const uint32_t t = options.highTriangles.empty()
-                                               ? hit.triangle
-                                               : options.highTriangles[hit.triangle];
-                        const glm::vec3& w = hit.barycentric;
                         if (wantPosition)
                             positionSum +=
                                 (high.hitPosition(hit) - positionBounds.min) * positionScale;
                         // checkInputs: `attributes` is set for these maps.
                         if (wantCurvature) curvatureSum += attributes->curvatureAt(t, w);
                         if (wantVertexColor) vertexColorSum += attributes->vertexColorAt(t, w);
-                        if (wantBaseColor) baseColorSum += attributes->baseColorAt(t, w);
+                        if (materialChannels) {
+                            const MaterialSample m = attributes->materialAt(t, w, materialChannels);
+                            baseColorSum += m.baseColor;
+                            emissiveSum += m.emissive;
+                            roughnessSum += m.roughness, metallicSum += m.metallic;
+                            opacitySum += m.opacity, occlusionSum += m.occlusion;
+                        }
                         if (wantMaterialId) materialIds.push_back(attributes->materialColorOf(t));
                         if (wantPartId) partIds.push_back(attributes->partColorOf(t));
                     }
@@ -473,6 +478,9 @@ void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high
                 }
                 v.vertexColor = vertexColorSum / hitWeight;
                 v.baseColor = baseColorSum / hitWeight;
+                v.emissive = emissiveSum / hitWeight;
+                v.roughness = roughnessSum / hitWeight, v.metallic = metallicSum / hitWeight;
+                v.opacity = opacitySum / hitWeight, v.occlusion = occlusionSum / hitWeight;
                 v.materialColor = mostCommon(materialIds.data(), int(materialIds.size()));
                 v.partColor = mostCommon(partIds.data(), int(partIds.size()));
                 writeTexel(texel, v);

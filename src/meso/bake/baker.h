@@ -12,6 +12,7 @@
 // units, positive outside the low surface).
 #pragma once
 
+#include <meso/bake/bake_maps.h>
 #include <meso/bake/cage.h>
 #include <meso/bake/high_attributes.h>
 #include <meso/bake/ray_directions.h>
@@ -26,35 +27,6 @@
 #include <vector>
 
 namespace meso {
-
-enum class BakeMap {
-    kNormal,           // tangent space, RGB = 0.5·n + 0.5, +Y green (flip for DirectX on write)
-    kObjectNormal,     // object space, RGB = 0.5·n + 0.5
-    kHeight,           // signed height normalized to [0, 1] over the hit texels (range returned)
-    kDisplacement,     // signed height in mesh units (float)
-    kAmbientOcclusion, // 1 = open, 0 = fully occluded, from cosine-weighted rays off the high mesh
-    kMissMask,         // share of a covered texel's samples whose ray hit nothing (0 elsewhere)
-    kCurvature,        // 0.5 + 0.5·H·curvatureScale: mean curvature H of the high surface
-    kThickness,        // mean inward depth (secondary_rays.h) / thicknessDistance, in [0, 1]
-    kBentNormal,       // mean open direction of the occlusion rays, encoded as kNormal (or object)
-    kPosition,         // object-space hit position, (p - min) / (max - min) over the high bounds
-    kMaterialId,       // palette colour of the hit's material (linear; sRGB), never blended
-    kPartId,           // palette colour of the hit's part (linear; sRGB), never blended
-    kVertexColor,      // the high mesh's interpolated vertex colour (linear; written as sRGB)
-    kBaseColor,        // material factor × base-colour texture at the hit's UV (linear; sRGB)
-};
-
-// "normal", "object-normal", "height", "displacement", "ao", "misses", "curvature",
-// "thickness", "bent-normal", "position", "material-id", "part-id", "vertex-color",
-// "base-color".
-const char* toString(BakeMap map);
-int channelCount(BakeMap map);
-// Maps whose texels hold colour (written sRGB-encoded to integer files) and maps of ids (padded
-// and sampled without blending).
-bool isColorMap(BakeMap map);
-bool isIdMap(BakeMap map);
-// Maps that read BakeOptions::attributes (curvature and the colour maps).
-bool readsHighAttributes(BakeMap map);
 
 struct BakeOptions {
     int width = 1024, height = 1024;
@@ -76,9 +48,10 @@ struct BakeOptions {
     float curvatureScaleMeshUnits = 0.01f;
     float thicknessDistanceMeshUnits = 1; // thickness maps: this depth is white (1)
     bool bentNormalObjectSpace = false;   // bent normals in object space instead of tangent
-    // The high mesh's attributes (high_attributes.h): needed by curvature, material-id,
-    // part-id, vertex-color and base-color maps. `highTriangles` maps the scene's triangles to
-    // the attributes' mesh (a bake group's scene holds a subset); empty: the same triangles.
+    // The high mesh's attributes (high_attributes.h): needed by the maps that read them
+    // (bake_maps.h), and by unit-vector maps where they hold the high's normal textures.
+    // `highTriangles` maps the scene's triangles to the attributes' mesh (a bake group's scene
+    // holds a subset); empty: the same triangles.
     const HighAttributes* attributes = nullptr;
     std::vector<uint32_t> highTriangles;
     int uvSet = 0;

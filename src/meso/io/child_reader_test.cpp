@@ -9,6 +9,7 @@
 #include <csignal>
 #include <fstream>
 #include <thread>
+#include <support/test_materials.h>
 
 namespace meso {
 
@@ -28,7 +29,7 @@ Mesh twoTriangles() {
     m.indices = {0, 1, 2, 1, 3, 2};
     m.partNames = {"a", "b"};
     m.trianglePart = {0, 1};
-    m.materials = {MeshMaterial{"steel", glm::vec4(0.5f), "/t/steel.png", {}}};
+    m.materials = {namedMaterial("steel", glm::vec4(0.5f), "/t/steel.png")};
     m.triangleMaterial = {0, 0};
     m.colorSets = {std::vector<glm::vec4>(4, glm::vec4(0.25f))};
     return m;

@@ -27,7 +27,7 @@ constexpr uint32_t kNone = 0xFFFFFFFFu;
 
 // Images are not decoded here: the mesh needs only their names.
 // Images are decoded only when a bake needs them: an embedded one (a buffer view or a data:
-// URI) keeps its encoded bytes in `image` for MeshMaterial::baseColorTextureBytes, a file
+// URI) keeps its encoded bytes in `image` for MaterialTexture::bytes, a file
 // keeps its path.
 bool keepEmbeddedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
                        const unsigned char* bytes, int size, void*) {
@@ -337,32 +337,74 @@ private:
         int material = -1;
     };
 
+    // A texture reference's image and KHR_texture_transform; empty where it names none.
+    template <class Info>
+    MaterialTexture texture(const Info& info) const {
+        MaterialTexture out;
+        if (info.index < 0 || size_t(info.index) >= mModel.textures.size()) return out;
+        const int source = mModel.textures[size_t(info.index)].source;
+        if (source < 0 || size_t(source) >= mModel.images.size()) return out;
+        const tinygltf::Image& image = mModel.images[size_t(source)];
+        const std::string& uri = image.uri;
+        if (!image.image.empty()) {
+            out.path = mPath + "#image " + std::to_string(source);
+            out.bytes = image.image;
+        } else if (!uri.empty() && uri.rfind("data:", 0) != 0) {
+            out.path = (std::filesystem::path(mPath).parent_path() / percentDecoded(uri))
+                           .lexically_normal()
+                           .string();
+        }
+        out.uvSet = std::max(0, info.texCoord);
+        if (const auto it = info.extensions.find("KHR_texture_transform");
+            it != info.extensions.end() && it->second.IsObject()) {
+            const tinygltf::Value& t = it->second;
+            const auto pair = [&](const char* key, glm::vec2& v) {
+                const tinygltf::Value& a = t.Get(key);
+                if (a.IsArray() && a.ArrayLen() == 2 && a.Get(0).IsNumber() && a.Get(1).IsNumber())
+                    v = glm::vec2(float(a.Get(0).GetNumberAsDouble()),
+                                  float(a.Get(1).GetNumberAsDouble()));
+            };
+            pair("offset", out.offset);
+            pair("scale", out.scale);
+            if (t.Get("rotation").IsNumber())
+                out.rotation = float(t.Get("rotation").GetNumberAsDouble());
+            if (t.Get("texCoord").IsInt())
+                out.uvSet = std::max(0, t.Get("texCoord").GetNumberAsInt());
+        }
+        return out;
+    }
+
     MeshMaterial material(int index) const {
-        if (index < 0 || size_t(index) >= mModel.materials.size())
-            return MeshMaterial{"default", glm::vec4(1.0f), {}, {}};
+        MeshMaterial out;
+        if (index < 0 || size_t(index) >= mModel.materials.size()) {
+            out.name = "default";
+            return out;
+        }
         const tinygltf::Material& m = mModel.materials[size_t(index)];
-        MeshMaterial out{
-            m.name.empty() ? "material " + std::to_string(index) : m.name, glm::vec4(1.0f), {}, {}};
-        const std::vector<double>& f = m.pbrMetallicRoughness.baseColorFactor;
+        out.name = m.name.empty() ? "material " + std::to_string(index) : m.name;
+        const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+        const std::vector<double>& f = pbr.baseColorFactor;
         if (f.size() == 4)
             out.baseColorFactor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
-        const int texture = m.pbrMetallicRoughness.baseColorTexture.index;
-        if (texture >= 0 && size_t(texture) < mModel.textures.size()) {
-            const int source = mModel.textures[size_t(texture)].source;
-            if (source >= 0 && size_t(source) < mModel.images.size()) {
-                const tinygltf::Image& image = mModel.images[size_t(source)];
-                const std::string& uri = image.uri;
-                if (!image.image.empty()) {
-                    out.baseColorTexture = mPath + "#image " + std::to_string(source);
-                    out.baseColorTextureBytes = image.image;
-                } else if (!uri.empty() && uri.rfind("data:", 0) != 0) {
-                    const std::string decoded = percentDecoded(uri);
-                    out.baseColorTexture = (std::filesystem::path(mPath).parent_path() / decoded)
-                                               .lexically_normal()
-                                               .string();
-                }
-            }
-        }
+        out.baseColorTexture = texture(pbr.baseColorTexture);
+        out.metallicFactor = float(pbr.metallicFactor);
+        out.roughnessFactor = float(pbr.roughnessFactor);
+        out.metallicRoughnessTexture = texture(pbr.metallicRoughnessTexture);
+        if (m.emissiveFactor.size() == 3)
+            out.emissiveFactor = glm::vec3(float(m.emissiveFactor[0]), float(m.emissiveFactor[1]),
+                                           float(m.emissiveFactor[2]));
+        if (const auto it = m.extensions.find("KHR_materials_emissive_strength");
+            it != m.extensions.end() && it->second.Get("emissiveStrength").IsNumber())
+            out.emissiveFactor *= float(it->second.Get("emissiveStrength").GetNumberAsDouble());
+        out.emissiveTexture = texture(m.emissiveTexture);
+        out.occlusionTexture = texture(m.occlusionTexture);
+        out.occlusionStrength = float(m.occlusionTexture.strength);
+        out.normalTexture = texture(m.normalTexture);
+        out.normalScale = float(m.normalTexture.scale);
+        out.alphaMode = m.alphaMode == "MASK"    ? AlphaMode::kMask
+                        : m.alphaMode == "BLEND" ? AlphaMode::kBlend
+                                                 : AlphaMode::kOpaque;
+        out.alphaCutoff = float(m.alphaCutoff);
         return out;
     }
 

@@ -110,8 +110,8 @@ TEST(GltfReader, NodesBecomePartsAndMaterialsKeepTheirBaseColour) {
     ASSERT_EQ(mesh->materials.size(), 2u);
     EXPECT_EQ(mesh->materials[0].name, "steel");
     EXPECT_EQ(mesh->materials[0].baseColorFactor, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
-    EXPECT_EQ(mesh->materials[0].baseColorTexture, "/models/tex/steel base.png");
-    EXPECT_EQ(mesh->materials[1].baseColorTexture, "");
+    EXPECT_EQ(mesh->materials[0].baseColorTexture.path, "/models/tex/steel base.png");
+    EXPECT_EQ(mesh->materials[1].baseColorTexture.path, "");
     EXPECT_EQ(mesh->positions[4], glm::vec3(3, 0, 0)); // the grip node's translation
     ASSERT_EQ(mesh->colorSets.size(), 1u);
     EXPECT_EQ(mesh->colorSets[0][1], glm::vec4(0, 1, 0, 1));

@@ -1,7 +1,10 @@
-// OBJ material libraries (.mtl): the base colour of each material, as the baker needs it.
-// Kd gives the RGB factor, d (or Tr = 1 - d) its alpha, map_Kd the texture, resolved against
-// the MTL file's folder. Other statements are ignored; a material named twice keeps its last
-// definition.
+// OBJ material libraries (.mtl), read into glTF's metallic-roughness terms (mesh.h), the way
+// Blender's OBJ importer reads them: Kd and map_Kd the base colour, d (or Tr = 1 - d) and map_d
+// its opacity, Pm / map_Pm metallic (0 without them), Pr / map_Pr roughness (without them
+// 1 - sqrt(Ns / 1000), the inverse of Blender's export), Ke / map_Ke emission, norm (or map_Bump
+// / bump, which Blender writes normal maps as) the normal texture with -bm its scale. A
+// texture's -o and -s options give its offset and scale. Paths resolve against the MTL file's
+// folder. Other statements are ignored; a material named twice keeps its last definition.
 #pragma once
 
 #include <meso/mesh/mesh.h>

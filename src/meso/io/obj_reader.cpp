@@ -330,8 +330,14 @@ std::vector<MeshMaterial> resolveMaterials(const std::vector<ObjChunk>& chunks,
     std::vector<MeshMaterial> materials;
     for (const std::string& name : names) {
         const auto it = defined.find(name);
-        materials.push_back(it != defined.end() ? it->second
-                                                : MeshMaterial{name, glm::vec4(1.0f), {}, {}});
+        if (it != defined.end()) {
+            materials.push_back(it->second);
+            continue;
+        }
+        MeshMaterial undefined; // as a newmtl with no statements
+        undefined.name = name;
+        undefined.metallicFactor = 0;
+        materials.push_back(std::move(undefined));
     }
     return materials;
 }

@@ -164,9 +164,9 @@ TEST(ObjReader, PartsAndMaterialsFollowTheStatements) {
     EXPECT_EQ(mesh->materials[0].name, "default");
     EXPECT_EQ(mesh->materials[1].name, "red");
     EXPECT_EQ(mesh->materials[1].baseColorFactor, glm::vec4(1, 0, 0, 0.5f));
-    EXPECT_EQ(mesh->materials[1].baseColorTexture, folder + "/textures/red.png");
+    EXPECT_EQ(mesh->materials[1].baseColorTexture.path, folder + "/textures/red.png");
     EXPECT_EQ(mesh->materials[2].baseColorFactor, glm::vec4(0.2f, 0.4f, 0.6f, 1.0f));
-    EXPECT_EQ(mesh->materials[2].baseColorTexture, "");
+    EXPECT_EQ(mesh->materials[2].baseColorTexture.path, "");
     EXPECT_EQ(mesh->materials[3].name, "missing"); // named, not defined: the defaults
     EXPECT_EQ(mesh->materials[3].baseColorFactor, glm::vec4(1.0f));
 }

@@ -19,15 +19,44 @@
 
 namespace meso {
 
-// A surface material as the file names it: what the baker's material and colour maps need.
+// A texture a material names: a file, or an image the mesh file embeds.
+struct MaterialTexture {
+    std::string path; // resolved against the mesh file's folder; "<mesh file>#image <n>" when
+                      // embedded (for messages), empty when there is none
+    std::vector<uint8_t> bytes; // an embedded texture's encoded bytes (PNG or JPEG), else empty
+    int uvSet = 0;              // glTF texCoord
+    // KHR_texture_transform (glTF's v-down UVs): uv' = offset + R(rotation) · (scale ∘ uv).
+    glm::vec2 offset{0.0f}, scale{1.0f};
+    float rotation = 0; // radians, counter-clockwise in the image
+    bool empty() const { return path.empty(); }
+    bool transformed() const {
+        return offset != glm::vec2(0.0f) || scale != glm::vec2(1.0f) || rotation != 0;
+    }
+};
+
+enum class AlphaMode { kOpaque, kMask, kBlend }; // glTF's alphaMode
+
+// A surface material as the file names it: what the baker's material and colour maps need, in
+// glTF's metallic-roughness terms. Factors multiply textures; a map whose texture is missing
+// takes its factor.
 struct MeshMaterial {
     std::string name;
-    glm::vec4 baseColorFactor{1.0f}; // linear RGBA: OBJ Kd (and d), glTF baseColorFactor
-    std::string baseColorTexture;    // OBJ map_Kd, glTF baseColorTexture; a path resolved
-                                     // against the mesh file's folder, or empty
-    // A texture the file embeds (a GLB buffer view, a data: URI): its encoded bytes (PNG or
-    // JPEG), with baseColorTexture naming it as "<mesh file>#image <n>" for messages.
-    std::vector<uint8_t> baseColorTextureBytes;
+    glm::vec4 baseColorFactor{1.0f};  // linear RGBA: OBJ Kd (and d), glTF baseColorFactor
+    MaterialTexture baseColorTexture; // sRGB colour, alpha = opacity: OBJ map_Kd, glTF's
+    float metallicFactor = 1;         // glTF's default 1; OBJ Pm (0 without it)
+    float roughnessFactor = 1;        // glTF's default 1; OBJ Pr, else from Ns as Blender does
+    MaterialTexture metallicRoughnessTexture;          // glTF: roughness in G, metallic in B
+    MaterialTexture metallicTexture, roughnessTexture; // OBJ map_Pm / map_Pr, FBX: channel R
+    glm::vec3 emissiveFactor{0.0f};   // linear, times KHR_materials_emissive_strength; OBJ Ke
+    MaterialTexture emissiveTexture;  // sRGB: glTF emissiveTexture, OBJ map_Ke
+    MaterialTexture opacityTexture;   // OBJ map_d (channel R, or alpha where it has one); glTF
+                                      // takes opacity from the base colour's alpha
+    MaterialTexture occlusionTexture; // glTF occlusionTexture (channel R); FBX ambient occlusion
+    float occlusionStrength = 1;      // occlusion = 1 + strength · (texture - 1)
+    MaterialTexture normalTexture;    // tangent space, +Y green (glTF's; OBJ norm / map_Bump)
+    float normalScale = 1;            // scales the texture's X and Y (glTF normalTexture.scale)
+    AlphaMode alphaMode = AlphaMode::kOpaque;
+    float alphaCutoff = 0.5f; // of kMask
 };
 
 struct Mesh {
@@ -38,8 +67,8 @@ struct Mesh {
     std::vector<uint32_t> indices;              // three per triangle, counter-clockwise front
 
     // What the file says beyond geometry. Each is empty when the file has none. The baker reads
-    // them (bake groups match parts by name; the part-id, material-id, base-color and
-    // vertex-color maps), withTangents carries them over, the glTF writer writes none of them.
+    // them (bake groups match parts by name; the id, colour and material-channel
+    // maps), withTangents carries them over, the glTF writer writes none of them.
     std::vector<std::string> partNames;     // OBJ o / g, glTF node or mesh names; first use order
     std::vector<uint32_t> trianglePart;     // empty, or per triangle an index into partNames
     std::vector<MeshMaterial> materials;    // in order of first use

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <support/test_materials.h>
 
 namespace meso {
 namespace {
@@ -297,8 +298,8 @@ TEST(WithTangents, PartsMaterialsAndColoursCarryOver) {
     const int segments = 16, rings = 3;
     Mesh mesh = makeCylinder(segments, rings, true);
     mesh.partNames = {"a_low", "b_low"};
-    mesh.materials = {MeshMaterial{"m0", glm::vec4(1.0f), "", {}},
-                      MeshMaterial{"m1", glm::vec4(0.5f), "", {}}};
+    mesh.materials = {namedMaterial("m0", glm::vec4(1.0f), ""),
+                      namedMaterial("m1", glm::vec4(0.5f), "")};
     for (size_t t = 0; t < mesh.triangleCount(); ++t) {
         mesh.trianglePart.push_back(uint32_t(t % 2));
         mesh.triangleMaterial.push_back(uint32_t(t % 3 == 0));
