@@ -356,5 +356,144 @@ TEST(BakeBaseColor, CheckerMovesFromTheHighUvsIntoTheLowOnes) {
     EXPECT_GT(checked, size * size / 2);
 }
 
+// A flat image of one RGBA value.
+Image uniformImage(int channels, glm::vec4 value) {
+    Image image(4, 4, channels);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x)
+            for (int c = 0; c < channels; ++c) image.at(x, y, c) = value[c];
+    return image;
+}
+
+TEST(BakeMaterialChannels, FactorsTimesTexturesOfEachMaterial) {
+    // The left half of the high plane is a textured glTF-like material, the right half one of
+    // factors alone.
+    Mesh high = flatGrid(4, 0, 0, 1, 1, 0.02f);
+    MeshMaterial textured = namedMaterial("textured", glm::vec4(1.0f, 1.0f, 1.0f, 0.5f), "");
+    textured.roughnessFactor = 0.8f, textured.metallicFactor = 1.0f;
+    textured.metallicRoughnessTexture.path = "mr.png";
+    textured.emissiveFactor = glm::vec3(1.0f, 0.5f, 0.25f);
+    textured.emissiveTexture.path = "e.png";
+    textured.occlusionTexture.path = "o.png";
+    textured.occlusionStrength = 0.5f;
+    textured.alphaMode = AlphaMode::kBlend;
+    MeshMaterial plain = namedMaterial("plain", glm::vec4(0.5f), "");
+    plain.roughnessFactor = 0.3f, plain.metallicFactor = 0.0f; // opaque: opacity 1
+    high.materials = {textured, plain};
+    for (size_t t = 0; t < high.triangleCount(); ++t) {
+        const float x =
+            (high.positions[high.indices[3 * t]].x + high.positions[high.indices[3 * t + 1]].x +
+             high.positions[high.indices[3 * t + 2]].x) /
+            3;
+        high.triangleMaterial.push_back(x < 0.5f ? 0 : 1);
+    }
+    std::vector<MaterialImages> images(2);
+    images[0].metallicRoughness = uniformImage(3, glm::vec4(0.0f, 0.5f, 0.25f, 1.0f));
+    images[0].emissive = uniformImage(3, glm::vec4(0.5f));
+    images[0].occlusion = uniformImage(1, glm::vec4(0.6f));
+    const HighAttributes attributes = makeHighAttributes(high, std::move(images), false);
+    const std::vector<BakeMap> maps = {BakeMap::kRoughness, BakeMap::kMetallic, BakeMap::kEmissive,
+                                       BakeMap::kOpacity, BakeMap::kOcclusion};
+    const int size = 32;
+    const Bake b = bakeOntoPlane(high, maps, size, {}, &attributes);
+    int checked = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float u = (float(x) + 0.5f) / float(size);
+            if (std::abs(u - 0.5f) < 0.05f) continue; // a texel's samples may straddle the seam
+            const bool left = u < 0.5f;
+            EXPECT_NEAR(b.out.maps[0].at(x, y, 0), left ? 0.8f * 0.5f : 0.3f, 1e-6f);
+            EXPECT_NEAR(b.out.maps[1].at(x, y, 0), left ? 0.25f : 0.0f, 1e-6f);
+            const glm::vec3 e(b.out.maps[2].at(x, y, 0), b.out.maps[2].at(x, y, 1),
+                              b.out.maps[2].at(x, y, 2));
+            EXPECT_LT(glm::length(e - (left ? glm::vec3(0.5f, 0.25f, 0.125f) : glm::vec3(0.0f))),
+                      1e-6f);
+            EXPECT_NEAR(b.out.maps[3].at(x, y, 0), left ? 0.5f : 1.0f, 1e-6f);
+            // 1 + strength · (texture - 1); no texture: 1.
+            EXPECT_NEAR(b.out.maps[4].at(x, y, 0), left ? 0.8f : 1.0f, 1e-6f);
+            ++checked;
+        }
+    EXPECT_GT(checked, size * size * 8 / 10);
+}
+
+// The unit normal a texel of an encoded normal texture holds.
+glm::vec3 texelNormal(int cellX, int cellY) {
+    const float a = 0.35f * float(1 + cellX + 2 * cellY), b = 0.9f * float(cellX - cellY);
+    return glm::vec3(std::sin(a) * std::cos(b), std::sin(a) * std::sin(b), std::cos(a));
+}
+
+TEST(BakeHighNormalTexture, FlatHighReproducesItsTextureOnAFlatLow) {
+    // A 16² normal texture of 2 × 2 cells of different normals on a flat high whose UVs are
+    // the low's: the low's tangent-space map is the texture itself.
+    Mesh high = flatGrid(4, 0, 0, 1, 1, 0.02f);
+    high.materials = {namedMaterial("detail", glm::vec4(1.0f), "")};
+    high.materials[0].normalTexture.path = "detail_normal.png";
+    high.triangleMaterial.assign(high.triangleCount(), 0);
+    std::vector<MaterialImages> images(1);
+    images[0].normal = Image(16, 16, 3);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            const glm::vec3 n = texelNormal(x / 8, y / 8);
+            for (int c = 0; c < 3; ++c) images[0].normal.at(x, y, c) = 0.5f * n[c] + 0.5f;
+        }
+    const HighAttributes attributes = makeHighAttributes(high, std::move(images), false, true);
+    ASSERT_TRUE(attributes.hasNormalTextures());
+    const int size = 64;
+    const Bake b = bakeOntoPlane(high, {BakeMap::kNormal}, size, {}, &attributes);
+    int checked = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            // The texture texel under the low's texel (same UVs; row 0 at the top in both).
+            const float tx = (float(x) + 0.5f) / float(size) * 16,
+                        ty = (float(y) + 0.5f) / size * 16;
+            const auto nearEdge = [](float t) {
+                return std::abs(t - 8) < 0.6f || t < 0.6f || t > 15.4f;
+            };
+            if (nearEdge(tx) || nearEdge(ty)) continue; // in the bilinear blend of two cells
+            const glm::vec3 expected = texelNormal(int(tx) / 8, int(ty) / 8);
+            EXPECT_LT(degreesBetween(decoded(b.out.maps[0], x, y), expected), 1e-3f)
+                << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, size * size / 2);
+}
+
+TEST(BakeHighNormalTexture, CurvedHighTiltsEveryNormalAlongItsTangent) {
+    // A sphere whose normal texture tilts every normal by `a` towards +u (east): the baked
+    // object-space normal is cos a · N + sin a · E with N the sphere's normal and E the unit
+    // east direction, Y × N (u grows with the longitude; the poles are +Y and -Y).
+    const float a = 0.4f;
+    Mesh high = test::makeUvSphere(256, 128, 1.0f);
+    high.materials = {namedMaterial("tilt", glm::vec4(1.0f), "")};
+    high.materials[0].normalTexture.path = "tilt.png";
+    high.triangleMaterial.assign(high.triangleCount(), 0);
+    std::vector<MaterialImages> images(1);
+    images[0].normal = uniformImage(
+        3, glm::vec4(0.5f * std::sin(a) + 0.5f, 0.5f, 0.5f * std::cos(a) + 0.5f, 1.0f));
+    const HighAttributes attributes = makeHighAttributes(high, std::move(images), false, true);
+    BakeOptions options;
+    options.width = options.height = 128;
+    options.maps = {BakeMap::kObjectNormal, BakeMap::kPosition};
+    options.attributes = &attributes;
+    const BakeOutput out = bakeOnto(high, test::makeUvSphere(24, 12, 1.0f), 0.05f, options);
+    const Bounds& bounds = attributes.bounds;
+    int checked = 0;
+    float worst = 0;
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 128; ++x) {
+            if (out.coverage[size_t(y) * 128 + size_t(x)] != 2) continue;
+            const float* q = out.maps[1].pixel(x, y);
+            const glm::vec3 hit = bounds.min + glm::vec3(q[0], q[1], q[2]) * bounds.extent();
+            const glm::vec3 n = glm::normalize(hit);
+            if (std::abs(n.y) > 0.8f) continue; // near the poles east turns quickly
+            const glm::vec3 east = glm::normalize(glm::cross(glm::vec3(0, 1, 0), n));
+            const glm::vec3 expected = std::cos(a) * n + std::sin(a) * east;
+            worst = std::max(worst, degreesBetween(decoded(out.maps[0], x, y), expected));
+            ++checked;
+        }
+    EXPECT_GT(checked, 4000);
+    EXPECT_LT(worst, 0.25f);
+}
+
 } // namespace
 } // namespace meso

@@ -56,7 +56,16 @@ std::string twoNodeGltf() {
       "meshes":[{"primitives":[{"attributes":{"POSITION":0,"COLOR_0":1},"material":0}]},
                 {"primitives":[{"attributes":{"POSITION":0},"material":1}]}],
       "materials":[{"name":"steel","pbrMetallicRoughness":{"baseColorFactor":[0.5,0.5,0.5,1],
-                    "baseColorTexture":{"index":0}}},{"name":"rubber"}],
+                    "baseColorTexture":{"index":0}}},
+                   {"name":"rubber","pbrMetallicRoughness":{"metallicFactor":0.25,
+                    "roughnessFactor":0.75,"metallicRoughnessTexture":{"index":0,
+                    "extensions":{"KHR_texture_transform":{"offset":[0.5,0.25],
+                    "scale":[2,4],"rotation":0.5}}}},
+                    "emissiveFactor":[1,0.5,0],
+                    "extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":4}},
+                    "occlusionTexture":{"index":0,"strength":0.5},
+                    "normalTexture":{"index":0,"scale":2,"texCoord":1},
+                    "alphaMode":"MASK","alphaCutoff":0.3}],
       "textures":[{"source":0}],"images":[{"uri":"tex/steel%20base.png"}],
       "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
                    {"bufferView":1,"componentType":5121,"normalized":true,"count":3,"type":"VEC4"}],
@@ -112,6 +121,24 @@ TEST(GltfReader, NodesBecomePartsAndMaterialsKeepTheirBaseColour) {
     EXPECT_EQ(mesh->materials[0].baseColorFactor, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
     EXPECT_EQ(mesh->materials[0].baseColorTexture.path, "/models/tex/steel base.png");
     EXPECT_EQ(mesh->materials[1].baseColorTexture.path, "");
+    // The defaults of glTF, and the rest of the metallic-roughness material as the file says.
+    const MeshMaterial& steel = mesh->materials[0];
+    EXPECT_EQ(steel.metallicFactor, 1.0f);
+    EXPECT_EQ(steel.roughnessFactor, 1.0f);
+    EXPECT_EQ(steel.alphaMode, AlphaMode::kOpaque);
+    const MeshMaterial& rubber = mesh->materials[1];
+    EXPECT_EQ(rubber.metallicFactor, 0.25f);
+    EXPECT_EQ(rubber.roughnessFactor, 0.75f);
+    EXPECT_EQ(rubber.metallicRoughnessTexture.path, "/models/tex/steel base.png");
+    EXPECT_EQ(rubber.metallicRoughnessTexture.offset, glm::vec2(0.5f, 0.25f));
+    EXPECT_EQ(rubber.metallicRoughnessTexture.scale, glm::vec2(2.0f, 4.0f));
+    EXPECT_EQ(rubber.metallicRoughnessTexture.rotation, 0.5f);
+    EXPECT_EQ(rubber.emissiveFactor, glm::vec3(4.0f, 2.0f, 0.0f)); // times emissiveStrength
+    EXPECT_EQ(rubber.occlusionStrength, 0.5f);
+    EXPECT_EQ(rubber.normalScale, 2.0f);
+    EXPECT_EQ(rubber.normalTexture.uvSet, 1);
+    EXPECT_EQ(rubber.alphaMode, AlphaMode::kMask);
+    EXPECT_EQ(rubber.alphaCutoff, 0.3f);
     EXPECT_EQ(mesh->positions[4], glm::vec3(3, 0, 0)); // the grip node's translation
     ASSERT_EQ(mesh->colorSets.size(), 1u);
     EXPECT_EQ(mesh->colorSets[0][1], glm::vec4(0, 1, 0, 1));
