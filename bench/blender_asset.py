@@ -1,10 +1,12 @@
 # A two-part asset made in Blender, for meso's attribute maps and its AO comparison:
 #   blender -b --factory-startup --python bench/blender_asset.py -- OUT_DIR
 # Writes OUT_DIR/high.glb (parts head_high and ball_high; materials "skin" with a generated
-# colour-grid texture and "paint" with a plain factor; a colour attribute), OUT_DIR/high.obj
+# colour-grid texture and a roughness / metallic texture, "paint" with plain factors and an
+# emission; a colour attribute), OUT_DIR/high.obj
 # (the same surfaces, for Blender's own OBJ-based bakes) and OUT_DIR/low.obj (head_low and
 # ball_low, Smart UV Project into one atlas). Both files are Y-up, as glTF is. The ball overlaps the head's cheek, so a bake
 # without --match name shows each part's detail on the other.
+import math
 import os
 import sys
 
@@ -69,7 +71,24 @@ grid.file_format = "PNG"
 grid.save()
 
 
-def material(name, color, image=None):
+# Roughness in G and metallic in B of one data image, as glTF packs them: smooth blobs of
+# roughness 0.2 to 0.8 (no thin lines, so that both bakers' filtering agrees), metallic in
+# the image's right half.
+rough = bpy.data.images.new("rough_metal", 256, 256)
+pixels = []
+for y in range(256):
+    for x in range(256):
+        u, v = x / 256, y / 256
+        r = 0.5 + 0.3 * math.sin(2 * math.pi * 2 * u) * math.cos(2 * math.pi * 3 * v)
+        pixels += [0.0, r, 1.0 if u > 0.5 else 0.0, 1.0]
+rough.pixels = pixels
+rough.colorspace_settings.name = "Non-Color"
+rough.filepath_raw = os.path.join(out, "rough_metal.png")
+rough.file_format = "PNG"
+rough.save()
+
+
+def material(name, color, image=None, metal_roughness=None, emission=None):
     m = bpy.data.materials.new(name)
     m.use_nodes = True
     bsdf = m.node_tree.nodes["Principled BSDF"]
@@ -78,11 +97,24 @@ def material(name, color, image=None):
         tex = m.node_tree.nodes.new("ShaderNodeTexImage")
         tex.image = image
         m.node_tree.links.new(tex.outputs["Color"], bsdf.inputs["Base Color"])
+    if metal_roughness:
+        tex = m.node_tree.nodes.new("ShaderNodeTexImage")
+        tex.image = metal_roughness
+        split = m.node_tree.nodes.new("ShaderNodeSeparateColor")
+        m.node_tree.links.new(tex.outputs["Color"], split.inputs["Color"])
+        m.node_tree.links.new(split.outputs["Green"], bsdf.inputs["Roughness"])
+        m.node_tree.links.new(split.outputs["Blue"], bsdf.inputs["Metallic"])
+    else:
+        bsdf.inputs["Roughness"].default_value = 0.35
+        bsdf.inputs["Metallic"].default_value = 0.0
+    if emission:
+        bsdf.inputs["Emission"].default_value = emission
+        bsdf.inputs["Emission Strength"].default_value = 1.0
     return m
 
 
-skin = material("skin", (1, 1, 1, 1), grid)
-paint = material("paint", (0.8, 0.15, 0.1, 1))
+skin = material("skin", (1, 1, 1, 1), grid, metal_roughness=rough)
+paint = material("paint", (0.8, 0.15, 0.1, 1), emission=(0.9, 0.3, 0.1, 1))
 for o in (head_high, ball_high):
     o.data.materials.append(skin)
     o.data.materials.append(paint)

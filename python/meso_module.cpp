@@ -186,7 +186,7 @@ PYBIND11_MODULE(_meso, m) {
             }();
             py::dict maps;
             for (const meso::BakedImage& baked : unwrap(std::move(result)).images) {
-                std::string key = meso::toString(baked.map);
+                std::string key = baked.pack.empty() ? meso::toString(baked.map) : baked.pack;
                 if (baked.udimTile >= 0) key += "." + std::to_string(baked.udimTile);
                 maps[py::str(key)] = toArray(baked.image);
             }
@@ -194,9 +194,10 @@ PYBIND11_MODULE(_meso, m) {
         },
         py::arg("job"), py::arg("base_dir") = ".",
         "Bakes in memory (nothing touches disk): `job` holds `meso bake`'s long flags as keys "
-        "(high, low, map, size, samples, ...). Returns {map name: float32 array} as written "
-        "before quantization, the floats `meso bake --bits 32` writes ('normal.1001' per UDIM "
-        "tile).");
+        "(high, low, map, size, samples, pack, preset, ...). Returns {map name: float32 array} "
+        "as written before quantization, the floats `meso bake --bits 32` writes ('normal.1001' "
+        "per UDIM tile), with every map a pack reads and each packed file by its name ('orm', "
+        "or a preset's file suffix such as 'ORM').");
 
     bindMaps(m);
     bindMeshes(m);

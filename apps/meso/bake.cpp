@@ -63,7 +63,14 @@ RunCommand addBakeCommand(CLI::App& parent, const GlobalOptions&) {
     auto options = std::make_shared<JobOptions<BakeJob>>(*sub, bakeJobFields());
     auto json = std::make_shared<bool>(false);
     sub->add_flag("--json", *json, "print a one-line JSON summary");
-    return [options, json] {
+    auto listMaps = std::make_shared<bool>(false);
+    sub->add_flag("--list-maps", *listMaps,
+                  "print the maps and the engine presets as Markdown tables, and exit");
+    return [options, json, listMaps] {
+        if (*listMaps) {
+            std::printf("%s\n%s", bakeMapsMarkdown().c_str(), enginePresetsMarkdown().c_str());
+            return 0;
+        }
         Result<BakeJob> job = options->job();
         if (!job) return reportError(job.error());
         RunBakeOptions run;

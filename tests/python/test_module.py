@@ -91,6 +91,29 @@ def test_bake_in_memory_gives_the_commands_floats(assets, meso_cli):
         meso.bake(high="sphere.obj", low="sphere.obj", rays="curved", base_dir=str(assets))
 
 
+def test_bake_presets_and_packs_in_memory(assets):
+    # A preset's packed files come back by their names, with the maps they read; a job for
+    # run_job takes the preset as any other field.
+    maps = meso.bake(high="sphere.obj", low="sphere.obj", size=32, preset="unity-hdrp",
+                     pack=["rm=roughness,1-metallic"], ao_rays=4, base_dir=str(assets))
+    assert {"MaskMap", "BaseMap", "rm", "ao", "roughness", "metallic", "normal"} <= set(maps)
+    mask = maps["MaskMap"]
+    assert mask.shape == (32, 32, 4)
+    # HDRP's mask map: metallic, AO, detail mask 1, smoothness = 1 - roughness.
+    np.testing.assert_array_equal(mask[..., 0], np.clip(maps["metallic"][..., 0], 0, 1))
+    np.testing.assert_array_equal(mask[..., 1], np.clip(maps["ao"][..., 0], 0, 1))
+    assert (mask[..., 2] == 1).all()
+    np.testing.assert_allclose(mask[..., 3], 1 - np.clip(maps["roughness"][..., 0], 0, 1))
+    np.testing.assert_allclose(maps["rm"][..., 1], 1 - np.clip(maps["metallic"][..., 0], 0, 1))
+    written = meso.run_job({"command": "bake", "high": "sphere.obj", "low": "sphere.obj",
+                            "output": "hdrp.png", "size": 32, "preset": "unity-hdrp"},
+                           base_dir=str(assets))
+    assert sorted(p.rsplit("/", 1)[1] for p in written) == [
+        "hdrp_BaseMap.png", "hdrp_Emission.png", "hdrp_MaskMap.png", "hdrp_Normal.png"]
+    with pytest.raises(meso.UsageError, match="preset"):
+        meso.bake(high="sphere.obj", low="sphere.obj", preset="frostbite", base_dir=str(assets))
+
+
 def test_write_image_round_trips_sixteen_bit_codes(assets):
     ramp = np.linspace(0, 1, 64 * 32 * 3, dtype=np.float32).reshape(32, 64, 3)
     meso.write_image(str(assets / "ramp.png"), ramp, bits=16, metadata={"map": "data"})

@@ -295,7 +295,7 @@ public:
         if (tangentSpace && directX)
             for (size_t i = 0; i < image.pixelCount(); ++i)
                 image.data()[3 * i + 1] = 1.0f - image.data()[3 * i + 1];
-        if (mRun.keepImages) mResult.images.push_back({map, tile, path, image});
+        if (mRun.keepImages) mResult.images.push_back({map, tile, path, image, {}});
         if (!mRun.writeFiles) return {};
         const int minimumBits = bakeMapRow(map).minimumBits;
         ImageWriteOptions write =
@@ -322,7 +322,9 @@ public:
 
     // A packed file (bake_outputs.h): sRGB-encoded and rounded where it holds colour, else
     // linear data, dithered to 8 bits.
-    Status writePacked(const std::string& path, const PackSpec& pack, Image& image) {
+    Status writePacked(const std::string& path, const PackSpec& pack, int tile, Image& image) {
+        if (mRun.keepImages)
+            mResult.images.push_back({BakeMap::kNormal, tile, path, image, pack.name});
         if (!mRun.writeFiles) return {};
         ImageWriteOptions write = writeOptions(path, mJob.bits);
         if (pack.srgb) write.space = ColorSpace::kSrgb;
@@ -790,9 +792,15 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
         for (const BakeFile& f : files) {
             if (f.map) continue;
             Image packed = composePackedImage(f.pack, width, height, imageOf);
-            if (Status s = writer.writePacked(bakeTilePath(f.path, tile), f.pack, packed); !s)
+            if (Status s = writer.writePacked(bakeTilePath(f.path, tile), f.pack, tile, packed); !s)
                 return s.error();
         }
+        // Maps baked only for packs: kept for the caller where asked (Python's bake).
+        if (run.keepImages)
+            for (size_t m = 0; m < maps.size(); ++m)
+                if (std::none_of(files.begin(), files.end(),
+                                 [&](const BakeFile& f) { return f.map == maps[m]; }))
+                    result.images.push_back({maps[m], tile, {}, baked.maps[m], {}});
         for (const BakeFile& f : files) {
             if (!f.map || (*f.map == BakeMap::kHeight && shareHeightRange)) continue;
             const size_t m = size_t(std::find(maps.begin(), maps.end(), *f.map) - maps.begin());

@@ -78,9 +78,10 @@ std::vector<std::string> bakeMapNames();
 
 struct BakedImage {
     BakeMap map;
-    int udimTile; // -1: the [0, 1]² atlas
-    std::string path;
-    Image image; // as written before quantization: padded, green flipped for dx
+    int udimTile;     // -1: the [0, 1]² atlas
+    std::string path; // empty for a map baked only for packs
+    Image image;      // as written before quantization: padded, green flipped for dx
+    std::string pack; // a packed file's name (its channels in `image`; `map` unused), or empty
 };
 
 // The reach a bake used: the job's, or measured from the meshes.

@@ -134,8 +134,10 @@ BakeFile presetFile(const EngineFile& file) {
     BakeFile out;
     if (const std::optional<BakeMap> map = parseBakeMap(file.channels))
         out.map = map;
-    else if (Result<PackSpec> pack = parsePackSpec(fmt::format("{}={}", "p", file.channels)))
+    else if (Result<PackSpec> pack = parsePackSpec(fmt::format("p={}", file.channels))) {
         out.pack = std::move(*pack);
+        out.pack.name = std::string(file.suffix).substr(file.suffix[0] == '_' ? 1 : 0);
+    }
     return out;
 }
 

@@ -84,6 +84,32 @@ std::optional<BakeMap> parseBakeMap(std::string_view name) {
     return std::nullopt;
 }
 
+std::string bakeMapsMarkdown() {
+    std::string out = "| map | channels | content | file bits | reads of the high | holds |\n"
+                      "|---|---|---|---|---|---|\n";
+    for (const BakeMapRow& row : kTable) {
+        const char* content = row.content == MapContent::kData    ? "data"
+                              : row.content == MapContent::kColor ? "colour (sRGB)"
+                                                                  : "ids (never blended)";
+        const char* bits = row.minimumBits == 32   ? "32 (float)"
+                           : row.minimumBits == 16 ? "16 or more"
+                                                   : "8 or more";
+        std::string reads;
+        const std::pair<unsigned, const char*> needs[] = {{kNeedsCurvature, "curvature"},
+                                                          {kNeedsVertexColors, "vertex colours"},
+                                                          {kNeedsParts, "parts"},
+                                                          {kNeedsMaterials, "materials"},
+                                                          {kNeedsBounds, "bounds"}};
+        for (const auto& [flag, what] : needs)
+            if (row.highNeeds & flag) reads += std::string(reads.empty() ? "" : ", ") + what;
+        if (row.unitVectors) reads = "normal textures";
+        out += "| `" + std::string(row.name) + "` | " + std::to_string(row.channels) + " | " +
+               content + " | " + bits + " | " + (reads.empty() ? "—" : reads) + " | " + row.help +
+               " |\n";
+    }
+    return out;
+}
+
 const char* toString(BakeMap map) { return bakeMapRow(map).name; }
 int channelCount(BakeMap map) { return bakeMapRow(map).channels; }
 bool isColorMap(BakeMap map) { return bakeMapRow(map).content != MapContent::kData; }

@@ -12,6 +12,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace meso {
@@ -92,6 +93,10 @@ std::span<const BakeMapRow> bakeMapTable();
 const BakeMapRow& bakeMapRow(BakeMap map);
 // The map --map names `name`, if any.
 std::optional<BakeMap> parseBakeMap(std::string_view name);
+
+// The table as Markdown (name, channels, content, file bits, what it reads, what it holds):
+// what `meso bake --list-maps` prints and docs/USAGE.md holds.
+std::string bakeMapsMarkdown();
 
 // Shorthands for the table's columns.
 const char* toString(BakeMap map);

@@ -188,6 +188,29 @@ std::vector<std::string> enginePresetNames() {
     return names;
 }
 
+std::string enginePresetsMarkdown() {
+    std::string out = "| preset | file (OUT = crate.png) | R, G, B, A | colour space | green | "
+                      "source |\n|---|---|---|---|---|---|\n";
+    for (const EnginePreset& p : enginePresets()) {
+        bool first = true;
+        for (const EngineFile& f : p.files) {
+            const std::optional<BakeMap> map = parseBakeMap(f.channels);
+            const Result<PackSpec> pack = parsePackSpec(std::string("p=") + f.channels);
+            const bool srgb = map ? isColorMap(*map) : pack && pack->srgb;
+            const bool normal = map == BakeMap::kNormal;
+            out += fmt::format(
+                "| {} | `{}crate{}.png` | {} | {} | {} | {} |\n",
+                first ? fmt::format("`{}`", p.name) : "", p.prefix, f.suffix, f.channels,
+                srgb ? "sRGB" : "linear",
+                normal ? (std::string(p.green) == "dx" ? "−Y (DirectX)" : "+Y (OpenGL)") : "",
+                first ? p.source : "");
+            first = false;
+        }
+        if (p.gltf) out += "| | `crate.gltf` | the low mesh, every file bound | | | |\n";
+    }
+    return out;
+}
+
 Image composePackedImage(const PackSpec& pack, int width, int height,
                          const std::function<const Image&(BakeMap)>& mapImage) {
     const int channels = int(pack.channels.size());

@@ -63,6 +63,9 @@ struct EnginePreset {
 std::span<const EnginePreset> enginePresets();
 const EnginePreset* findEnginePreset(std::string_view name);
 std::vector<std::string> enginePresetNames(); // "none" first
+// The presets as Markdown, a row per file (preset, file, channels, colour space, green): what
+// `meso bake --list-maps` prints after the maps and docs/USAGE.md holds.
+std::string enginePresetsMarkdown();
 
 // The image of a packed file: each channel from the maps `mapImage` gives (padded, as the
 // bake holds them, width × height each), clamped to [0, 1].
