@@ -190,321 +190,394 @@ BakeOutput bakeMaps(const Mesh& low, const CageCorners& cage, const RayScene& hi
     return out;
 }
 
-void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high,
-                  const BakeOptions& options, BakeOutput& out, BakeHeights& heights) {
-    checkInputs(low, cage, options);
-    const std::vector<glm::vec2> uvs =
-        cornerUvs(low, options.uvSet, options.udimTile, options.lowTriangles);
-    const UvRasterizer raster(uvs, options.width, options.height, options.samplesPerTexel);
-    const int samples = raster.samplesPerTexel();
-    const Bounds& bounds = high.bounds();
-    // AO rays leave the hit this far along its face normal, past rounding of the hit point.
-    const float aoOffset = 1e-5f * glm::length(bounds.extent());
+namespace {
 
-    // Per-texel heights only where a height map needs its range; coverage 2 marks a hit.
-    auto wants = [&](BakeMap m) {
-        return std::find(options.maps.begin(), options.maps.end(), m) != options.maps.end();
-    };
-    const bool wantHeight = wants(BakeMap::kHeight) || wants(BakeMap::kDisplacement);
-    const bool wantAo = wants(BakeMap::kAmbientOcclusion);
-    const bool wantBent = wants(BakeMap::kBentNormal);
-    const bool wantThickness = wants(BakeMap::kThickness);
-    const bool wantTangent = wants(BakeMap::kNormal);
-    const bool wantObject = wants(BakeMap::kObjectNormal);
-    // Maps read from the hit's surface beyond its normal (high_attributes.h, the position).
-    const bool wantCurvature = wants(BakeMap::kCurvature);
-    const bool wantPosition = wants(BakeMap::kPosition);
-    const bool wantVertexColor = wants(BakeMap::kVertexColor);
-    const bool wantBaseColor = wants(BakeMap::kBaseColor);
-    const bool wantMaterialId = wants(BakeMap::kMaterialId);
-    const bool wantPartId = wants(BakeMap::kPartId);
-    // The material channels the maps read (high_attributes.h).
-    const unsigned materialChannels = (wantBaseColor ? kChannelBaseColor : 0u) |
-                                      (wants(BakeMap::kOpacity) ? kChannelOpacity : 0u) |
-                                      (wants(BakeMap::kRoughness) ? kChannelRoughness : 0u) |
-                                      (wants(BakeMap::kMetallic) ? kChannelMetallic : 0u) |
-                                      (wants(BakeMap::kEmissive) ? kChannelEmissive : 0u) |
-                                      (wants(BakeMap::kOcclusion) ? kChannelOcclusion : 0u);
-    const HighAttributes* attributes = options.attributes;
-    // The high's normal textures turn the hit's normal for every map made of normals.
-    const bool texturedNormals =
-        attributes && attributes->hasNormalTextures() && (wantTangent || wantObject || wantBent);
-    const bool wantAttributes =
-        wantPosition || texturedNormals ||
-        std::any_of(options.maps.begin(), options.maps.end(), readsHighAttributes);
-    // The object-space map needs each hit's unit normal, a textured normal the hit's material:
-    // those paths shade sample by sample.
-    const bool packetTangents = wantTangent && !wantObject && !texturedNormals;
-    MESO_CHECK(out.maps.size() == options.maps.size() &&
-                   out.coverage.size() == size_t(options.width) * size_t(options.height) &&
-                   heights.size() == (wantHeight ? out.coverage.size() : 0),
-               "bakeMapsInto takes emptyBakeOutput's and emptyBakeHeights' arrays");
-    const SecondaryRays occlusionRays{options.aoRays, options.aoDistanceMeshUnits, aoOffset};
-    const SecondaryRays thicknessRays{options.aoRays, options.thicknessDistanceMeshUnits, aoOffset};
-    const TexelScales scales{options.curvatureScaleMeshUnits, options.thicknessDistanceMeshUnits};
-    const Bounds positionBounds = attributes ? attributes->bounds : bounds;
-    // A flat side of the bounds maps to 0.
-    glm::vec3 positionScale(0.0f);
-    for (int c = 0; c < 3; ++c)
-        if (positionBounds.extent()[c] > 0) positionScale[c] = 1.0f / positionBounds.extent()[c];
+// Which maps a bake makes, and what their texels need of each sample.
+struct MapNeeds {
+    bool height, ao, bent, thickness, tangent, object, curvature, position, vertexColor;
+    bool materialId, partId;
+    unsigned materialChannels; // MaterialChannel flags (high_attributes.h)
+    bool texturedNormals;      // the high's normal textures turn the hit's normal
+    bool attributes;           // some map reads HighAttributes at the hit
+    bool packetTangents;       // tangent normals shaded lane-parallel (packet_shading.h)
+    bool hits;                 // BakeHit records, for the maps shaded sample by sample
 
-    const LowSurface surface(low, cage);
-    const RayDirections directions = rayDirectionsOf(low, cage, options);
-    // What a texel's samples need beyond hit and height: BakeHit records for the maps shaded
-    // sample by sample (object normals, secondary rays, attributes, and tangent normals where
-    // packets do not shade them).
-    const bool needHits = wantObject || wantAo || wantBent || wantThickness || wantAttributes ||
-                          (wantTangent && !packetTangents);
-    // One sample per texel and only per-packet results: texels are written straight from them.
-    const bool singleSampleTexels = samples == 1 && !needHits;
+    explicit MapNeeds(const BakeOptions& options) {
+        const auto wants = [&](BakeMap m) {
+            return std::find(options.maps.begin(), options.maps.end(), m) != options.maps.end();
+        };
+        height = wants(BakeMap::kHeight) || wants(BakeMap::kDisplacement);
+        ao = wants(BakeMap::kAmbientOcclusion), bent = wants(BakeMap::kBentNormal);
+        thickness = wants(BakeMap::kThickness);
+        tangent = wants(BakeMap::kNormal), object = wants(BakeMap::kObjectNormal);
+        curvature = wants(BakeMap::kCurvature), position = wants(BakeMap::kPosition);
+        vertexColor = wants(BakeMap::kVertexColor);
+        materialId = wants(BakeMap::kMaterialId), partId = wants(BakeMap::kPartId);
+        materialChannels = (wants(BakeMap::kBaseColor) ? kChannelBaseColor : 0u) |
+                           (wants(BakeMap::kOpacity) ? kChannelOpacity : 0u) |
+                           (wants(BakeMap::kRoughness) ? kChannelRoughness : 0u) |
+                           (wants(BakeMap::kMetallic) ? kChannelMetallic : 0u) |
+                           (wants(BakeMap::kEmissive) ? kChannelEmissive : 0u) |
+                           (wants(BakeMap::kOcclusion) ? kChannelOcclusion : 0u);
+        texturedNormals = options.attributes && options.attributes->hasNormalTextures() &&
+                          (tangent || object || bent);
+        attributes = position || texturedNormals ||
+                     std::any_of(options.maps.begin(), options.maps.end(), readsHighAttributes);
+        // The object-space map needs each hit's unit normal, a textured normal the hit's
+        // material: those paths shade sample by sample.
+        packetTangents = tangent && !object && !texturedNormals;
+        hits = object || ao || bent || thickness || attributes || (tangent && !packetTangents);
+    }
+};
+
+// One tile's samples and what tracing them gave; a thread's scratch, reused tile after tile.
+struct TracedTile {
+    std::vector<TexelSample> samples;
+    std::vector<uint8_t> hit;
+    std::vector<float> height;                   // depth along the low's normal (0 on a miss)
+    std::vector<BakeHit> hits;                   // where MapNeeds::hits
+    std::vector<float> tx, ty, tz;               // packet-shaded tangent normals
+    std::vector<glm::vec3> materialIds, partIds; // one texel's, for the most common
+};
+
+// The id of a texel whose samples disagree: the most common one, the first seen on ties.
+glm::vec3 mostCommon(const std::vector<glm::vec3>& colors) {
+    size_t best = 0;
+    int bestVotes = 0;
+    for (size_t i = 0; i < colors.size(); ++i) {
+        int votes = 0;
+        for (const glm::vec3& c : colors) votes += c == colors[i];
+        if (votes > bestVotes) best = i, bestVotes = votes;
+    }
+    return colors.empty() ? glm::vec3(0.0f) : colors[best];
+}
+
+// A texel's sums over its samples' hits, before they become its values.
+struct SampleSums {
+    glm::vec3 tangent{0.0f}, object{0.0f}, bent{0.0f}, position{0.0f}, vertexColor{0.0f};
+    glm::vec3 baseColor{0.0f}, emissive{0.0f};
+    float height = 0, ao = 0, curvature = 0, thickness = 0;
+    float roughness = 0, metallic = 0, opacity = 0, occlusion = 0;
+    int hitCount = 0;
+};
+
+// bakeMapsInto in its stages: rasterize (the constructor and sampleTile), trace (one tile's
+// packets), shade (a texel's samples into its values) and encode (values into every map).
+class TileBaker {
+public:
+    TileBaker(const Mesh& low, const CageCorners& cage, const RayScene& high,
+              const BakeOptions& options, BakeOutput& out, BakeHeights& heights)
+        : mLow(low), mHigh(high), mOptions(options), mOut(out), mHeights(heights), mNeeds(options),
+          mRaster(cornerUvs(low, options.uvSet, options.udimTile, options.lowTriangles),
+                  options.width, options.height, options.samplesPerTexel),
+          mSamples(mRaster.samplesPerTexel()), mSurface(low, cage),
+          mDirections(rayDirectionsOf(low, cage, options)),
+          // AO rays leave the hit this far along its face normal, past rounding of the hit.
+          mOcclusionRays{options.aoRays, options.aoDistanceMeshUnits, aoOffset(high)},
+          mThicknessRays{options.aoRays, options.thicknessDistanceMeshUnits, aoOffset(high)},
+          mScales{options.curvatureScaleMeshUnits, options.thicknessDistanceMeshUnits},
+          mAttributes(options.attributes),
+          mPositionBounds(options.attributes ? options.attributes->bounds : high.bounds()),
+          mTileStats(mRaster.tileCount()), mTileMisses(mRaster.tileCount()) {
+        MESO_CHECK(out.maps.size() == options.maps.size() &&
+                       out.coverage.size() == size_t(options.width) * size_t(options.height) &&
+                       heights.size() == (mNeeds.height ? out.coverage.size() : 0),
+                   "bakeMapsInto takes emptyBakeOutput's and emptyBakeHeights' arrays");
+        // A flat side of the bounds maps to 0.
+        for (int c = 0; c < 3; ++c)
+            if (mPositionBounds.extent()[c] > 0)
+                mPositionScale[c] = 1.0f / mPositionBounds.extent()[c];
+        for (size_t m = 0; m < options.maps.size(); ++m)
+            mTargets.push_back({options.maps[m], out.maps[m].data(), out.maps[m].channels()});
+    }
+
+    // Every tile, in parallel; then the misses and the stats in tile order.
+    void bake() {
+        Progress progress("baking", mRaster.tileCount(), "tiles");
+        parallelFor(mRaster.tileCount(), 1, [&](size_t begin, size_t end) {
+            thread_local TracedTile traced; // contents never carry over from tile to tile
+            for (size_t tile = begin; tile < end; ++tile) {
+                trace(tile, traced);
+                recordMisses(tile, traced);
+                // One sample per texel and only per-packet results: written straight from them.
+                mTileStats[tile] = mSamples == 1 && !mNeeds.hits ? encodeSingleSamples(traced)
+                                                                 : shadeAndEncode(traced);
+                progress.advance(1);
+            }
+        });
+        progress.finish();
+        finish();
+    }
+
+private:
     struct MapTarget {
         BakeMap kind;
         float* data;
         int channels;
     };
-    std::vector<MapTarget> targets;
-    for (size_t m = 0; m < options.maps.size(); ++m)
-        targets.push_back({options.maps[m], out.maps[m].data(), out.maps[m].channels()});
-    // A covered texel's values into every map (heights are normalized below, once the range
-    // is known) and into the height scratch.
-    auto writeTexel = [&](size_t texel, const TexelValues& v) {
-        if (wantHeight) heights[texel] = v.height;
-        for (const MapTarget& target : targets)
-            bakeMapRow(target.kind)
-                .encode(v, scales, target.data + texel * size_t(target.channels));
-    };
-    // writeTexel for the maps of the one-sample path, without the full set of values.
-    auto writeFastTexel = [&](size_t texel, glm::vec3 tangentNormal, float height,
-                              float missShare) {
-        if (wantHeight) heights[texel] = height;
-        for (const MapTarget& target : targets) {
-            float* px = target.data + texel * size_t(target.channels);
-            if (target.kind == BakeMap::kNormal)
-                for (int c = 0; c < 3; ++c) px[c] = 0.5f * tangentNormal[c] + 0.5f;
-            else if (target.kind == BakeMap::kMissMask)
-                px[0] = missShare;
-            else // height, displacement
-                px[0] = height;
-        }
-    };
-    // The id of a texel whose samples disagree: the most common one, the first seen on ties.
-    auto mostCommon = [](const glm::vec3* colors, int count) {
-        int best = 0, bestVotes = 0;
-        for (int i = 0; i < count; ++i) {
-            int votes = 0;
-            for (int j = 0; j < count; ++j) votes += colors[j] == colors[i];
-            if (votes > bestVotes) best = i, bestVotes = votes;
-        }
-        return count > 0 ? colors[best] : glm::vec3(0.0f);
-    };
-    std::vector<BakeStats> tileStats(raster.tileCount());
-    // Misses for the miss report: counts per low triangle (atomic: sums do not depend on the
-    // order) and, per tile, a subset of the missed samples fixed by their place in the tile.
-    std::unique_ptr<std::atomic<uint32_t>[]> triangleMisses;
-    std::vector<std::vector<TexelSample>> tileMisses(raster.tileCount());
-    std::once_flag missesSeen;
-    Progress progress("baking", raster.tileCount(), "tiles");
-    parallelFor(raster.tileCount(), 1, [&](size_t begin, size_t end) {
-        // Scratch reused across the tiles a thread runs (contents never carry over).
-        thread_local std::vector<TexelSample> tileSamples;
-        thread_local std::vector<uint8_t> hitFlags;
-        thread_local std::vector<float> sampleHeights;
-        thread_local std::vector<BakeHit> hits;
-        thread_local std::vector<float> tangentX, tangentY, tangentZ;
-        thread_local std::vector<glm::vec3> materialIds, partIds;
-        for (size_t tile = begin; tile < end; ++tile) {
-            raster.sampleTile(tile, tileSamples);
-            const size_t n = tileSamples.size();
-            hitFlags.resize(n), sampleHeights.resize(n);
-            hits.resize(needHits ? n : 0);
-            for (auto* lanes : {&tangentX, &tangentY, &tangentZ})
-                lanes->resize(packetTangents ? n : 0);
-            for (size_t i = 0; i < n; i += 16) {
-                TangentLanes lanes{packetTangents ? &tangentX[i] : nullptr,
-                                   packetTangents ? &tangentY[i] : nullptr,
-                                   packetTangents ? &tangentZ[i] : nullptr};
-                castPacket(surface, directions, high, options, &tileSamples[i],
-                           int(std::min<size_t>(16, n - i)), &hitFlags[i], &sampleHeights[i],
-                           needHits ? &hits[i] : nullptr, packetTangents ? &lanes : nullptr);
-            }
-            for (size_t i = 0, missed = 0; i < n; ++i) {
-                if (hitFlags[i]) continue;
-                std::call_once(missesSeen, [&] {
-                    triangleMisses.reset(new std::atomic<uint32_t>[low.triangleCount()]());
-                });
-                triangleMisses[tileSamples[i].triangle].fetch_add(1, std::memory_order_relaxed);
-                if (missed < kKeptMissesPerTile || missed % kMissStride == 0)
-                    tileMisses[tile].push_back(tileSamples[i]);
-                ++missed;
-            }
 
-            // Counted locally: neighbouring tiles' records share cache lines across threads.
-            BakeStats stats;
-            if (singleSampleTexels) {
-                uint64_t hitCount = 0;
-                for (size_t i = 0; i < n; ++i) {
-                    const TexelSample& s = tileSamples[i];
-                    const size_t texel = size_t(s.y) * size_t(options.width) + size_t(s.x);
-                    const bool hit = hitFlags[i] != 0;
-                    hitCount += hit;
-                    if (out.coverage[texel]) continue; // an earlier scene's (bake groups)
-                    out.coverage[texel] = uint8_t(1 + hit);
-                    // Only normal, height, displacement and miss maps take this path.
-                    const glm::vec3 tangentNormal =
-                        hit && packetTangents ? glm::vec3(tangentX[i], tangentY[i], tangentZ[i])
-                                              : glm::vec3(0, 0, 1);
-                    writeFastTexel(texel, tangentNormal, sampleHeights[i], hit ? 0.0f : 1.0f);
-                }
-                stats.rays = stats.coveredTexels = n;
-                stats.hits = hitCount;
-                stats.misses = n - hitCount;
-                tileStats[tile] = stats;
-                progress.advance(1);
-                continue;
-            }
-            for (size_t first = 0; first < n; first += size_t(samples)) {
-                const TexelSample& s0 = tileSamples[first];
-                const size_t texel = size_t(s0.y) * size_t(options.width) + size_t(s0.x);
-                glm::vec3 tangentSum(0.0f), objectSum(0.0f), bentSum(0.0f);
-                glm::vec3 positionSum(0.0f), vertexColorSum(0.0f), baseColorSum(0.0f);
-                glm::vec3 emissiveSum(0.0f);
-                float heightSum = 0, aoSum = 0, curvatureSum = 0, thicknessSum = 0;
-                float roughnessSum = 0, metallicSum = 0, opacitySum = 0, occlusionSum = 0;
-                materialIds.clear(), partIds.clear();
-                int hitCount = 0;
-                const size_t last = first + size_t(samples);
-                // Misses add zeros (height and tangent), which changes no sum.
-                for (size_t i = first; i < last; ++i) hitCount += hitFlags[i];
-                for (size_t i = first; i < last; ++i) heightSum += sampleHeights[i];
-                if (packetTangents)
-                    for (size_t i = first; i < last; ++i)
-                        tangentSum += glm::vec3(tangentX[i], tangentY[i], tangentZ[i]);
-                for (size_t i = first; i < last && needHits; ++i) {
-                    if (!hitFlags[i]) continue;
-                    const BakeHit& hit = hits[i];
-                    // The hit's triangle in the attributes' mesh (a group's scene holds a part).
-                    const uint32_t t = options.highTriangles.empty()
-                                           ? hit.triangle
-                                           : options.highTriangles[hit.triangle];
-                    const glm::vec3& w = hit.barycentric;
-                    // The tangent-space solve is scale-invariant: only the object-space map
-                    // needs the unit normal.
-                    glm::vec3 normal = high.interpolatedNormal(hit);
-                    if (wantObject || !(glm::dot(normal, normal) > 0))
-                        normal = high.shadingNormal(hit);
-                    const glm::vec3 surfaceNormal = normal;
-                    if (texturedNormals) normal = attributes->texturedNormal(t, w, normal);
-                    objectSum += normal;
-                    if (wantTangent && !packetTangents)
-                        tangentSum += objectToTangentFast(
-                            normal, surface.frame(tileSamples[i], options.bitangent),
-                            options.bitangent);
-                    const uint32_t seed =
-                        hash32(uint32_t(texel) * 0x9e3779b9u + uint32_t(i - first));
-                    if (wantAo || wantBent) {
-                        Occlusion o = castOcclusionRays(high, hit, occlusionRays, seed, wantBent);
-                        aoSum += o.open;
-                        stats.aoRays += uint64_t(options.aoRays);
-                        // A normal texture turns the open direction as it turns the normal.
-                        if (wantBent && texturedNormals && normal != surfaceNormal)
-                            o.bent = rotatedLike(o.bent, glm::normalize(surfaceNormal), normal);
-                        if (wantBent)
-                            bentSum +=
-                                options.bentNormalObjectSpace
-                                    ? o.bent
-                                    : glm::normalize(objectToTangentFast(
-                                          o.bent, surface.frame(tileSamples[i], options.bitangent),
-                                          options.bitangent));
-                    }
-                    if (wantThickness) {
-                        thicknessSum +=
-                            castThicknessRays(high, hit, thicknessRays, seed ^ 0x5bd1e995u);
-                        stats.thicknessRays += uint64_t(options.aoRays);
-                    }
-                    if (wantAttributes) {
-                        if (wantPosition)
-                            positionSum +=
-                                (high.hitPosition(hit) - positionBounds.min) * positionScale;
-                        // checkInputs: `attributes` is set for these maps.
-                        if (wantCurvature) curvatureSum += attributes->curvatureAt(t, w);
-                        if (wantVertexColor) vertexColorSum += attributes->vertexColorAt(t, w);
-                        if (materialChannels) {
-                            const MaterialSample m = attributes->materialAt(t, w, materialChannels);
-                            baseColorSum += m.baseColor;
-                            emissiveSum += m.emissive;
-                            roughnessSum += m.roughness, metallicSum += m.metallic;
-                            opacitySum += m.opacity, occlusionSum += m.occlusion;
-                        }
-                        if (wantMaterialId) materialIds.push_back(attributes->materialColorOf(t));
-                        if (wantPartId) partIds.push_back(attributes->partColorOf(t));
-                    }
-                }
-                stats.rays += uint64_t(samples);
-                stats.hits += uint64_t(hitCount);
-                stats.misses += uint64_t(samples - hitCount);
-                ++stats.coveredTexels;
-                if (out.coverage[texel]) continue; // an earlier scene's (bake groups)
-                out.coverage[texel] = hitCount > 0 ? 2 : 1;
-                TexelValues v;
-                // One sample's tangent normal is unit already.
-                v.tangentNormal = samples == 1 && hitCount
-                                      ? tangentSum
-                                      : safeNormalize(tangentSum, glm::vec3(0, 0, 1));
-                // No hit: the low surface's own normal and position.
-                const glm::vec3 lowNormal =
-                    hitCount ? glm::vec3(0.0f)
-                             : safeNormalize(surface.frame(s0, BitangentMode::kPerPixel).normal,
-                                             glm::vec3(0, 0, 1));
-                if (wantObject)
-                    v.objectNormal = hitCount ? safeNormalize(objectSum, lowNormal) : lowNormal;
-                if (wantBent)
-                    v.bentNormal =
-                        safeNormalize(bentSum, !options.bentNormalObjectSpace ? glm::vec3(0, 0, 1)
-                                               : hitCount ? safeNormalize(objectSum, lowNormal)
-                                                          : lowNormal);
-                const float hitWeight = float(std::max(1, hitCount));
-                v.height = hitCount > 1 ? heightSum / float(hitCount) : heightSum;
-                v.ao = hitCount > 1 ? aoSum / float(hitCount) : (hitCount ? aoSum : 1.0f);
-                v.missShare = float(samples - hitCount) / float(samples);
-                v.curvature = curvatureSum / hitWeight;
-                v.thickness = thicknessSum / hitWeight;
-                if (hitCount)
-                    v.position = positionSum / hitWeight;
-                else {
-                    const LowTriangle& t = surface.triangle(s0.triangle);
-                    v.position =
-                        (interpolateCorners(t.position, s0.barycentric) - positionBounds.min) *
-                        positionScale;
-                }
-                v.vertexColor = vertexColorSum / hitWeight;
-                v.baseColor = baseColorSum / hitWeight;
-                v.emissive = emissiveSum / hitWeight;
-                v.roughness = roughnessSum / hitWeight, v.metallic = metallicSum / hitWeight;
-                v.opacity = opacitySum / hitWeight, v.occlusion = occlusionSum / hitWeight;
-                v.materialColor = mostCommon(materialIds.data(), int(materialIds.size()));
-                v.partColor = mostCommon(partIds.data(), int(partIds.size()));
-                writeTexel(texel, v);
-            }
-            tileStats[tile] = stats;
-            progress.advance(1);
+    static float aoOffset(const RayScene& high) {
+        return 1e-5f * glm::length(high.bounds().extent());
+    }
+
+    // Trace: the tile's samples as packets of 16 rays.
+    void trace(size_t tile, TracedTile& t) const {
+        mRaster.sampleTile(tile, t.samples);
+        const size_t n = t.samples.size();
+        t.hit.resize(n), t.height.resize(n);
+        t.hits.resize(mNeeds.hits ? n : 0);
+        const bool packet = mNeeds.packetTangents;
+        for (auto* lanes : {&t.tx, &t.ty, &t.tz}) lanes->resize(packet ? n : 0);
+        for (size_t i = 0; i < n; i += 16) {
+            TangentLanes lanes{packet ? &t.tx[i] : nullptr, packet ? &t.ty[i] : nullptr,
+                               packet ? &t.tz[i] : nullptr};
+            castPacket(mSurface, mDirections, mHigh, mOptions, &t.samples[i],
+                       int(std::min<size_t>(16, n - i)), &t.hit[i], &t.height[i],
+                       mNeeds.hits ? &t.hits[i] : nullptr, packet ? &lanes : nullptr);
         }
-    });
-    progress.finish();
-    if (triangleMisses) {
-        if (out.missesPerTriangle.empty()) out.missesPerTriangle.assign(low.triangleCount(), 0);
-        for (size_t t = 0; t < low.triangleCount(); ++t)
-            out.missesPerTriangle[t] += triangleMisses[t].load(std::memory_order_relaxed);
-        for (const auto& missed : tileMisses)
-            for (const TexelSample& m : missed) out.missedSamples.push_back({m, options.group});
     }
-    for (const BakeStats& s : tileStats) {
-        out.stats.coveredTexels += s.coveredTexels;
-        out.stats.rays += s.rays;
-        out.stats.hits += s.hits;
-        out.stats.misses += s.misses;
-        out.stats.aoRays += s.aoRays;
-        out.stats.thicknessRays += s.thicknessRays;
+
+    // Misses for the miss report: counts per low triangle (atomic: sums do not depend on the
+    // order) and a subset of the tile's missed samples fixed by their place in it.
+    void recordMisses(size_t tile, const TracedTile& t) {
+        for (size_t i = 0, missed = 0; i < t.samples.size(); ++i) {
+            if (t.hit[i]) continue;
+            std::call_once(mMissesSeen, [&] {
+                mTriangleMisses.reset(new std::atomic<uint32_t>[mLow.triangleCount()]());
+            });
+            mTriangleMisses[t.samples[i].triangle].fetch_add(1, std::memory_order_relaxed);
+            if (missed < kKeptMissesPerTile || missed % kMissStride == 0)
+                mTileMisses[tile].push_back(t.samples[i]);
+            ++missed;
+        }
     }
+
+    size_t texelOf(const TexelSample& s) const {
+        return size_t(s.y) * size_t(mOptions.width) + size_t(s.x);
+    }
+
+    // Shade and encode for one sample per texel and only normal, height, displacement and
+    // miss maps: each texel straight from its packet's results.
+    BakeStats encodeSingleSamples(const TracedTile& t) {
+        BakeStats stats;
+        const size_t n = t.samples.size();
+        uint64_t hitCount = 0;
+        for (size_t i = 0; i < n; ++i) {
+            const size_t texel = texelOf(t.samples[i]);
+            const bool hit = t.hit[i] != 0;
+            hitCount += hit;
+            if (mOut.coverage[texel]) continue; // an earlier scene's (bake groups)
+            mOut.coverage[texel] = uint8_t(1 + hit);
+            const glm::vec3 tangentNormal = hit && mNeeds.packetTangents
+                                                ? glm::vec3(t.tx[i], t.ty[i], t.tz[i])
+                                                : glm::vec3(0, 0, 1);
+            if (mNeeds.height) mHeights[texel] = t.height[i];
+            for (const MapTarget& target : mTargets) {
+                float* px = target.data + texel * size_t(target.channels);
+                if (target.kind == BakeMap::kNormal)
+                    for (int c = 0; c < 3; ++c) px[c] = 0.5f * tangentNormal[c] + 0.5f;
+                else if (target.kind == BakeMap::kMissMask)
+                    px[0] = hit ? 0.0f : 1.0f;
+                else // height, displacement
+                    px[0] = t.height[i];
+            }
+        }
+        stats.rays = stats.coveredTexels = n;
+        stats.hits = hitCount;
+        stats.misses = n - hitCount;
+        return stats;
+    }
+
+    // Shade and encode every texel of a traced tile.
+    BakeStats shadeAndEncode(TracedTile& t) {
+        BakeStats stats; // counted locally: neighbouring tiles' records share cache lines
+        for (size_t first = 0; first < t.samples.size(); first += size_t(mSamples)) {
+            const SampleSums sums = sumSamples(t, first, stats);
+            stats.rays += uint64_t(mSamples);
+            stats.hits += uint64_t(sums.hitCount);
+            stats.misses += uint64_t(mSamples - sums.hitCount);
+            ++stats.coveredTexels;
+            const size_t texel = texelOf(t.samples[first]);
+            if (mOut.coverage[texel]) continue; // an earlier scene's (bake groups)
+            mOut.coverage[texel] = sums.hitCount > 0 ? 2 : 1;
+            encode(texel, shade(t, first, sums));
+        }
+        return stats;
+    }
+
+    // Shade, part 1: the sums over the samples [first, first + samples) of a texel.
+    SampleSums sumSamples(TracedTile& t, size_t first, BakeStats& stats) const {
+        SampleSums sums;
+        t.materialIds.clear(), t.partIds.clear();
+        const size_t last = first + size_t(mSamples);
+        // Misses add zeros (height and tangent), which changes no sum.
+        for (size_t i = first; i < last; ++i) sums.hitCount += t.hit[i];
+        for (size_t i = first; i < last; ++i) sums.height += t.height[i];
+        if (mNeeds.packetTangents)
+            for (size_t i = first; i < last; ++i)
+                sums.tangent += glm::vec3(t.tx[i], t.ty[i], t.tz[i]);
+        if (!mNeeds.hits) return sums;
+        const size_t texel = texelOf(t.samples[first]);
+        for (size_t i = first; i < last; ++i)
+            if (t.hit[i])
+                addHit(t, i, hash32(uint32_t(texel) * 0x9e3779b9u + uint32_t(i - first)), sums,
+                       stats);
+        return sums;
+    }
+
+    // Shade, part 2: one hit's contribution to its texel's sums (secondary rays included).
+    void addHit(TracedTile& t, size_t i, uint32_t seed, SampleSums& sums, BakeStats& stats) const {
+        const BakeHit& hit = t.hits[i];
+        const BakeOptions& o = mOptions;
+        // The hit's triangle in the attributes' mesh (a group's scene holds a part).
+        const uint32_t tri = o.highTriangles.empty() ? hit.triangle : o.highTriangles[hit.triangle];
+        const glm::vec3& w = hit.barycentric;
+        // The tangent-space solve is scale-invariant: only the object-space map needs the
+        // unit normal.
+        glm::vec3 normal = mHigh.interpolatedNormal(hit);
+        if (mNeeds.object || !(glm::dot(normal, normal) > 0)) normal = mHigh.shadingNormal(hit);
+        const glm::vec3 surfaceNormal = normal;
+        if (mNeeds.texturedNormals) normal = mAttributes->texturedNormal(tri, w, normal);
+        sums.object += normal;
+        if (mNeeds.tangent && !mNeeds.packetTangents)
+            sums.tangent +=
+                objectToTangentFast(normal, mSurface.frame(t.samples[i], o.bitangent), o.bitangent);
+        if (mNeeds.ao || mNeeds.bent) {
+            Occlusion occlusion = castOcclusionRays(mHigh, hit, mOcclusionRays, seed, mNeeds.bent);
+            sums.ao += occlusion.open;
+            stats.aoRays += uint64_t(o.aoRays);
+            // A normal texture turns the open direction as it turns the normal.
+            if (mNeeds.bent && mNeeds.texturedNormals && normal != surfaceNormal)
+                occlusion.bent = rotatedLike(occlusion.bent, glm::normalize(surfaceNormal), normal);
+            if (mNeeds.bent)
+                sums.bent += o.bentNormalObjectSpace
+                                 ? occlusion.bent
+                                 : glm::normalize(objectToTangentFast(
+                                       occlusion.bent, mSurface.frame(t.samples[i], o.bitangent),
+                                       o.bitangent));
+        }
+        if (mNeeds.thickness) {
+            sums.thickness += castThicknessRays(mHigh, hit, mThicknessRays, seed ^ 0x5bd1e995u);
+            stats.thicknessRays += uint64_t(o.aoRays);
+        }
+        if (!mNeeds.attributes) return;
+        if (mNeeds.position)
+            sums.position += (mHigh.hitPosition(hit) - mPositionBounds.min) * mPositionScale;
+        // checkInputs: `attributes` is set for these maps.
+        if (mNeeds.curvature) sums.curvature += mAttributes->curvatureAt(tri, w);
+        if (mNeeds.vertexColor) sums.vertexColor += mAttributes->vertexColorAt(tri, w);
+        if (mNeeds.materialChannels) {
+            const MaterialSample m = mAttributes->materialAt(tri, w, mNeeds.materialChannels);
+            sums.baseColor += m.baseColor;
+            sums.emissive += m.emissive;
+            sums.roughness += m.roughness, sums.metallic += m.metallic;
+            sums.opacity += m.opacity, sums.occlusion += m.occlusion;
+        }
+        if (mNeeds.materialId) t.materialIds.push_back(mAttributes->materialColorOf(tri));
+        if (mNeeds.partId) t.partIds.push_back(mAttributes->partColorOf(tri));
+    }
+
+    // Shade, part 3: a texel's values from its sums (the low surface's own where every sample
+    // missed).
+    TexelValues shade(const TracedTile& t, size_t first, const SampleSums& sums) const {
+        const TexelSample& s0 = t.samples[first];
+        const int hits = sums.hitCount;
+        TexelValues v;
+        // One sample's tangent normal is unit already.
+        v.tangentNormal =
+            mSamples == 1 && hits ? sums.tangent : safeNormalize(sums.tangent, glm::vec3(0, 0, 1));
+        const glm::vec3 lowNormal =
+            hits ? glm::vec3(0.0f)
+                 : safeNormalize(mSurface.frame(s0, BitangentMode::kPerPixel).normal,
+                                 glm::vec3(0, 0, 1));
+        if (mNeeds.object)
+            v.objectNormal = hits ? safeNormalize(sums.object, lowNormal) : lowNormal;
+        if (mNeeds.bent)
+            v.bentNormal =
+                safeNormalize(sums.bent, !mOptions.bentNormalObjectSpace ? glm::vec3(0, 0, 1)
+                                         : hits ? safeNormalize(sums.object, lowNormal)
+                                                : lowNormal);
+        const float hitWeight = float(std::max(1, hits));
+        v.height = hits > 1 ? sums.height / float(hits) : sums.height;
+        v.ao = hits > 1 ? sums.ao / float(hits) : (hits ? sums.ao : 1.0f);
+        v.missShare = float(mSamples - hits) / float(mSamples);
+        v.curvature = sums.curvature / hitWeight;
+        v.thickness = sums.thickness / hitWeight;
+        if (hits)
+            v.position = sums.position / hitWeight;
+        else {
+            const LowTriangle& tri = mSurface.triangle(s0.triangle);
+            v.position = (interpolateCorners(tri.position, s0.barycentric) - mPositionBounds.min) *
+                         mPositionScale;
+        }
+        v.vertexColor = sums.vertexColor / hitWeight;
+        v.baseColor = sums.baseColor / hitWeight;
+        v.emissive = sums.emissive / hitWeight;
+        v.roughness = sums.roughness / hitWeight, v.metallic = sums.metallic / hitWeight;
+        v.opacity = sums.opacity / hitWeight, v.occlusion = sums.occlusion / hitWeight;
+        v.materialColor = mostCommon(t.materialIds);
+        v.partColor = mostCommon(t.partIds);
+        return v;
+    }
+
+    // Encode: a covered texel's values into every map by its row's encoder (heights are
+    // normalized afterwards, once the range is known) and into the height scratch.
+    void encode(size_t texel, const TexelValues& v) {
+        if (mNeeds.height) mHeights[texel] = v.height;
+        for (const MapTarget& target : mTargets)
+            bakeMapRow(target.kind)
+                .encode(v, mScales, target.data + texel * size_t(target.channels));
+    }
+
+    // The misses and the stats, in tile order.
+    void finish() {
+        if (mTriangleMisses) {
+            if (mOut.missesPerTriangle.empty())
+                mOut.missesPerTriangle.assign(mLow.triangleCount(), 0);
+            for (size_t t = 0; t < mLow.triangleCount(); ++t)
+                mOut.missesPerTriangle[t] += mTriangleMisses[t].load(std::memory_order_relaxed);
+            for (const auto& missed : mTileMisses)
+                for (const TexelSample& m : missed)
+                    mOut.missedSamples.push_back({m, mOptions.group});
+        }
+        for (const BakeStats& s : mTileStats) {
+            mOut.stats.coveredTexels += s.coveredTexels;
+            mOut.stats.rays += s.rays;
+            mOut.stats.hits += s.hits;
+            mOut.stats.misses += s.misses;
+            mOut.stats.aoRays += s.aoRays;
+            mOut.stats.thicknessRays += s.thicknessRays;
+        }
+    }
+
+    const Mesh& mLow;
+    const RayScene& mHigh;
+    const BakeOptions& mOptions;
+    BakeOutput& mOut;
+    BakeHeights& mHeights;
+    const MapNeeds mNeeds;
+    const UvRasterizer mRaster;
+    const int mSamples;
+    const LowSurface mSurface;
+    const RayDirections mDirections;
+    const SecondaryRays mOcclusionRays, mThicknessRays;
+    const TexelScales mScales;
+    const HighAttributes* mAttributes;
+    const Bounds mPositionBounds;
+    glm::vec3 mPositionScale{0.0f};
+    std::vector<MapTarget> mTargets;
+    std::vector<BakeStats> mTileStats;
+    std::unique_ptr<std::atomic<uint32_t>[]> mTriangleMisses;
+    std::vector<std::vector<TexelSample>> mTileMisses;
+    std::once_flag mMissesSeen;
+};
+
+} // namespace
+
+void bakeMapsInto(const Mesh& low, const CageCorners& cage, const RayScene& high,
+                  const BakeOptions& options, BakeOutput& out, BakeHeights& heights) {
+    checkInputs(low, cage, options);
+    TileBaker(low, cage, high, options, out, heights).bake();
 }
 
 RayDirections rayDirectionsOf(const Mesh& low, const CageCorners& cage,
