@@ -75,14 +75,15 @@ grid.save()
 # roughness 0.2 to 0.8 (no thin lines, so that both bakers' filtering agrees), metallic in
 # the image's right half.
 rough = bpy.data.images.new("rough_metal", 256, 256)
+rough.colorspace_settings.name = "Non-Color"  # before the pixels, which a change of it clears
 pixels = []
 for y in range(256):
     for x in range(256):
         u, v = x / 256, y / 256
         r = 0.5 + 0.3 * math.sin(2 * math.pi * 2 * u) * math.cos(2 * math.pi * 3 * v)
         pixels += [0.0, r, 1.0 if u > 0.5 else 0.0, 1.0]
-rough.pixels = pixels
-rough.colorspace_settings.name = "Non-Color"
+rough.pixels[:] = pixels
+rough.update()
 rough.filepath_raw = os.path.join(out, "rough_metal.png")
 rough.file_format = "PNG"
 rough.save()

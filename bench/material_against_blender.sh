@@ -34,7 +34,9 @@ linear = lambda c: np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.
 inside = read("meso_normal")[..., :3].sum(axis=-1) > 0  # padding 0: zero outside the islands
 def compare(name, a, b):
     a, b = a[inside].ravel(), b[inside].ravel()
-    print(f"{name:10s} texels {inside.sum():7d}  mean |meso - blender| {np.abs(a - b).mean():.4f}"
+    d = np.abs(a - b)
+    print(f"{name:10s} texels {inside.sum():7d}  mean |meso - blender| {d.mean():.4f}"
+          f"  median {np.median(d):.4f}  p90 {np.percentile(d, 90):.4f}"
           f"  correlation {np.corrcoef(a, b)[0, 1]:.4f}  means {a.mean():.4f} / {b.mean():.4f}")
 compare("roughness", read("meso_roughness")[..., 0], read("blender_roughness")[..., 0])
 compare("emission", linear(read("meso_emissive")[..., :3]), linear(read("blender_emissive")[..., :3]))
