@@ -42,6 +42,33 @@ compare("roughness", read("meso_roughness")[..., 0], read("blender_roughness")[.
 compare("emission", linear(read("meso_emissive")[..., :3]), linear(read("blender_emissive")[..., :3]))
 PY
 
+# The whole material as Blender's glTF importer shows it: the high with its own materials and
+# the low with the material --preset gltf baked, Cycles' Diffuse Color pass from one camera.
+mkdir -p "$OUT/gltf" "$OUT/unreal"
+"$MESO" bake --high "$OUT/asset/high.glb" --low "$OUT/asset/low.obj" -o "$OUT/unreal/asset.png" \
+    --size 1024 --preset unreal -q
+"$MESO" bake --high "$OUT/asset/high.glb" --low "$OUT/asset/low.obj" -o "$OUT/gltf/asset.png" \
+    --size 1024 --preset gltf -q
+echo "unreal: $(ls "$OUT/unreal" | tr '\n' ' ')"
+echo "gltf: $(ls "$OUT/gltf" | tr '\n' ' ')"
+node tests/reference/gltf_validate.js "$OUT/gltf/asset.gltf"; echo
+[[ -f $OUT/render_low.exr ]] ||
+    blender -b --factory-startup --python bench/blender_material_render.py -- "$OUT/asset/high.glb" \
+        "$OUT/gltf/asset.gltf" "$OUT" 512 >"$OUT/render.log" 2>&1
+PYTHONPATH=build/python /usr/bin/python3 - "$OUT" <<'PY'
+import sys
+import numpy as np
+import meso
+o = sys.argv[1]
+high = np.asarray(meso.read_image(f"{o}/render_high.exr"), dtype=np.float64)
+low = np.asarray(meso.read_image(f"{o}/render_low.exr"), dtype=np.float64)
+both = (high[..., 3] > 0.999) & (low[..., 3] > 0.999)  # pixels both silhouettes cover fully
+srgb = lambda c: np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.clip(c, 0, None) ** (1 / 2.4) - 0.055)
+d = np.abs(srgb(high[..., :3]) - srgb(low[..., :3]))[both] * 255
+print(f"albedo render, {both.sum()} pixels both cover: mean |high - low| {d.mean():.2f} sRGB codes,"
+      f" median {np.median(d):.2f}, 90th percentile {np.percentile(d, 90):.2f}")
+PY
+
 echo
 echo "cost at 2048², median of 3 (wall seconds), load $(cut -d' ' -f1-3 /proc/loadavg)"
 normal_ao=(--map normal --map ao)

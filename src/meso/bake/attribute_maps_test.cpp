@@ -416,6 +416,25 @@ TEST(BakeMaterialChannels, FactorsTimesTexturesOfEachMaterial) {
     EXPECT_GT(checked, size * size * 8 / 10);
 }
 
+TEST(BakeMaterialChannels, GltfVertexColoursTintTheBaseColour) {
+    // glTF's COLOR_0 multiplies the base colour and, for a blended material, its alpha.
+    Mesh high = flatGrid(4, 0, 0, 1, 1, 0.02f);
+    high.materials = {namedMaterial("tinted", glm::vec4(0.5f, 1.0f, 1.0f, 0.8f), "")};
+    high.materials[0].alphaMode = AlphaMode::kBlend;
+    high.triangleMaterial.assign(high.triangleCount(), 0);
+    high.colorSets = {std::vector<glm::vec4>(high.vertexCount(), glm::vec4(0.5f, 0.25f, 1, 0.5f))};
+    for (bool gltf : {false, true}) {
+        HighAttributes attributes = makeHighAttributes(high, {}, false);
+        attributes.vertexColorsTintBaseColor = gltf;
+        const Bake b =
+            bakeOntoPlane(high, {BakeMap::kBaseColor, BakeMap::kOpacity}, 8, {}, &attributes);
+        const float* p = b.out.maps[0].pixel(4, 4);
+        EXPECT_NEAR(p[0], gltf ? 0.25f : 0.5f, 1e-6f);
+        EXPECT_NEAR(p[1], gltf ? 0.25f : 1.0f, 1e-6f);
+        EXPECT_NEAR(b.out.maps[1].at(4, 4, 0), gltf ? 0.4f : 0.8f, 1e-6f);
+    }
+}
+
 // The unit normal a texel of an encoded normal texture holds.
 glm::vec3 texelNormal(int cellX, int cellY) {
     const float a = 0.35f * float(1 + cellX + 2 * cellY), b = 0.9f * float(cellX - cellY);

@@ -279,6 +279,7 @@ Result<HighAttributes> loadHighAttributes(const BakeJob& job, const Mesh& high,
         makeHighAttributes(high, std::move(images), wants(BakeMap::kCurvature), normals);
     const std::string ext = lowerExtension(job.high);
     attributes.srgbVertexColors = ext != ".gltf" && ext != ".glb";
+    attributes.vertexColorsTintBaseColor = !attributes.srgbVertexColors;
     return attributes;
 }
 

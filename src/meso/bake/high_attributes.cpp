@@ -169,6 +169,13 @@ MaterialSample HighAttributes::materialAt(uint32_t triangle, glm::vec3 w, unsign
         out.opacity = material.alphaMode == AlphaMode::kOpaque
                           ? 1.0f
                           : material.baseColorFactor.w * base.w * mapD;
+        if (vertexColorsTintBaseColor && !mesh->colorSets.empty()) {
+            const std::vector<glm::vec4>& c = mesh->colorSets[0];
+            const uint32_t* i = &mesh->indices[3 * size_t(triangle)];
+            const glm::vec4 tint = w.x * c[i[0]] + w.y * c[i[1]] + w.z * c[i[2]];
+            out.baseColor *= glm::vec3(tint);
+            if (material.alphaMode != AlphaMode::kOpaque) out.opacity *= tint.w;
+        }
     }
     if (channels & (kChannelRoughness | kChannelMetallic)) {
         const glm::vec4 mr =

@@ -56,6 +56,9 @@ struct HighAttributes {
     // The file's vertex colours are sRGB-encoded (OBJ and PLY colours, as Blender and scanners
     // write them); glTF's COLOR_0 is linear by its specification.
     bool srgbVertexColors = false;
+    // glTF's COLOR_0 multiplies the base colour and its alpha (the glTF 2.0 specification,
+    // 3.9.2); OBJ and PLY colours are vertex data beside the material.
+    bool vertexColorsTintBaseColor = false;
 
     // Each at a hit on triangle `triangle` of `mesh` (not a group scene's index) with
     // barycentrics w. Linear RGB unless said otherwise.
