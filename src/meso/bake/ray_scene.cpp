@@ -58,19 +58,14 @@ Result<RayScene> RayScene::build(const Mesh& high, const std::string& path,
 Result<RayScene> RayScene::build(Mesh&& high, const std::string& path,
                                  const RaySceneOptions& options) {
     if (high.triangleCount() == 0) return inputError(path, "the high mesh has no triangles");
-    for (size_t i = 0; i < high.positions.size(); ++i)
-        if (!std::isfinite(high.positions[i].x) || !std::isfinite(high.positions[i].y) ||
-            !std::isfinite(high.positions[i].z))
-            return inputError(path, "the high mesh has a NaN or infinite position",
-                              "vertex " + std::to_string(i));
-    for (size_t i = 0; i < high.normals.size(); ++i)
-        if (!std::isfinite(high.normals[i].x) || !std::isfinite(high.normals[i].y) ||
-            !std::isfinite(high.normals[i].z))
-            return inputError(path, "the high mesh has a NaN or infinite normal",
-                              "vertex " + std::to_string(i));
-    for (uint32_t index : high.indices)
-        if (index >= high.positions.size())
-            return inputError(path, "the high mesh has an index out of range");
+    if (const size_t i = firstNonFinite(high.positions); i < high.positions.size())
+        return inputError(path, "the high mesh has a NaN or infinite position",
+                          "vertex " + std::to_string(i));
+    if (const size_t i = firstNonFinite(high.normals); i < high.normals.size())
+        return inputError(path, "the high mesh has a NaN or infinite normal",
+                          "vertex " + std::to_string(i));
+    if (firstIndexOutOfRange(high.indices, high.positions.size()) < high.indices.size())
+        return inputError(path, "the high mesh has an index out of range");
 
     auto mesh = std::make_shared<Mesh>();
     mesh->positions = std::move(high.positions);

@@ -74,7 +74,15 @@ Bounds computeBounds(const Mesh& mesh);
 // `path` names the file in the error.
 Status validateMesh(const Mesh& mesh, const std::string& path);
 
-// Area-weighted vertex normals (for meshes that come without normals).
+// The first i with indices[i] >= vertexCount, or indices.size() where there is none (in
+// parallel; the same answer at any thread count).
+size_t firstIndexOutOfRange(const std::vector<uint32_t>& indices, size_t vertexCount);
+// The first element with a NaN or infinite component, or values.size() where there is none.
+size_t firstNonFinite(const std::vector<glm::vec3>& values);
+
+// Area-weighted vertex normals (for meshes that come without normals): each vertex's sum of
+// its triangles' cross products, in triangle order, normalized; (0, 0, 1) where the sum is zero.
+// On all cores, bit-identical to the serial loop at any thread count.
 std::vector<glm::vec3> computeVertexNormals(const Mesh& mesh);
 
 } // namespace meso
