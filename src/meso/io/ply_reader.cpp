@@ -314,6 +314,51 @@ void storeVertex(const VertexLayout& l, const PlyElement& e, const double* value
     }
 }
 
+// True where every vertex slot meso keeps is a float32 and the vertex has no colours: such
+// records are read by readFloatRecords.
+bool floatRecords(const VertexLayout& l, const PlyElement& e) {
+    if (l.color[0] >= 0 || l.color[1] >= 0 || l.color[2] >= 0 || l.color[3] >= 0) return false;
+    const auto isFloat = [&](int slot) {
+        return slot < 0 || e.properties[size_t(slot)].type == PlyType::kFloat32;
+    };
+    for (int k = 0; k < 3; ++k)
+        if (!isFloat(l.position[k]) || !isFloat(l.normal[k])) return false;
+    return isFloat(l.uv[0]) && isFloat(l.uv[1]);
+}
+
+// Little-endian float32 records into positions (and normals and UVs where `vertices` has room
+// for them), in parallel blocks.
+void readFloatRecords(const VertexLayout& l, const std::vector<size_t>& offsets, size_t stride,
+                      const char* base, size_t count, VertexData& vertices) {
+    const auto at = [&](int slot) { return offsets[size_t(slot)]; };
+    const bool normals = !vertices.normals.empty(), uvs = !vertices.uvs.empty();
+    if (stride == 12 && at(l.position[0]) == 0 && at(l.position[1]) == 4 &&
+        at(l.position[2]) == 8 && !normals && !uvs) {
+        parallelFor(count, 1 << 16, [&](size_t begin, size_t end) {
+            std::memcpy(&vertices.positions[begin], base + begin * 12, (end - begin) * 12);
+        });
+        return;
+    }
+    const size_t p[3] = {at(l.position[0]), at(l.position[1]), at(l.position[2])};
+    const size_t n[3] = {normals ? at(l.normal[0]) : 0, normals ? at(l.normal[1]) : 0,
+                         normals ? at(l.normal[2]) : 0};
+    const size_t t[2] = {uvs ? at(l.uv[0]) : 0, uvs ? at(l.uv[1]) : 0};
+    parallelFor(count, 1 << 16, [&](size_t begin, size_t end) {
+        const auto load = [](const char* q) {
+            float f;
+            std::memcpy(&f, q, 4);
+            return f;
+        };
+        for (size_t v = begin; v < end; ++v) {
+            const char* r = base + v * stride;
+            vertices.positions[v] = glm::vec3(load(r + p[0]), load(r + p[1]), load(r + p[2]));
+            if (normals)
+                vertices.normals[v] = glm::vec3(load(r + n[0]), load(r + n[1]), load(r + n[2]));
+            if (uvs) vertices.uvs[v] = glm::vec2(load(r + t[0]), load(r + t[1]));
+        }
+    });
+}
+
 // Faces stored as a uint8 count and that many 32-bit indices, fan-triangulated into `indices`.
 Status readIndexLists(PlyValueReader& reader, size_t faces, bool bigEndian, bool isSigned,
                       std::vector<uint32_t>& indices, uint64_t& maxIndex, const std::string& path) {
@@ -360,23 +405,33 @@ bool readTriangleRecords(PlyValueReader& reader, size_t faces, bool bigEndian, b
     const size_t blocks = (faces + kGrain - 1) / kGrain;
     std::vector<uint32_t> largest(blocks, 0), signBits(blocks, 0);
     std::vector<uint8_t> bad(blocks, 0);
+    // One branch-free pass per block: the byte order is a template argument, the count byte's
+    // check and the range are folded into registers and looked at once per block.
+    const auto decode = [&]<bool kSwap>(size_t b) {
+        uint32_t most = 0, sign = 0, wrong = 0;
+        const size_t end = std::min(faces, (b + 1) * kGrain);
+        const unsigned char* record =
+            reinterpret_cast<const unsigned char*>(base) + b * kGrain * kRecord;
+        uint32_t* out = indices.data() + 3 * b * kGrain;
+        for (size_t f = b * kGrain; f < end; ++f, record += kRecord, out += 3) {
+            uint32_t v[3];
+            std::memcpy(v, record + 1, 12);
+            wrong |= uint32_t(record[0]) ^ 3u;
+            for (uint32_t& x : v) {
+                if constexpr (kSwap) x = __builtin_bswap32(x);
+                most = std::max(most, x);
+                sign |= x;
+            }
+            std::memcpy(out, v, 12);
+        }
+        largest[b] = most, signBits[b] = sign, bad[b] = uint8_t(wrong != 0);
+    };
     parallelFor(blocks, 1, [&](size_t first, size_t last) {
         for (size_t b = first; b < last; ++b) {
-            uint32_t most = 0, sign = 0;
-            uint8_t wrong = 0;
-            const size_t end = std::min(faces, (b + 1) * kGrain);
-            for (size_t f = b * kGrain; f < end; ++f) {
-                const char* record = base + f * kRecord;
-                wrong |= uint8_t(record[0] != 3);
-                uint32_t* out = &indices[3 * f];
-                std::memcpy(out, record + 1, 12);
-                for (int k = 0; k < 3; ++k) {
-                    if (swap) out[k] = __builtin_bswap32(out[k]);
-                    most = std::max(most, out[k]);
-                    sign |= out[k];
-                }
-            }
-            largest[b] = most, signBits[b] = sign, bad[b] = wrong;
+            if (swap)
+                decode.template operator()<true>(b);
+            else
+                decode.template operator()<false>(b);
         }
     });
     uint32_t most = 0, sign = 0;
@@ -447,6 +502,14 @@ Result<Mesh> parsePly(std::span<const char> bytes, const std::string& path) {
                 for (const PlyProperty& p : element.properties)
                     offsets.push_back(stride), stride += typeSize(p.type);
                 const char* base = reader.position();
+                if (!bigEndian && floatRecords(layout, element)) {
+                    // Native floats without colours (the common sculpt layout): strided loads
+                    // of the slots meso keeps, no conversion, no per-value branch; x y z as the
+                    // whole record is one copy.
+                    readFloatRecords(layout, offsets, stride, base, count, vertices);
+                    reader.skipBytes(count * stride);
+                    continue;
+                }
                 parallelFor(count, 1 << 14, [&](size_t begin, size_t end) {
                     std::vector<double> values(element.properties.size());
                     for (size_t v = begin; v < end; ++v) {

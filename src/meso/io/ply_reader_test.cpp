@@ -6,7 +6,9 @@
 
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace meso {
 
@@ -224,6 +226,71 @@ TEST(PlyReader, TriangleRecordsWithADamagedCountOrIndexAreNamed) {
     r = parse(outOfRange);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().problem, "vertex index out of range");
+}
+
+namespace {
+
+// `vertices` records of x y z [extra] [nx ny nz s t] as floats (extra: a property meso skips,
+// between the position and the rest), then a fan of triangles over them.
+std::string floatRecordPly(size_t vertices, bool extra, bool attributes, bool bigEndian) {
+    std::string s = std::string("ply\nformat ") +
+                    (bigEndian ? "binary_big_endian" : "binary_little_endian") +
+                    " 1.0\nelement vertex " + std::to_string(vertices) +
+                    "\nproperty float x\nproperty float y\nproperty float z\n";
+    if (extra) s += "property float confidence\n";
+    if (attributes)
+        s += "property float nx\nproperty float ny\nproperty float nz\nproperty float s\n"
+             "property float t\n";
+    s += "element face " + std::to_string(vertices - 2) +
+         "\nproperty list uchar int vertex_indices\nend_header\n";
+    for (size_t v = 0; v < vertices; ++v) {
+        const float x = float(v) * 0.001f;
+        put(s, x, bigEndian), put(s, std::sin(x), bigEndian), put(s, 1.0f / (1.0f + x), bigEndian);
+        if (extra) put(s, -x, bigEndian);
+        if (attributes)
+            for (const float a : {0.6f, 0.0f, 0.8f, x, 1.0f - x}) put(s, a, bigEndian);
+    }
+    for (size_t f = 0; f + 2 < vertices; ++f) {
+        put(s, uint8_t(3), bigEndian);
+        for (const size_t i : {size_t(0), f + 1, f + 2}) put(s, int32_t(i), bigEndian);
+    }
+    return s;
+}
+
+} // namespace
+
+TEST(PlyReader, FloatRecordsReadStraightGiveTheConvertingReadersMesh) {
+    // Little-endian float records take the straight strided path (a plain copy for x y z
+    // alone); big-endian ones the converting path through doubles. 200,000 vertices: several
+    // of the straight path's blocks. The meshes must agree byte for byte.
+    for (const bool extra : {false, true})
+        for (const bool attributes : {false, true}) {
+            SCOPED_TRACE(::testing::Message()
+                         << "extra " << extra << ", attributes " << attributes);
+            Result<Mesh> straight = parse(floatRecordPly(200000, extra, attributes, false));
+            Result<Mesh> converted = parse(floatRecordPly(200000, extra, attributes, true));
+            ASSERT_TRUE(straight.ok()) << straight.error().message();
+            ASSERT_TRUE(converted.ok()) << converted.error().message();
+            test::expectSameMesh(*straight, *converted);
+            EXPECT_EQ(straight->vertexCount(), 200000u);
+            EXPECT_EQ(straight->hasNormals(), attributes);
+            const float x = float(12345) * 0.001f, u = float(7) * 0.001f;
+            EXPECT_EQ(straight->positions[12345], glm::vec3(x, std::sin(x), 1.0f / (1.0f + x)));
+            if (attributes) {
+                EXPECT_EQ(straight->uvSets[0][7], glm::vec2(u, 1.0f - u));
+            }
+        }
+}
+
+TEST(PlyReader, FloatRecordsWithANonFinitePositionAreNamed) {
+    std::string bytes = floatRecordPly(1000, false, false, false);
+    const size_t header = bytes.find("end_header\n") + 11;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::memcpy(&bytes[header + 12 * 777 + 4], &nan, 4); // vertex 777's y
+    Result<Mesh> r = parse(bytes);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().problem, "NaN or infinite position");
+    EXPECT_EQ(r.error().place, "vertex 777");
 }
 
 } // namespace meso
