@@ -1,6 +1,7 @@
 #include <meso/io/gltf_reader.h>
 
 #include <meso/core/huge_pages.h>
+#include <meso/core/parallel.h>
 #include <meso/io/mapped_file.h>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +25,16 @@ namespace meso {
 namespace {
 
 constexpr uint32_t kNone = 0xFFFFFFFFu;
+
+// memcpy on all cores, in fixed 4 MiB pieces: the first touch of a mapped file's pages and of
+// fresh output pages costs more than the copy on a VM, and is spread over the threads too.
+void parallelCopy(void* out, const void* in, size_t bytes) {
+    constexpr size_t kPiece = size_t(4) << 20;
+    parallelFor(bytes, kPiece, [&](size_t begin, size_t end) {
+        std::memcpy(static_cast<char*>(out) + begin, static_cast<const char*>(in) + begin,
+                    end - begin);
+    });
+}
 
 // Images are not decoded here: the mesh needs only their names.
 // Images are decoded only when a bake needs them: an embedded one (a buffer view or a data:
@@ -166,8 +177,11 @@ public:
 
     // Accessor `index` as one Vec per element (integers scaled to [0, 1] or [-1, 1] where
     // normalized; components the accessor lacks stay 1, so RGB colours get alpha 1).
+    // `spare` elements of room are reserved past the end (POSITION: the ray scene pads the
+    // positions with one vertex, which then needs no second copy of the array).
     template <class Vec>
-    Result<std::vector<Vec>> attribute(int index, std::initializer_list<int> allowedComponents) {
+    Result<std::vector<Vec>> attribute(int index, std::initializer_list<int> allowedComponents,
+                                       size_t spare = 0) {
         Result<AccessorBytes> bytes = accessorBytes(index, allowedComponents);
         if (!bytes) return bytes.error();
         const tinygltf::Accessor& a = *bytes->accessor;
@@ -175,11 +189,12 @@ public:
         constexpr int kLength = Vec::length();
         const int components = bytes->components;
         std::vector<Vec> values;
-        assignHugePages(values, a.count, Vec(1.0f));
+        reserveHugePages(values, a.count + spare);
+        values.assign(a.count, Vec(1.0f));
         float* out = values.empty() ? nullptr : &values[0][0];
         if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && components == kLength &&
             bytes->stride == sizeof(Vec)) {
-            if (!values.empty()) std::memcpy(out, bytes->base, a.count * sizeof(Vec));
+            if (!values.empty()) parallelCopy(out, bytes->base, a.count * sizeof(Vec));
             return values;
         }
         const double scale = a.normalized ? componentScale(a.componentType) : 1.0;
@@ -207,7 +222,7 @@ public:
         assignHugePages(out, a.count, 0u);
         if (!bytes->base || a.count == 0) return out;
         if (bytes->componentSize == 4 && bytes->stride == 4) {
-            std::memcpy(out.data(), bytes->base, 4 * a.count);
+            parallelCopy(out.data(), bytes->base, 4 * a.count);
         } else {
             for (size_t i = 0; i < a.count; ++i)
                 out[i] = uint32_t(readComponent(bytes->base + i * bytes->stride, type));
@@ -285,11 +300,12 @@ public:
             if (anyColor) mesh.colorSets[0] = std::move(p.colors);
             mesh.indices = std::move(p.indices);
             const size_t triangles = mesh.indices.size() / 3;
-            mesh.partNames = {p.part};
-            mesh.trianglePart.assign(triangles, 0);
+            if (mAnyName) {
+                mesh.partNames = {p.part};
+                mesh.trianglePart.resize(triangles);
+            }
             mesh.materials = {material(p.material)};
-            mesh.triangleMaterial.assign(triangles, 0);
-            if (!mAnyName) mesh.partNames.clear(), mesh.trianglePart.clear();
+            mesh.triangleMaterial.resize(triangles);
             MESO_TRY(validateMesh(mesh, mPath));
             return mesh;
         }
@@ -377,7 +393,7 @@ private:
         Primitive out;
         out.part = part;
         out.material = p.material;
-        Result<std::vector<glm::vec3>> positions = attribute<glm::vec3>(position->second, {3});
+        Result<std::vector<glm::vec3>> positions = attribute<glm::vec3>(position->second, {3}, 1);
         if (!positions) return positions.error();
         out.positions = std::move(*positions);
         const size_t n = out.positions.size();
@@ -421,8 +437,8 @@ private:
             Result<std::vector<uint32_t>> read = indices(p.indices);
             if (!read) return read.error();
             order = std::move(*read);
-            for (const uint32_t i : order)
-                if (i >= n) return inputError(mPath, "vertex index out of range");
+            if (firstIndexOutOfRange(order, n) < order.size())
+                return inputError(mPath, "vertex index out of range");
         } else {
             order.resize(n);
             for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
