@@ -1,22 +1,33 @@
 // Sculpt-sized highs for the baker's memory and speed table (bench/sculpt.sh runs it).
 //
-//   bench_sculpt make DIR TRIANGLES [ply|obj|both]
+//   bench_sculpt make DIR TRIANGLES [ply|obj|glb|both|all]
 //       writes DIR/high_<TRIANGLES>.ply (binary little-endian: float x y z, faces as uchar/int
-//       lists) and/or DIR/high_<TRIANGLES>.obj (v and f lines), and DIR/low.obj once: the
+//       lists), DIR/high_<TRIANGLES>.obj (v and f lines) and/or DIR/high_<TRIANGLES>.glb (one
+//       primitive: float3 POSITION and uint32 indices; "both" is PLY and OBJ, "all" all three),
+//       and DIR/low.obj once: the
 //       smooth cube-sphere of 3,888 triangles with six UV islands in a 3 × 2 atlas. The high is
 //       the same cube-sphere subdivided to at least TRIANGLES triangles (12·n² for n quads per
 //       face side) and displaced by a sculpt-like mix of broad lumps and fine ridges (radius
 //       1 ± 0.03 mesh units). Written as a stream through a small buffer: generating a
 //       100-million-triangle high takes a few megabytes of memory, not the mesh's gigabytes.
 //
+//   bench_sculpt read FILE [REPEATS=3]
+//       reads FILE into meso's Mesh (io/mesh_io.h) REPEATS times in this process and prints one
+//       line per read: the file's MB, triangles, wall and CPU seconds from open to the finished
+//       Mesh, and MB of file per wall second. The page cache is warm after the first read.
+//
 // Positions are one grid per cube face (the seams repeat their vertices with the same
 // coordinates, so the watertight ray test sees closed edges), about half a vertex per triangle
 // as in a subdivided sculpt.
+#include <meso/io/mesh_io.h>
+
 #include <fmt/format.h>
 
 #include <glm/glm.hpp>
 
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -147,6 +158,86 @@ void writeHighObj(const std::string& path, int n) {
             }
 }
 
+// The high as a GLB: one node, one mesh, one primitive of float3 positions and uint32 indices
+// in one BIN chunk (positions, then indices), written in the same streaming order.
+void writeHighGlb(const std::string& path, int n) {
+    const uint64_t vertices = 6ull * uint64_t(n + 1) * uint64_t(n + 1);
+    const uint64_t triangles = 12ull * uint64_t(n) * uint64_t(n);
+    const uint64_t positionBytes = 12 * vertices, indexBytes = 12 * triangles;
+    const uint64_t binBytes = positionBytes + indexBytes;
+    // The sculpt's radius stays within 1 ± 0.03: bounds that hold every position.
+    std::string json = fmt::format(
+        R"({{"asset":{{"version":"2.0","generator":"meso bench_sculpt"}},"scene":0,)"
+        R"("scenes":[{{"nodes":[0]}}],"nodes":[{{"mesh":0}}],)"
+        R"("meshes":[{{"primitives":[{{"attributes":{{"POSITION":0}},"indices":1}}]}}],)"
+        R"("accessors":[{{"bufferView":0,"componentType":5126,"count":{},"type":"VEC3",)"
+        R"("min":[-1.04,-1.04,-1.04],"max":[1.04,1.04,1.04]}},)"
+        R"({{"bufferView":1,"componentType":5125,"count":{},"type":"SCALAR"}}],)"
+        R"("bufferViews":[{{"buffer":0,"byteOffset":0,"byteLength":{}}},)"
+        R"({{"buffer":0,"byteOffset":{},"byteLength":{}}}],"buffers":[{{"byteLength":{}}}]}})",
+        vertices, 3 * triangles, positionBytes, positionBytes, indexBytes, binBytes);
+    json.resize((json.size() + 3) & ~size_t(3), ' ');
+    if (12 + 8 + json.size() + 8 + binBytes > 0xFFFFFFFFull) {
+        std::fprintf(stderr, "error: a GLB holds at most 4 GiB\n");
+        std::exit(2);
+    }
+    Writer w(path);
+    const auto u32 = [&](uint64_t v) {
+        const uint32_t x = uint32_t(v);
+        w.bytes(&x, 4);
+    };
+    u32(0x46546C67u), u32(2), u32(12 + 8 + json.size() + 8 + binBytes);
+    u32(json.size()), u32(0x4E4F534Au);
+    w.bytes(json.data(), json.size());
+    u32(binBytes), u32(0x004E4942u);
+    for (int face = 0; face < 6; ++face)
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i <= n; ++i) {
+                const glm::vec3 p = highVertex(face, i, j, n);
+                w.bytes(&p, 12);
+            }
+    const uint32_t perFace = uint32_t(n + 1) * uint32_t(n + 1);
+    for (int face = 0; face < 6; ++face)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const uint32_t a =
+                    uint32_t(face) * perFace + uint32_t(j) * uint32_t(n + 1) + uint32_t(i);
+                const uint32_t b = a + 1, c = a + uint32_t(n) + 2, d = a + uint32_t(n) + 1;
+                const uint32_t both[6] = {a, b, c, a, c, d};
+                w.bytes(both, 24);
+            }
+}
+
+// CPU seconds of this process so far (all threads).
+double cpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+int readMeshes(const std::string& path, int repeats) {
+    const double megabytes = double(std::filesystem::file_size(path)) / 1e6;
+    std::printf("%-40s %9s %11s %8s %8s %8s\n", "file", "MB", "triangles", "wall_s", "cpu_s",
+                "MB/s");
+    for (int r = 0; r < repeats; ++r) {
+        const double cpu0 = cpuSeconds();
+        const auto t0 = std::chrono::steady_clock::now();
+        meso::Result<meso::Mesh> mesh = meso::readMesh(path);
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double cpu = cpuSeconds() - cpu0;
+        if (!mesh) {
+            std::fprintf(stderr, "error: %s\n", mesh.error().message().c_str());
+            return 1;
+        }
+        std::printf("%-40s %9.1f %11zu %8.3f %8.3f %8.0f\n",
+                    std::filesystem::path(path).filename().c_str(), megabytes,
+                    mesh->triangleCount(), wall, cpu, megabytes / wall);
+        std::fflush(stdout);
+    }
+    return 0;
+}
+
 // The smooth cube-sphere, n = 18 quads per face side (3,888 triangles), one UV island a face.
 void writeLow(const std::string& path) {
     const int n = 18;
@@ -176,22 +267,27 @@ void writeLow(const std::string& path) {
 } // namespace
 
 int main(int argc, char** argv) {
+    if (argc >= 3 && std::string(argv[1]) == "read")
+        return readMeshes(argv[2], argc > 3 ? std::atoi(argv[3]) : 3);
     if (argc < 4 || std::string(argv[1]) != "make") {
-        std::fprintf(stderr, "usage: bench_sculpt make DIR TRIANGLES [ply|obj|both]\n");
+        std::fprintf(stderr, "usage: bench_sculpt make DIR TRIANGLES [ply|obj|glb|both|all]\n"
+                             "       bench_sculpt read FILE [REPEATS]\n");
         return 2;
     }
     const std::string dir = argv[2];
     const double wanted = std::atof(argv[3]);
     const std::string kind = argc > 4 ? argv[4] : "ply";
-    if (!(wanted >= 12) || wanted > 4e9 || (kind != "ply" && kind != "obj" && kind != "both")) {
-        std::fprintf(stderr, "usage: bench_sculpt make DIR TRIANGLES [ply|obj|both]\n");
+    if (!(wanted >= 12) || wanted > 4e9 ||
+        (kind != "ply" && kind != "obj" && kind != "glb" && kind != "both" && kind != "all")) {
+        std::fprintf(stderr, "usage: bench_sculpt make DIR TRIANGLES [ply|obj|glb|both|all]\n");
         return 2;
     }
     std::filesystem::create_directories(dir);
     const int n = int(std::ceil(std::sqrt(wanted / 12.0)));
     const std::string stem = fmt::format("{}/high_{}", dir, argv[3]);
-    if (kind != "obj") writeHighPly(stem + ".ply", n);
-    if (kind != "ply") writeHighObj(stem + ".obj", n);
+    if (kind == "ply" || kind == "both" || kind == "all") writeHighPly(stem + ".ply", n);
+    if (kind == "obj" || kind == "both" || kind == "all") writeHighObj(stem + ".obj", n);
+    if (kind == "glb" || kind == "all") writeHighGlb(stem + ".glb", n);
     if (!std::filesystem::exists(dir + "/low.obj")) writeLow(dir + "/low.obj");
     std::printf("%s: %llu triangles, %llu vertices\n", stem.c_str(),
                 static_cast<unsigned long long>(12ull * uint64_t(n) * uint64_t(n)),
