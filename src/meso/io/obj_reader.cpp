@@ -6,6 +6,7 @@
 #include <meso/io/mtl_reader.h>
 #include <meso/io/text_scan.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -19,8 +20,9 @@ namespace {
 
 constexpr uint32_t kNone = 0xFFFFFFFFu;
 
+// A face corner's file indices from 0 (0 position, 1 UV, 2 normal); kNone where it has none.
 struct ObjCorner {
-    uint32_t position, uv, normal; // file indices from 0; kNone where the corner has none
+    uint32_t position, uv, normal;
 };
 
 // A part, material or library statement; it applies from the chunk's face `face` on.
@@ -39,10 +41,13 @@ using ChunkVector = std::vector<T, ZeroedPageAllocator<T>>;
 struct ObjChunk {
     ChunkVector<glm::vec3> positions, normals;
     ChunkVector<glm::vec2> uvs;
-    ChunkVector<ObjCorner> corners;
+    // Per corner its position index; its UV and normal indices only where some corner of the
+    // chunk has one (kNone for those without), so faces of positions alone (sculpts) take 4
+    // bytes a corner, not 12.
+    ChunkVector<uint32_t> cornerPositions, cornerUvs, cornerNormals;
     ChunkVector<uint32_t> faceSides;
     std::vector<glm::vec3> colors; // empty, or one per position
-    // Corner fields (ObjCorner word index) holding a negative index resolved within the chunk:
+    // Corner fields (4 · corner + field) holding a negative index resolved within the chunk:
     // the chunk's own count plus the file's (negative) value, still to be moved by the counts
     // of the chunks before.
     std::vector<size_t> relativeFields;
@@ -50,6 +55,15 @@ struct ObjChunk {
     size_t lines = 0;                 // line breaks in the chunk
     std::optional<std::string> error; // the first problem, on line `errorLine` of the chunk
     size_t errorLine = 0;
+
+    size_t cornerCount() const { return cornerPositions.size(); }
+    ObjCorner corner(size_t k) const {
+        return {cornerPositions[k], cornerUvs.empty() ? kNone : cornerUvs[k],
+                cornerNormals.empty() ? kNone : cornerNormals[k]};
+    }
+    ChunkVector<uint32_t>& field(int f) {
+        return f == 0 ? cornerPositions : f == 1 ? cornerUvs : cornerNormals;
+    }
 };
 
 // Parses the lines of one chunk with a pointer that never leaves it: numbers end at the first
@@ -64,7 +78,7 @@ public:
         mChunk.positions.reserve(n / 7 + 1);
         mChunk.normals.reserve(n / 8 + 1);
         mChunk.uvs.reserve(n / 4 + 1);
-        mChunk.corners.reserve(n / 2 + 1);
+        mChunk.cornerPositions.reserve(n / 2 + 1);
         mChunk.faceSides.reserve(n / 3 + 1);
     }
 
@@ -117,6 +131,10 @@ private:
             skipBlanks();
             if (atLineEnd() || count == max) return true;
             const char* start = mPos < mEnd && *mPos == '+' ? mPos + 1 : mPos;
+            if (shortDecimal(start, out[count]) && atWordEnd()) {
+                ++count; // finite by construction
+                continue;
+            }
             const auto [stop, ec] = std::from_chars(start, mEnd, out[count]);
             mPos = stop;
             if (ec != std::errc() || !atWordEnd())
@@ -124,6 +142,38 @@ private:
             if (!std::isfinite(out[count])) return fail(std::string("NaN or infinite ") + what);
             ++count;
         }
+    }
+
+    // A plain decimal ("-0.123456", "12", "3.5": no exponent) of at most 15 significant digits
+    // and at most 22 after the point, read as std::from_chars would: the digits are an exact
+    // double and so is the power of ten, so one division is correctly rounded (Clinger's fast
+    // path), the same double bit for bit. False, with nothing consumed, for anything else.
+    bool shortDecimal(const char* p, double& value) {
+        static constexpr double kPowers[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                               1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                               1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+        const bool negative = p < mEnd && *p == '-';
+        p += negative;
+        uint64_t digits = 0;
+        int count = 0, fraction = 0;
+        const char* start = p;
+        while (p < mEnd && unsigned(*p - '0') < 10)
+            digits = digits * 10 + uint64_t(*p++ - '0'), ++count;
+        const bool integerPart = p > start;
+        if (p < mEnd && *p == '.') {
+            const char* dot = ++p;
+            while (p < mEnd && unsigned(*p - '0') < 10)
+                digits = digits * 10 + uint64_t(*p++ - '0'), ++count;
+            fraction = int(p - dot);
+            if (!integerPart && fraction == 0) return false;
+        } else if (!integerPart) {
+            return false;
+        }
+        if (count > 15 || fraction > 22 || (p < mEnd && (*p == 'e' || *p == 'E'))) return false;
+        const double magnitude = double(digits) / kPowers[fraction];
+        value = negative ? -magnitude : magnitude;
+        mPos = p;
+        return true;
     }
 
     bool parseLine() {
@@ -172,8 +222,13 @@ private:
     // Index `field` (0 position, 1 UV, 2 normal) of the last corner: positive counts from 1,
     // negative back from the last entry read.
     bool index(int field, size_t localCount) {
-        static_assert(sizeof(ObjCorner) == 3 * sizeof(uint32_t));
-        uint32_t* words = &mChunk.corners.back().position;
+        const size_t corner = mChunk.cornerPositions.size() - 1;
+        ChunkVector<uint32_t>& words = mChunk.field(field);
+        if (words.empty()) { // the chunk's first UV or normal index: room for every corner
+            words.reserve(mChunk.cornerPositions.capacity());
+            words.resize(corner + 1);
+            std::fill(words.begin(), words.end(), kNone);
+        }
         bool negative = false;
         if (mPos < mEnd && (*mPos == '-' || *mPos == '+')) negative = *mPos++ == '-';
         if (mPos >= mEnd || *mPos < '0' || *mPos > '9') return fail("bad index in face");
@@ -184,13 +239,13 @@ private:
         }
         if (value == 0) return fail("index 0 in face (OBJ counts from 1)");
         if (!negative) {
-            words[field] = uint32_t(value - 1);
+            words[corner] = uint32_t(value - 1);
             return true;
         }
         const int64_t local = int64_t(localCount) - int64_t(value);
         if (local < INT32_MIN) return fail("face index too large");
-        words[field] = uint32_t(int32_t(local));
-        mChunk.relativeFields.push_back(3 * (mChunk.corners.size() - 1) + size_t(field));
+        words[corner] = uint32_t(int32_t(local));
+        mChunk.relativeFields.push_back(4 * corner + size_t(field));
         return true;
     }
 
@@ -199,7 +254,9 @@ private:
         for (;;) {
             skipBlanks();
             if (atLineEnd()) break;
-            mChunk.corners.push_back(ObjCorner{kNone, kNone, kNone});
+            mChunk.cornerPositions.push_back(kNone);
+            if (!mChunk.cornerUvs.empty()) mChunk.cornerUvs.push_back(kNone);
+            if (!mChunk.cornerNormals.empty()) mChunk.cornerNormals.push_back(kNone);
             if (!index(0, mChunk.positions.size())) return false;
             if (mPos < mEnd && *mPos == '/') {
                 ++mPos;
@@ -336,6 +393,136 @@ std::vector<MeshMaterial> resolveMaterials(const std::vector<ObjChunk>& chunks,
     return materials;
 }
 
+// Per chunk: how many triangle corners its faces make (faces of fewer than 3 sides make none).
+struct ChunkCheck {
+    bool relativeBeforeStart = false, positionRange = false, otherRange = false;
+    bool anyNormal = false, anyUv = false;
+    size_t corners = 0;
+};
+
+// The vertices of a file whose faces name positions only: one per position a face uses, in
+// order of first use, as the serial weld below would number them. On all cores: each position
+// keeps the first corner that names it (an atomic minimum: the same at any thread count), each
+// chunk numbers its first uses in corner order from the count of the chunks before, and the
+// triangle corners are written from that. `source` gets each vertex's file position.
+void weldPositions(const std::vector<ObjChunk>& chunks, const std::vector<ChunkCheck>& checks,
+                   size_t positionCount, size_t cornerCount, std::vector<uint32_t>& indices,
+                   std::vector<uint32_t>& source) {
+    std::vector<size_t> fileCorner(chunks.size() + 1, 0), triangleCorner(chunks.size() + 1, 0);
+    for (size_t c = 0; c < chunks.size(); ++c) {
+        fileCorner[c + 1] = fileCorner[c] + chunks[c].cornerCount();
+        triangleCorner[c + 1] = triangleCorner[c] + checks[c].corners;
+    }
+    // Face by face, the corners that make triangles (a face of fewer than 3 sides makes none).
+    const auto eachUsedCorner = [&](size_t c, const auto& visit) {
+        const ObjChunk& chunk = chunks[c];
+        size_t k = 0;
+        for (const uint32_t sides : chunk.faceSides) {
+            if (sides >= 3)
+                for (size_t i = 0; i < sides; ++i) visit(k + i, chunk.cornerPositions[k + i]);
+            k += sides;
+        }
+    };
+    std::vector<uint32_t> first;
+    assignHugePages(first, positionCount, kNone);
+    parallelFor(chunks.size(), 1, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c)
+            eachUsedCorner(c, [&](size_t k, uint32_t p) {
+                const uint32_t corner = uint32_t(fileCorner[c] + k);
+                std::atomic_ref<uint32_t> slot(first[p]);
+                uint32_t seen = slot.load(std::memory_order_relaxed);
+                while (corner < seen &&
+                       !slot.compare_exchange_weak(seen, corner, std::memory_order_relaxed)) {
+                }
+            });
+    });
+    std::vector<size_t> firstUses(chunks.size() + 1, 0);
+    parallelFor(chunks.size(), 1, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c) {
+            size_t n = 0;
+            eachUsedCorner(c, [&](size_t k, uint32_t p) { n += first[p] == fileCorner[c] + k; });
+            firstUses[c + 1] = n;
+        }
+    });
+    for (size_t c = 0; c < chunks.size(); ++c) firstUses[c + 1] += firstUses[c];
+    reserveHugePages(source, firstUses.back());
+    source.resize(firstUses.back());
+    parallelFor(chunks.size(), 1, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c) {
+            size_t v = firstUses[c];
+            eachUsedCorner(c, [&](size_t k, uint32_t p) {
+                if (first[p] == fileCorner[c] + k) source[v++] = p;
+            });
+        }
+    });
+    // Every first use is numbered now: `first` becomes position -> vertex.
+    parallelFor(source.size(), 1 << 16, [&](size_t begin, size_t end) {
+        for (size_t v = begin; v < end; ++v) first[source[v]] = uint32_t(v);
+    });
+    reserveHugePages(indices, cornerCount);
+    indices.resize(cornerCount);
+    parallelFor(chunks.size(), 1, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c) {
+            const ObjChunk& chunk = chunks[c];
+            const uint32_t* face = chunk.cornerPositions.data();
+            uint32_t* out = indices.data() + triangleCorner[c];
+            for (const uint32_t sides : chunk.faceSides) {
+                for (uint32_t k = 1; k + 1 < sides; ++k) {
+                    *out++ = first[face[0]];
+                    *out++ = first[face[k]];
+                    *out++ = first[face[k + 1]];
+                }
+                face += sides;
+            }
+        }
+    });
+}
+
+// The general weld: the vertices made from one file position are chained from it; most
+// positions have one or two, so finding a corner's vertex is a short walk, and the arrays are
+// touched nearly in file order. Serial, in corner order.
+void weldCorners(const std::vector<ObjChunk>& chunks, size_t positionCount, size_t cornerCount,
+                 bool anyUv, bool anyNormal, std::vector<uint32_t>& indices,
+                 std::vector<uint32_t>& source, std::vector<uint32_t>& sourceUv,
+                 std::vector<uint32_t>& sourceNormal) {
+    std::vector<uint32_t> firstVertex, next;
+    assignHugePages(firstVertex, positionCount, kNone);
+    const size_t expectedVertices = positionCount + positionCount / 4;
+    for (auto* v : {&source, &sourceUv, &sourceNormal, &next})
+        reserveHugePages(*v, expectedVertices);
+    reserveHugePages(indices, cornerCount);
+    const auto addCorner = [&](const ObjCorner& k) {
+        uint32_t* link = &firstVertex[k.position];
+        while (*link != kNone) {
+            if (sourceUv[*link] == k.uv && sourceNormal[*link] == k.normal) {
+                indices.push_back(*link);
+                return;
+            }
+            link = &next[*link];
+        }
+        const uint32_t vertex = uint32_t(source.size());
+        *link = vertex;
+        source.push_back(k.position);
+        sourceUv.push_back(k.uv);
+        sourceNormal.push_back(k.normal);
+        next.push_back(kNone);
+        indices.push_back(vertex);
+    };
+    for (const ObjChunk& chunk : chunks) {
+        size_t face = 0;
+        for (const uint32_t sides : chunk.faceSides) {
+            for (uint32_t k = 1; k + 1 < sides; ++k) {
+                addCorner(chunk.corner(face));
+                addCorner(chunk.corner(face + k));
+                addCorner(chunk.corner(face + k + 1));
+            }
+            face += sides;
+        }
+    }
+    if (!anyUv) sourceUv.clear();
+    if (!anyNormal) sourceNormal.clear();
+}
+
 } // namespace
 
 Result<Mesh> parseObj(std::span<const char> text, const std::string& path,
@@ -366,29 +553,27 @@ Result<Mesh> parseObj(std::span<const char> text, const std::string& path,
 
     // Move the chunk-relative indices by the counts before, and check every index against the
     // file's counts (forward references are allowed, as in every OBJ reader).
-    struct ChunkCheck {
-        bool relativeBeforeStart = false, positionRange = false, otherRange = false;
-        bool anyNormal = false, anyUv = false;
-        size_t corners = 0;
-    };
     std::vector<ChunkCheck> checks(chunks.size());
     parallelFor(chunks.size(), 1, [&](size_t begin, size_t end) {
         for (size_t c = begin; c < end; ++c) {
             ObjChunk& chunk = chunks[c];
             ChunkCheck& check = checks[c];
-            uint32_t* words = chunk.corners.empty() ? nullptr : &chunk.corners.front().position;
             const size_t bases[3] = {positionBase[c], uvBase[c], normalBase[c]};
             for (const size_t w : chunk.relativeFields) {
-                const int64_t value = int64_t(int32_t(words[w])) + int64_t(bases[w % 3]);
+                uint32_t& word = chunk.field(int(w % 4))[w / 4];
+                const int64_t value = int64_t(int32_t(word)) + int64_t(bases[w % 4]);
                 check.relativeBeforeStart |= value < 0;
-                words[w] = value < 0 ? 0 : uint32_t(value);
+                word = value < 0 ? 0 : uint32_t(value);
             }
-            for (const ObjCorner& k : chunk.corners) {
-                check.positionRange |= k.position >= positionCount;
-                check.otherRange |= (k.uv != kNone && k.uv >= uvCount) ||
-                                    (k.normal != kNone && k.normal >= normalCount);
-                check.anyUv |= k.uv != kNone;
-                check.anyNormal |= k.normal != kNone;
+            for (const uint32_t k : chunk.cornerPositions)
+                check.positionRange |= k >= positionCount;
+            for (const uint32_t k : chunk.cornerUvs) {
+                check.otherRange |= k != kNone && k >= uvCount;
+                check.anyUv |= k != kNone;
+            }
+            for (const uint32_t k : chunk.cornerNormals) {
+                check.otherRange |= k != kNone && k >= normalCount;
+                check.anyNormal |= k != kNone;
             }
             for (const uint32_t sides : chunk.faceSides)
                 check.corners += sides >= 3 ? 3 * size_t(sides - 2) : 0;
@@ -422,48 +607,15 @@ Result<Mesh> parseObj(std::span<const char> text, const std::string& path,
         gather(chunks, &ObjChunk::colors, positionBase, fileColors);
     }
 
-    // A meso vertex is one distinct (position, UV, normal) index triple. The vertices made
-    // from one file position are chained from it; most positions have one or two, so finding
-    // a corner's vertex is a short walk, and the arrays are touched nearly in file order.
-    struct VertexKey {
-        uint32_t uv, normal, next;
-    };
-    std::vector<uint32_t> firstVertex;
-    assignHugePages(firstVertex, positionCount, kNone);
-    std::vector<VertexKey> keys;
-    std::vector<uint32_t> source; // per vertex: its file position
-    const size_t expectedVertices = positionCount + positionCount / 4;
-    reserveHugePages(keys, expectedVertices);
-    reserveHugePages(source, expectedVertices);
+    // A meso vertex is one distinct (position, UV, normal) index triple, in order of first use.
+    // Per vertex: its file position, and its UV and normal indices where the file has any.
+    std::vector<uint32_t> source, sourceUv, sourceNormal;
     Mesh mesh;
-    reserveHugePages(mesh.indices, cornerCount);
-    const auto addCorner = [&](const ObjCorner& k) {
-        uint32_t* link = &firstVertex[k.position];
-        while (*link != kNone) {
-            const VertexKey& key = keys[*link];
-            if (key.uv == k.uv && key.normal == k.normal) {
-                mesh.indices.push_back(*link);
-                return;
-            }
-            link = &keys[*link].next;
-        }
-        const uint32_t vertex = uint32_t(keys.size());
-        *link = vertex;
-        keys.push_back(VertexKey{k.uv, k.normal, kNone});
-        source.push_back(k.position);
-        mesh.indices.push_back(vertex);
-    };
-    for (const ObjChunk& chunk : chunks) {
-        const ObjCorner* face = chunk.corners.data();
-        for (const uint32_t sides : chunk.faceSides) {
-            for (uint32_t k = 1; k + 1 < sides; ++k) {
-                addCorner(face[0]);
-                addCorner(face[k]);
-                addCorner(face[k + 1]);
-            }
-            face += sides;
-        }
-    }
+    if (!anyUv && !anyNormal)
+        weldPositions(chunks, checks, positionCount, cornerCount, mesh.indices, source);
+    else
+        weldCorners(chunks, positionCount, cornerCount, anyUv, anyNormal, mesh.indices, source,
+                    sourceUv, sourceNormal);
     const size_t triangleCount = cornerCount / 3;
     mesh.trianglePart = nameTriangles(chunks, ObjStatement::kPart, triangleCount, mesh.partNames);
     std::vector<std::string> materialNames;
@@ -471,7 +623,7 @@ Result<Mesh> parseObj(std::span<const char> text, const std::string& path,
         nameTriangles(chunks, ObjStatement::kMaterial, triangleCount, materialNames);
     mesh.materials = resolveMaterials(chunks, materialNames, path, options.readMaterialLibraries);
     chunks.clear(); // frees the parsed faces before the vertex arrays grow
-    const size_t vertexCount = keys.size();
+    const size_t vertexCount = source.size();
     // One spare element of room: the ray scene pads the positions with one vertex.
     reserveHugePages(mesh.positions, vertexCount + 1);
     mesh.positions.assign(vertexCount, glm::vec3(0.0f));
@@ -483,8 +635,9 @@ Result<Mesh> parseObj(std::span<const char> text, const std::string& path,
         for (size_t v = begin; v < end; ++v) {
             mesh.positions[v] = filePositions[source[v]];
             // Corners without a normal are filled below from the faces.
-            if (anyNormal && keys[v].normal != kNone) mesh.normals[v] = fileNormals[keys[v].normal];
-            if (anyUv && keys[v].uv != kNone) uvs[v] = fileUvs[keys[v].uv];
+            if (anyNormal && sourceNormal[v] != kNone)
+                mesh.normals[v] = fileNormals[sourceNormal[v]];
+            if (anyUv && sourceUv[v] != kNone) uvs[v] = fileUvs[sourceUv[v]];
             if (anyColor) mesh.colorSets[0][v] = glm::vec4(fileColors[source[v]], 1.0f);
         }
     });

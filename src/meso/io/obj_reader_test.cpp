@@ -9,9 +9,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 namespace meso {
@@ -235,6 +237,107 @@ TEST(ObjReader, CarriageReturnsAndCommentsAreIgnored) {
     ASSERT_TRUE(mesh.ok()) << mesh.error().message();
     EXPECT_EQ(mesh->positions[1], glm::vec3(1, 0, 0));
     EXPECT_EQ(mesh->triangleCount(), 1u);
+}
+
+TEST(ObjReader, FacesOfPositionsAloneWeldOnAllCoresAsTheSerialWeld) {
+    // The same faces twice: naming positions alone (welded on all cores) and naming a UV of
+    // the same index at every corner (the serial weld, one vertex per position there too).
+    // The vertices must come in the same first-use order and the indices be equal, across
+    // chunks, with forward and negative references, quads, a two-sided face that makes no
+    // triangle and positions no face uses.
+    std::string plain, withUvs;
+    const int side = 120;
+    for (int y = 0; y <= side; ++y)
+        for (int x = 0; x <= side; ++x) {
+            const std::string v = "v " + std::to_string(x) + " " + std::to_string(y) + " " +
+                                  std::to_string((x * y) % 7) + "\n";
+            plain += v;
+            withUvs += v + "vt 0.5 0.25\n";
+        }
+    const auto corner = [](int i, bool uv) {
+        return uv ? std::to_string(i) + "/" + std::to_string(i) : std::to_string(i);
+    };
+    for (const bool uv : {false, true}) {
+        std::string& text = uv ? withUvs : plain;
+        text += "f " + corner(5, uv) + " " + corner(900, uv) + "\n"; // two sides: no triangle
+        for (int y = side - 1; y >= 0; --y) // rows backwards: first uses far from file order
+            for (int x = 0; x < side; ++x) {
+                const int a = y * (side + 1) + x + 1, b = a + 1, c = a + side + 2, d = a + side + 1;
+                if (x % 3 == 0)
+                    text += "f " + corner(a, uv) + " " + corner(b, uv) + " " + corner(c, uv) + " " +
+                            corner(d, uv) + "\n";
+                else
+                    text += "f " + corner(a, uv) + " " + corner(c, uv) + " " + corner(d, uv) +
+                            "\nf " + corner(a, uv) + " " + corner(b, uv) + " " + corner(c, uv) +
+                            "\n";
+            }
+        text += uv ? "v 9 9 9\nvt 0 0\nf -1/-1 1/1 2/2\n" : "v 9 9 9\nf -1 1 2\nv 8 8 8\n";
+    }
+    for (const size_t chunkBytes : {size_t(4096), size_t(1) << 20}) {
+        for (const int threads : {1, 0}) {
+            ThreadLimit limit(threads);
+            Result<Mesh> parallel = parse(plain, chunkBytes);
+            Result<Mesh> serial = parse(withUvs, chunkBytes);
+            ASSERT_TRUE(parallel.ok()) << parallel.error().message();
+            ASSERT_TRUE(serial.ok()) << serial.error().message();
+            EXPECT_TRUE(test::sameBytes(parallel->positions, serial->positions, "positions"));
+            EXPECT_TRUE(test::sameBytes(parallel->indices, serial->indices, "indices"));
+            EXPECT_FALSE(parallel->hasUvs());
+            // Corner 0 of the first triangle (the last row's first quad) is vertex 0, not
+            // position 5 of the two-sided face before it; "v 8 8 8" is in no face.
+            EXPECT_EQ(parallel->indices[0], 0u);
+            EXPECT_EQ(parallel->positions[0], glm::vec3(0, float(side - 1), 0));
+            EXPECT_EQ(parallel->vertexCount(), size_t(side + 1) * (side + 1) + 1);
+        }
+    }
+}
+
+TEST(ObjReader, ShortDecimalsReadAsFromCharsReadsThem) {
+    // The fast path for plain decimals must give std::from_chars's double, then float, bit
+    // for bit: random values in the forms exporters write, and the edges of the fast path
+    // (15 and 16 digits, 22 and 23 after the point, exponents, no digits before the point).
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> value(-1000.0, 1000.0);
+    std::vector<std::string> words = {"0",
+                                      "-0",
+                                      "1",
+                                      "+2.5",
+                                      ".5",
+                                      "-.25",
+                                      "5.",
+                                      "123456789012345",
+                                      "1234567890123456",
+                                      "0.1234567890123456789012",
+                                      "0.12345678901234567890123",
+                                      "1e3",
+                                      "-2.5E-3",
+                                      "7.000000"};
+    char buffer[64];
+    for (int i = 0; i < 3000; ++i) {
+        const double v = value(random);
+        const char* formats[] = {"%.6f", "%.4f", "%.9f", "%.17g", "%.0f"};
+        std::snprintf(buffer, sizeof buffer, formats[i % 5], v);
+        words.push_back(buffer);
+    }
+    std::string text;
+    for (const std::string& w : words) text += "v " + w + " 0 0\n";
+    text += "f 1 2 3\n";
+    Result<Mesh> mesh = parse(text);
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message();
+    ASSERT_EQ(mesh->vertexCount(), 3u); // only the face's vertices are kept
+    text.clear();
+    // Every value once as the first corner of its own triangle.
+    for (const std::string& w : words) text += "v " + w + " 0 0\n";
+    for (size_t i = 0; i < words.size(); ++i) text += "f " + std::to_string(i + 1) + " 1 2\n";
+    mesh = parse(text);
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message();
+    for (size_t i = 0; i < words.size(); ++i) {
+        const std::string& w = words[i];
+        double expected = 0;
+        const char* start = w[0] == '+' ? w.data() + 1 : w.data();
+        std::from_chars(start, w.data() + w.size(), expected);
+        EXPECT_EQ(mesh->positions[mesh->indices[3 * i]].x, float(expected)) << w;
+    }
 }
 
 } // namespace meso
