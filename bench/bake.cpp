@@ -425,12 +425,10 @@ int groups(const std::string& dir, int size) {
         });
         hitsName = name.measure([&] {
             Result<std::vector<BakeGroup>> g = matchPartsByName(*low, *high, "low", "high", {});
-            std::vector<RayScene> scenes;
-            for (const BakeGroup& group : *g) {
-                Result<RayScene> scene = RayScene::build(group.high, "high");
-                scenes.push_back(std::move(*scene));
-            }
-            return bakeGroupedMaps(*low, cage, *g, scenes, options).stats.hits;
+            Mesh copy;
+            copy.positions = high->positions, copy.indices = high->indices;
+            Result<std::vector<RayScene>> scenes = buildGroupScenes(std::move(copy), *g, "high");
+            return bakeGroupedMaps(*low, cage, *g, *scenes, options).stats.hits;
         });
     }
     std::printf("%-40s %6s %8s %8s %8s %8s\n", "case (fastest of 3, bvh + rays)", "size", "wall s",

@@ -1,6 +1,7 @@
 #include <meso/bake/bake_groups.h>
 
 #include <meso/core/check.h>
+#include <meso/core/parallel.h>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -29,26 +30,6 @@ std::vector<std::string> triangleBaseNames(const Mesh& mesh) {
     return names;
 }
 
-// The triangles `triangles` of `high` as a mesh of only the vertices they use (in first-use
-// order), with `normals` (the whole mesh's), so each group's scene copies its own part only.
-Mesh groupMesh(const Mesh& high, const std::vector<glm::vec3>& normals,
-               const std::vector<uint32_t>& triangles) {
-    Mesh part;
-    std::vector<uint32_t> remap(high.positions.size(), ~0u);
-    part.indices.reserve(3 * triangles.size());
-    for (uint32_t t : triangles)
-        for (int k = 0; k < 3; ++k) {
-            const uint32_t v = high.indices[3 * size_t(t) + size_t(k)];
-            if (remap[v] == ~0u) {
-                remap[v] = uint32_t(part.positions.size());
-                part.positions.push_back(high.positions[v]);
-                part.normals.push_back(normals[v]);
-            }
-            part.indices.push_back(remap[v]);
-        }
-    return part;
-}
-
 } // namespace
 
 std::string partBaseName(std::string_view name) {
@@ -72,9 +53,6 @@ matchPartsByName(const Mesh& low, const Mesh& high, const std::string& lowPath,
     if (!high.hasParts())
         return inputError(highPath, "--match name needs named parts (OBJ o / g, glTF node "
                                     "names), and the high mesh has none");
-    // Every group shades with the whole mesh's normals, as an unmatched bake does.
-    const std::vector<glm::vec3> highNormals =
-        high.hasNormals() ? high.normals : computeVertexNormals(high);
     // Groups in the order their low parts first appear (a stable order for the same files).
     std::map<std::string, size_t> index;
     std::vector<BakeGroup> groups;
@@ -89,10 +67,9 @@ matchPartsByName(const Mesh& low, const Mesh& high, const std::string& lowPath,
     for (size_t t = 0; t < highNames.size(); ++t)
         if (auto it = index.find(highNames[t]); it != index.end())
             groups[it->second].highTriangles.push_back(uint32_t(t));
-    for (BakeGroup& g : groups) g.high = groupMesh(high, highNormals, g.highTriangles);
     std::vector<std::string> unmatched;
     std::erase_if(groups, [&](const BakeGroup& g) {
-        if (!g.high.indices.empty()) return false;
+        if (!g.highTriangles.empty()) return false;
         unmatched.push_back(g.name.empty() ? "(unnamed)" : g.name);
         return true;
     });
@@ -124,8 +101,6 @@ Result<std::vector<BakeGroup>> explicitGroups(const Mesh& low, const Mesh& high,
             if (mesh.partNames[p] == name) return int(p);
         return -1;
     };
-    const std::vector<glm::vec3> highNormals =
-        high.hasNormals() ? high.normals : computeVertexNormals(high);
     std::vector<int> lowGroup(low.partNames.size(), -1);
     std::vector<BakeGroup> groups;
     for (const BakeGroupSpec& spec : specs) {
@@ -162,7 +137,6 @@ Result<std::vector<BakeGroup>> explicitGroups(const Mesh& low, const Mesh& high,
         for (size_t t = 0; t < high.triangleCount(); ++t)
             if (highParts[high.trianglePart.empty() ? 0 : high.trianglePart[t]])
                 g.highTriangles.push_back(uint32_t(t));
-        g.high = groupMesh(high, highNormals, g.highTriangles);
         groups.push_back(std::move(g));
     }
     std::vector<std::string> ungrouped;
@@ -172,6 +146,32 @@ Result<std::vector<BakeGroup>> explicitGroups(const Mesh& low, const Mesh& high,
         warn(fmt::format("{} low part(s) are in no bake group and are not baked: {} ('{}')",
                          ungrouped.size(), fmt::join(ungrouped, ", "), lowPath));
     return groups;
+}
+
+Result<std::vector<RayScene>> buildGroupScenes(Mesh&& high, const std::vector<BakeGroup>& groups,
+                                               const std::string& highPath,
+                                               const RaySceneOptions& options) {
+    MESO_CHECK(!groups.empty(), "at least one group");
+    // Every group shades with the whole mesh's normals, as an unmatched bake does.
+    Mesh grouped;
+    grouped.normals = high.hasNormals() ? std::move(high.normals) : computeVertexNormals(high);
+    std::vector<size_t> firstTriangles;
+    size_t triangles = 0;
+    for (const BakeGroup& g : groups)
+        firstTriangles.push_back(triangles), triangles += g.highTriangles.size();
+    // The groups' index rows, in group order (a triangle two groups list is in both).
+    grouped.indices.resize(3 * triangles);
+    for (size_t g = 0; g < groups.size(); ++g) {
+        const std::vector<uint32_t>& ids = groups[g].highTriangles;
+        parallelFor(ids.size(), size_t(1) << 16, [&](size_t begin, size_t end) {
+            for (size_t t = begin; t < end; ++t)
+                std::copy_n(&high.indices[3 * size_t(ids[t])], 3,
+                            &grouped.indices[3 * (firstTriangles[g] + t)]);
+        });
+    }
+    grouped.positions = std::move(high.positions);
+    high = Mesh();
+    return RayScene::buildRanges(std::move(grouped), firstTriangles, highPath, options);
 }
 
 BakeOutput bakeGroupedMaps(const Mesh& low, const CageCorners& cage,

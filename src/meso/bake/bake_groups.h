@@ -25,8 +25,9 @@ std::string partBaseName(std::string_view name);
 struct BakeGroup {
     std::string name;                  // the base name
     std::vector<uint8_t> lowTriangles; // per low triangle: 1 when it belongs to the group
-    Mesh high; // the group's high triangles, with only the vertices they use
-    std::vector<uint32_t> highTriangles; // per triangle of `high`, its index in the whole mesh
+    // The group's high triangles, ascending (their ids in the whole high): its scene's
+    // triangle t is the high's triangle highTriangles[t].
+    std::vector<uint32_t> highTriangles;
     // The group's own cage distances (explicit groups); < 0: the bake's.
     float extrude = -1, maxFront = -1, maxBack = -1;
 };
@@ -55,9 +56,18 @@ Result<std::vector<BakeGroup>>
 matchPartsByName(const Mesh& low, const Mesh& high, const std::string& lowPath,
                  const std::string& highPath, const std::function<void(const std::string&)>& warn);
 
+// One ray scene per group, all reading one copy of the high: its positions and normals (the
+// whole mesh's, computed where it has none, as an unmatched bake shades) and the groups' index
+// rows one group after another; each group's scene is its range (RayScene::buildRanges). The
+// high's arrays are moved in; pass a copy where the high is still needed. Errors: a group
+// without high triangles, or what RayScene::build reports, naming `highPath`.
+Result<std::vector<RayScene>> buildGroupScenes(Mesh&& high, const std::vector<BakeGroup>& groups,
+                                               const std::string& highPath,
+                                               const RaySceneOptions& options = {});
+
 // Bakes each group's low triangles against its own scene and joins the maps: texel by texel
 // the group that covers it (groups do not share low triangles). Height maps are brought to the
-// range of all groups' hits together. `scenes[g]` is built from groups[g].high. A group with
+// range of all groups' hits together. `scenes[g]` is group g's (buildGroupScenes). A group with
 // its own extrude gets a cage extruded from `low` by it; its max-front / max-back replace the
 // options'.
 BakeOutput bakeGroupedMaps(const Mesh& low, const CageCorners& cage,

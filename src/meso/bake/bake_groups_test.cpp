@@ -3,6 +3,8 @@
 // every texel of A is, byte for byte, the texel of A baked alone with only its own high mesh.
 #include <meso/bake/bake_groups.h>
 
+#include <meso/bake/cage_distances.h>
+
 #include "support/bake_test_meshes.h"
 #include <meso/tangent/tangent_space.h>
 
@@ -64,6 +66,36 @@ RayScene sceneOf(const Mesh& high) {
     return std::move(*s);
 }
 
+// The groups' scenes over one copy of `high` (buildGroupScenes).
+std::vector<RayScene> scenesOf(const Mesh& high, const std::vector<BakeGroup>& groups,
+                               const RaySceneOptions& options = {}) {
+    Mesh copy;
+    copy.positions = high.positions, copy.normals = high.normals, copy.indices = high.indices;
+    Result<std::vector<RayScene>> s = buildGroupScenes(std::move(copy), groups, "high", options);
+    EXPECT_TRUE(s.ok());
+    return s.ok() ? std::move(*s) : std::vector<RayScene>{};
+}
+
+// A group's triangles as a mesh of their own (the vertices they use, in first-use order, with
+// the whole high's normals): how each group's scene was built before the groups shared one.
+Mesh ownMesh(const Mesh& high, const std::vector<uint32_t>& triangles) {
+    const std::vector<glm::vec3> normals =
+        high.hasNormals() ? high.normals : computeVertexNormals(high);
+    Mesh part;
+    std::vector<uint32_t> remap(high.positions.size(), ~0u);
+    for (const uint32_t t : triangles)
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t v = high.indices[3 * size_t(t) + size_t(k)];
+            if (remap[v] == ~0u) {
+                remap[v] = uint32_t(part.positions.size());
+                part.positions.push_back(high.positions[v]);
+                part.normals.push_back(normals[v]);
+            }
+            part.indices.push_back(remap[v]);
+        }
+    return part;
+}
+
 BakeOptions groupOptions() {
     BakeOptions o;
     o.width = o.height = 64;
@@ -109,8 +141,8 @@ TEST(BakeGroups, PartsPairByBaseName) {
     ASSERT_EQ(groups->size(), 2u);
     EXPECT_EQ((*groups)[0].name, "crate");
     EXPECT_EQ((*groups)[1].name, "lid");
-    EXPECT_EQ((*groups)[0].high.triangleCount(), p.highA.triangleCount());
-    EXPECT_EQ((*groups)[1].high.triangleCount(), p.highB.triangleCount());
+    EXPECT_EQ((*groups)[0].highTriangles.size(), p.highA.triangleCount());
+    EXPECT_EQ((*groups)[1].highTriangles.size(), p.highB.triangleCount());
     size_t lowA = 0;
     for (uint8_t f : (*groups)[0].lowTriangles) lowA += f;
     EXPECT_EQ(lowA, p.lowA.triangleCount());
@@ -146,8 +178,7 @@ TEST(BakeGroups, MatchedPartsEqualEachPartBakedAlone) {
     TwoParts p;
     Result<std::vector<BakeGroup>> groups = matchPartsByName(p.low, p.high, "low", "high", {});
     ASSERT_TRUE(groups.ok());
-    std::vector<RayScene> scenes;
-    for (const BakeGroup& g : *groups) scenes.push_back(sceneOf(g.high));
+    const std::vector<RayScene> scenes = scenesOf(p.high, *groups);
     const BakeOutput grouped = bakeGroupedMaps(p.low, p.cage, *groups, scenes, groupOptions());
     const RayScene all = sceneOf(p.high);
     const BakeOutput unmatched = bakeMaps(p.low, p.cage, all, groupOptions());
@@ -177,8 +208,7 @@ TEST(BakeGroups, HeightMapsShareOneRangeAcrossGroups) {
     TwoParts p;
     Result<std::vector<BakeGroup>> groups = matchPartsByName(p.low, p.high, "low", "high", {});
     ASSERT_TRUE(groups.ok());
-    std::vector<RayScene> scenes;
-    for (const BakeGroup& g : *groups) scenes.push_back(sceneOf(g.high));
+    const std::vector<RayScene> scenes = scenesOf(p.high, *groups);
     BakeOptions o = groupOptions();
     o.maps = {BakeMap::kHeight, BakeMap::kDisplacement};
     const BakeOutput out = bakeGroupedMaps(p.low, p.cage, *groups, scenes, o);
@@ -197,9 +227,8 @@ TEST(BakeGroups, ExplicitGroupsBakeAsNameMatchingDoes) {
     Result<std::vector<BakeGroup>> listed = explicitGroups(p.low, p.high, specs, "low", "high", {});
     Result<std::vector<BakeGroup>> named = matchPartsByName(p.low, p.high, "low", "high", {});
     ASSERT_TRUE(listed.ok() && named.ok());
-    std::vector<RayScene> listedScenes, namedScenes;
-    for (const BakeGroup& g : *listed) listedScenes.push_back(sceneOf(g.high));
-    for (const BakeGroup& g : *named) namedScenes.push_back(sceneOf(g.high));
+    const std::vector<RayScene> listedScenes = scenesOf(p.high, *listed);
+    const std::vector<RayScene> namedScenes = scenesOf(p.high, *named);
     const BakeOutput a = bakeGroupedMaps(p.low, p.cage, *listed, listedScenes, groupOptions());
     const BakeOutput b = bakeGroupedMaps(p.low, p.cage, *named, namedScenes, groupOptions());
     for (size_t m = 0; m < a.maps.size(); ++m) EXPECT_TRUE(a.maps[m] == b.maps[m]) << m;
@@ -219,8 +248,7 @@ TEST(BakeGroups, AGroupsOwnDistancesApplyToItsPartOnly) {
         Result<std::vector<BakeGroup>> groups =
             explicitGroups(p.low, p.high, specs, "low", "high", {});
         EXPECT_TRUE(groups.ok());
-        std::vector<RayScene> scenes;
-        for (const BakeGroup& g : *groups) scenes.push_back(sceneOf(g.high));
+        const std::vector<RayScene> scenes = scenesOf(p.high, *groups);
         return bakeGroupedMaps(p.low, p.cage, *groups, scenes, o);
     };
     const BakeOutput before = bake(plain), after = bake(own);
@@ -256,4 +284,63 @@ TEST(BakeGroups, ExplicitGroupsNamingMissingPartsAreErrors) {
 }
 
 } // namespace
+TEST(BakeGroups, SharedRangesBakeTheBytesOfScenesOfTheirOwn) {
+    // Each group's scene is a range of one shared high; it must give every bit of a scene
+    // built from a mesh of the group's triangles alone (how groups were baked before), in
+    // both BVH layouts and with back faces ignored.
+    TwoParts p;
+    Result<std::vector<BakeGroup>> groups = matchPartsByName(p.low, p.high, "low", "high", {});
+    ASSERT_TRUE(groups.ok());
+    BakeOptions o = groupOptions();
+    o.maps = {BakeMap::kNormal, BakeMap::kHeight, BakeMap::kObjectNormal,
+              BakeMap::kAmbientOcclusion};
+    o.aoRays = 8;
+    for (const SceneLayout layout : {SceneLayout::kFast, SceneLayout::kCompact})
+        for (const bool backfaces : {false, true}) {
+            SCOPED_TRACE(::testing::Message() << "compact " << (layout == SceneLayout::kCompact)
+                                              << ", ignore back faces " << backfaces);
+            RaySceneOptions sceneOptions;
+            sceneOptions.layout = layout;
+            sceneOptions.ignoreBackfaces = backfaces;
+            const std::vector<RayScene> shared = scenesOf(p.high, *groups, sceneOptions);
+            std::vector<RayScene> own;
+            for (const BakeGroup& g : *groups) {
+                Result<RayScene> s =
+                    RayScene::build(ownMesh(p.high, g.highTriangles), "high", sceneOptions);
+                ASSERT_TRUE(s.ok());
+                own.push_back(std::move(*s));
+            }
+            ASSERT_EQ(shared.size(), own.size());
+            for (size_t g = 0; g < own.size(); ++g) {
+                EXPECT_EQ(shared[g].indexRows().size(), own[g].indexRows().size());
+                EXPECT_EQ(shared[g].bounds().min, own[g].bounds().min);
+                EXPECT_EQ(shared[g].bounds().max, own[g].bounds().max);
+            }
+            const BakeOutput a = bakeGroupedMaps(p.low, p.cage, *groups, shared, o);
+            const BakeOutput b = bakeGroupedMaps(p.low, p.cage, *groups, own, o);
+            EXPECT_EQ(a.coverage, b.coverage);
+            ASSERT_EQ(a.maps.size(), b.maps.size());
+            for (size_t m = 0; m < a.maps.size(); ++m)
+                EXPECT_EQ(std::memcmp(a.maps[m].data(), b.maps[m].data(),
+                                      a.maps[m].pixelCount() * size_t(a.maps[m].channels()) *
+                                          sizeof(float)),
+                          0)
+                    << "map " << m;
+            EXPECT_EQ(a.stats.hits, b.stats.hits);
+            EXPECT_EQ(a.heightMinMeshUnits, b.heightMinMeshUnits);
+            EXPECT_EQ(a.heightMaxMeshUnits, b.heightMaxMeshUnits);
+        }
+    // The reach measured over a range is the reach of the group's own mesh.
+    const std::vector<RayScene> shared = scenesOf(p.high, *groups);
+    for (size_t g = 0; g < groups->size(); ++g) {
+        const Mesh own = ownMesh(p.high, (*groups)[g].highTriangles);
+        const CageDistances a = measureCageDistances(p.low, (*groups)[g].lowTriangles,
+                                                     shared[g].mesh(), shared[g].indexRows());
+        const CageDistances b = measureCageDistances(p.low, (*groups)[g].lowTriangles, own);
+        EXPECT_EQ(a.frontMeshUnits, b.frontMeshUnits);
+        EXPECT_EQ(a.backMeshUnits, b.backMeshUnits);
+        EXPECT_GT(a.samples, 0u);
+    }
+}
+
 } // namespace meso

@@ -463,12 +463,20 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
                                                 job.high, warn);
         if (!matched) return matched.error();
         groups = std::move(*matched);
-        for (const BakeGroup& g : groups) {
-            Result<RayScene> s = RayScene::build(g.high, job.high, sceneOptions);
-            if (!s) return s.error();
-            groupScenes.push_back(std::move(*s));
+        // The groups' scenes share one copy of the high, moved in where no attribute needs it.
+        Mesh geometry;
+        if (attributes) {
+            geometry.positions = high->positions;
+            geometry.normals = high->normals;
+            geometry.indices = high->indices;
+        } else {
+            geometry = std::move(*high);
+            *high = Mesh();
         }
-        if (!attributes) *high = Mesh(); // the groups hold their own triangles
+        Result<std::vector<RayScene>> s =
+            buildGroupScenes(std::move(geometry), groups, job.high, sceneOptions);
+        if (!s) return s.error();
+        groupScenes = std::move(*s);
     } else {
         // Nothing but the scene reads the high mesh: it moves into the scene, held once.
         Result<RayScene> s = attributes ? RayScene::build(*high, job.high, sceneOptions)
@@ -480,7 +488,7 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     // A cage mesh keeps its own distances.
     const auto resolveReach = [&](const std::string& name, float groupFront, float groupBack,
                                   float groupExtrude, std::span<const uint8_t> lowTriangles,
-                                  const Mesh& highPart) {
+                                  const RayScene& highPart) {
         BakeReach r;
         r.group = name;
         const float extrude = groupExtrude >= 0 ? groupExtrude : job.extrude;
@@ -489,7 +497,8 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
                                                : extrude;
         r.backMeshUnits = groupBack >= 0 ? groupBack : job.maxBack >= 0 ? job.maxBack : extrude;
         if (job.cage.empty() && (r.frontMeshUnits < 0 || r.backMeshUnits < 0)) {
-            const CageDistances m = measureCageDistances(low->tangent, lowTriangles, highPart);
+            const CageDistances m = measureCageDistances(low->tangent, lowTriangles,
+                                                         highPart.mesh(), highPart.indexRows());
             if (r.frontMeshUnits < 0) r.frontMeshUnits = m.frontMeshUnits;
             if (r.backMeshUnits < 0) r.backMeshUnits = m.backMeshUnits;
             r.measured = true;
@@ -497,11 +506,12 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
         return r;
     };
     if (scene) // the scene holds the high now (it was moved in where no attribute needs it)
-        result.reach.push_back(resolveReach("", -1, -1, -1, {}, scene->mesh()));
+        result.reach.push_back(resolveReach("", -1, -1, -1, {}, *scene));
     else if (job.cage.empty())
-        for (BakeGroup& g : groups) {
-            result.reach.push_back(
-                resolveReach(g.name, g.maxFront, g.maxBack, g.extrude, g.lowTriangles, g.high));
+        for (size_t i = 0; i < groups.size(); ++i) {
+            BakeGroup& g = groups[i];
+            result.reach.push_back(resolveReach(g.name, g.maxFront, g.maxBack, g.extrude,
+                                                g.lowTriangles, groupScenes[i]));
             g.maxFront = result.reach.back().frontMeshUnits;
             g.maxBack = result.reach.back().backMeshUnits;
             g.extrude = -1; // the reach is set: the shared cage gives the directions

@@ -99,6 +99,13 @@ float quantileOf(const std::vector<float>& sorted, double q) {
 
 CageDistances measureCageDistances(const Mesh& low, std::span<const uint8_t> lowTriangles,
                                    const Mesh& high, const CageDistanceOptions& options) {
+    return measureCageDistances(low, lowTriangles, high, high.indices, options);
+}
+
+CageDistances measureCageDistances(const Mesh& low, std::span<const uint8_t> lowTriangles,
+                                   const Mesh& high, std::span<const uint32_t> highRows,
+                                   const CageDistanceOptions& options) {
+    const size_t highTriangles = highRows.size() / 3;
     LowPart part{&low, {}};
     Bounds bounds;
     for (size_t t = 0; t < low.triangleCount(); ++t)
@@ -113,7 +120,7 @@ CageDistances measureCageDistances(const Mesh& low, std::span<const uint8_t> low
     const float diagonal = part.triangles.empty() ? 0.0f : glm::length(bounds.extent());
     const float margin = options.marginShare * diagonal;
     result.frontMeshUnits = result.backMeshUnits = margin;
-    if (part.triangles.empty() || high.triangleCount() == 0 || options.samples <= 0) return result;
+    if (part.triangles.empty() || highTriangles == 0 || options.samples <= 0) return result;
 
     // The flagged low triangles as an Embree scene (a copy of their corners, 16-byte padded).
     RTCDevice device = rtcNewDevice(nullptr);
@@ -140,10 +147,10 @@ CageDistances measureCageDistances(const Mesh& low, std::span<const uint8_t> low
     rtcCommitScene(scene);
 
     // Points spread evenly over the high surface's area.
-    std::vector<double> cumulative(high.triangleCount());
+    std::vector<double> cumulative(highTriangles);
     double area = 0;
-    for (size_t t = 0; t < high.triangleCount(); ++t) {
-        const uint32_t* i = &high.indices[3 * t];
+    for (size_t t = 0; t < highTriangles; ++t) {
+        const uint32_t* i = &highRows[3 * t];
         area += 0.5 * double(glm::length(glm::cross(high.positions[i[1]] - high.positions[i[0]],
                                                     high.positions[i[2]] - high.positions[i[0]])));
         cumulative[t] = area;
@@ -155,10 +162,10 @@ CageDistances measureCageDistances(const Mesh& low, std::span<const uint8_t> low
         for (size_t s = begin; s < end; ++s) {
             const double at = (double(s) + 0.5) / double(count) * area;
             const size_t t =
-                std::min<size_t>(high.triangleCount() - 1,
+                std::min<size_t>(highTriangles - 1,
                                  size_t(std::upper_bound(cumulative.begin(), cumulative.end(), at) -
                                         cumulative.begin()));
-            const uint32_t* i = &high.indices[3 * t];
+            const uint32_t* i = &highRows[3 * t];
             const glm::vec3 w = samplePoint(s);
             Query q{&part, w.x * high.positions[i[0]] + w.y * high.positions[i[1]] +
                                w.z * high.positions[i[2]]};

@@ -38,5 +38,10 @@ struct CageDistances {
 // high mesh or no flagged triangle gives the margin alone.
 CageDistances measureCageDistances(const Mesh& low, std::span<const uint8_t> lowTriangles,
                                    const Mesh& high, const CageDistanceOptions& options = {});
+// The same over the high triangles whose index rows (3 per triangle, into high.positions) are
+// `highRows`: a range scene's (RayScene::indexRows), as a mesh of those triangles alone.
+CageDistances measureCageDistances(const Mesh& low, std::span<const uint8_t> lowTriangles,
+                                   const Mesh& high, std::span<const uint32_t> highRows,
+                                   const CageDistanceOptions& options = {});
 
 } // namespace meso

@@ -3,18 +3,33 @@
 // (Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2013).
 #include <meso/bake/ray_scene.h>
 
+#include <meso/core/check.h>
+#include <meso/core/parallel.h>
+
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 
 namespace meso {
 
+namespace {
+
+// What the back-face filter reads: the mesh and where the scene's triangles start in it.
+struct BackfaceData {
+    const Mesh* mesh = nullptr;
+    size_t firstTriangle = 0;
+};
+
+} // namespace
+
 struct RayScene::Impl {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
     bool ignoreBackfaces = false; // nearest-hit queries filter back faces (context filter)
+    BackfaceData backfaces;
     ~Impl() {
         if (scene) rtcReleaseScene(scene);
         if (device) rtcReleaseDevice(device);
@@ -27,10 +42,12 @@ namespace {
 // The face normal comes from the mesh itself, so the rule does not depend on Embree's own
 // winding convention for Ng.
 void rejectBackfaces(const RTCFilterFunctionNArguments* args) {
-    const Mesh& mesh = *static_cast<const Mesh*>(args->geometryUserPtr);
+    const BackfaceData& data = *static_cast<const BackfaceData*>(args->geometryUserPtr);
+    const Mesh& mesh = *data.mesh;
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
-        const uint32_t* c = &mesh.indices[3 * size_t(RTCHitN_primID(args->hit, args->N, i))];
+        const uint32_t* c =
+            &mesh.indices[3 * (data.firstTriangle + size_t(RTCHitN_primID(args->hit, args->N, i)))];
         const glm::vec3 n = glm::cross(mesh.positions[c[1]] - mesh.positions[c[0]],
                                        mesh.positions[c[2]] - mesh.positions[c[0]]);
         const glm::vec3 d(RTCRayN_dir_x(args->ray, args->N, i),
@@ -72,12 +89,77 @@ Result<RayScene> RayScene::build(Mesh&& high, const std::string& path,
     mesh->indices = std::move(high.indices);
     mesh->normals = high.hasNormals() ? std::move(high.normals) : computeVertexNormals(*mesh);
     high = Mesh(); // what the scene does not read goes now, before the BVH's peak
+    const Bounds bounds = computeBounds(*mesh);
+    // Embree may read 16 bytes at the last vertex, so the positions carry one spare vertex past
+    // the count given to Embree (a reader's array may have to move once for it, before the
+    // BVH's peak).
+    mesh->positions.push_back(glm::vec3(0.0f));
+    const size_t triangles = mesh->triangleCount();
+    return buildScene(std::move(mesh), 0, triangles, bounds, path, options);
+}
 
+Result<std::vector<RayScene>> RayScene::buildRanges(Mesh&& high,
+                                                    const std::vector<size_t>& firstTriangles,
+                                                    const std::string& path,
+                                                    const RaySceneOptions& options) {
+    MESO_CHECK(high.hasNormals() && !firstTriangles.empty() && firstTriangles[0] == 0 &&
+                   std::is_sorted(firstTriangles.begin(), firstTriangles.end()) &&
+                   firstTriangles.back() <= high.triangleCount(),
+               "ranges ascend from 0 over a mesh with normals");
+    if (high.triangleCount() == 0) return inputError(path, "the high mesh has no triangles");
+    if (const size_t i = firstNonFinite(high.positions); i < high.positions.size())
+        return inputError(path, "the high mesh has a NaN or infinite position",
+                          "vertex " + std::to_string(i));
+    if (const size_t i = firstNonFinite(high.normals); i < high.normals.size())
+        return inputError(path, "the high mesh has a NaN or infinite normal",
+                          "vertex " + std::to_string(i));
+    if (firstIndexOutOfRange(high.indices, high.positions.size()) < high.indices.size())
+        return inputError(path, "the high mesh has an index out of range");
+    auto mesh = std::make_shared<Mesh>();
+    mesh->positions = std::move(high.positions);
+    mesh->indices = std::move(high.indices);
+    mesh->normals = std::move(high.normals);
+    high = Mesh();
+    mesh->positions.push_back(glm::vec3(0.0f)); // Embree's padding, once for every range
+    std::vector<RayScene> scenes;
+    for (size_t r = 0; r < firstTriangles.size(); ++r) {
+        const size_t first = firstTriangles[r];
+        const size_t end =
+            r + 1 < firstTriangles.size() ? firstTriangles[r + 1] : mesh->triangleCount();
+        if (end == first) return inputError(path, "the high mesh has no triangles");
+        // The bounds of the vertices the range uses (a mesh of the range alone holds only
+        // those), per fixed chunk.
+        constexpr size_t kChunk = size_t(1) << 16;
+        std::vector<Bounds> chunks(chunkCount(end - first, kChunk));
+        parallelFor(end - first, kChunk, [&](size_t begin, size_t stop) {
+            Bounds b;
+            for (size_t c = 3 * (first + begin); c < 3 * (first + stop); ++c) {
+                b.min = glm::min(b.min, mesh->positions[mesh->indices[c]]);
+                b.max = glm::max(b.max, mesh->positions[mesh->indices[c]]);
+            }
+            chunks[begin / kChunk] = b;
+        });
+        Bounds bounds;
+        for (const Bounds& b : chunks)
+            bounds.min = glm::min(bounds.min, b.min), bounds.max = glm::max(bounds.max, b.max);
+        Result<RayScene> scene = buildScene(mesh, first, end - first, bounds, path, options);
+        if (!scene) return scene.error();
+        scenes.push_back(std::move(*scene));
+    }
+    return scenes;
+}
+
+Result<RayScene> RayScene::buildScene(std::shared_ptr<const Mesh> mesh, size_t first, size_t count,
+                                      Bounds bounds, const std::string& path,
+                                      const RaySceneOptions& options) {
     RayScene scene;
-    scene.mBounds = computeBounds(*mesh);
+    scene.mBounds = bounds;
     scene.mMesh = mesh;
+    scene.mFirstTriangle = first;
+    scene.mTriangleCount = count;
     scene.mImpl = std::make_unique<Impl>();
     Impl& impl = *scene.mImpl;
+    impl.backfaces = BackfaceData{mesh.get(), first};
     impl.device = rtcNewDevice(nullptr);
     if (!impl.device) return inputError(path, "embree could not create a device");
     impl.scene = rtcNewScene(impl.device);
@@ -86,21 +168,19 @@ Result<RayScene> RayScene::build(Mesh&& high, const std::string& path,
     impl.ignoreBackfaces = options.ignoreBackfaces;
     int flags = RTC_SCENE_FLAG_ROBUST;
     if (options.ignoreBackfaces) flags |= RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION;
-    if (isCompactLayout(options.layout, mesh->triangleCount())) flags |= RTC_SCENE_FLAG_COMPACT;
+    if (isCompactLayout(options.layout, count)) flags |= RTC_SCENE_FLAG_COMPACT;
     rtcSetSceneFlags(impl.scene, RTCSceneFlags(flags));
     rtcSetSceneBuildQuality(impl.scene, RTC_BUILD_QUALITY_MEDIUM);
     RTCGeometry geometry = rtcNewGeometry(impl.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    // Shared buffers: Embree reads the mesh's own arrays. It may read 16 bytes at the last
-    // vertex, so the positions carry one spare vertex past the count given to Embree (a
-    // reader's array may have to move once for it, before the BVH's peak).
-    const size_t vertexCount = mesh->positions.size();
-    mesh->positions.push_back(glm::vec3(0.0f));
+    // Shared buffers: Embree reads the mesh's own arrays (the positions end with the spare
+    // vertex Embree may read past the last one); a range is an offset into the index rows.
+    const size_t vertexCount = mesh->positions.size() - 1;
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                mesh->positions.data(), 0, sizeof(glm::vec3), vertexCount);
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                               mesh->indices.data(), 0, 3 * sizeof(uint32_t),
-                               mesh->triangleCount());
-    rtcSetGeometryUserData(geometry, mesh.get());
+                               mesh->indices.data(), 3 * sizeof(uint32_t) * first,
+                               3 * sizeof(uint32_t), count);
+    rtcSetGeometryUserData(geometry, &impl.backfaces);
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(impl.scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -231,7 +311,7 @@ glm::vec3 RayScene::shadingNormal(const BakeHit& hit) const {
 
 glm::vec3 RayScene::faceNormal(uint32_t triangle) const {
     const Mesh& m = *mMesh;
-    const uint32_t* i = &m.indices[3 * size_t(triangle)];
+    const uint32_t* i = cornerIndices(triangle);
     const glm::vec3 n =
         glm::cross(m.positions[i[1]] - m.positions[i[0]], m.positions[i[2]] - m.positions[i[0]]);
     const float length = glm::length(n);
@@ -240,7 +320,7 @@ glm::vec3 RayScene::faceNormal(uint32_t triangle) const {
 
 glm::vec3 RayScene::hitPosition(const BakeHit& hit) const {
     const Mesh& m = *mMesh;
-    const uint32_t* i = &m.indices[3 * size_t(hit.triangle)];
+    const uint32_t* i = cornerIndices(hit.triangle);
     return hit.barycentric.x * m.positions[i[0]] + hit.barycentric.y * m.positions[i[1]] +
            hit.barycentric.z * m.positions[i[2]];
 }

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,18 @@ public:
     // is released before the BVH is built, so that the build's peak holds the high mesh once.
     static Result<RayScene> build(Mesh&& high, const std::string& path,
                                   const RaySceneOptions& options = {});
+    // One scene per range of `high`'s triangles, all reading the one mesh (bake groups: the
+    // high's triangles sorted by group, each group's Embree geometry a range of the shared
+    // positions and indices, so no group holds a copy of its part). Range r is triangles
+    // [firstTriangles[r], firstTriangles[r + 1]), the last one to the end; firstTriangles
+    // ascends from 0. Each scene's triangle ids count from its range's start, its bounds are
+    // those of the vertices its range uses, and its layout follows its own triangle count, so
+    // it traces, shades and measures as a scene built from a mesh of the range alone would.
+    // `high` must have normals (a group shades with the whole high's). Errors as build's.
+    static Result<std::vector<RayScene>> buildRanges(Mesh&& high,
+                                                     const std::vector<size_t>& firstTriangles,
+                                                     const std::string& path,
+                                                     const RaySceneOptions& options = {});
 
     RayScene(RayScene&&) noexcept;
     RayScene& operator=(RayScene&&) noexcept;
@@ -129,15 +142,20 @@ public:
     // mesh().normals). The normals are not copied per corner (that cost 36 bytes a triangle):
     // shading prefetches the index rows, then the vertices, of a whole packet's hits.
     const uint32_t* cornerIndices(uint32_t triangle) const {
-        return &mMesh->indices[3 * size_t(triangle)];
+        return &mMesh->indices[3 * (mFirstTriangle + size_t(triangle))];
+    }
+    // The scene's triangles' index rows (3 per triangle, its ids from 0), in mesh().indices.
+    std::span<const uint32_t> indexRows() const {
+        return {mMesh->indices.data() + 3 * mFirstTriangle, 3 * mTriangleCount};
     }
     const glm::vec3* vertexNormals() const { return mMesh->normals.data(); }
     // The unit geometric normal of a high triangle (counter-clockwise front).
     glm::vec3 faceNormal(uint32_t triangle) const;
     glm::vec3 hitPosition(const BakeHit& hit) const;
 
-    // The scene's positions, indices and normals. Its positions end with one spare vertex that
-    // no triangle uses (Embree's padding): use bounds(), not computeBounds(mesh()).
+    // The scene's positions, indices and normals (for a range scene, the mesh all ranges
+    // share: its triangles are indexRows()). Its positions end with one spare vertex that no
+    // triangle uses (Embree's padding): use bounds(), not computeBounds(mesh()).
     const Mesh& mesh() const { return *mMesh; }
     const Bounds& bounds() const { return mBounds; }
     // Embree's scene handle (RTCScene) for code that casts rays itself (the benchmark).
@@ -145,10 +163,16 @@ public:
 
 private:
     RayScene() = default;
+    // The Embree scene of triangles [first, first + count) of `mesh` (checked, with normals and
+    // its padding vertex).
+    static Result<RayScene> buildScene(std::shared_ptr<const Mesh> mesh, size_t first, size_t count,
+                                       Bounds bounds, const std::string& path,
+                                       const RaySceneOptions& options);
     BakeHit intersectWith(const BakeRay& ray, bool ignoreBackfaces) const;
     struct Impl;
     std::unique_ptr<Impl> mImpl;
     std::shared_ptr<const Mesh> mMesh;
+    size_t mFirstTriangle = 0, mTriangleCount = 0;
     Bounds mBounds;
 };
 
