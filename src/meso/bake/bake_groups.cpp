@@ -1,6 +1,7 @@
 #include <meso/bake/bake_groups.h>
 
 #include <meso/core/check.h>
+#include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 
 #include <fmt/format.h>
@@ -160,6 +161,7 @@ Result<std::vector<RayScene>> buildGroupScenes(Mesh&& high, const std::vector<Ba
     for (const BakeGroup& g : groups)
         firstTriangles.push_back(triangles), triangles += g.highTriangles.size();
     // The groups' index rows, in group order (a triangle two groups list is in both).
+    reserveHugePages(grouped.indices, 3 * triangles);
     grouped.indices.resize(3 * triangles);
     for (size_t g = 0; g < groups.size(); ++g) {
         const std::vector<uint32_t>& ids = groups[g].highTriangles;

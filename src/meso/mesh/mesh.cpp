@@ -1,5 +1,6 @@
 #include <meso/mesh/mesh.h>
 
+#include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 
 #include <algorithm>
@@ -118,7 +119,10 @@ std::vector<glm::vec3> computeVertexNormals(const Mesh& mesh) {
     // each block from a few chunks; one whose chunks each span every block (a shuffled mesh)
     // would make the blocks repeat the whole loop, so it runs serially instead.
     const size_t vertices = mesh.positions.size(), triangles = mesh.triangleCount();
-    std::vector<glm::vec3> normals(vertices, glm::vec3(0.0f));
+    // In huge pages: a sculpt's normals are hundreds of megabytes, and a VM's first touch of
+    // 4 KiB pages costs more than the sums.
+    std::vector<glm::vec3> normals;
+    assignHugePages(normals, vertices, glm::vec3(0.0f));
     constexpr size_t kBlock = size_t(1) << 16; // vertices per block
     const size_t chunks = chunkCount(triangles, kChunk), blocks = chunkCount(vertices, kBlock);
     std::vector<uint32_t> lowest(chunks), highest(chunks);
