@@ -120,6 +120,17 @@ for f in T_crate_BC T_crate_N T_crate_ORM T_crate_E; do
     cmp -s "$out/unreal/$f.png" "$out/replay/$f.png" || fail "$f differs when replayed"
 done
 
+# A batch manifest takes the preset as any other key, and makes the job's folder.
+cat >"$out/manifest.json" <<JSON
+{"jobs": [{"command": "bake", "high": "high.obj", "low": "$low", "output": "godot/crate.png",
+           "size": 64, "preset": "godot"}]}
+JSON
+run "$meso" batch "$out/manifest.json"
+for f in crate_albedo crate_normal crate_orm crate_emission; do
+    [[ -f $out/godot/$f.png ]] || fail "batch: no $f.png ($(ls "$out/godot" 2>&1))"
+done
+[[ $(info "$out/godot/crate_albedo.png") == "R,G,B,A sRGB" ]] || fail "godot albedo"
+
 # Bad input: one line, exit 2, nothing written.
 mkdir -p "$out/bad"
 bad() {
