@@ -3,7 +3,7 @@
 // meso's errors arrive as meso.Error subclasses carrying the error line and its class.
 #include "bindings.h"
 
-#include <meso/bake/bake_job.h>
+#include <meso/jobs/bake_job.h>
 #include <meso/core/job_fields.h>
 #include <meso/core/result.h>
 #include <meso/io/image_io.h>

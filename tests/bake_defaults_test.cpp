@@ -5,7 +5,7 @@
 // the averaged / straight bake, and misses name where they are and what reach would catch them.
 #include "support/test_support.h"
 
-#include <meso/bake/bake_job.h>
+#include <meso/jobs/bake_job.h>
 #include "support/bake_test_meshes.h"
 #include <meso/io/image_io.h>
 

@@ -2,7 +2,7 @@
 // bad input meso reports (message, exit code, nothing written).
 #include "support/test_support.h"
 
-#include <meso/bake/bake_job.h>
+#include <meso/jobs/bake_job.h>
 #include "support/bake_test_meshes.h"
 #include <meso/bake/high_attributes.h>
 #include <meso/io/image_io.h>

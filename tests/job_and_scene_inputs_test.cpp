@@ -3,7 +3,7 @@
 // job or scene, or into one error naming the file, and the seeds parse.
 #include "support/test_support.h"
 
-#include <meso/bake/bake_job.h>
+#include <meso/jobs/bake_job.h>
 #include <meso/render/scene.h>
 
 #include <gtest/gtest.h>

@@ -1,11 +1,12 @@
 // meso bake: the maps of a high mesh (normals, heights, AO and bent normals, thickness,
 // curvature, positions, ids, colours) in a low mesh's UV atlas. Option parsing and the summary's
-// printing only; the bake is runBakeJob (src/meso/bake/bake_job.h), which the batch runner and the
+// printing only; the bake is runBakeJob (src/meso/jobs/bake_job.h), which the batch runner and the
 // Python module call as well.
 #include "command.h"
 #include "job_options.h"
 
-#include <meso/bake/bake_job.h>
+#include <meso/jobs/bake_job.h>
+#include <meso/jobs/job_registry.h>
 
 #include <cstdio>
 #include <memory>
@@ -56,10 +57,7 @@ void printSummary(const nlohmann::json& j, bool json) {
 } // namespace
 
 RunCommand addBakeCommand(CLI::App& parent, const GlobalOptions&) {
-    CLI::App* sub = parent.add_subcommand(
-        "bake",
-        "bake normal, height, AO, curvature, thickness, id and colour maps of a high mesh into a "
-        "low mesh's UVs");
+    CLI::App* sub = parent.add_subcommand("bake", jobSummary("bake"));
     auto options = std::make_shared<JobOptions<BakeJob>>(*sub, bakeJobFields());
     auto json = std::make_shared<bool>(false);
     sub->add_flag("--json", *json, "print a one-line JSON summary");

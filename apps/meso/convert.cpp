@@ -4,12 +4,12 @@
 #include "job_options.h"
 
 #include <meso/jobs/convert_job.h>
+#include <meso/jobs/job_registry.h>
 
 namespace meso::cli {
 
 RunCommand addConvertCommand(CLI::App& parent, const GlobalOptions&) {
-    CLI::App* sub = parent.add_subcommand(
-        "convert", "change a normal map's encoding, green convention or space");
+    CLI::App* sub = parent.add_subcommand("convert", jobSummary("convert"));
     return addJobCommand(*sub, convertJobFields(), runConvertJob);
 }
 

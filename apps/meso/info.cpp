@@ -1,7 +1,7 @@
 // meso info FILE: a readable summary of a mesh or an image (--json: one JSON object).
 #include "command.h"
 
-#include <meso/bake/bake_memory.h>
+#include <meso/jobs/bake_memory.h>
 #include <meso/core/system_memory.h>
 #include <meso/core/text.h>
 #include <meso/io/image_io.h>
@@ -121,7 +121,7 @@ nlohmann::json describeMesh(const Mesh& mesh) {
 }
 
 // What `meso bake` would need with this file as its high mesh (over a small low), from its
-// header alone (bake/bake_memory.h): normal maps at 2048² and 4096², and normal + AO at 4096².
+// header alone (jobs/bake_memory.h): normal maps at 2048² and 4096², and normal + AO at 4096².
 nlohmann::json bakeMemoryOf(const MeshSize& size, const std::string& path) {
     BakeMemoryInputs in;
     in.high = size;

@@ -5,12 +5,12 @@
 #include "job_options.h"
 
 #include <meso/jobs/mips_job.h>
+#include <meso/jobs/job_registry.h>
 
 namespace meso::cli {
 
 RunCommand addMipsCommand(CLI::App& parent, const GlobalOptions&) {
-    CLI::App* sub = parent.add_subcommand(
-        "mips", "mip chain of a normal map that keeps each texel's distribution of normals");
+    CLI::App* sub = parent.add_subcommand("mips", jobSummary("mips"));
     return addJobCommand(*sub, mipsJobFields(), runMipsJob);
 }
 

@@ -4,12 +4,12 @@
 #include "job_options.h"
 
 #include <meso/jobs/tangents_job.h>
+#include <meso/jobs/job_registry.h>
 
 namespace meso::cli {
 
 RunCommand addTangentsCommand(CLI::App& parent, const GlobalOptions&) {
-    CLI::App* sub = parent.add_subcommand(
-        "tangents", "add per-vertex tangents (MikkTSpace or Lengyel's construction), write glTF");
+    CLI::App* sub = parent.add_subcommand("tangents", jobSummary("tangents"));
     return addJobCommand(*sub, tangentsJobFields(), runTangentsJob);
 }
 

@@ -1,8 +1,9 @@
-// meso's public API: baking maps of a high mesh into a low mesh's UVs: the whole job as one call,
-// or the baker over meshes in memory. Part of <meso/meso.h>; the headers it includes are the
+// meso's public API: the baker over meshes in memory, its map table, packed files and engine
+// presets (the whole bake as one call from files is <meso/jobs.h>'s runBakeJob). Part of <meso/meso.h>; the headers it includes are the
 // contract of this module, the module's other headers are private to meso.
 #pragma once
 
-#include <meso/bake/bake_job.h>
 #include <meso/bake/baker.h>
 #include <meso/bake/bake_groups.h>
+#include <meso/bake/bake_maps.h>
+#include <meso/bake/bake_outputs.h>

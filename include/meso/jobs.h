@@ -1,9 +1,10 @@
-// meso's public API: one call per file-to-file command, and batch manifests run as shards. Part of
+// meso's public API: one call per command (the bake included), and batch manifests run as shards. Part of
 // <meso/meso.h>; the headers it includes are the contract of this module, the module's other
 // headers are private to meso.
 #pragma once
 
 #include <meso/jobs/job.h>
+#include <meso/jobs/bake_job.h>
 #include <meso/jobs/tangents_job.h>
 #include <meso/jobs/height_to_normal_job.h>
 #include <meso/jobs/normal_to_height_job.h>

@@ -13,7 +13,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 cmake --install "$bin" --prefix "$work/prefix" >"$work/install.log" 2>&1 || fail "install: $(tail -5 "$work/install.log")"
 prefix="$work/prefix"
-[[ -f $prefix/include/meso/meso.h && -f $prefix/include/meso/bake/bake_job.h ]] || fail "public headers not installed"
+[[ -f $prefix/include/meso/meso.h && -f $prefix/include/meso/jobs/bake_job.h ]] || fail "public headers not installed"
 [[ ! -e $prefix/include/meso/bake/packet_rays.h ]] || fail "a private header was installed"
 [[ -f $prefix/lib/cmake/meso/mesoConfig.cmake ]] || fail "no CMake package"
 # Every installed header is one the public headers reach, and it compiles on its own terms.

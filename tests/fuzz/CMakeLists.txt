@@ -63,8 +63,9 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/maps/astc.cpp
   ${MESO_ROOT}/src/meso/io/block_texture.cpp
   ${MESO_ROOT}/src/meso/maps/normal_map_detect.cpp
-  ${MESO_ROOT}/src/meso/core/job_fields.cpp ${MESO_ROOT}/src/meso/bake/bake_job_fields.cpp
-  ${MESO_ROOT}/src/meso/bake/bake_maps.cpp ${MESO_ROOT}/src/meso/render/scene_file.cpp)
+  ${MESO_ROOT}/src/meso/core/job_fields.cpp ${MESO_ROOT}/src/meso/jobs/bake_job_fields.cpp
+  ${MESO_ROOT}/src/meso/bake/bake_maps.cpp ${MESO_ROOT}/src/meso/bake/bake_outputs.cpp
+  ${MESO_ROOT}/src/meso/render/scene_file.cpp)
 target_include_directories(meso_readers PUBLIC ${MESO_ROOT}/src)
 target_include_directories(meso_readers SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_compile_definitions(meso_readers PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="fuzz")

@@ -1,6 +1,6 @@
 // Bake-job files (meso bake --job, a batch manifest's bake entries): JSON text onto a BakeJob
 // through the job's field table, then its checks and its listed groups, as `meso bake` reads it.
-#include <meso/bake/bake_job.h>
+#include <meso/jobs/bake_job.h>
 
 #include <cstddef>
 #include <cstdint>

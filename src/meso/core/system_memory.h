@@ -1,5 +1,5 @@
 // What the machine lets this process use, and what it has used: for stating a job's memory
-// before it is needed (bake/bake_memory.h) and for reporting its peak.
+// before it is needed (jobs/bake_memory.h) and for reporting its peak.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // How big a mesh file's mesh will be, from its header alone: what a bake states about its
-// memory before it reads anything (bake/bake_memory.h). Reads at most about a megabyte.
+// memory before it reads anything (jobs/bake_memory.h). Reads at most about a megabyte.
 //
 // PLY: the header's vertex and face counts (triangles from the first face's side count); GLB
 // and glTF: the JSON's accessor counts of every mesh primitive; binary STL: its triangle count;

@@ -1,5 +1,5 @@
 // What every file-to-file job of meso shares (height2normal, normal2height, convert, mips,
-// tangents; the bake's own API is bake/bake_job.h): hooks for warnings, and a result naming the
+// tangents; the bake's own API is jobs/bake_job.h): hooks for warnings, and a result naming the
 // files written and the line the command line prints. Each job's options are a struct with a
 // field table (core/job_fields.h) whose keys are the subcommand's long flags, so the command
 // line, batch manifests and the Python module run the same call.

@@ -1,14 +1,16 @@
 // The job tables: every job's JSON form round-trips, keys are the long flags' spelling, and a job
 // built in code with a value outside its choices is refused before any file is touched.
-#include <meso/bake/bake_job.h>
+#include <meso/jobs/bake_job.h>
 #include <meso/jobs/convert_job.h>
 #include <meso/jobs/height_to_normal_job.h>
+#include <meso/jobs/job_registry.h>
 #include <meso/jobs/mips_job.h>
 #include <meso/jobs/normal_to_height_job.h>
 #include <meso/jobs/tangents_job.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 
 namespace meso {
@@ -64,6 +66,39 @@ TEST(Jobs, MissingInputOrOutputIsAUsageError) {
     r = runNormalToHeightJob(NormalToHeightJob{});
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().code, ExitCode::kUsage);
+}
+
+TEST(JobRegistry, EveryJobByNameWithItsFieldsAndChecks) {
+    // The registry names each job once, with its field table's keys, and prepares a manifest
+    // job of each from its JSON; values a job's own checks refuse stop the manifest there.
+    std::vector<std::string> names;
+    for (const JobKind& kind : jobRegistry()) {
+        names.push_back(kind.name);
+        EXPECT_GT(std::string(kind.summary).size(), 20u) << kind.name;
+        EXPECT_EQ(findJobKind(kind.name), &kind);
+    }
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"bake", "convert", "height2normal", "mips",
+                                               "normal2height", "tangents"}));
+    const JobKind* bake = findJobKind("bake");
+    ASSERT_NE(bake, nullptr);
+    ASSERT_EQ(bake->fields.size(), bakeJobFields().size());
+    for (size_t i = 0; i < bake->fields.size(); ++i)
+        EXPECT_EQ(bake->fields[i].first, bakeJobFields()[i].key);
+    Result<BatchJob> ok = bake->prepare(
+        {{"high", "h.obj"}, {"low", "l.obj"}, {"output", "o.png"}, {"preset", "godot"}}, "m.json",
+        "/assets");
+    ASSERT_TRUE(ok.ok()) << ok.error().message();
+    EXPECT_EQ(ok->command, "bake");
+    EXPECT_EQ(ok->options["preset"], "godot");
+    EXPECT_EQ(ok->inputs, (std::vector<std::string>{"/assets/h.obj", "/assets/l.obj"}));
+    Result<BatchJob> bad = bake->prepare(
+        {{"high", "h.obj"}, {"low", "l.obj"}, {"output", "o.png"}, {"samples", 3}}, "m.json", "/");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message().find("--samples 3 is not a square"), std::string::npos)
+        << bad.error().message();
+    EXPECT_EQ(findJobKind("blur"), nullptr);
+    EXPECT_STREQ(jobSummary("blur"), "");
 }
 
 } // namespace

@@ -1,4 +1,4 @@
-#include <meso/bake/bake_job.h>
+#include <meso/jobs/bake_job.h>
 
 #include <meso/bake/bake_groups.h>
 #include <meso/bake/cage.h>

@@ -1,4 +1,4 @@
-#include <meso/bake/bake_memory.h>
+#include <meso/jobs/bake_memory.h>
 
 #include <meso/bake/ray_scene.h>
 #include <meso/core/system_memory.h>

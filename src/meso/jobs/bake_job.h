@@ -10,7 +10,7 @@
 
 #include <meso/bake/bake_groups.h>
 #include <meso/bake/bake_outputs.h>
-#include <meso/bake/bake_memory.h>
+#include <meso/jobs/bake_memory.h>
 #include <meso/bake/baker.h>
 #include <meso/core/image.h>
 #include <meso/core/job_fields.h>

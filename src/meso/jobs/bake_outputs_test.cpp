@@ -1,5 +1,5 @@
 // Packed files and engine presets: what --pack and --preset parse, name and compose.
-#include <meso/bake/bake_job.h>
+#include <meso/jobs/bake_job.h>
 #include <meso/bake/bake_outputs.h>
 
 #include <gtest/gtest.h>

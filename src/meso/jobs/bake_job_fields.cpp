@@ -1,7 +1,7 @@
 // The bake job's options: the field table behind its JSON and flags, the checks of its values,
 // its output names and its listed groups. Apart from the baker, so that tools which only read
 // jobs (the fuzz target for job files) need none of the ray tracing.
-#include <meso/bake/bake_job.h>
+#include <meso/jobs/bake_job.h>
 
 #include <meso/core/system_memory.h>
 #include <meso/core/text.h>
