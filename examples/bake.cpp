@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
     const meso::Result<meso::BakeJobResult> baked = meso::runBakeJob(job, options);
     if (!baked) {
         std::fprintf(stderr, "error: %s\n", baked.error().message().c_str());
-        return int(baked.error().code);
+        return int(baked.error().kind);
     }
     for (const std::string& path : baked->outputs) std::printf("wrote %s\n", path.c_str());
     std::printf("%llu of %llu rays hit\n", (unsigned long long)baked->stats.hits,

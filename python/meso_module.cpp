@@ -24,11 +24,11 @@ Exceptions& exceptions() {
 [[noreturn]] void raise(const meso::Error& error) {
     const Exceptions& e = exceptions();
     py::object type = e.failure;
-    switch (error.code) {
-    case meso::ExitCode::kUsage: type = e.usage; break;
-    case meso::ExitCode::kInput: type = e.input; break;
-    case meso::ExitCode::kOutput: type = e.output; break;
-    case meso::ExitCode::kMissingFeature: type = e.missingFeature; break;
+    switch (error.kind) {
+    case meso::ErrorKind::kUsage: type = e.usage; break;
+    case meso::ErrorKind::kInput: type = e.input; break;
+    case meso::ErrorKind::kOutput: type = e.output; break;
+    case meso::ErrorKind::kMissingFeature: type = e.missingFeature; break;
     default: break;
     }
     PyErr_SetObject(type.ptr(), py::str(error.message()).ptr());

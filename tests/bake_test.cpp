@@ -763,7 +763,7 @@ TEST(BakeJobApi, BadValuesAreUsageErrorsBeforeAnyFileIsRead) {
     job.samples = 3;
     Result<BakeJobResult> r = runBakeJob(job);
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ExitCode::kUsage);
+    EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
     job.samples = 4;
     job.y = "directx";
     r = runBakeJob(job);

@@ -113,7 +113,7 @@ TEST(GroundTruthCoverage, RefusesPastItsDocumentedSize) {
     auto values = render::techniqueValues((*t)->info(), {});
     auto r = render::renderOffscreen(s, **t, *values);
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ExitCode::kInput);
+    EXPECT_EQ(r.error().kind, ErrorKind::kInput);
     EXPECT_NE(r.error().problem.find("million vertices (at most 134 million)"), std::string::npos)
         << r.error().problem;
 }

@@ -44,7 +44,7 @@ int mergeReports(const BatchArgs& args) {
     for (const std::string& shard : merged->missingShards)
         std::fprintf(stderr, "error: shard %s has no report in '%s'\n", shard.c_str(),
                      args.merge.c_str());
-    return merged->failed > 0 || !merged->missingShards.empty() ? int(ExitCode::kFailure) : 0;
+    return merged->failed > 0 || !merged->missingShards.empty() ? int(ErrorKind::kFailure) : 0;
 }
 
 int runManifest(const BatchArgs& args) {
@@ -81,7 +81,7 @@ int runManifest(const BatchArgs& args) {
     for (const BatchJobReport& r : reports) failed += r.status == BatchStatus::kFailed;
     std::printf("shard %d/%d: %zu jobs, %d failed; report: %s\n", shard->index, shard->count,
                 reports.size(), failed, reportPath.c_str());
-    return failed > 0 ? int(ExitCode::kFailure) : 0;
+    return failed > 0 ? int(ErrorKind::kFailure) : 0;
 }
 
 } // namespace

@@ -25,7 +25,7 @@ RunCommand addBenchCommand(CLI::App& parent, const GlobalOptions& global) {
     return [runs]() {
         for (auto& [suite, run] : *runs)
             if (suite->parsed()) return run();
-        return int(ExitCode::kUsage);
+        return int(ErrorKind::kUsage);
     };
 }
 

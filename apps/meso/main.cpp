@@ -40,7 +40,7 @@ std::map<CLI::App*, RunCommand> addCommands(CLI::App& parent, std::span<const Ad
 
 int reportError(const Error& error) {
     std::fprintf(stderr, "error: %s\n", error.message().c_str());
-    return int(error.code);
+    return int(error.kind);
 }
 
 void warn(const std::string& message) {
@@ -101,12 +101,12 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0) return app.exit(e);
         std::fprintf(stderr, "error: %s\n", e.what());
-        return int(meso::ExitCode::kUsage);
+        return int(meso::ErrorKind::kUsage);
     }
     meso::Progress::setQuiet(global.quiet);
     gQuiet = global.quiet;
     meso::ThreadLimit limit(global.threads);
     for (auto& [sub, run] : runs)
         if (sub->parsed()) return run();
-    return int(meso::ExitCode::kUsage);
+    return int(meso::ErrorKind::kUsage);
 }

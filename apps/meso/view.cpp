@@ -46,7 +46,7 @@ struct ViewOptions {
 
 Error missingFeature(std::string problem) {
     Error e;
-    e.code = ExitCode::kMissingFeature;
+    e.kind = ErrorKind::kMissingFeature;
     e.problem = std::move(problem);
     return e;
 }
@@ -109,7 +109,7 @@ struct ViewTechnique {
     std::unique_ptr<render::Technique> technique;
     render::TechniqueBlock values{};
     std::string error; // why it cannot run here (shown in the panel)
-    ExitCode errorCode = ExitCode::kInput;
+    ErrorKind errorCode = ErrorKind::kInput;
     bool compiled = false;
     std::optional<unsigned> preparedMaps; // bit s: map slot s was on when prepared
 };
@@ -190,7 +190,7 @@ ViewTechnique& Viewer::get(const std::string& name) {
         else if (info.needs.uvs && !mScene.mesh.hasUvs())
             v.error = "needs UVs";
         else if (Status s = v.technique->compile(); !s)
-            v.error = s.error().message(), v.errorCode = s.error().code;
+            v.error = s.error().message(), v.errorCode = s.error().kind;
         v.compiled = v.error.empty();
     }
     // Prepared again whenever the panel switches a map on or off.
@@ -199,7 +199,7 @@ ViewTechnique& Viewer::get(const std::string& name) {
         v.preparedMaps = maps;
         const Status s = v.technique->prepare(render::techniqueScene(mScene, mSettings.mapEnabled));
         v.error = s ? std::string() : s.error().message();
-        if (!s) v.errorCode = s.error().code;
+        if (!s) v.errorCode = s.error().kind;
     }
     return v;
 }
@@ -339,7 +339,7 @@ Result<std::unique_ptr<Viewer>> Viewer::init(render::LoadedScene scene, const Vi
     for (const std::string& name : techniques)
         if (ViewTechnique& t = v->get(name); !t.error.empty()) {
             Error e = inputError("", fmt::format("technique '{}': {}", name, t.error));
-            e.code = t.errorCode; // a missing extension stays exit code 5
+            e.kind = t.errorCode; // a missing extension stays exit code 5
             return e;
         }
     Result<render::GlProgram> present =

@@ -1,6 +1,7 @@
 // meso's public API: the baker over meshes in memory, its map table, packed files and engine
-// presets (the whole bake as one call from files is <meso/jobs.h>'s runBakeJob). Part of <meso/meso.h>; the headers it includes are the
-// contract of this module, the module's other headers are private to meso.
+// presets (the whole bake as one call from files is <meso/jobs.h>'s runBakeJob). Part of
+// <meso/meso.h>; the headers it includes are the contract of this module, the module's other
+// headers are private to meso.
 #pragma once
 
 #include <meso/bake/baker.h>

@@ -1,6 +1,6 @@
-// meso's public API: one call per command (the bake included), and batch manifests run as shards. Part of
-// <meso/meso.h>; the headers it includes are the contract of this module, the module's other
-// headers are private to meso.
+// meso's public API: one call per command (the bake included), and batch manifests run as shards.
+// Part of <meso/meso.h>; the headers it includes are the contract of this module, the module's
+// other headers are private to meso.
 #pragma once
 
 #include <meso/jobs/job.h>

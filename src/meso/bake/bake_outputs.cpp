@@ -33,8 +33,8 @@ Result<PackChannel> parseChannel(std::string_view text, const std::string& where
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), number);
     if (error == std::errc() && end == text.data() + text.size()) {
         if (!(number >= 0 && number <= 1))
-            return usageError(fmt::format("{}: the constant {} is outside [0, 1]", where, text),
-                              source);
+            return usageError(source,
+                              fmt::format("{}: the constant {} is outside [0, 1]", where, text));
         c.constant = float(number);
         return c;
     }
@@ -47,28 +47,26 @@ Result<PackChannel> parseChannel(std::string_view text, const std::string& where
         std::string names;
         for (const BakeMapRow& row : bakeMapTable())
             names += std::string(names.empty() ? "" : ", ") + row.name;
-        return usageError(fmt::format("{}: '{}' is not a map (maps: {}; or a number in [0, 1])",
-                                      where, name, names),
-                          source);
+        return usageError(source,
+                          fmt::format("{}: '{}' is not a map (maps: {}; or a number in [0, 1])",
+                                      where, name, names));
     }
     const int channels = channelCount(*map);
     if (component.empty()) {
         if (channels != 1)
-            return usageError(fmt::format("{}: the {} map has {} channels: name one ({}.r, "
-                                          "{}.g or {}.b)",
-                                          where, name, channels, name, name, name),
-                              source);
+            return usageError(source, fmt::format("{}: the {} map has {} channels: name one ({}.r, "
+                                                  "{}.g or {}.b)",
+                                                  where, name, channels, name, name, name));
     } else {
         static constexpr std::string_view kNames[] = {"r", "g", "b", "x", "y", "z"};
         const auto it = std::find(std::begin(kNames), std::end(kNames), component);
         const int index = it == std::end(kNames) ? -1 : int(it - std::begin(kNames)) % 3;
         if (index < 0 || index >= channels)
-            return usageError(fmt::format("{}: the {} map has no channel '{}' ({})", where, name,
-                                          component,
-                                          channels == 1 ? "it has one: leave out the "
-                                                          "channel"
-                                                        : "r, g, b or x, y, z"),
-                              source);
+            return usageError(source, fmt::format("{}: the {} map has no channel '{}' ({})", where,
+                                                  name, component,
+                                                  channels == 1 ? "it has one: leave out the "
+                                                                  "channel"
+                                                                : "r, g, b or x, y, z"));
         c.channel = index;
     }
     c.map = map;
@@ -80,26 +78,25 @@ Result<PackChannel> parseChannel(std::string_view text, const std::string& where
 Result<PackSpec> parsePackSpec(std::string_view text, const std::string& source) {
     const size_t equals = text.find('=');
     if (equals == std::string_view::npos)
-        return usageError(fmt::format("--pack '{}' needs NAME=R,G,B[,A], e.g. "
-                                      "orm=ao,roughness,metallic",
-                                      text),
-                          source);
+        return usageError(source, fmt::format("--pack '{}' needs NAME=R,G,B[,A], e.g. "
+                                              "orm=ao,roughness,metallic",
+                                              text));
     PackSpec spec;
     spec.name = std::string(trimmed(text.substr(0, equals)));
     const std::string where = fmt::format("--pack {}", spec.name);
     if (spec.name.empty() || !std::all_of(spec.name.begin(), spec.name.end(), [](char ch) {
             return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
         }))
-        return usageError(fmt::format("--pack '{}': the name before '=' is a file-name word "
+        return usageError(source,
+                          fmt::format("--pack '{}': the name before '=' is a file-name word "
                                       "(letters, digits, _ and -)",
-                                      text),
-                          source);
+                                      text));
     const std::vector<std::string_view> parts = split(text.substr(equals + 1), ',');
     if (parts.size() > 4 || (parts.size() == 1 && parts[0].empty()))
-        return usageError(fmt::format("{}: a packed file has 1 to 4 channels (R, G, B, A), not "
+        return usageError(source,
+                          fmt::format("{}: a packed file has 1 to 4 channels (R, G, B, A), not "
                                       "{}",
-                                      where, parts[0].empty() ? 0 : parts.size()),
-                          source);
+                                      where, parts[0].empty() ? 0 : parts.size()));
     for (std::string_view part : parts) {
         Result<PackChannel> c = parseChannel(part, where, source);
         if (!c) return c.error();

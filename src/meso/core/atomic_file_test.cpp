@@ -58,7 +58,7 @@ TEST(AtomicFile, RefusesToOverwriteAnInput) {
     const std::vector<std::string> outputs = {sameViaDot};
     const Status status = checkOutputs(outputs, inputs);
     ASSERT_FALSE(status.ok());
-    EXPECT_EQ(status.error().code, ExitCode::kOutput);
+    EXPECT_EQ(status.error().kind, ErrorKind::kOutput);
     EXPECT_NE(status.error().problem.find("overwrite an input"), std::string::npos);
 }
 

@@ -31,11 +31,11 @@ Status checkJobKey(const std::string& key, std::span<const std::string> known,
     }
     std::string problem = fmt::format("unknown option '{}'", key);
     if (distance <= 3) problem += fmt::format("; did you mean '{}'?", nearest);
-    return usageError(problem, source);
+    return usageError(source, problem);
 }
 
 Error jobTypeError(const std::string& key, const char* expected, const std::string& source) {
-    return usageError(fmt::format("option '{}' takes {}", key, expected), source);
+    return usageError(source, fmt::format("option '{}' takes {}", key, expected));
 }
 
 Error jobChoiceError(const std::string& key, const std::string& value,
@@ -48,7 +48,7 @@ Error jobChoiceError(const std::string& key, const std::string& value,
     }
     std::string problem = fmt::format("option '{}': '{}' is not one of {}", key, value, list);
     if (distance <= 3) problem += fmt::format("; did you mean '{}'?", nearest);
-    return usageError(problem, source);
+    return usageError(source, problem);
 }
 
 Result<nlohmann::json> readJsonFile(const std::string& path) {

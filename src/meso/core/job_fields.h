@@ -112,7 +112,7 @@ template <class Job>
 Status applyJobJson(Job& job, const nlohmann::json& json, JobFields<Job> fields,
                     const std::string& source, const std::filesystem::path& baseDir,
                     std::span<const std::string> ignored) {
-    if (!json.is_object()) return usageError("a job is a JSON object of options", source);
+    if (!json.is_object()) return usageError(source, "a job is a JSON object of options");
     std::vector<std::string> known(ignored.begin(), ignored.end());
     for (const JobField<Job>& f : fields) known.push_back(f.key);
     for (const auto& entry : json.items()) {

@@ -65,7 +65,7 @@ TEST(JobFields, UnknownKeyIsAUsageErrorWithTheNearestKey) {
     const Status st =
         applyJobJson(s, nlohmann::json{{"cuont", 2}}, JobFields<Sample>(kFields), "job.json", {});
     ASSERT_FALSE(st);
-    EXPECT_EQ(st.error().code, ExitCode::kUsage);
+    EXPECT_EQ(st.error().kind, ErrorKind::kUsage);
     EXPECT_EQ(st.error().file, "job.json");
     EXPECT_NE(st.error().problem.find("unknown option 'cuont'; did you mean 'count'?"),
               std::string::npos)
@@ -87,7 +87,7 @@ TEST(JobFields, WrongTypesAreUsageErrors) {
         Sample s;
         const Status st = applyJobJson(s, j, JobFields<Sample>(kFields), "job.json", {});
         ASSERT_FALSE(st) << j.dump();
-        EXPECT_EQ(st.error().code, ExitCode::kUsage);
+        EXPECT_EQ(st.error().kind, ErrorKind::kUsage);
         EXPECT_NE(st.error().problem.find("takes"), std::string::npos) << st.error().problem;
     }
     Sample s;

@@ -10,19 +10,23 @@ std::string Error::message() const {
 }
 
 Error inputError(std::string file, std::string problem, std::string place) {
-    return Error{std::move(file), std::move(place), std::move(problem), ExitCode::kInput};
+    return Error{std::move(file), std::move(place), std::move(problem), ErrorKind::kInput};
 }
 
 Error outputError(std::string file, std::string problem) {
-    return Error{std::move(file), {}, std::move(problem), ExitCode::kOutput};
+    return Error{std::move(file), {}, std::move(problem), ErrorKind::kOutput};
 }
 
-Error usageError(std::string problem, std::string file) {
-    return Error{std::move(file), {}, std::move(problem), ExitCode::kUsage};
+Error usageError(std::string problem) { return usageError({}, std::move(problem)); }
+
+Error usageError(std::string file, std::string problem) {
+    return Error{std::move(file), {}, std::move(problem), ErrorKind::kUsage};
 }
 
-Error failure(ExitCode code, std::string problem, std::string file) {
-    return Error{std::move(file), {}, std::move(problem), code};
+Error failure(ErrorKind kind, std::string problem) { return failure(kind, {}, std::move(problem)); }
+
+Error failure(ErrorKind kind, std::string file, std::string problem) {
+    return Error{std::move(file), {}, std::move(problem), kind};
 }
 
 } // namespace meso

@@ -9,8 +9,8 @@
 
 namespace meso {
 
-// Exit codes of the `meso` command, one per failure class (listed in the README).
-enum class ExitCode : int {
+// The class of an error, which is also the exit code of the `meso` command (listed in the README).
+enum class ErrorKind : int {
     kOk = 0,
     kFailure = 1,        // the work ran but its result is not acceptable (e.g. every ray missed)
     kUsage = 2,          // bad arguments
@@ -23,19 +23,22 @@ struct Error {
     std::string file;    // the file the problem is in or about; may be empty
     std::string place;   // where in the file ("line 12", "face 7", "texel (3, 4)"); may be empty
     std::string problem; // what is wrong, lower case, no trailing period
-    ExitCode code = ExitCode::kInput;
+    ErrorKind kind = ErrorKind::kInput;
 
     // One line, "<problem> '<file>' (<place>)", without the "error: " prefix the CLI adds.
     std::string message() const;
 };
 
+// The helpers take their strings in one order, the file first: (file, problem[, place]).
+// `file` names the input, the output, or the job or scene file a bad option came from.
 Error inputError(std::string file, std::string problem, std::string place = {});
 Error outputError(std::string file, std::string problem);
-// A bad option or option value (exit code 2); `file` names the job or scene file it came from,
-// if any.
-Error usageError(std::string problem, std::string file = {});
-// Any other class of failure, for example ExitCode::kMissingFeature.
-Error failure(ExitCode code, std::string problem, std::string file = {});
+// A bad option or option value (exit code 2), from the command line (no file) or a file.
+Error usageError(std::string problem);
+Error usageError(std::string file, std::string problem);
+// Any other kind of failure, for example ErrorKind::kMissingFeature.
+Error failure(ErrorKind kind, std::string problem);
+Error failure(ErrorKind kind, std::string file, std::string problem);
 
 template <class T>
 class [[nodiscard]] Result {

@@ -22,7 +22,7 @@ TEST(Result, CarriesValueOrError) {
     const Result<int> bad = half(3);
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.error().message(), "odd value 'numbers.txt' (line 3)");
-    EXPECT_EQ(bad.error().code, ExitCode::kInput);
+    EXPECT_EQ(bad.error().kind, ErrorKind::kInput);
 }
 
 TEST(Result, TryPropagatesTheError) {

@@ -244,7 +244,7 @@ TEST(NormalMapDecode, OneChannelImageIsAnInputError) {
     const Result<DecodedNormals> d = decodeNormalMap(Image(2, 2, 1), "height.png");
     ASSERT_FALSE(d.ok());
     EXPECT_EQ(d.error().file, "height.png");
-    EXPECT_EQ(d.error().code, ExitCode::kInput);
+    EXPECT_EQ(d.error().kind, ErrorKind::kInput);
     EXPECT_NE(d.error().problem.find("at least two"), std::string::npos);
 }
 

@@ -21,7 +21,7 @@ Result<const AssimpBackend*> assimpBackend(const std::string& pathForErrors) {
     const LoadedModule& loaded = loadModule(
         {"meso_assimp.so", "meso_assimp_backend", "MESO_ASSIMP_MODULE", buildPath, "Assimp"},
         kAssimpBackendVersion);
-    if (!loaded.table) return Error{pathForErrors, {}, loaded.problem, ExitCode::kMissingFeature};
+    if (!loaded.table) return Error{pathForErrors, {}, loaded.problem, ErrorKind::kMissingFeature};
     return static_cast<const AssimpBackend*>(loaded.table);
 }
 

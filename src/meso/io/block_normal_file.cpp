@@ -17,8 +17,8 @@ Result<ImageWriteOptions> blockNormalOptions(const std::string& path,
     const bool objectSpace = extra.count("space") && extra.at("space") == "object";
     const BlockFormat chosen = format.value_or(objectSpace ? BlockFormat::kBc7 : BlockFormat::kBc5);
     if (chosen == BlockFormat::kBc4) {
-        return usageError("bc4 holds one channel; a normal map needs bc5 (tangent space) or bc7",
-                          path);
+        return usageError(path,
+                          "bc4 holds one channel; a normal map needs bc5 (tangent space) or bc7");
     }
     ImageWriteOptions options;
     options.blockFormat = chosen;

@@ -78,9 +78,9 @@ Result<BlockTexture> encodeLevels(std::span<const Level> levels, BlockFormat for
                                 : levels[0].channels() >= 3 && guessNormalMap(levels[0]).kind ==
                                                                    NormalMapKind::kTangentSpace;
         if (!normal) {
-            return usageError("bc5 holds tangent-space normal maps (x, y; z rebuilt) and this map "
-                              "is not one: use --format bc7 for colour, bc4 for one channel",
-                              path);
+            return usageError(path,
+                              "bc5 holds tangent-space normal maps (x, y; z rebuilt) and this map "
+                              "is not one: use --format bc7 for colour, bc4 for one channel");
         }
         metadata["encoding"] = "rg";
     }

@@ -113,7 +113,7 @@ TEST_P(BlockContainer, TruncatedMipLevelIsRefused) {
     EXPECT_NE(loaded.error().message().find("truncated mip level"), std::string::npos)
         << loaded.error().message();
     EXPECT_NE(loaded.error().message().find(path), std::string::npos);
-    EXPECT_EQ(loaded.error().code, ExitCode::kInput);
+    EXPECT_EQ(loaded.error().kind, ErrorKind::kInput);
 }
 
 TEST_P(BlockContainer, Bc5ForAColourMapIsRefusedAndWritesNothing) {
@@ -122,7 +122,7 @@ TEST_P(BlockContainer, Bc5ForAColourMapIsRefusedAndWritesNothing) {
     options.blockFormat = BlockFormat::kBc5;
     const Status s = writeImage(path, colour(8, 8), options);
     ASSERT_FALSE(s);
-    EXPECT_EQ(s.error().code, ExitCode::kUsage);
+    EXPECT_EQ(s.error().kind, ErrorKind::kUsage);
     EXPECT_NE(s.error().message().find("bc5 holds tangent-space normal maps"), std::string::npos);
     EXPECT_FALSE(fs::exists(path));
 }

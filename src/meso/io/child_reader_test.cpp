@@ -65,7 +65,7 @@ TEST(ChildReader, ACrashBecomesAnInputError) {
         },
         "the test reader");
     ASSERT_FALSE(mesh.ok());
-    EXPECT_EQ(mesh.error().code, ExitCode::kInput);
+    EXPECT_EQ(mesh.error().kind, ErrorKind::kInput);
     // Under AddressSanitizer the segmentation fault ends in its report and an abort.
     EXPECT_EQ(mesh.error().problem.rfind("the test reader crashed on this file (", 0), 0u)
         << mesh.error().problem;

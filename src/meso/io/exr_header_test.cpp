@@ -55,7 +55,7 @@ private:
 
 void expectRefused(const Status& status, const std::string& why) {
     ASSERT_FALSE(status.ok());
-    EXPECT_EQ(status.error().code, ExitCode::kInput);
+    EXPECT_EQ(status.error().kind, ErrorKind::kInput);
     EXPECT_NE(status.error().problem.find(why), std::string::npos) << status.error().message();
 }
 

@@ -68,7 +68,7 @@ bool readsCleanly(const std::string& target, const fs::path& file) {
         std::fclose(f);
         Result<Mesh> mesh = readMeshAssimpIsolated(copy, 20.0);
         if (!mesh) {
-            EXPECT_EQ(mesh.error().code, ExitCode::kInput);
+            EXPECT_EQ(mesh.error().kind, ErrorKind::kInput);
         }
     } else if (target == "images") {
         // The first byte picks the extension and the colour space (fuzz_images.cpp).
@@ -83,7 +83,7 @@ bool readsCleanly(const std::string& target, const fs::path& file) {
         Result<LoadedImage> image =
             readImage(copy, pick / 5 % 2 ? ColorSpace::kSrgb : ColorSpace::kLinear);
         if (!image) {
-            EXPECT_EQ(image.error().code, ExitCode::kInput) << image.error().message();
+            EXPECT_EQ(image.error().kind, ErrorKind::kInput) << image.error().message();
             EXPECT_EQ(image.error().message().find('\n'), std::string::npos)
                 << image.error().message();
         }

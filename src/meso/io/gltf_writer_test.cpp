@@ -119,14 +119,14 @@ TEST(GltfWriter, ATextureGltfCannotHoldIsRefusedAndNothingIsWritten) {
     options.material.normalTexture = dir / "normal.exr";
     const Status s = writeGltf(dir / "low.glb", texturedSphere(), options);
     ASSERT_FALSE(s.ok());
-    EXPECT_EQ(s.error().code, ExitCode::kOutput);
+    EXPECT_EQ(s.error().kind, ErrorKind::kOutput);
     EXPECT_NE(s.error().message().find("a glTF texture must be a .png or .jpg image"),
               std::string::npos)
         << s.error().message();
     options.material.normalTexture = dir / "missing.png";
     const Status missing = writeGltf(dir / "low.glb", texturedSphere(), options);
     ASSERT_FALSE(missing.ok());
-    EXPECT_EQ(missing.error().code, ExitCode::kInput);
+    EXPECT_EQ(missing.error().kind, ErrorKind::kInput);
     EXPECT_EQ(test::listFiles(dir.path()), "");
 }
 

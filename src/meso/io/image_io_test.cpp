@@ -121,7 +121,7 @@ TEST(ImageIo, MetadataRoundTripsWhereTheFormatAllows) {
 TEST(ImageIo, MissingFileIsAnInputError) {
     Result<LoadedImage> r = readImage("/nonexistent/height.png");
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ExitCode::kInput);
+    EXPECT_EQ(r.error().kind, ErrorKind::kInput);
     EXPECT_EQ(r.error().message(), "file not found '/nonexistent/height.png'");
 }
 
@@ -251,7 +251,7 @@ TEST(ImageIo, UnknownOutputExtensionWritesNothing) {
     const std::string path = (scratch() / "out.xyz").string();
     const Status s = writeImage(path, gradient(2, 2, 1), {});
     ASSERT_FALSE(s.ok());
-    EXPECT_EQ(s.error().code, ExitCode::kOutput);
+    EXPECT_EQ(s.error().kind, ErrorKind::kOutput);
     EXPECT_FALSE(fs::exists(path));
 }
 

@@ -179,7 +179,7 @@ Result<ReaderProcess> startReader(const std::string& path,
                      "this format needs meso's image reader, meso-image-reader, which is not "
                      "installed (looked in " +
                          tried + ")",
-                     ExitCode::kMissingFeature};
+                     ErrorKind::kMissingFeature};
     int ends[2];
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
         return inputError(path, "cannot start " + std::string(kReaderName));
@@ -235,7 +235,7 @@ Result<ReaderProcess> startReader(const std::string& path,
     else if (received == Receive::kFailed && WIFSIGNALED(status))
         why = std::string("could not start (") + strsignal(WTERMSIG(status)) + ")";
     return Error{
-        path, {}, "meso's image reader " + programText + " " + why, ExitCode::kMissingFeature};
+        path, {}, "meso's image reader " + programText + " " + why, ErrorKind::kMissingFeature};
 }
 
 void stopReader(ReaderProcess& reader) {

@@ -116,7 +116,7 @@ TEST(ImageReaderProcess, HandsTheFilesErrorBack) {
     const Result<LoadedImage> direct = readInThisProcess(path);
     ASSERT_FALSE(direct.ok());
     EXPECT_EQ(reply->error->message(), direct.error().message());
-    EXPECT_EQ(reply->error->code, ExitCode::kInput);
+    EXPECT_EQ(reply->error->kind, ErrorKind::kInput);
 }
 
 TEST(ImageReaderProcess, RelativePathsFollowTheCallersDirectory) {
@@ -139,7 +139,7 @@ TEST(ImageReaderProcess, RelativePathsFollowTheCallersDirectory) {
 TEST(ImageReaderProcess, ACrashBecomesTheFilesErrorAndTheNextFileReads) {
     Result<ImageReply> crashed = askImageReader(ImageReaderOp::kCrashForTest, metadataExr());
     ASSERT_FALSE(crashed.ok());
-    EXPECT_EQ(crashed.error().code, ExitCode::kInput);
+    EXPECT_EQ(crashed.error().kind, ErrorKind::kInput);
     EXPECT_EQ(crashed.error().file, metadataExr());
     // Under AddressSanitizer the segmentation fault ends in its report and an abort.
     EXPECT_EQ(crashed.error().problem.rfind("the image reader crashed on this file (", 0), 0u)
@@ -180,7 +180,7 @@ TEST(ImageReaderProcess, AReaderThatCannotStartIsAMissingFeature) {
         Result<LoadedImage> next = readImageThroughOiio(metadataExr());
         ::unsetenv("MESO_IMAGE_READER");
         ASSERT_FALSE(next.ok());
-        EXPECT_EQ(next.error().code, ExitCode::kMissingFeature);
+        EXPECT_EQ(next.error().kind, ErrorKind::kMissingFeature);
         EXPECT_NE(next.error().problem.find(c.why), std::string::npos) << next.error().problem;
     }
     Result<LoadedImage> read = readImageThroughOiio(metadataExr());

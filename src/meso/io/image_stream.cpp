@@ -57,7 +57,7 @@ std::vector<char> encodeImageReplyHeader(const ImageReply& reply) {
         w.string(reply.error->file);
         w.string(reply.error->place);
         w.string(reply.error->problem);
-        w.count(uint64_t(reply.error->code));
+        w.count(uint64_t(reply.error->kind));
         return out;
     }
     const ImageFileInfo& info = reply.info;
@@ -89,9 +89,9 @@ Result<ImageReply> decodeImageReplyHeader(std::span<const char> bytes, const std
         Error error;
         uint64_t code = 0;
         if (!r.string(error.file) || !r.string(error.place) || !r.string(error.problem) ||
-            !r.count(code) || code > uint64_t(ExitCode::kMissingFeature) || !r.done())
+            !r.count(code) || code > uint64_t(ErrorKind::kMissingFeature) || !r.done())
             return damaged;
-        error.code = ExitCode(int(code));
+        error.kind = ErrorKind(int(code));
         reply.error = std::move(error);
         return reply;
     }

@@ -160,7 +160,7 @@ TEST(MeshIo, BadInputIsNamedPrecisely) {
         Result<Mesh> r = readMesh(path);
         ASSERT_FALSE(r.ok());
         EXPECT_EQ(r.error().file, path);
-        EXPECT_EQ(r.error().code, ExitCode::kInput);
+        EXPECT_EQ(r.error().kind, ErrorKind::kInput);
         EXPECT_NE(r.error().message().find(c.problem), std::string::npos) << r.error().message();
         EXPECT_EQ(r.error().message().find('\n'), std::string::npos);
     }

@@ -117,7 +117,7 @@ TEST(MeshSize, BadHeadersAreInputErrorsNamingTheFile) {
     std::ofstream(glb, std::ios::binary) << "not a glb at all, just text";
     s = peekMeshSize(glb);
     ASSERT_FALSE(s);
-    EXPECT_EQ(s.error().code, ExitCode::kInput);
+    EXPECT_EQ(s.error().kind, ErrorKind::kInput);
     EXPECT_FALSE(peekMeshSize(scratch("missing.obj")));
 }
 

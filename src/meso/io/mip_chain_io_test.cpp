@@ -84,7 +84,7 @@ TEST(MipChainIo, HdrRefusesFourChannelsAndWritesNothing) {
     const MipChainOutput out{(dir / "n.hdr").string(), ramps(4, 4, 4), {}};
     const Status status = writeMipChains(std::span(&out, 1));
     ASSERT_FALSE(status.ok());
-    EXPECT_EQ(status.error().code, ExitCode::kOutput);
+    EXPECT_EQ(status.error().kind, ErrorKind::kOutput);
     EXPECT_NE(status.error().problem.find("three channels"), std::string::npos);
     EXPECT_EQ(fileCount(dir), 0u);
 }

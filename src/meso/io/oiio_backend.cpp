@@ -23,7 +23,7 @@ Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors) {
     const LoadedModule& loaded = loadModule(
         {"meso_oiio.so", "meso_oiio_backend", "MESO_OIIO_MODULE", buildPath, "OpenImageIO"},
         kOiioBackendVersion);
-    if (!loaded.table) return Error{pathForErrors, {}, loaded.problem, ExitCode::kMissingFeature};
+    if (!loaded.table) return Error{pathForErrors, {}, loaded.problem, ErrorKind::kMissingFeature};
     return static_cast<const OiioBackend*>(loaded.table);
 }
 

@@ -183,7 +183,7 @@ TEST(PngFile, CorruptDataIsOneInputError) {
     std::ofstream(path, std::ios::binary) << bytes;
     const Result<LoadedImage> back = readPngFile(path);
     ASSERT_FALSE(back.ok());
-    EXPECT_EQ(back.error().code, ExitCode::kInput);
+    EXPECT_EQ(back.error().kind, ErrorKind::kInput);
     EXPECT_EQ(back.error().file, path);
     EXPECT_EQ(back.error().message().find('\n'), std::string::npos);
 }

@@ -522,13 +522,12 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     Result<BakeJobMemory> memory = estimateBakeJobMemory(job);
     if (memory && memory->limit && memory->estimate.peak() > memory->limit->bytes) {
         const std::string advice = bakeMemoryAdvice(memory->inputs, memory->limit->bytes);
-        return failure(ExitCode::kMissingFeature,
+        return failure(ErrorKind::kMissingFeature, job.high,
                        fmt::format("the bake needs about {} of memory at its peak and {} is "
                                    "available ({}); no mesh was loaded and nothing written{}",
                                    formatByteSize(memory->estimate.peak()),
                                    formatByteSize(memory->limit->bytes), memory->limit->source,
-                                   advice.empty() ? "" : "; what would fit: " + advice),
-                       job.high);
+                                   advice.empty() ? "" : "; what would fit: " + advice));
     }
     BakeJobResult result;
     result.estimatedPeakBytes = memory ? memory->estimate.peak() : 0;
@@ -721,10 +720,9 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
                                                   "mesh's UV triangles (are its UVs inside "
                                                   "[0,1]²? --udim bakes UDIM tiles)");
         if (result.stats.hits == 0 && !job.allowMisses)
-            return failure(ExitCode::kFailure,
+            return failure(ErrorKind::kFailure, job.high,
                            "every ray missed the high mesh (nothing written; check --extrude, "
-                           "--max-front and --max-back, or pass --allow-misses)",
-                           job.high);
+                           "--max-front and --max-back, or pass --allow-misses)");
         return std::nullopt;
     };
 

@@ -149,7 +149,7 @@ Result<std::vector<BakeGroupSpec>> groupSpecsOfJson(const nlohmann::json& groups
     for (size_t i = 0; i < groups.size(); ++i) {
         const nlohmann::json& g = groups[i];
         const std::string where = fmt::format("bake group {}", i + 1);
-        if (!g.is_object()) return usageError(where + " is not a JSON object", source);
+        if (!g.is_object()) return usageError(source, where + " is not a JSON object");
         BakeGroupSpec spec;
         spec.name = fmt::format("group {}", i + 1);
         for (const auto& [key, value] : g.items()) {
@@ -160,24 +160,24 @@ Result<std::vector<BakeGroupSpec>> groupSpecsOfJson(const nlohmann::json& groups
                 for (const nlohmann::json& part :
                      value.is_array() ? value : nlohmann::json{value}) {
                     if (!part.is_string())
-                        return usageError(where + ": \"" + key + "\" lists part names", source);
+                        return usageError(source, where + ": \"" + key + "\" lists part names");
                     parts.push_back(part.get<std::string>());
                 }
             } else if (key == "extrude" || key == "max-front" || key == "max-back") {
                 if (!value.is_number() || value.get<double>() < 0)
-                    return usageError(where + ": \"" + key + "\" takes a distance >= 0", source);
+                    return usageError(source, where + ": \"" + key + "\" takes a distance >= 0");
                 (key == "extrude"     ? spec.extrude
                  : key == "max-front" ? spec.maxFront
                                       : spec.maxBack) = value.get<float>();
             } else
-                return usageError(fmt::format("{}: unknown key '{}' (name, low, high, extrude, "
+                return usageError(source,
+                                  fmt::format("{}: unknown key '{}' (name, low, high, extrude, "
                                               "max-front, max-back)",
-                                              where, key),
-                                  source);
+                                              where, key));
         }
         if (spec.lowParts.empty() || spec.highParts.empty())
-            return usageError(where + " ('" + spec.name + "') needs \"low\" and \"high\" parts",
-                              source);
+            return usageError(source,
+                              where + " ('" + spec.name + "') needs \"low\" and \"high\" parts");
         specs.push_back(std::move(spec));
     }
     return specs;
@@ -275,7 +275,7 @@ std::vector<BakeFile> bakeJobFiles(const BakeJob& job) {
 }
 
 Result<std::vector<BakeGroupSpec>> bakeGroupSpecs(const BakeJob& job, const std::string& source) {
-    if (!job.groups.is_array()) return usageError("--groups takes a list of groups", source);
+    if (!job.groups.is_array()) return usageError(source, "--groups takes a list of groups");
     return groupSpecsOfJson(job.groups, source);
 }
 
@@ -304,24 +304,24 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
         {"high", &job.high}, {"low", &job.low}, {"output", &job.output}};
     for (const auto& [key, value] : required)
         if (value->empty())
-            return usageError(fmt::format("the bake needs --{} (or \"{}\" in the job)", key, key),
-                              source);
+            return usageError(source,
+                              fmt::format("the bake needs --{} (or \"{}\" in the job)", key, key));
     const int width = job.width > 0 ? job.width : job.size;
     const int height = job.height > 0 ? job.height : job.size;
     if (width > kMaxImageSide || height > kMaxImageSide || width <= 0 || height <= 0)
-        return usageError(fmt::format("the target size {} x {} is outside 1 .. {} texels per side",
-                                      width, height, kMaxImageSide),
-                          source);
+        return usageError(source,
+                          fmt::format("the target size {} x {} is outside 1 .. {} texels per side",
+                                      width, height, kMaxImageSide));
     const int grid = int(std::lround(std::sqrt(double(job.samples))));
     if (job.samples < 1 || grid * grid != job.samples)
-        return usageError(fmt::format("--samples {} is not a square number (use 1, 4, 9, 16, 25, "
+        return usageError(source,
+                          fmt::format("--samples {} is not a square number (use 1, 4, 9, 16, 25, "
                                       "36, 49 or 64)",
-                                      job.samples),
-                          source);
+                                      job.samples));
     if (!job.memoryLimit.empty() && !parseByteSize(job.memoryLimit))
-        return usageError("--memory-limit takes a size such as 8G, 800M or a byte count, not '" +
-                              job.memoryLimit + "'",
-                          source);
+        return usageError(source,
+                          "--memory-limit takes a size such as 8G, 800M or a byte count, not '" +
+                              job.memoryLimit + "'");
     if (job.padding != "full") {
         size_t used = 0;
         int texels = -1;
@@ -330,82 +330,82 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
         } catch (const std::exception&) {
         }
         if (texels < 0 || used != job.padding.size())
-            return usageError("--padding takes a texel count or 'full', not '" + job.padding + "'",
-                              source);
+            return usageError(source,
+                              "--padding takes a texel count or 'full', not '" + job.padding + "'");
     }
     if (job.bits != 8 && job.bits != 16 && job.bits != 32)
-        return usageError(fmt::format("--bits {} is not 8, 16 or 32", job.bits), source);
-    if (!job.groups.is_array()) return usageError("--groups takes a list of groups", source);
+        return usageError(source, fmt::format("--bits {} is not 8, 16 or 32", job.bits));
+    if (!job.groups.is_array()) return usageError(source, "--groups takes a list of groups");
     if (!job.groups.empty() && job.match == "name")
-        return usageError("--groups lists the bake groups itself: leave out --match name", source);
+        return usageError(source, "--groups lists the bake groups itself: leave out --match name");
     if (Result<std::vector<BakeGroupSpec>> specs = bakeGroupSpecs(job, source); !specs)
         return specs.error();
-    if (job.aoRays < 0) return usageError("--ao-rays must not be negative", source);
+    if (job.aoRays < 0) return usageError(source, "--ao-rays must not be negative");
     for (const std::string& text : job.pack)
         if (Result<PackSpec> pack = parsePackSpec(text, source); !pack) return pack.error();
     const EnginePreset* preset = findEnginePreset(job.preset);
     if (job.map.empty() && job.pack.empty() && !preset)
-        return usageError("the bake needs at least one --map, --pack or --preset", source);
+        return usageError(source, "the bake needs at least one --map, --pack or --preset");
     if (preset && job.y == "dx" && std::string(preset->green) == "gl")
-        return usageError(fmt::format("--y dx conflicts with --preset {}, whose engine imports "
+        return usageError(source,
+                          fmt::format("--y dx conflicts with --preset {}, whose engine imports "
                                       "OpenGL (+Y) normal maps: leave out --y",
-                                      job.preset),
-                          source);
+                                      job.preset));
     const std::vector<BakeFile> files = bakeJobFiles(job);
     for (size_t i = 0; i < files.size(); ++i)
         for (size_t j = 0; j < i; ++j)
             if (files[i].path == files[j].path)
-                return usageError(fmt::format("two of the bake's files would be '{}': give the "
+                return usageError(source,
+                                  fmt::format("two of the bake's files would be '{}': give the "
                                               "packs other names",
-                                              files[i].path),
-                                  source);
+                                              files[i].path));
     const std::vector<BakeMap> maps = bakeJobMaps(job);
     if (job.format != "auto" && !isBlockTextureExtension(job.output))
-        return usageError("--format " + job.format + " needs a .dds or .ktx2 output", source);
+        return usageError(source, "--format " + job.format + " needs a .dds or .ktx2 output");
     if (job.zstd < 0 || job.zstd > 22)
-        return usageError("--zstd takes a level from 1 to 22 (0: none)", source);
+        return usageError(source, "--zstd takes a level from 1 to 22 (0: none)");
     if (job.zstd > 0 && lowerExtension(job.output) != ".ktx2")
-        return usageError("--zstd needs a .ktx2 output", source);
+        return usageError(source, "--zstd needs a .ktx2 output");
     // Found before any mesh is read or ray cast, so a bake never stops half-written on them.
     for (const BakeFile& f : files) {
         const int channels = f.map ? channelCount(*f.map) : int(f.pack.channels.size());
         const std::string what =
             f.map ? fmt::format("the {} map", toString(*f.map)) : "the packed file " + f.path;
         if (lowerExtension(f.path) == ".hdr" && channels != 3)
-            return usageError(fmt::format("Radiance HDR holds three channels and {} has {}: name "
+            return usageError(source,
+                              fmt::format("Radiance HDR holds three channels and {} has {}: name "
                                           "another output format (.exr holds any)",
-                                          what, channels),
-                              source);
+                                          what, channels));
         if (!f.map && job.format == "bc5")
-            return usageError(fmt::format("--format bc5 cannot hold {} (bc5 holds tangent-space "
+            return usageError(source,
+                              fmt::format("--format bc5 cannot hold {} (bc5 holds tangent-space "
                                           "normal maps only): use --format bc7 or auto",
-                                          what),
-                              source);
+                                          what));
     }
     if (job.format != "auto")
         for (BakeMap m : listedMaps(job))
             if (!blockFormatHoldsMap(*parseBlockFormat(job.format), m, job.space))
-                return usageError(fmt::format("--format {} cannot hold the {} map ({} holds "
+                return usageError(source,
+                                  fmt::format("--format {} cannot hold the {} map ({} holds "
                                               "tangent-space normal maps only): bake it in "
                                               "another run, or use --format bc7 or auto",
-                                              job.format, toString(m), job.format),
-                                  source);
+                                              job.format, toString(m), job.format));
     if (job.bits == 32 && !isFloatImageExtension(job.output))
-        return usageError("--bits 32 writes floats: name an .exr or .tif output", source);
+        return usageError(source, "--bits 32 writes floats: name an .exr or .tif output");
     if (files.size() == 1 && files[0].map == BakeMap::kDisplacement &&
         !isFloatImageExtension(job.output))
         return usageError(
-            "a displacement map holds mesh units as floats: name an .exr or .tif output", source);
+            source, "a displacement map holds mesh units as floats: name an .exr or .tif output");
     if (!bakeJobGltfPath(job).empty()) {
         if (std::none_of(files.begin(), files.end(),
                          [](const BakeFile& f) { return f.map == BakeMap::kNormal; }))
-            return usageError("--gltf binds the normal map: add --map normal", source);
+            return usageError(source, "--gltf binds the normal map: add --map normal");
         if (lowerExtension(bakeOutputPath(job, BakeMap::kNormal)) != ".png" || job.bits == 32)
-            return usageError("--gltf needs the maps as 8- or 16-bit .png files", source);
+            return usageError(source, "--gltf needs the maps as 8- or 16-bit .png files");
         if (job.udim)
-            return usageError("--gltf binds one normal map, and glTF has no UDIM tiles: leave "
-                              "out --udim or --gltf",
-                              source);
+            return usageError(source,
+                              "--gltf binds one normal map, and glTF has no UDIM tiles: leave "
+                              "out --udim or --gltf");
     }
     return {};
 }

@@ -41,7 +41,7 @@ TEST(BakePack, BadSpecsAreUsageErrorsNamingTheProblem) {
     for (const auto& [text, words] : bad) {
         Result<PackSpec> r = parsePackSpec(text, "job.json");
         ASSERT_FALSE(r.ok()) << text;
-        EXPECT_EQ(r.error().code, ExitCode::kUsage) << text;
+        EXPECT_EQ(r.error().kind, ErrorKind::kUsage) << text;
         EXPECT_NE(r.error().message().find(words), std::string::npos) << r.error().message();
         EXPECT_NE(r.error().message().find("job.json"), std::string::npos) << text;
     }

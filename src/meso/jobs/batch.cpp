@@ -76,7 +76,7 @@ BatchJobReport runOne(const BatchJob& job, const BatchOptions& options) {
     if (Status made = makeOutputFolder(job.output); !made) {
         report.status = BatchStatus::kFailed;
         report.error = made.error().message();
-        report.code = made.error().code;
+        report.code = made.error().kind;
         return report;
     }
     // The digests the job reads, taken before it runs: the sidecar records what went in.
@@ -85,17 +85,17 @@ BatchJobReport runOne(const BatchJob& job, const BatchOptions& options) {
     hooks.warning = [&](const std::string& message) {
         if (options.warning) options.warning(job.output + ": " + message);
     };
-    Result<JobResult> result = failure(ExitCode::kFailure, "did not run", job.output);
+    Result<JobResult> result = failure(ErrorKind::kFailure, job.output, "did not run");
     try {
         result = job.run(hooks);
     } catch (const std::exception& e) {
-        result = failure(ExitCode::kFailure, std::string("stopped: ") + e.what(), job.output);
+        result = failure(ErrorKind::kFailure, job.output, std::string("stopped: ") + e.what());
     }
     report.seconds = seconds();
     if (!result) {
         report.status = BatchStatus::kFailed;
         report.error = result.error().message();
-        report.code = result.error().code;
+        report.code = result.error().kind;
         return report;
     }
     nlohmann::json sidecar = {{"meso", MESO_VERSION},
@@ -114,7 +114,7 @@ BatchJobReport runOne(const BatchJob& job, const BatchOptions& options) {
         }
         report.status = BatchStatus::kFailed;
         report.error = s.error().message();
-        report.code = s.error().code;
+        report.code = s.error().kind;
         return report;
     }
     report.status = BatchStatus::kRan;

@@ -49,7 +49,7 @@ struct BatchJobReport {
     BatchStatus status = BatchStatus::kFailed;
     double seconds = 0;
     std::string error; // the error line of a failed job
-    ExitCode code = ExitCode::kOk;
+    ErrorKind code = ErrorKind::kOk;
 };
 
 struct BatchOptions {

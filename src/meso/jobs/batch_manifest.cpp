@@ -21,19 +21,19 @@ std::vector<std::string> batchCommands() {
 Result<BatchJob> parseBatchJob(const nlohmann::json& json, const std::string& source,
                                const std::string& baseDir) {
     if (!json.is_object() || !json.contains("command") || !json["command"].is_string())
-        return usageError("a job is an object with a \"command\" string", source);
+        return usageError(source, "a job is an object with a \"command\" string");
     const std::string command = json["command"].get<std::string>();
     if (const JobKind* kind = findJobKind(command)) return kind->prepare(json, source, baseDir);
     std::string list;
     for (const std::string& c : batchCommands()) list += (list.empty() ? "" : ", ") + c;
-    return usageError(fmt::format("unknown command '{}' (one of {})", command, list), source);
+    return usageError(source, fmt::format("unknown command '{}' (one of {})", command, list));
 }
 
 Result<std::vector<BatchJob>> readBatchManifest(const std::string& path) {
     Result<nlohmann::json> json = detail::readJsonFile(path);
     if (!json) return json.error();
     if (!json->is_object() || !json->contains("jobs") || !(*json)["jobs"].is_array())
-        return usageError("a manifest is an object with a \"jobs\" list", path);
+        return usageError(path, "a manifest is an object with a \"jobs\" list");
     const std::string baseDir =
         std::filesystem::absolute(std::filesystem::path(path)).parent_path().string();
     std::vector<BatchJob> jobs;
@@ -45,7 +45,7 @@ Result<std::vector<BatchJob>> readBatchManifest(const std::string& path) {
         const std::string output =
             std::filesystem::weakly_canonical(std::filesystem::path(job->output)).string();
         if (!outputs.insert(output).second)
-            return usageError("another job writes \"" + job->output + "\" too", source);
+            return usageError(source, "another job writes \"" + job->output + "\" too");
         job->index = jobs.size();
         jobs.push_back(std::move(*job));
     }

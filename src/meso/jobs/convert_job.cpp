@@ -66,7 +66,7 @@ Result<BlockFileOptions> blockFileOptions(const ConvertJob& job) {
         return usageError("--zstd takes a level from 1 to 22 (0: none), not " +
                           std::to_string(job.zstd));
     if (job.zstd > 0 && lowerExtension(job.output) != ".ktx2")
-        return usageError("--zstd needs a .ktx2 output", job.output);
+        return usageError(job.output, "--zstd needs a .ktx2 output");
     BlockFileOptions options;
     options.zstdLevel = job.zstd;
     options.astcRg = job.astcNormal == "rg";
@@ -89,10 +89,10 @@ bool isTextureFormat(const std::string& format) {
 // their codes as stored; other files from their values (floats as they are for bc6h).
 Result<JobResult> convertTexture(const ConvertJob& job) {
     if (!job.space.empty() || job.y != "same" || job.encoding != "same")
-        return usageError("--format " + job.format +
+        return usageError(job.output,
+                          "--format " + job.format +
                               " stores a texture's texels as they are; --space, --y and "
-                              "--encoding apply to normal maps",
-                          job.output);
+                              "--encoding apply to normal maps");
     const BlockFormat format = *parseBlockFormat(job.format);
     Progress progress("convert", 2, "steps");
     Result<LoadedImage> loaded =
@@ -193,8 +193,8 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
     const bool blockOutput = isBlockTextureExtension(job.output);
     if (isTextureFormat(job.format)) {
         if (!blockOutput)
-            return usageError("--format " + job.format + " needs a .dds or .ktx2 output",
-                              job.output);
+            return usageError(job.output,
+                              "--format " + job.format + " needs a .dds or .ktx2 output");
         return convertTexture(job);
     }
     // Block files from rgb codes need no unit vectors: the encoder reads the codes as stored.
@@ -206,18 +206,18 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
     const Encoding encoding =
         job.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(job.encoding);
     if (job.format != "auto" && !blockOutput)
-        return usageError("--format " + job.format + " needs a .dds or .ktx2 output", job.output);
+        return usageError(job.output, "--format " + job.format + " needs a .dds or .ktx2 output");
     if (!blockOutput)
         if (Status s = checkEncodingFile(job.output, encoding); !s) return s.error();
     const bool tangentOut = job.space.empty() ? file->guess.kind == NormalMapKind::kTangentSpace
                                               : job.space == "tangent";
     if (blockOutput && (job.format == "bc5" || (job.format == "auto" && job.space.empty())) &&
         !tangentOut && !job.force)
-        return usageError(std::string("bc5 holds tangent-space normal maps, and this map is not "
+        return usageError(job.input,
+                          std::string("bc5 holds tangent-space normal maps, and this map is not "
                                       "one (it looks like: ") +
                               toString(file->guess.kind) +
-                              "); use --format bc7, or --force to store its x and y anyway",
-                          job.input);
+                              "); use --format bc7, or --force to store its x and y anyway");
 
     Result<BlockFileOptions> blockOptions = blockFileOptions(job);
     if (!blockOptions) return blockOptions.error();

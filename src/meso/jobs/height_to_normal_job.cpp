@@ -59,9 +59,9 @@ Result<JobResult> runHeightToNormalJob(const HeightToNormalJob& job, const JobHo
     const Encoding encoding = job.derivative ? Encoding::kFloat32 : *parseEncoding(job.encoding);
     const bool blockOutput = isBlockTextureExtension(job.output);
     if (job.format != "auto" && !blockOutput)
-        return usageError("--format " + job.format + " needs a .dds or .ktx2 output", job.output);
+        return usageError(job.output, "--format " + job.format + " needs a .dds or .ktx2 output");
     if (blockOutput && job.derivative)
-        return usageError("a derivative map holds signed values: write .exr or .tif", job.output);
+        return usageError(job.output, "a derivative map holds signed values: write .exr or .tif");
     if (!blockOutput)
         if (Status s = checkEncodingFile(job.output, encoding); !s) return s.error();
 

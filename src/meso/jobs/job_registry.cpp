@@ -58,7 +58,7 @@ JobKind kindOf(const char* name, const char* summary, JobFields<Job> (*fields)()
         const std::string ignored[] = {"command"};
         if (Status s = applyJobJson(job, json, fields(), source, baseDir, ignored); !s)
             return s.error();
-        if (job.output.empty()) return usageError("the job has no \"output\"", source);
+        if (job.output.empty()) return usageError(source, "the job has no \"output\"");
         if (Status s = validate(job, source); !s) return s.error();
         BatchJob batch;
         batch.command = name;

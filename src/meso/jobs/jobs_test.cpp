@@ -42,7 +42,7 @@ TEST(Jobs, ValuesOutsideTheChoicesAreUsageErrors) {
     h2n.input = "h.png", h2n.output = "n.png", h2n.filter = "prewitt";
     Result<JobResult> r = runHeightToNormalJob(h2n);
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ExitCode::kUsage);
+    EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
     EXPECT_NE(r.error().problem.find("'prewitt' is not one of central|sobel|scharr"),
               std::string::npos);
 
@@ -50,22 +50,22 @@ TEST(Jobs, ValuesOutsideTheChoicesAreUsageErrors) {
     convert.input = "n.png", convert.output = "o.png", convert.encoding = "bc9";
     r = runConvertJob(convert);
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ExitCode::kUsage);
+    EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
 
     MipsJob mips;
     mips.input = "n.png", mips.output = "m.exr", mips.lobes = 9;
     r = runMipsJob(mips);
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ExitCode::kUsage);
+    EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
 }
 
 TEST(Jobs, MissingInputOrOutputIsAUsageError) {
     Result<JobResult> r = runTangentsJob(TangentsJob{});
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ExitCode::kUsage);
+    EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
     r = runNormalToHeightJob(NormalToHeightJob{});
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ExitCode::kUsage);
+    EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
 }
 
 TEST(JobRegistry, EveryJobByNameWithItsFieldsAndChecks) {

@@ -114,7 +114,7 @@ bool isFloatFile(const std::string& ext, int bits) {
 Status checkFormatHolds(const std::string& path, const std::string& what, int channels,
                         bool signedValues, int bits) {
     const std::string ext = lowerExtension(path);
-    Error error = usageError({}, path);
+    Error error = usageError(path, {});
     if (!isWritableImageExtension(path)) {
         error.problem = "unknown image extension (use .exr, .tif, .png, .tga or .hdr)";
         return error;
@@ -154,10 +154,10 @@ Result<JobResult> runValueMipsJob(const MipsJob& o) {
     const std::optional<float> cutoff =
         o.alphaCutoff >= 0 ? std::optional<float>(o.alphaCutoff) : std::nullopt;
     if (cutoff && alphaChannel(image) < 0)
-        return usageError(fmt::format("--alpha-cutoff needs alpha, and this image has {} "
+        return usageError(o.input,
+                          fmt::format("--alpha-cutoff needs alpha, and this image has {} "
                                       "channel{} (alpha is the 2nd of two or the 4th of four)",
-                                      image.channels(), image.channels() == 1 ? "" : "s"),
-                          o.input);
+                                      image.channels(), image.channels() == 1 ? "" : "s"));
 
     // Plan every file and refuse bad combinations before any work.
     const std::string ext = lowerExtension(o.output);
@@ -171,7 +171,7 @@ Result<JobResult> runValueMipsJob(const MipsJob& o) {
         return s.error();
     const bool blockOutput = isBlockTextureExtension(o.output);
     if (o.format != "auto" && !blockOutput)
-        return usageError("--format " + o.format + " needs a .dds or .ktx2 output", o.output);
+        return usageError(o.output, "--format " + o.format + " needs a .dds or .ktx2 output");
     std::optional<BlockFormat> blockFormat;
     if (o.format != "auto")
         blockFormat = *parseBlockFormat(o.format);
@@ -180,9 +180,8 @@ Result<JobResult> runValueMipsJob(const MipsJob& o) {
     else if (blockOutput)
         blockFormat = BlockFormat::kBc7;
     if (blockFormat == BlockFormat::kBc5)
-        return usageError("bc5 holds tangent-space normal maps; a " + o.content +
-                              " chain needs bc4 (one channel) or bc7",
-                          o.output);
+        return usageError(o.output, "bc5 holds tangent-space normal maps; a " + o.content +
+                                        " chain needs bc4 (one channel) or bc7");
     const int levelCount = mipLevelCount(image.width(), image.height());
     const std::vector<std::string> outputs = mipChainFiles(o.output, levelCount);
     const std::vector<std::string> inputs{o.input};
@@ -229,7 +228,7 @@ Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
         return usageError("--zstd takes a level from 1 to 22 (0: none), not " +
                           std::to_string(o.zstd));
     if (o.zstd > 0 && lowerExtension(o.output) != ".ktx2")
-        return usageError("--zstd needs a .ktx2 output", o.output);
+        return usageError(o.output, "--zstd needs a .ktx2 output");
     if (o.content != "normal") return runValueMipsJob(o);
     if (o.filter != "box" || o.wrap != "clamp" || o.alphaCutoff >= 0)
         return usageError("--filter, --wrap and --alpha-cutoff apply to --content color and "
@@ -267,10 +266,10 @@ Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
         return s.error();
     const bool blockOutput = isBlockTextureExtension(o.output);
     if (o.format != "auto" && !blockOutput)
-        return usageError("--format " + o.format + " needs a .dds or .ktx2 output", o.output);
+        return usageError(o.output, "--format " + o.format + " needs a .dds or .ktx2 output");
     const BlockFormat blockFormat = chainBlockFormat(o, method);
     if (blockOutput && blockFormat == BlockFormat::kBc4)
-        return usageError("bc4 holds one channel; a normal chain needs bc5 or bc7", o.output);
+        return usageError(o.output, "bc4 holds one channel; a normal chain needs bc5 or bc7");
     const int roughnessBits = o.bits ? o.bits : defaultBits(lowerExtension(o.roughness), false);
     if (!o.roughness.empty())
         if (Status s =

@@ -213,7 +213,7 @@ Result<std::unique_ptr<HeadlessContext>> createHeadlessContext(GlProfile profile
     if (found.empty()) found = "no EGL device or surfaceless platform";
     Error error;
     error.problem = needed + " is needed; found " + found;
-    error.code = ExitCode::kMissingFeature;
+    error.kind = ErrorKind::kMissingFeature;
     return error;
 }
 

@@ -51,7 +51,7 @@ private:
     GlInfo mInfo;
 };
 
-// Creates and makes current a headless context of `profile`. Errors (ExitCode::kMissingFeature)
+// Creates and makes current a headless context of `profile`. Errors (ErrorKind::kMissingFeature)
 // name what was found and what is needed, in one line: "OpenGL 4.5 core profile is needed;
 // found OpenGL 3.3 (llvmpipe) through EGL surfaceless". With KHR_debug, driver messages of high
 // severity are printed to stderr in debug builds (NDEBUG unset).

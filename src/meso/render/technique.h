@@ -96,7 +96,7 @@ public:
     virtual Status checkInput(std::map<std::string, float>& parameters, const Material& material,
                               std::vector<std::string>& warnings) const;
     // Compiles the technique's programs on the current context. Errors name the shader file
-    // and line; a missing extension is ExitCode::kMissingFeature.
+    // and line; a missing extension is ErrorKind::kMissingFeature.
     virtual Status compile() = 0;
     // Builds what the technique derives from the scene (after compile(), on the same context).
     // Errors: input the technique cannot draw (kInput, naming the file). Default: nothing.

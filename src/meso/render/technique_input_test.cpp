@@ -25,7 +25,7 @@ TEST(TechniqueInput, NonPositiveHeightScaleIsAUsageErrorForDisplacement) {
         material.heightScale = scale;
         const Status s = make("relief")->checkInput(parameters, material, warnings);
         ASSERT_FALSE(s.ok()) << scale;
-        EXPECT_EQ(s.error().code, ExitCode::kUsage);
+        EXPECT_EQ(s.error().kind, ErrorKind::kUsage);
         EXPECT_NE(s.error().problem.find("technique 'relief' needs a positive height scale "
                                          "(--height-scale)"),
                   std::string::npos);
@@ -63,7 +63,7 @@ TEST(TechniqueInput, ShellAndTessellationNeedTheMeshsOwnNormals) {
     for (const char* name : {"shell", "tessellation"}) {
         const Status s = make(name)->prepare(scene);
         ASSERT_FALSE(s.ok()) << name;
-        EXPECT_EQ(s.error().code, ExitCode::kInput);
+        EXPECT_EQ(s.error().kind, ErrorKind::kInput);
         EXPECT_EQ(s.error().file, "m.obj");
         EXPECT_NE(s.error().problem.find("needs vertex normals"), std::string::npos);
     }

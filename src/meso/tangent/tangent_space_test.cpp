@@ -376,7 +376,7 @@ TEST(TangentBadInput, NoUvsIsAnErrorForMikkTSpaceWithAHint) {
     EXPECT_NE(out.error().problem.find("no UVs"), std::string::npos);
     EXPECT_NE(out.error().problem.find("--method lengyel"), std::string::npos);
     EXPECT_EQ(out.error().file, "ball.obj");
-    EXPECT_EQ(out.error().code, ExitCode::kInput);
+    EXPECT_EQ(out.error().kind, ErrorKind::kInput);
 }
 
 TEST(TangentBadInput, NoUvsWithLengyelUsesTheFallback) {

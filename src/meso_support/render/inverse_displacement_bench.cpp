@@ -192,7 +192,7 @@ runInverseDisplacementBench(const InverseDisplacementBenchOptions& options) {
 
     std::vector<Sums> sums(options.variants.size());
     for (const BenchHeightMap& map : options.maps) {
-        if (map.heights.empty()) return Error{map.name, "", "empty height map", ExitCode::kInput};
+        if (map.heights.empty()) return Error{map.name, "", "empty height map", ErrorKind::kInput};
         for (const DisplacementView& view : options.views) {
             const LoadedScene scene =
                 makeScene(map.heights, view, options.size, options.heightScale);

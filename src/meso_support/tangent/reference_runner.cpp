@@ -63,13 +63,14 @@ Result<ReferenceRun> runMikkTSpaceReference(std::span<const CornerSoup> meshes,
                                 (fs::path(referenceDir) / "mikktspace_reference.js").string() +
                                 "' '" + in + "' '" + out + "' > '" + log + "'";
     if (std::system(command.c_str()) != 0)
-        return Error{out, {}, "the MikkTSpace reference (node) failed", ExitCode::kFailure};
+        return Error{out, {}, "the MikkTSpace reference (node) failed", ErrorKind::kFailure};
     ReferenceRun run;
     std::ifstream file(out, std::ios::binary);
     for (const CornerSoup& m : meshes) {
         std::vector<glm::vec4> t(m.positions.size());
         file.read(reinterpret_cast<char*>(t.data()), std::streamsize(16 * t.size()));
-        if (!file) return Error{out, {}, "the reference's output is too short", ExitCode::kFailure};
+        if (!file)
+            return Error{out, {}, "the reference's output is too short", ErrorKind::kFailure};
         run.tangents.push_back(std::move(t));
     }
     std::ifstream logFile(log);

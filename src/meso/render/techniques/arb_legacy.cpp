@@ -36,7 +36,7 @@ public:
         if (!epoxy_has_gl_extension("GL_ARB_vertex_program") ||
             !epoxy_has_gl_extension("GL_ARB_fragment_program")) {
             Error e;
-            e.code = ExitCode::kMissingFeature;
+            e.kind = ErrorKind::kMissingFeature;
             e.problem = "technique 'arb-legacy' needs GL_ARB_vertex_program and "
                         "GL_ARB_fragment_program, which this driver lacks";
             return e;

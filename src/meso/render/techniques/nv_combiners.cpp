@@ -40,7 +40,7 @@ public:
         for (const char* extension : {"GL_NV_register_combiners", "GL_ARB_vertex_program"})
             if (!epoxy_has_gl_extension(extension)) {
                 Error e;
-                e.code = ExitCode::kMissingFeature;
+                e.kind = ErrorKind::kMissingFeature;
                 e.problem =
                     fmt::format("technique 'nv-combiners' needs {} (NVIDIA's "
                                 "compatibility profile), which this driver ({}) lacks",
