@@ -57,6 +57,25 @@ void gatherBlock(const Texels& image, int bx, int by, int channels, float* out) 
         }
 }
 
+// Blocks bx0 .. bx0 + count − 1 of row `by` in the bc1 / bc3 encoders' lanes, as gatherBlock
+// reads them; the lanes past `count` repeat the last block.
+template <class Texels>
+void gatherColourLanes(const Texels& image, int bx0, int by, int count, ColourLanes& lanes) {
+    const int c = image.channels();
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x)
+            for (int b = 0; b < kBc1Bc3GroupBlocks; ++b) {
+                const int bx = bx0 + std::min(b, count - 1);
+                const auto* p = image.pixel(std::min(bx * 4 + x, image.width() - 1),
+                                            std::min(by * 4 + y, image.height() - 1));
+                const int t = y * 4 + x;
+                for (int k = 0; k < 3; ++k) lanes.rgba[k][t][b] = sampleValue(p[c < 3 ? 0 : k]);
+                lanes.rgba[3][t][b] = c == 4   ? sampleValue(p[3])
+                                      : c == 2 ? sampleValue(p[1])
+                                               : 1.0f;
+            }
+}
+
 template <class Texels>
 void encodeOne(const Texels& image, BlockFormat format, BlockContent content, Bc7Quality quality,
                int bx, int by, uint8_t* out) {
@@ -94,16 +113,6 @@ void encodeOne(const Texels& image, BlockFormat format, BlockContent content, Bc
         encodeBc7Block(rgba, out, quality, std::min(image.height(), 4));
         break;
     }
-    case BlockFormat::kBc1:
-    case BlockFormat::kBc3: {
-        float rgba[64];
-        gatherBlock(image, bx, by, 4, rgba);
-        if (format == BlockFormat::kBc1)
-            encodeBc1Block(rgba, out);
-        else
-            encodeBc3Block(rgba, out);
-        break;
-    }
     case BlockFormat::kBc6h:
     case BlockFormat::kBc6hSigned: {
         float rgb[48];
@@ -111,7 +120,9 @@ void encodeOne(const Texels& image, BlockFormat format, BlockContent content, Bc
         encodeBc6hBlock(rgb, format == BlockFormat::kBc6hSigned, out);
         break;
     }
-    default: MESO_CHECK(false, "encodeOne: not a 4×4 format meso writes (bc2 is read only)");
+    default:
+        MESO_CHECK(false, "encodeOne: not a 4×4 format meso writes one block at a time (bc1 and "
+                          "bc3 go in groups, bc2 is read only)");
     }
 }
 
@@ -153,11 +164,24 @@ BlockImage encodeAll(const Texels& image, BlockFormat format, BlockContent conte
     blocks.bytes.resize(bytes);
     const size_t blockBytes = size_t(blockFormatInfo(format).bytesPerBlock);
     const int wide = blocks.blocksWide();
+    const bool colour = format == BlockFormat::kBc1 || format == BlockFormat::kBc3;
     parallelFor(size_t(blocks.blocksHigh()), 4, [&](size_t begin, size_t end) {
-        for (size_t by = begin; by < end; ++by)
+        for (size_t by = begin; by < end; ++by) {
+            uint8_t* row = blocks.bytes.data() + by * size_t(wide) * blockBytes;
+            if (colour) { // bc1 / bc3 fit groups of blocks at once
+                ColourLanes lanes;
+                for (int bx = 0; bx < wide; bx += kBc1Bc3GroupBlocks) {
+                    const int count = std::min(kBc1Bc3GroupBlocks, wide - bx);
+                    gatherColourLanes(image, bx, int(by), count, lanes);
+                    (format == BlockFormat::kBc1 ? encodeBc1Lanes : encodeBc3Lanes)(
+                        lanes, count, row + size_t(bx) * blockBytes);
+                }
+                continue;
+            }
             for (int bx = 0; bx < wide; ++bx)
                 encodeOne(image, format, content, quality, bx, int(by),
-                          blocks.bytes.data() + (by * size_t(wide) + size_t(bx)) * blockBytes);
+                          row + size_t(bx) * blockBytes);
+        }
     });
     return blocks;
 }

@@ -186,6 +186,16 @@ void encodeBc7Mode6Block(const float rgba[64], uint8_t out[16]);
 // RGBA in [0, 1]; bc1 cuts out alpha < 0.5, bc3 keeps alpha as a bc4 block (bc1_bc3_encode.cpp).
 void encodeBc1Block(const float rgba[64], uint8_t out[8]);
 void encodeBc3Block(const float rgba[64], uint8_t out[16]);
+// The same for `count` blocks at once (1 .. kBc1Bc3GroupBlocks; the encoder fits that many in
+// vector lanes), block b's texel t channel c at rgba[c][t][b] (lanes past `count` should repeat
+// a block: they are fitted and dropped); 8 (bc1) or 16 (bc3) bytes of each block out. Each
+// block's bytes are those encodeBc1Block / encodeBc3Block give it alone.
+constexpr int kBc1Bc3GroupBlocks = 16;
+struct ColourLanes {
+    float rgba[4][16][kBc1Bc3GroupBlocks];
+};
+void encodeBc1Lanes(const ColourLanes& lanes, int count, uint8_t* out);
+void encodeBc3Lanes(const ColourLanes& lanes, int count, uint8_t* out);
 // 16 RGB texels (linear, half-float range) in modes 11 .. 14 (bc6h_encode.cpp).
 void encodeBc6hBlock(const float rgb[48], bool isSigned, uint8_t out[16]);
 // Sixteen RGB texels, every mode; reserved modes give 0 (bc6h.cpp).
