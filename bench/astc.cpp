@@ -21,6 +21,8 @@
 #include <meso/maps/astc.h>
 #include <meso/maps/block_compression.h>
 #include <meso/maps/height_to_normal.h>
+#include <meso_support/core/command_timing.h>
+#include <meso_support/maps/texture_bench.h>
 
 #include <algorithm>
 #include <chrono>
@@ -30,26 +32,11 @@
 #include <cstring>
 #include <numbers>
 #include <string>
-#include <sys/resource.h>
 #include <vector>
 
 using namespace meso;
 
 namespace {
-
-Image bricksWithGrain(int size) {
-    const Image bricks =
-        readImage(std::string(MESO_SOURCE_DIR) + "/data/sample/bricks_height.png")->image;
-    Image h(size, size, 1);
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-            const int bx = (x * 4 * bricks.width() / size) % bricks.width();
-            const int by = (y * 4 * bricks.height() / size) % bricks.height();
-            h.at(x, y, 0) =
-                float(bricks.at(bx, by, 0) + 0.02 * std::sin(x * 0.9) * std::sin(y * 1.3));
-        }
-    return h;
-}
 
 // A base colour of the same bricks: red-brown bricks and grey mortar by height, with a
 // per-texel grain, as 8-bit sRGB codes.
@@ -91,14 +78,6 @@ AngleStats angles(const Image& codes, const Image& rebuilt) {
     return s;
 }
 
-// CPU seconds of this process so far (user + system, every thread).
-double cpuSeconds() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-           1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
 double seconds(const std::chrono::steady_clock::time_point& a,
                const std::chrono::steady_clock::time_point& b) {
     return std::chrono::duration<double>(b - a).count();
@@ -112,7 +91,7 @@ int main(int argc, char** argv) {
         if (!std::strcmp(argv[i], "--size")) size = std::atoi(argv[i + 1]);
         if (!std::strcmp(argv[i], "--repeats")) repeats = std::max(1, std::atoi(argv[i + 1]));
     }
-    const Image height = bricksWithGrain(size);
+    const Image height = bricksWithGrain(MESO_SOURCE_DIR, size);
     HeightToNormalSettings settings;
     settings.heightScaleTexels = 4;
     const Image normals = heightToNormals(height, settings);
@@ -146,11 +125,11 @@ int main(int argc, char** argv) {
         BlockImage blocks;
         for (int r = 0; r < repeats; ++r) {
             const auto a = std::chrono::steady_clock::now();
-            const double cpu = cpuSeconds();
+            const double cpu = processCpuSeconds();
             blocks = isAstc(c.format) ? encodeAstcBlocks(codes, c.format, c.content, false)
                                       : encodeBlocks(codes, c.format, c.content);
             times.push_back(seconds(a, std::chrono::steady_clock::now()));
-            cpus.push_back(cpuSeconds() - cpu);
+            cpus.push_back(processCpuSeconds() - cpu);
         }
         std::sort(times.begin(), times.end());
         std::sort(cpus.begin(), cpus.end());

@@ -13,6 +13,8 @@
 #include <meso/core/parallel.h>
 #include <meso/io/image_io.h>
 #include <meso/maps/block_compression.h>
+#include <meso_support/core/command_timing.h>
+#include <meso_support/maps/texture_bench.h>
 
 #include <algorithm>
 #include <chrono>
@@ -22,7 +24,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/resource.h>
 #include <unistd.h>
 #include <vector>
 
@@ -30,56 +31,6 @@ using namespace meso;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct RunTime {
-    double wall = 0, cpu = 0;
-};
-
-RunTime timeCommand(const std::string& command) {
-    rusage before{}, after{};
-    getrusage(RUSAGE_CHILDREN, &before);
-    const auto a = std::chrono::steady_clock::now();
-    const int status = std::system((command + " >/dev/null 2>&1").c_str());
-    const auto b = std::chrono::steady_clock::now();
-    getrusage(RUSAGE_CHILDREN, &after);
-    if (status != 0) std::fprintf(stderr, "command failed (%d): %s\n", status, command.c_str());
-    const auto cpu = [](const rusage& r) {
-        return double(r.ru_utime.tv_sec + r.ru_stime.tv_sec) +
-               1e-6 * double(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
-    };
-    return {std::chrono::duration<double>(b - a).count(), cpu(after) - cpu(before)};
-}
-
-RunTime medianRun(const std::string& command, int repeats) {
-    std::vector<double> wall, cpu;
-    for (int i = 0; i < repeats; ++i) {
-        const RunTime t = timeCommand(command);
-        wall.push_back(t.wall), cpu.push_back(t.cpu);
-    }
-    std::sort(wall.begin(), wall.end());
-    std::sort(cpu.begin(), cpu.end());
-    return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
-}
-
-double psnr(const Image& a, const Image& b, int first, int count) {
-    double sum = 0;
-    for (size_t i = 0; i < a.pixelCount(); ++i)
-        for (int c = first; c < first + count; ++c) {
-            const double d = double(a.data()[i * size_t(a.channels()) + size_t(c)]) -
-                             b.data()[i * size_t(b.channels()) + size_t(c)];
-            sum += d * d;
-        }
-    return 10 * std::log10(1.0 / std::max(sum / double(a.pixelCount() * size_t(count)), 1e-20));
-}
-
-Image readOrExit(const std::string& path) {
-    Result<LoadedImage> loaded = readImage(path);
-    if (!loaded) {
-        std::fprintf(stderr, "error: %s\n", loaded.error().message().c_str());
-        std::exit(1);
-    }
-    return std::move(loaded->image);
-}
 
 // Light-probe radiance to sRGB codes: exposure, Reinhard's x / (1 + x), the sRGB curve.
 Image toneMapped(const Image& hdr, int tilesX, int tilesY) {
@@ -140,25 +91,22 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    char self[4096] = {};
-    const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
-    const fs::path bin = fs::path(std::string(self, size_t(std::max<ssize_t>(n, 0)))).parent_path();
-    const std::string meso = (bin / "meso").string();
+    const std::string meso = programBesideThisOne("meso");
     const fs::path dir =
         fs::temp_directory_path() / ("meso-bench-bc13-" + std::to_string(getpid()));
     fs::create_directories(dir);
     const auto at = [&](const std::string& name) { return (dir / name).string(); };
-    const bool haveNvtt = std::system("command -v nvcompress >/dev/null 2>&1") == 0;
+    const bool haveNvtt = haveCommand("nvcompress");
 
     // The images, as 8-bit codes.
     std::vector<std::pair<std::string, Image>> images;
     const std::string probe = "/usr/share/blender/datafiles/studiolights/world/courtyard.exr";
     if (fs::exists(probe)) {
-        const Image photo = quantized(toneMapped(readOrExit(probe), 2, 2));
+        const Image photo = quantized(toneMapped(readImageOrExit(probe), 2, 2));
         images.emplace_back("photo 2048x1024", photo);
         // A base-colour bake of the photograph on the sample sphere.
         ImageWriteOptions png;
-        (void)writeImage(at("photo.png"), toneMapped(readOrExit(probe), 1, 1), png);
+        (void)writeImage(at("photo.png"), toneMapped(readImageOrExit(probe), 1, 1), png);
         std::ifstream sphere(std::string(MESO_SOURCE_DIR) + "/data/sample/sphere.obj");
         std::ofstream high(at("high.obj"));
         high << "mtllib high.mtl\nusemtl photo\n" << sphere.rdbuf();
@@ -174,7 +122,7 @@ int main(int argc, char** argv) {
                 if (entry.path().filename().string().rfind("base", 0) == 0 &&
                     entry.path().extension() == ".png") {
                     images.emplace_back("base-colour bake 2048x2048",
-                                        quantized(readOrExit(entry.path().string())));
+                                        quantized(readImageOrExit(entry.path().string())));
                     break;
                 }
         } else {
@@ -184,7 +132,7 @@ int main(int argc, char** argv) {
     {
         // meso's texture in data/, grey as colour, tiled 4 × 4 to 2048².
         const Image bricks =
-            readOrExit(std::string(MESO_SOURCE_DIR) + "/data/sample/bricks_height.png");
+            readImageOrExit(std::string(MESO_SOURCE_DIR) + "/data/sample/bricks_height.png");
         Image tiled(bricks.width() * 4, bricks.height() * 4, 3);
         for (int y = 0; y < tiled.height(); ++y)
             for (int x = 0; x < tiled.width(); ++x)
@@ -214,7 +162,7 @@ int main(int argc, char** argv) {
             const RunTime tMeso = medianRun(ours, repeats);
             const auto row = [&](const char* tool, const RunTime& t, double speedup,
                                  double cpuRatio, const std::string& file) {
-                const Image decoded = readOrExit(file);
+                const Image decoded = readImageOrExit(file);
                 char alpha[16] = "-";
                 if (bc3) std::snprintf(alpha, sizeof(alpha), "%.2f", psnr(source, decoded, 3, 1));
                 std::printf("%-31s %-4s %-16s %7.3f %7.3f %7.2fx %7.2fx %8.2f %8s\n", name.c_str(),

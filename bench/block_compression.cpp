@@ -15,6 +15,8 @@
 #include <meso/maps/block_compression.h>
 #include <meso/maps/encoding.h>
 #include <meso/maps/height_to_normal.h>
+#include <meso_support/core/command_timing.h>
+#include <meso_support/maps/texture_bench.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,7 +29,6 @@
 #include <iterator>
 #include <numbers>
 #include <string>
-#include <sys/resource.h>
 #include <unistd.h>
 #include <vector>
 
@@ -35,21 +36,6 @@ using namespace meso;
 namespace fs = std::filesystem;
 
 namespace {
-
-// Heights of a real-looking surface: the bricks sample tiled 4×4 plus a fine sin·sin grain.
-Image bricksWithGrain(int size) {
-    const Image bricks =
-        readImage(std::string(MESO_SOURCE_DIR) + "/data/sample/bricks_height.png")->image;
-    Image h(size, size, 1);
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-            const int bx = (x * 4 * bricks.width() / size) % bricks.width();
-            const int by = (y * 4 * bricks.height() / size) % bricks.height();
-            h.at(x, y, 0) =
-                float(bricks.at(bx, by, 0) + 0.02 * std::sin(x * 0.9) * std::sin(y * 1.3));
-        }
-    return h;
-}
 
 // Copies a PNG without its "meST" chunk (io/png_strips.h).
 void writeWithoutStripChunk(const std::string& from, const std::string& to) {
@@ -64,39 +50,6 @@ void writeWithoutStripChunk(const std::string& from, const std::string& to) {
         at += 12 + size;
     }
     std::ofstream(to, std::ios::binary) << out;
-}
-
-// Wall and CPU (user + system, of the child) seconds of one run. On a shared machine the CPU
-// time is the steadier figure; the goal is stated in wall time.
-struct RunTime {
-    double wall = 0, cpu = 0;
-};
-
-RunTime timeCommand(const std::string& command) {
-    rusage before{}, after{};
-    getrusage(RUSAGE_CHILDREN, &before);
-    const auto a = std::chrono::steady_clock::now();
-    const int status = std::system((command + " >/dev/null 2>&1").c_str());
-    const auto b = std::chrono::steady_clock::now();
-    getrusage(RUSAGE_CHILDREN, &after);
-    if (status != 0) std::fprintf(stderr, "command failed (%d): %s\n", status, command.c_str());
-    const auto cpu = [](const rusage& r) {
-        return double(r.ru_utime.tv_sec + r.ru_stime.tv_sec) +
-               1e-6 * double(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
-    };
-    return {std::chrono::duration<double>(b - a).count(), cpu(after) - cpu(before)};
-}
-
-// Medians of wall and CPU time over `repeats` runs.
-RunTime medianRun(const std::string& command, int repeats) {
-    std::vector<double> wall, cpu;
-    for (int i = 0; i < repeats; ++i) {
-        const RunTime t = timeCommand(command);
-        wall.push_back(t.wall), cpu.push_back(t.cpu);
-    }
-    std::sort(wall.begin(), wall.end());
-    std::sort(cpu.begin(), cpu.end());
-    return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
 struct AngleStats {
@@ -128,25 +81,6 @@ std::string fmtRatio(double r) {
     char text[32];
     std::snprintf(text, sizeof(text), "%.2fx", r);
     return text;
-}
-
-double psnr(const Image& a, const Image& b) {
-    double sum = 0;
-    for (size_t i = 0; i < a.pixelCount(); ++i) {
-        const double d =
-            double(a.data()[i * size_t(a.channels())]) - b.data()[i * size_t(b.channels())];
-        sum += d * d;
-    }
-    return 10 * std::log10(1.0 / std::max(sum / double(a.pixelCount()), 1e-20));
-}
-
-Image decodedLevel0(const std::string& path) {
-    const Result<LoadedImage> loaded = readImage(path);
-    if (!loaded) {
-        std::fprintf(stderr, "error: %s\n", loaded.error().message().c_str());
-        std::exit(1);
-    }
-    return loaded->image;
 }
 
 // Angle in degrees as a colour: black 0°, through red to yellow at `top` and white beyond.
@@ -191,15 +125,12 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    char self[4096] = {};
-    const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
-    const fs::path bin = fs::path(std::string(self, size_t(std::max<ssize_t>(n, 0)))).parent_path();
-    const std::string meso = (bin / "meso").string();
+    const std::string meso = programBesideThisOne("meso");
     const fs::path dir = fs::temp_directory_path() / ("meso-bench-bc-" + std::to_string(getpid()));
     fs::create_directories(dir);
     const auto at = [&](const char* name) { return (dir / name).string(); };
 
-    const Image height = bricksWithGrain(size);
+    const Image height = bricksWithGrain(MESO_SOURCE_DIR, size);
     HeightToNormalSettings settings;
     settings.heightScaleTexels = 4;
     const Image normalCodes =
@@ -213,7 +144,7 @@ int main(int argc, char** argv) {
     (void)writeImage(at("height.tga"), height, png);
     const Image normalSource = readImage(at("normal.png"))->image; // the 8-bit codes as stored
     const Image heightSource = readImage(at("height.png"))->image;
-    const bool haveNvtt = std::system("command -v nvcompress >/dev/null 2>&1") == 0;
+    const bool haveNvtt = haveCommand("nvcompress");
 
     std::printf("Block compression, %d² maps, whole runs median of %d, %d threads\n\n", size,
                 repeats, activeThreadCount());
@@ -249,9 +180,9 @@ int main(int argc, char** argv) {
     const double tMesoBc4 = std::chrono::duration<double>(t1 - t0).count();
     const double tMesoBc5Encode = std::chrono::duration<double>(t2 - t1).count();
 
-    const AngleStats mesoError = angularError(normalSource, decodedLevel0(at("meso_bc5.dds")));
+    const AngleStats mesoError = angularError(normalSource, readImageOrExit(at("meso_bc5.dds")));
     const AngleStats mesoTgaError =
-        angularError(normalSource, decodedLevel0(at("meso_bc5_tga.dds")));
+        angularError(normalSource, readImageOrExit(at("meso_bc5_tga.dds")));
     const auto angles = [](const AngleStats& e) {
         char text[96];
         std::snprintf(text, sizeof(text), "%9.3f %8.3f %8.3f %8s", e.mean, e.p99, e.max, "-");
@@ -264,23 +195,23 @@ int main(int argc, char** argv) {
     };
     AngleStats nvError;
     if (haveNvtt) {
-        nvError = angularError(normalSource, decodedLevel0(at("nv_bc5.dds")));
+        nvError = angularError(normalSource, readImageOrExit(at("nv_bc5.dds")));
         row("nvcompress -bc5 -normal -nomips (.tga)", tNvBc5, 1.0, angles(nvError).c_str());
     }
     row("meso convert --format bc5 (.png)", tMesoBc5, haveNvtt ? tNvBc5.wall / tMesoBc5.wall : 0,
         angles(mesoError).c_str());
     row("meso convert --format bc5 (.png, libpng)", tMesoBc5Plain,
         haveNvtt ? tNvBc5.wall / tMesoBc5Plain.wall : 0,
-        angles(angularError(normalSource, decodedLevel0(at("meso_bc5_plain.dds")))).c_str());
+        angles(angularError(normalSource, readImageOrExit(at("meso_bc5_plain.dds")))).c_str());
     row("meso convert --format bc5 (.tga)", tMesoBc5Tga,
         haveNvtt ? tNvBc5.wall / tMesoBc5Tga.wall : 0, angles(mesoTgaError).c_str());
     row("meso encodeBlocks bc5 (in memory, wall)", {tMesoBc5Encode, 0}, 0,
         angles(mesoError).c_str());
     if (haveNvtt)
         row("nvcompress -bc4 -nomips (.tga)", tNvBc4, 1.0,
-            decibels(psnr(heightSource, decodedLevel0(at("nv_bc4.dds")))).c_str());
+            decibels(psnr(heightSource, readImageOrExit(at("nv_bc4.dds")), 0, 1)).c_str());
     row("meso encodeBlocks bc4 (in memory, wall)", {tMesoBc4, 0}, 0,
-        decibels(psnr(heightSource, *decodeBlocks(bc4))).c_str());
+        decibels(psnr(heightSource, *decodeBlocks(bc4), 0, 1)).c_str());
 
     std::printf("\n%-44s %10s %14s\n", "format", "bits/texel", "file bytes/tx");
     const double texels = double(size) * size;
