@@ -1,13 +1,14 @@
 // BC1 and BC3 against NVIDIA Texture Tools' nvcompress (-bc1, -bc3), side by side in one run on
 // colour textures: a photograph (Blender's courtyard light probe, tone-mapped to sRGB codes and
 // tiled to 2048 × 1024), a base-colour bake (`meso bake --map base-color` of that photograph
-// mapped on data/sample/sphere.obj, 2048²) and meso's texture in data/ (the bricks height map
-// as grey colour, tiled to 2048²). BC3 cases add an alpha channel (soft vignette with hard-edged
-// holes). For each image and format: the whole command (read the image, encode, write DDS) as wall
-// and CPU time, median of --repeats, with nvcompress's wall and CPU time over meso's; PSNR of RGB
-// (and alpha for BC3) of each file decoded by meso's DDS reader against the 8-bit source; and
-// meso's in-memory encode in Mpix/s on one thread and on all. nvcompress reads TGA (it misreads
-// PNG, see bench_block_compression); meso reads the same pixels from PNG.
+// mapped on data/sample/sphere.obj, 2048²) and meso's texture in data/ (the 256² bricks height
+// map as grey colour, tiled 4 × 4 to 1024²). BC3 cases add an alpha channel (soft vignette with
+// hard-edged holes). For each image and format: the whole command (read the image, encode, write
+// DDS) as wall and CPU time, median of --repeats, with nvcompress's wall and CPU time over meso's;
+// PSNR of RGB (and alpha for BC3, to 3 decimals: the grey bricks' figures differ in the third) of
+// each file decoded by meso's DDS reader against the 8-bit source; and meso's in-memory encode in
+// Mpix/s on one thread and on all. nvcompress reads TGA (it misreads PNG, see
+// bench_block_compression); meso reads the same pixels from PNG.
 //
 //   build/bin/bench_bc1_bc3 [--repeats R]
 #include <meso/core/parallel.h>
@@ -130,7 +131,7 @@ int main(int argc, char** argv) {
         }
     }
     {
-        // meso's texture in data/, grey as colour, tiled 4 × 4 to 2048².
+        // meso's texture in data/, grey as colour, tiled 4 × 4 (1024² from the 256² sample).
         const Image bricks =
             readImageOrExit(std::string(MESO_SOURCE_DIR) + "/data/sample/bricks_height.png");
         Image tiled(bricks.width() * 4, bricks.height() * 4, 3);
@@ -138,7 +139,9 @@ int main(int argc, char** argv) {
             for (int x = 0; x < tiled.width(); ++x)
                 for (int c = 0; c < 3; ++c)
                     tiled.at(x, y, c) = bricks.at(x % bricks.width(), y % bricks.height(), 0);
-        images.emplace_back("bricks (data/) tiled 2048x2048", quantized(tiled));
+        images.emplace_back("bricks (data/) tiled " + std::to_string(tiled.width()) + "x" +
+                                std::to_string(tiled.height()),
+                            quantized(tiled));
     }
 
     std::printf("BC1 / BC3 against nvcompress, whole runs median of %d, %d threads\n\n", repeats,
@@ -164,8 +167,8 @@ int main(int argc, char** argv) {
                                  double cpuRatio, const std::string& file) {
                 const Image decoded = readImageOrExit(file);
                 char alpha[16] = "-";
-                if (bc3) std::snprintf(alpha, sizeof(alpha), "%.2f", psnr(source, decoded, 3, 1));
-                std::printf("%-31s %-4s %-16s %7.3f %7.3f %7.2fx %7.2fx %8.2f %8s\n", name.c_str(),
+                if (bc3) std::snprintf(alpha, sizeof(alpha), "%.3f", psnr(source, decoded, 3, 1));
+                std::printf("%-31s %-4s %-16s %7.3f %7.3f %7.2fx %7.2fx %8.3f %8s\n", name.c_str(),
                             blockFormatInfo(format).name, tool, t.wall, t.cpu, speedup, cpuRatio,
                             psnr(source, decoded, 0, 3), alpha);
             };
