@@ -17,7 +17,7 @@ void main() {
     const float distance = length(toLight);
     const vec3 l = toLight / distance;
     const vec3 v = normalize(-positionCamera.xyz);
-    const vec2 terms = lightingTerms(n, l, v, textureLod(uGlossMap, aUv, 0.0).r);
+    const vec2 terms = lightingTerms(n, l, v, glossLodAt(aUv, 0.0));
     const vec3 light = frame.lightColor.rgb * lightAttenuation(distance);
     vDiffuseLight = vec3(material.ambient) + light * terms.x;
     vSpecularLight = light * terms.y * material.specular.rgb;

@@ -23,6 +23,7 @@ layout(std140, binding = MESO_BLOCK_MATERIAL) uniform MaterialBlock {
     float shininess;   // exponent; the gloss map multiplies it
     float heightScale; // bump strength: mesh units per height unit
     int specularModel; // MESO_SPECULAR_BLINN_PHONG or MESO_SPECULAR_PHONG
+    ivec4 mapTopRowFirst; // per map slot: 1 where the texture's rows are the file's, top first
 } material;
 
 layout(std140, binding = MESO_BLOCK_TECHNIQUE) uniform TechniqueBlock {

@@ -28,7 +28,7 @@ void main() {
         for (int i = 0; i < nx; ++i) {
             const vec2 offset = (vec2(i, j) + 0.5) / vec2(nx, ny) - 0.5;
             const vec2 uv = vUv + offset.x * dx + offset.y * dy;
-            const vec3 normal = tangentNormalFromTexel(textureLod(uNormalMap, uv, 0.0).xyz);
+            const vec3 normal = normalTangentLodAt(uv, 0.0);
             sum += shade(normal, l, v, albedo, gloss, attenuation);
         }
     oColor = vec4(sum / float(nx * ny), 1.0);

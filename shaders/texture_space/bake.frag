@@ -11,7 +11,7 @@ layout(location = MESO_OUTPUT_COLOR) out vec4 oColor;
 
 void main() {
     const float distance = length(vLightTangent);
-    const vec3 normal = tangentNormalFromTexel(textureLod(uNormalMap, vUv, 0.0).xyz);
+    const vec3 normal = normalTangentLodAt(vUv, 0.0);
     oColor = vec4(shade(normal, vLightTangent / distance, normalize(vViewTangent), albedoAt(vUv),
                         glossAt(vUv), lightAttenuation(distance)),
                   1.0);

@@ -82,6 +82,11 @@ struct MaterialBlock {
     float heightScale = 0; // bump: mesh units of height per unit of the height map, over a
                            // surface whose tangent and bitangent span one mesh unit per UV unit
     int specularModel = 0; // kSpecularBlinnPhong or kSpecularPhong
+    // Per map slot (albedo, normal, height, gloss): 1 where the bound texture holds the file's
+    // rows top first, as ASTC blocks uploaded as they are do (compressed_texture.h); the shaders
+    // sample it at v' = 1 − v (lib/maps.glsl). 0 for every other texture (rows flipped on
+    // upload) and for the 1×1 defaults.
+    glm::ivec4 mapTopRowFirst{0};
 };
 
 // Sixteen free floats for each technique; techniques document which they use.

@@ -7,7 +7,7 @@ namespace meso::render {
 namespace {
 
 // `colourSlot`: the albedo, whose texels are sRGB colour by meso's rule (as the decoded path reads
-// them), whether or not a legacy DXT file could say so.
+// them), whether or not a legacy DXT file, or an ASTC file of unstated space, says so.
 GLenum internalFormat(const BlockTexture& texture, bool colourSlot) {
     const bool srgbS3tc = texture.srgb || colourSlot;
     switch (texture.format) {
@@ -26,23 +26,31 @@ GLenum internalFormat(const BlockTexture& texture, bool colourSlot) {
         return srgbS3tc ? GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT : GL_COMPRESSED_RGBA_S3TC_DXT5_EXT;
     case BlockFormat::kBc6h: return GL_COMPRESSED_RGB_BPTC_UNSIGNED_FLOAT;
     case BlockFormat::kBc6hSigned: return GL_COMPRESSED_RGB_BPTC_SIGNED_FLOAT;
-    default: break; // ASTC: flippedForUpload refuses it (uploadable is false)
+    default: break;
     }
-    return GL_COMPRESSED_RED_RGTC1;
+    // ASTC, by block size: the KHR enums run 4x4 .. 12x12 in BlockFormat's order, the sRGB ones
+    // likewise from their own base. sRGB in the albedo slot, as S3TC.
+    const int step = int(texture.format) - int(BlockFormat::kAstc4x4);
+    return GLenum(
+        (srgbS3tc ? GL_COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR : GL_COMPRESSED_RGBA_ASTC_4x4_KHR) +
+        step);
 }
 
-// S3TC is an extension in GL 4.5 core (patents kept it out of the core profile).
-bool uploadable(const BlockTexture& texture, bool colourSlot) {
+} // namespace
+
+bool glSamples(const BlockTexture& texture, bool colourSlot) {
     const BlockFormat f = texture.format;
-    if (isAstc(f)) return false;
+    // ASTC and S3TC are extensions to GL 4.5 core (S3TC: patents kept it out of the core).
+    if (isAstc(f)) return epoxy_has_gl_extension("GL_KHR_texture_compression_astc_ldr");
     if (f != BlockFormat::kBc1 && f != BlockFormat::kBc2 && f != BlockFormat::kBc3) return true;
     return epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc") &&
            (!(texture.srgb || colourSlot) || epoxy_has_gl_extension("GL_EXT_texture_sRGB"));
 }
 
-} // namespace
+bool topRowFirst(const BlockTexture& texture) { return isAstc(texture.format); }
 
 Result<BlockTexture> flippedForUpload(const BlockTexture& texture, const std::string& path) {
+    if (topRowFirst(texture)) return texture;
     BlockTexture flipped = texture;
     for (size_t l = 0; l < texture.levels.size(); ++l) {
         Result<BlockImage> level = flippedVertically(texture.levels[l], path);
@@ -58,7 +66,7 @@ Result<BlockTexture> flippedForUpload(const BlockTexture& texture, const std::st
 }
 
 unsigned uploadBlockTexture(const BlockTexture& flipped, bool greyColour) {
-    if (!uploadable(flipped, greyColour)) return 0;
+    if (!glSamples(flipped, greyColour)) return 0;
     const BlockImage& base = flipped.levels.at(0);
     const int levels = int(flipped.levels.size());
     const GLenum internal = internalFormat(flipped, greyColour);
@@ -80,6 +88,11 @@ unsigned uploadBlockTexture(const BlockTexture& flipped, bool greyColour) {
         glTextureParameteri(id, GL_TEXTURE_SWIZZLE_G, GL_RED);
         glTextureParameteri(id, GL_TEXTURE_SWIZZLE_B, GL_RED);
     }
+    // ASTC normal layouts read as bc5 does, (x, y, 0): the shaders rebuild z where blue is 0.
+    const BlockContent layout = astcNormalLayout(flipped);
+    if (layout == BlockContent::kTangentNormal) // xxxy: x in RGB, y in alpha
+        glTextureParameteri(id, GL_TEXTURE_SWIZZLE_G, GL_ALPHA);
+    if (layout != BlockContent::kData) glTextureParameteri(id, GL_TEXTURE_SWIZZLE_B, GL_ZERO);
     return id;
 }
 

@@ -8,6 +8,7 @@
 #include <meso/render/technique_registry.h>
 #include "support/test_scenes.h"
 
+#include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,12 +73,13 @@ Image heightMap(int size) {
 
 // Level 0 only: the maps are 64² on a plane about 110 pixels wide, magnified, so every upload
 // samples its level 0 bilinearly (meso's chain and glGenerateTextureMipmap's never mix in).
-BlockTexture oneLevel(const Image& image, BlockFormat format) {
-    Result<BlockTexture> texture = encodeBlockTexture(
-        {&image, 1}, format, false,
-        format == BlockFormat::kBc5 ? std::map<std::string, std::string>{{"map", "normal"}}
-                                    : std::map<std::string, std::string>{},
-        "test");
+// `normalLayout`: the metadata of a tangent-space map (bc5 needs it; ASTC stores xxxy, or rg
+// where "encoding" says so).
+BlockTexture oneLevel(const Image& image, BlockFormat format, const char* normalLayout = nullptr) {
+    std::map<std::string, std::string> metadata;
+    if (format == BlockFormat::kBc5 || normalLayout) metadata["map"] = "normal";
+    if (normalLayout) metadata["encoding"] = normalLayout;
+    Result<BlockTexture> texture = encodeBlockTexture({&image, 1}, format, false, metadata, "test");
     EXPECT_TRUE(texture.ok());
     return *texture;
 }
@@ -95,14 +97,18 @@ struct Renders {
     Image compressed, decoded, source;
 };
 
+// `srgb`: the maps are sRGB codes, decoded to linear for the uncompressed renders as readImage
+// does for the albedo slot (which sRGB-samples S3TC and ASTC blocks of any stated space).
 Renders renderThreeWays(MapSlot slot, const Image& source, BlockFormat format,
-                        const std::string& technique) {
-    const BlockTexture blocks = oneLevel(source, format);
+                        const std::string& technique, const char* normalLayout = nullptr,
+                        bool srgb = false) {
+    const BlockTexture blocks = oneLevel(source, format, normalLayout);
     LoadedScene s = planeScene();
     Renders r;
-    s.maps[int(slot)] = source;
+    const auto asRead = [&](const Image& image) { return srgb ? srgbDecoded(image) : image; };
+    s.maps[int(slot)] = asRead(source);
     r.source = renderWith(s, technique, "source");
-    s.maps[int(slot)] = (*decodeBlockTexture(blocks, "test"))[0];
+    s.maps[int(slot)] = asRead((*decodeBlockTexture(blocks, "test"))[0]);
     r.decoded = renderWith(s, technique, "decoded");
     s.blockMaps[int(slot)] = *flippedForUpload(blocks, "test");
     r.compressed = renderWith(s, technique, "compressed");
@@ -134,6 +140,53 @@ TEST(CompressedTexture, Bc7AlbedoRendersLikeTheDecodedMap) {
 TEST(CompressedTexture, Bc4HeightRendersLikeTheDecodedMap) {
     expectRendersLikeTheFormat(
         renderThreeWays(MapSlot::kHeight, heightMap(64), BlockFormat::kBc4, "bump"));
+}
+
+// ASTC blocks go up as the file holds them, rows top first, where the driver has
+// GL_KHR_texture_compression_astc_ldr (llvmpipe does), and the shaders sample them at 1 − v; the
+// normal layouts are swizzled to bc5's (x, y, 0). The renders match the decoded map's, which a
+// wrong flip or layout would not (the maps are asymmetric in v). Without the extension
+// uploadBlockTexture gives 0 and the renderer uploads the decoded texels.
+void expectAstcUpload(const BlockTexture& texture, bool colourSlot) {
+    ASSERT_TRUE(headlessContext(GlProfile::kCore45).ok());
+    EXPECT_TRUE(topRowFirst(texture));
+    const unsigned id = uploadBlockTexture(*flippedForUpload(texture, "test"), colourSlot);
+    if (!glSamples(texture, colourSlot)) {
+        EXPECT_EQ(id, 0u);
+        return;
+    }
+    ASSERT_NE(id, 0u);
+    GLint compressed = 0, internal = 0;
+    glGetTextureLevelParameteriv(id, 0, GL_TEXTURE_COMPRESSED, &compressed);
+    glGetTextureLevelParameteriv(id, 0, GL_TEXTURE_INTERNAL_FORMAT, &internal);
+    GLuint name = id;
+    glDeleteTextures(1, &name);
+    EXPECT_EQ(compressed, GL_TRUE);
+    // 6x6, sRGB in the albedo slot.
+    EXPECT_EQ(internal, (colourSlot ? GL_COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR
+                                    : GL_COMPRESSED_RGBA_ASTC_4x4_KHR) +
+                            4);
+}
+
+TEST(CompressedTexture, AstcNormalMapXxxyRendersLikeTheDecodedMap) {
+    const Image normals = waveNormalCodes(64);
+    expectAstcUpload(oneLevel(normals, BlockFormat::kAstc6x6, "xxxy"), false);
+    expectRendersLikeTheFormat(
+        renderThreeWays(MapSlot::kNormal, normals, BlockFormat::kAstc6x6, "normal", "xxxy"));
+}
+
+TEST(CompressedTexture, AstcNormalMapRgRendersLikeTheDecodedMap) {
+    const Image normals = waveNormalCodes(64);
+    expectAstcUpload(oneLevel(normals, BlockFormat::kAstc6x6, "rg"), false);
+    expectRendersLikeTheFormat(
+        renderThreeWays(MapSlot::kNormal, normals, BlockFormat::kAstc6x6, "normal", "rg"));
+}
+
+TEST(CompressedTexture, AstcAlbedoRendersLikeTheDecodedMap) {
+    const Image colour = colourMap(64);
+    expectAstcUpload(oneLevel(colour, BlockFormat::kAstc6x6), true);
+    expectRendersLikeTheFormat(
+        renderThreeWays(MapSlot::kAlbedo, colour, BlockFormat::kAstc6x6, "phong", nullptr, true));
 }
 
 TEST(CompressedTexture, FlipRefusesLevelsThatSplitBlocks) {

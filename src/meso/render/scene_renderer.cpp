@@ -59,14 +59,17 @@ MaterialBlock makeMaterialBlock(const Material& material) {
 
 SceneRenderer::SceneRenderer(const LoadedScene& scene) : mMesh(scene.mesh), mGpuMesh(scene.mesh) {
     for (int s = 0; s < kMapSlotCount; ++s) {
-        // Blocks as they are where the GL takes them (0: it does not, e.g. S3TC without its
-        // extension), else the decoded texels.
+        // Blocks as they are where the GL takes them (0: it does not, e.g. S3TC or ASTC without
+        // its extension), else the decoded texels. ASTC heights go up decoded: the marchers
+        // address height texels directly, and ASTC's rows stay top first (lib/maps.glsl).
+        const std::optional<BlockTexture>& blockMap = scene.blockMaps[s];
+        const bool asBlocks = blockMap && !(s == int(MapSlot::kHeight) && topRowFirst(*blockMap));
         const unsigned blocks =
-            scene.blockMaps[s] ? uploadBlockTexture(*scene.blockMaps[s], s == int(MapSlot::kAlbedo))
-                               : 0;
-        if (blocks)
+            asBlocks ? uploadBlockTexture(*blockMap, s == int(MapSlot::kAlbedo)) : 0;
+        if (blocks) {
             mMaps[s] = Texture(blocks);
-        else if (scene.maps[s])
+            mTopRowFirst[s] = topRowFirst(*blockMap);
+        } else if (scene.maps[s])
             mMaps[s] = Texture::fromMap(*scene.maps[s], kSlotKinds[s]);
         mDefaults[s] = Texture::fromMap(defaultMapImage(kSlotKinds[s]), kSlotKinds[s]);
     }
@@ -81,7 +84,9 @@ SceneRenderer::~SceneRenderer() { glDeleteBuffers(3, mBuffers); }
 void SceneRenderer::draw(Technique& technique, const FrameSettings& settings,
                          const TechniqueBlock& values, int x, int y, int width, int height) {
     const FrameBlock frame = makeFrameBlock(settings, width, height);
-    const MaterialBlock material = makeMaterialBlock(settings.material);
+    MaterialBlock material = makeMaterialBlock(settings.material);
+    for (int s = 0; s < kMapSlotCount; ++s)
+        material.mapTopRowFirst[s] = mTopRowFirst[s] && settings.mapEnabled[s] ? 1 : 0;
     glNamedBufferSubData(mBuffers[0], 0, sizeof(frame), &frame);
     glNamedBufferSubData(mBuffers[1], 0, sizeof(material), &material);
     glNamedBufferSubData(mBuffers[2], 0, sizeof(values), &values);

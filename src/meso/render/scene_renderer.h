@@ -48,6 +48,7 @@ private:
     GpuMesh mGpuMesh;
     Texture mMaps[kMapSlotCount]; // empty where the scene has no map
     Texture mDefaults[kMapSlotCount];
+    bool mTopRowFirst[kMapSlotCount] = {}; // mMaps[s] holds ASTC blocks as the file does
     unsigned mBuffers[3] = {};
 };
 

@@ -197,7 +197,7 @@ TEST(Bindings, EveryTechniqueProgramMatchesTheHeader) {
 
 TEST(Bindings, FrameBlockIsStd140Sized) {
     EXPECT_EQ(sizeof(FrameBlock), 6 * 64 + 7 * 16);
-    EXPECT_EQ(sizeof(MaterialBlock), 48u);
+    EXPECT_EQ(sizeof(MaterialBlock), 64u);
 }
 
 } // namespace
