@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # BC1, BC3 and BC6H end to end: `meso convert` writes a colour PNG with alpha as BC1 (alpha cut
-# at 0.5) and BC3, an OpenEXR as BC6H (unsigned and signed), in DDS and KTX2; `meso info` reports
+# at 0.5) and BC3 (and BC7 and ASTC, which store it as they store no normal map), an OpenEXR as
+# BC6H (unsigned and signed), in DDS and KTX2; `meso info` reports
 # them; ktx-parse reads the KTX2 files with the Khronos format numbers; `meso bake --format bc1`
 # writes the base colour as sRGB BC1; render takes a BC6H file; bad input gives one clear line.
 set -uo pipefail
@@ -28,6 +29,20 @@ for ext in dds ktx2; do
     [[ "$(json "$out/h.$ext" "j['block_format'], j['channels']")" == "bc6h 3" ]] ||
         fail "convert --format bc6h .$ext: $(json "$out/h.$ext" j)"
 done
+# bc7 and ASTC store a map that is not a normal map the same way: RGBA, alpha kept (ASTC's
+# normal layouts would keep x and y only), zstd where asked.
+run "$meso" convert "$out/rgba.png" -o "$out/c_bc7.ktx2" --format bc7 --bc7-quality fast
+run "$meso" convert "$out/rgba.png" -o "$out/c_astc.ktx2" --format astc6x6 --zstd 3
+for f in bc7 astc; do
+    python3 - "$("$meso" info --json "$out/c_$f.ktx2")" <<'PY' || fail "convert --format $f of a colour map: $(json "$out/c_$f.ktx2" j)"
+import json, sys
+j = json.loads(sys.argv[1])
+assert j["channels"] == 4 and j["metadata"]["map"] == "texture", j
+assert abs(j["range"][3][0] - 0.2) < 0.05 and j["range"][3][1] > 0.95, j["range"]  # alpha
+assert j["range"][2][1] > 0.9, j["range"]  # blue: the bottom-left corner
+PY
+done
+[[ "$(json "$out/c_astc.ktx2" "j.get('supercompression')")" == "zstd" ]] || fail "astc --zstd: $(json "$out/c_astc.ktx2" j)"
 # BC1's cut-out alpha reaches 0 and 1 only (0.2 and 0.7 corners either side of the cut); BC3
 # keeps the gradient's ends near 0.2 and 1. HDR values come back near the source's 0.01 .. 200.
 "$meso" info "$out/c_bc1.dds" | grep -qF "A range     0.0000 .. 1.0000" || fail "bc1 alpha range: $("$meso" info "$out/c_bc1.dds")"

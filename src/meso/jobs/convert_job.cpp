@@ -45,7 +45,8 @@ const JobField<ConvertJob> kFields[] = {
     {"mesh", &ConvertJob::mesh, "mesh whose MikkTSpace frames define tangent space", {}, true},
     {"format", &ConvertJob::format,
      "block format of a .dds / .ktx2 output (auto: bc5 for tangent space, bc7 for object space; "
-     "bc1, bc3, bc6h and bc6h_sf store any texture's texels as they are: colour, alpha, HDR)",
+     "bc1, bc3, bc6h and bc6h_sf store any texture's texels as they are: colour, alpha, HDR; "
+     "bc7 and astc* do so for a map that is not a normal map, unless --force)",
      withFirstChoice("auto", blockFormatNames())},
     {"bc7-quality",
      &ConvertJob::bc7Quality,
@@ -85,8 +86,14 @@ bool isTextureFormat(const std::string& format) {
     return format == "bc1" || format == "bc3" || format == "bc6h" || format == "bc6h_sf";
 }
 
-// A colour (bc1, bc3) or HDR (bc6h, bc6h_sf) texture to blocks. 8-bit PNGs are encoded from
-// their codes as stored; other files from their values (floats as they are for bc6h).
+bool isAstcFormatName(const std::string& format) {
+    const std::optional<BlockFormat> f = parseBlockFormat(format);
+    return f && isAstc(*f);
+}
+
+// A colour (bc1, bc3; bc7 and ASTC of a map that is no normal map) or HDR (bc6h, bc6h_sf)
+// texture to blocks. 8-bit PNGs are encoded from their codes as stored; other files from their
+// values (floats as they are for bc6h). The KTX2 options (--zstd) apply.
 Result<JobResult> convertTexture(const ConvertJob& job) {
     if (!job.space.empty() || job.y != "same" || job.encoding != "same")
         return usageError("--format " + job.format +
@@ -94,6 +101,8 @@ Result<JobResult> convertTexture(const ConvertJob& job) {
                               "--encoding apply to normal maps",
                           job.output);
     const BlockFormat format = *parseBlockFormat(job.format);
+    Result<BlockFileOptions> block = blockFileOptions(job);
+    if (!block) return block.error();
     Progress progress("convert", 2, "steps");
     Result<LoadedImage> loaded =
         isHdrFormat(format) ? readImage(job.input) : readImageCodes8(job.input);
@@ -101,9 +110,10 @@ Result<JobResult> convertTexture(const ConvertJob& job) {
     progress.advance(1);
     const std::map<std::string, std::string> metadata = {{"map", "texture"}};
     if (!loaded->codes8.empty()) {
-        Result<BlockTexture> texture =
-            encodeBlockTexture(loaded->codes8, format, false, metadata, job.output);
+        Result<BlockTexture> texture = encodeBlockTexture(loaded->codes8, format, false, metadata,
+                                                          job.output, block->bc7Quality);
         if (!texture) return texture.error();
+        texture->zstdLevel = block->zstdLevel;
         AtomicFile file(job.output);
         MESO_TRY(writeBlockTexture(file.temporaryPath().string(), job.output, *texture));
         MESO_TRY(file.commit());
@@ -111,6 +121,8 @@ Result<JobResult> convertTexture(const ConvertJob& job) {
         ImageWriteOptions options;
         options.blockFormat = format;
         options.metadata = metadata;
+        options.bc7Quality = block->bc7Quality;
+        options.zstdLevel = block->zstdLevel;
         MESO_TRY(writeImage(job.output, loaded->image, options));
     }
     progress.advance(1);
@@ -203,6 +215,13 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
         blockOutput && job.space.empty() ? NormalMapDecode::kCodesWhereEnough
                                          : NormalMapDecode::kVectors);
     if (!file) return file.error();
+    // bc7 and ASTC hold colour and data textures as well as normal maps: one that is not a normal
+    // map (by its content) goes the texture path, its texels stored as they are, unless a normal-
+    // map option asks otherwise (ASTC's normal layouts would keep x and y only).
+    if (blockOutput && (job.format == "bc7" || isAstcFormatName(job.format)) && job.space.empty() &&
+        job.y == "same" && job.encoding == "same" && !job.force &&
+        file->guess.kind == NormalMapKind::kNotNormalMap)
+        return convertTexture(job);
     const Encoding encoding =
         job.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(job.encoding);
     if (job.format != "auto" && !blockOutput)
