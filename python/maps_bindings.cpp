@@ -5,6 +5,7 @@
 #include <meso/filter/color_mips.h>
 #include <meso/filter/normal_mips.h>
 #include <meso/io/image_io.h>
+#include <meso/maps/block_compression.h>
 #include <meso/maps/dither.h>
 #include <meso/maps/encoding.h>
 #include <meso/maps/green_flip.h>
@@ -37,10 +38,19 @@ void bindMaps(py::module_& m) {
     m.def(
         "write_image",
         [](const std::string& path, const Array& image, int bits,
-           const std::map<std::string, std::string>& metadata) {
+           const std::map<std::string, std::string>& metadata, const std::string& blockFormat,
+           int zstd) {
             ImageWriteOptions options;
             options.bits = bits;
             options.metadata = metadata;
+            if (blockFormat != "auto") {
+                const std::optional<BlockFormat> format = parseBlockFormat(blockFormat);
+                if (!format || !blockFormatInfo(*format).encodable)
+                    raise(usageError("unknown block format '" + blockFormat + "'"));
+                options.blockFormat = format;
+            }
+            if (zstd < 0 || zstd > 22) raise(usageError("zstd takes a level from 0 to 22"));
+            options.zstdLevel = zstd;
             const Image pixels = fromArray(image);
             Status written;
             {
@@ -51,10 +61,13 @@ void bindMaps(py::module_& m) {
         },
         py::arg("path"), py::arg("image"), py::arg("bits") = 8,
         py::arg("metadata") = std::map<std::string, std::string>{},
+        py::arg("block_format") = "auto", py::arg("zstd") = 0,
         "Writes a float32 array (height, width[, channels]) to `path`, format by extension "
         "(PNG, EXR, TIFF, TGA, DDS, KTX2, ...), atomically; values in [0, 1] for integer "
         "formats; bits 8 or 16 (integer files) or 16 / 32 (float files); metadata is stored as "
-        "meso:<key> where the format allows.");
+        "meso:<key> where the format allows. DDS / KTX2: block_format bc1, bc3, bc4, bc5, bc6h, "
+        "bc6h_sf, bc7 or astc4x4 .. astc12x12 (KTX2 only; auto: bc5 for tangent-space normals, "
+        "bc4 for one channel, bc7 otherwise), zstd a KTX2 supercompression level (0: none).");
 
     m.def(
         "encode_normal_map",

@@ -101,6 +101,24 @@ def test_write_image_round_trips_sixteen_bit_codes(assets):
         meso.write_image(str(assets / "ramp.xyz"), ramp)
 
 
+def test_write_image_takes_every_block_format(assets):
+    y, x = np.mgrid[0:64, 0:64].astype(np.float32) / 63
+    colour = np.dstack([x, y, 1 - x, 0.5 + 0.5 * y]).astype(np.float32)
+    for name, fmt in [("c.dds", "bc1"), ("c3.dds", "bc3"), ("c7.ktx2", "bc7"),
+                      ("ca.ktx2", "astc6x6"), ("h.ktx2", "bc6h")]:
+        meso.write_image(str(assets / name), colour, metadata={"map": "texture"},
+                         block_format=fmt, zstd=3 if name.endswith(".ktx2") else 0)
+        back = meso.read_image(str(assets / name))
+        assert back.shape[:2] == (64, 64), (fmt, back.shape)
+        error = np.abs(back[..., :3] - colour[..., :3]).mean()
+        assert error < 0.02, (fmt, error)
+    with pytest.raises(meso.UsageError, match="bc9"):
+        meso.write_image(str(assets / "x.dds"), colour, block_format="bc9")
+    with pytest.raises(meso.OutputError, match="DDS holds no ASTC"):
+        meso.write_image(str(assets / "x.dds"), colour, block_format="astc4x4")
+    assert not (assets / "x.dds").exists()
+
+
 def test_encodings_match_the_convert_command(assets, meso_cli):
     meso_cli("convert", assets / "normal.png", "-o", assets / "oct.png", "--encoding", "oct16",
              "--dither", "none")
