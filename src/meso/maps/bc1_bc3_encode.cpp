@@ -116,11 +116,12 @@ SingleTable makeSingleTable(int bits, bool four) {
     return table;
 }
 
-// Splits of n sorted texels into runs, and the gain n / (9 det) (four colours) or n / (4 det)
-// (three) of each: the error a split's least-squares endpoints remove is gain × |Q|², Q the sum
-// of the centred prefix sums at its run boundaries (gain 0 where every texel has one weight, det
-// = 0). Pairs i ≤ j are j-major (pair(i, j) = j (j + 1) / 2 + i), so the pairs with j ≤ m are the
-// first (m + 1)(m + 2) / 2.
+// Splits of n sorted texels into runs, and the square root of the gain n / (9 det) (four
+// colours) or n / (4 det) (three) of each: the error a split's least-squares endpoints remove is
+// gain × |Q|², Q the sum of the centred prefix sums at its run boundaries (gain 0 where every
+// texel has one weight, det = 0), so |√gain · Q| ranks the splits as that error does. Pairs i ≤ j
+// are j-major (pair(i, j) = j (j + 1) / 2 + i), so the pairs with j ≤ m are the first (m + 1)(m +
+// 2) / 2.
 struct Tables {
     uint8_t pairI[153], pairJ[153];
     // Four colours over 16 texels: triples i ≤ j ≤ k, k-major with the pairs (i, j ≤ k) inner;
@@ -135,8 +136,8 @@ struct Tables {
     // clusters fit exactly by any two runs, but best by the end runs, which need no endpoint past
     // the texels). tie = 2047 − rank by det, largest first; split4 / pair3 undo it.
     int32_t tie4[969], tie3[17][153];
-    uint8_t split4[969][3];    // (i, j, k) of each rank
-    uint8_t pair3[17][153][2]; // (i, j) of each rank, per n
+    int32_t split4[969];    // i | j << 8 | k << 16 of each rank
+    int32_t pair3[17][153]; // i | j << 8 | j << 16 of each rank, per n
     // The comparators of Batcher's odd-even merge sort of 16 keys.
     int comparators = 0;
     uint8_t compare[64][2];
@@ -150,7 +151,7 @@ Tables makeTables() {
         for (int i = 0; i <= j; ++i) s.pairI[p] = uint8_t(i), s.pairJ[p] = uint8_t(j), ++p;
     const auto gain = [](double aa, double ab, double bb, double n, double q) {
         const double det = aa * bb - ab * ab;
-        return det > 1e-9 ? float(n / (q * det)) : 0.0f;
+        return det > 1e-9 ? float(std::sqrt(n / (q * det))) : 0.0f;
     };
     const auto det = [](double aa, double ab, double bb) { return aa * bb - ab * ab; };
     // Ranks by det, largest first (ties in table order).
@@ -176,7 +177,9 @@ Tables makeTables() {
             dets4.push_back(det(aa, ab, bb));
             splits[at][0] = s.pairI[q], splits[at][1] = s.pairJ[q], splits[at][2] = uint8_t(k);
         }
-    rank(dets4, s.tie4, [&](int r, int t) { std::copy(splits[t], splits[t] + 3, s.split4[r]); });
+    rank(dets4, s.tie4, [&](int r, int t) {
+        s.split4[r] = splits[t][0] | splits[t][1] << 8 | splits[t][2] << 16;
+    });
     for (int n = 0; n <= 16; ++n) {
         std::vector<double> dets3;
         for (int q = 0; q < 153; ++q) {
@@ -186,8 +189,9 @@ Tables makeTables() {
             s.gain3[n][q] = inside ? gain(aa, ab, bb, n, 4) : 0.0f;
             dets3.push_back(inside ? det(aa, ab, bb) : -1.0);
         }
-        rank(dets3, s.tie3[n],
-             [&](int r, int q) { s.pair3[n][r][0] = s.pairI[q], s.pair3[n][r][1] = s.pairJ[q]; });
+        rank(dets3, s.tie3[n], [&](int r, int q) {
+            s.pair3[n][r] = s.pairI[q] | s.pairJ[q] << 8 | s.pairJ[q] << 16;
+        });
     }
     for (int size = 1; size < 16; size <<= 1)
         for (int k = size; k >= 1; k >>= 1)
@@ -315,15 +319,17 @@ struct Candidate {
 [[gnu::always_inline]] inline void assign(const Group& g, const IntLanes (&code)[2][3],
                                           const Lanes& steps, IntLanes (&step)[16], Lanes& error) {
     Lanes p1[3], d[3], scale, inverse;
-    for (int c = 0; c < 3; ++c)
-        for (int l = 0; l < kLanes; ++l) {
-            const int bits = c == 1 ? 6 : 5;
+    for (int c = 0; c < 3; ++c) {
+        const int bits = c == 1 ? 6 : 5;
+        MESO_LANES for (int l = 0; l < kLanes; ++l) {
             p1[c].v[l] = float(expandBits(code[1][c].v[l], bits));
             d[c].v[l] = float(expandBits(code[0][c].v[l], bits)) - p1[c].v[l];
         }
-    for (int l = 0; l < kLanes; ++l) {
+    }
+    MESO_LANES for (int l = 0; l < kLanes; ++l) {
         const float length2 = d[0].v[l] * d[0].v[l] + d[1].v[l] * d[1].v[l] + d[2].v[l] * d[2].v[l];
-        scale.v[l] = length2 > 0 ? steps.v[l] / (length2 > 0 ? length2 : 1.0f) : 0.0f;
+        const float safe = length2 > 0 ? length2 : 1.0f;
+        scale.v[l] = length2 > 0 ? steps.v[l] / safe : 0.0f;
         inverse.v[l] = 1.0f / steps.v[l];
         error.v[l] = 0;
     }
@@ -452,32 +458,41 @@ struct Candidate {
         }
 }
 
-// The highest `Size` of `count` packed scores per lane, highest first.
+// The highest `Size` of `count` packed scores per lane, highest first: an insertion network on
+// whole vectors of lanes (GCC's vector extension, whose lanes are the IntLanes' lanes).
 template <int Size>
 [[gnu::always_inline]] inline void shortlist(const IntLanes* scores, int count,
                                              IntLanes (&key)[kShortlist4]) {
-    MESO_LANES for (int l = 0; l < kLanes; ++l) {
-        int32_t top[Size] = {};
-        for (int n = 0; n < count; ++n) {
-            int32_t k = scores[n].v[l];
-            for (int s = 0; s < Size; ++s) {
-                const int32_t ks = top[s];
-                top[s] = std::max(ks, k), k = std::min(ks, k);
-            }
+    typedef int32_t Vector __attribute__((vector_size(sizeof(IntLanes))));
+    Vector top[Size];
+    for (int s = 0; s < Size; ++s) top[s] = Vector{};
+    for (int n = 0; n < count; ++n) {
+        Vector k;
+        std::memcpy(&k, scores[n].v, sizeof k);
+        for (int s = 0; s < Size; ++s) {
+            const Vector higher = top[s] > k; // all ones where top[s] stays
+            const Vector t = top[s];
+            top[s] = (t & higher) | (k & ~higher);
+            k = (k & higher) | (t & ~higher);
         }
-        for (int s = 0; s < Size; ++s) key[s].v[l] = top[s];
     }
+    for (int s = 0; s < Size; ++s) std::memcpy(key[s].v, &top[s], sizeof top[s]);
 }
 
-// A packed score: the float bits with the low 11 bits replaced by the split's tie (Tables), so
-// that one integer maximum finds the largest score (to 2⁻¹² of its value) and, among equal ones,
-// the best conditioned split. Scores are never negative, so their bits order as integers.
-[[gnu::always_inline]] inline int32_t packScore(float score, int32_t tie) {
-    return (std::bit_cast<int32_t>(score) & ~2047) | tie;
+// A packed score: the bits of |root| (√gain · Q, whose square is the error removed) with the low
+// 11 bits replaced by the split's tie (Tables), so that one integer maximum finds the largest
+// score (to 2⁻¹² of its value) and, among equal ones, the best conditioned split. A float's
+// magnitude bits order as integers.
+[[gnu::always_inline]] inline int32_t packScore(float root, int32_t tie) {
+    return (std::bit_cast<int32_t>(root) & 0x7FFFF800) | tie;
 }
 
 // Steps 1 and 2 for one mode: each lane's best quantized split (error 1e30 where none).
-[[gnu::always_inline]] inline void fitSplits(const Group& g, bool four, bool mixedCounts,
+// `needed` (in: lanes that take the mode; out: lanes whose candidate counts): three colours skip
+// the lanes whose best split cannot beat `bound` (the four-colour result) even before 565
+// rounding, and return false where no lane is left, before the costly part.
+[[gnu::always_inline]] inline bool fitSplits(const Group& g, bool four, bool mixedCounts,
+                                             const Lanes& bound, IntLanes& needed,
                                              Candidate& best) {
     const Tables& tables = meso::tables();
     Lanes pairSum[153];
@@ -499,7 +514,7 @@ template <int Size>
                 const int32_t rank = tie[q];
                 MESO_LANES for (int l = 0; l < kLanes; ++l) {
                     const float v = pairSum[q].v[l] + g.along[k].v[l];
-                    const int32_t packed = packScore(weight * (v * v), rank);
+                    const int32_t packed = packScore(weight * v, rank);
                     second.v[l] = std::max(second.v[l], std::min(top.v[l], packed));
                     top.v[l] = std::max(top.v[l], packed);
                 }
@@ -517,7 +532,7 @@ template <int Size>
                     const float v = pairSum[q0 + i].v[l];
                     const float weight = tables.gain3[count.v[l]][q0 + i];
                     const int32_t rank = tables.tie3[count.v[l]][q0 + i];
-                    const int32_t packed = packScore(weight * (v * v), rank);
+                    const int32_t packed = packScore(weight * v, rank);
                     second.v[l] = std::max(second.v[l], std::min(top.v[l], packed));
                     top.v[l] = std::max(top.v[l], packed);
                 }
@@ -532,7 +547,7 @@ template <int Size>
                 const int32_t rank = tables.tie3[16][q0 + i];
                 MESO_LANES for (int l = 0; l < kLanes; ++l) {
                     const float v = pairSum[q0 + i].v[l];
-                    const int32_t packed = packScore(weight * (v * v), rank);
+                    const int32_t packed = packScore(weight * v, rank);
                     second.v[l] = std::max(second.v[l], std::min(top.v[l], packed));
                     top.v[l] = std::max(top.v[l], packed);
                 }
@@ -540,54 +555,82 @@ template <int Size>
             segmentBest[2 * j] = top, segmentBest[2 * j + 1] = second;
         }
     }
+    for (int l = 0; l < kLanes; ++l) best.error.v[l] = 1e30f;
+    if (!four) {
+        // The least error any split leaves before rounding: the spread less the best score².
+        bool any = false;
+        for (int l = 0; l < kLanes; ++l) {
+            int32_t top = 0;
+            for (int s = 0; s < 34; s += 2) top = std::max(top, segmentBest[s].v[l]);
+            // The packed root rounded up (its low 11 bits dropped): the bound stays a bound.
+            const float root = std::bit_cast<float>((top & 0x7FFFF800) + 0x800);
+            const float total = g.spread[0].v[l] + g.spread[1].v[l] + g.spread[2].v[l];
+            needed.v[l] = needed.v[l] && (g.count.v[l] < 16 || total - root * root < bound.v[l]);
+            any |= needed.v[l] != 0;
+        }
+        if (!any) return false;
+    }
     const int size = four ? kShortlist4 : kShortlist3;
     IntLanes key[kShortlist4];
     if (four)
         shortlist<kShortlist4>(segmentBest, 34, key);
     else
         shortlist<kShortlist3>(segmentBest, 34, key);
-    for (int l = 0; l < kLanes; ++l) best.error.v[l] = 1e30f;
     // Four colours also try the split of the range fit: the texels nearest each of four entries
     // spaced evenly over their extent on the axis, which the ranking misses where quantization
     // outweighs the differences between splits (texels barely spread).
-    IntLanes extent[3];
-    if (four)
-        for (int l = 0; l < kLanes; ++l) {
-            const float lo = g.key[0].v[l], span = g.key[15].v[l] - lo;
-            int below[3] = {};
-            for (int t = 0; t < 16; ++t)
-                for (int b = 0; b < 3; ++b)
-                    below[b] += int(g.key[t].v[l] < lo + span * (float(2 * b + 1) / 6.0f));
-            for (int b = 0; b < 3; ++b) extent[b].v[l] = below[b];
-        }
+    IntLanes extent[3]{};
+    if (four) {
+        Lanes threshold[3];
+        for (int b = 0; b < 3; ++b)
+            for (int l = 0; l < kLanes; ++l) {
+                const float lo = g.key[0].v[l], span = g.key[15].v[l] - lo;
+                threshold[b].v[l] = lo + span * (float(2 * b + 1) / 6.0f);
+            }
+        for (int t = 0; t < 16; ++t)
+            for (int b = 0; b < 3; ++b)
+                for (int l = 0; l < kLanes; ++l)
+                    extent[b].v[l] += int(g.key[t].v[l] < threshold[b].v[l]);
+    }
+    IntLanes count;
+    for (int l = 0; l < kLanes; ++l) count.v[l] = int(g.count.v[l]);
+    const float* prefix = &g.prefix[0][0].v[0]; // [channel][place][lane]
     for (int s = 0; s < size + int(four); ++s) {
-        // The split's boundaries, its weights' normal equations from the prefix sums.
-        Sums f;
+        // The split's boundaries (i | j << 8 | k << 16), its weights' normal equations from the
+        // prefix sums.
+        IntLanes split;
         Lanes valid;
+        if (s == size) { // the range fit's split
+            for (int l = 0; l < kLanes; ++l) {
+                split.v[l] = extent[0].v[l] | extent[1].v[l] << 8 | extent[2].v[l] << 16;
+                valid.v[l] = 1.0f;
+            }
+        } else {
+            MESO_LANES for (int l = 0; l < kLanes; ++l) {
+                const int32_t packed = key[s].v[l];
+                const int r = 2047 - (packed & 2047);
+                valid.v[l] = (packed & ~2047) != 0 ? 1.0f : 0.0f;
+                split.v[l] = four ? tables.split4[r] : tables.pair3[0][count.v[l] * 153 + r];
+            }
+        }
+        Sums f;
         MESO_LANES for (int l = 0; l < kLanes; ++l) {
-            const bool range = s == size;
-            const int32_t packed = range ? 2048 : key[s].v[l];
-            valid.v[l] = (packed & ~2047) != 0 ? 1.0f : 0.0f;
-            const int r = range ? 0 : 2047 - (packed & 2047), n3 = int(g.count.v[l]);
-            const int i = range  ? extent[0].v[l]
-                          : four ? tables.split4[r][0]
-                                 : tables.pair3[n3][r][0];
-            const int j = range  ? extent[1].v[l]
-                          : four ? tables.split4[r][1]
-                                 : tables.pair3[n3][r][1];
-            const int k = range ? extent[2].v[l] : four ? tables.split4[r][2] : j;
+            const int i = split.v[l] & 255, j = (split.v[l] >> 8) & 255, k = split.v[l] >> 16;
             const float n = g.count.v[l];
             if (four) {
                 f.aa.v[l] = float(5 * i + 3 * j + k) / 9, f.ab.v[l] = float(2 * (k - i)) / 9;
                 f.bb.v[l] = (9 * n - float(5 * k + 3 * j + i)) / 9;
-                for (int c = 0; c < 3; ++c)
-                    f.ax[c].v[l] =
-                        (g.prefix[c][i].v[l] + g.prefix[c][j].v[l] + g.prefix[c][k].v[l]) / 3;
             } else {
                 f.aa.v[l] = float(3 * i + j) / 4, f.ab.v[l] = float(j - i) / 4;
                 f.bb.v[l] = (4 * n - float(3 * j + i)) / 4;
-                for (int c = 0; c < 3; ++c)
-                    f.ax[c].v[l] = (g.prefix[c][i].v[l] + g.prefix[c][j].v[l]) / 2;
+            }
+        }
+        for (int c = 0; c < 3; ++c) {
+            const float* p = prefix + c * 17 * kLanes;
+            MESO_LANES for (int l = 0; l < kLanes; ++l) {
+                const int i = split.v[l] & 255, j = (split.v[l] >> 8) & 255, k = split.v[l] >> 16;
+                const float pi = p[i * kLanes + l], pj = p[j * kLanes + l];
+                f.ax[c].v[l] = four ? (pi + pj + p[k * kLanes + l]) / 3 : (pi + pj) / 2;
             }
         }
         Candidate c;
@@ -600,6 +643,7 @@ template <int Size>
                     best.code[e][ch].v[l] = better ? c.code[e][ch].v[l] : best.code[e][ch].v[l];
         }
     }
+    return true;
 }
 
 // Keeps, in each lane where `allowed` and the error is lower, the candidate and its steps.
@@ -647,7 +691,8 @@ MESO_SIMD_CLONES void fitColourBlocks(const ColourBlocks& in, bool three, Colour
         if (four ? !anyFour : !three) continue;
         const Lanes& steps = four ? fourSteps : threeSteps;
         Candidate c{};
-        fitSplits(g, four, mixedCounts, c);
+        IntLanes needed = four ? fourAllowed : threeAllowed;
+        if (!fitSplits(g, four, mixedCounts, best.error, needed, c)) continue;
         Lanes error;
         assign(g, c.code, steps, step, error);
         for (int l = 0; l < kLanes; ++l) c.error.v[l] = c.error.v[l] < 1e30f ? error.v[l] : 1e30f;
@@ -657,7 +702,7 @@ MESO_SIMD_CLONES void fitColourBlocks(const ColourBlocks& in, bool three, Colour
         IntLanes refitted;
         for (int l = 0; l < kLanes; ++l) refitted.v[l] = four || g.count.v[l] < 16;
         if (!four && !mixedCounts) {
-            keepLower(c, step, threeAllowed, 0, best, out);
+            keepLower(c, step, needed, 0, best, out);
             continue;
         }
         Sums f;
@@ -675,7 +720,7 @@ MESO_SIMD_CLONES void fitColourBlocks(const ColourBlocks& in, bool three, Colour
                     c.code[e][ch].v[l] = better ? refit.code[e][ch].v[l] : c.code[e][ch].v[l];
             for (int t = 0; t < 16; ++t) step[t].v[l] = better ? refitStep[t].v[l] : step[t].v[l];
         }
-        keepLower(c, step, four ? fourAllowed : threeAllowed, four, best, out);
+        keepLower(c, step, needed, four, best, out);
     }
     // Single colours where the block barely spreads, or where no split could be fitted.
     for (int l = 0; l < kLanes; ++l) anySingle |= !(best.error.v[l] < 1e30f);
