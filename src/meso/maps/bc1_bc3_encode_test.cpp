@@ -173,7 +173,7 @@ std::vector<std::array<float, 64>> randomBlocks(int count, uint32_t seed) {
 // The ordering fit (four colours, as BC3 writes them) against the range fit, on 4,000 random
 // blocks of four kinds: lower total error on each kind (measured: 0.991, 0.883, 0.974 and 0.929
 // of the range fit's for uniform random colours, grey noise, two clusters and a gradient), and
-// on the structured kinds rarely much above it block by block (measured: 3 of 3,000 blocks more
+// on the structured kinds rarely much above it block by block (measured: 5 of 3,000 blocks more
 // than 10% above, all grey noise that barely spreads, where the refits of the range fit land on
 // other 565 codes; at most 31%). BC1, which tries three colours as well, is never above BC3.
 TEST(Bc1Bc3Encode, OrderingFitBeatsTheRangeFit) {
