@@ -12,8 +12,8 @@
 //      about their mean, is Σ|x|² − n |P_i + P_j + P_k|² / (9 det): P the prefix sums of the
 //      sorted texels at the run boundaries i ≤ j ≤ k, det the determinant of the 2×2 normal
 //      equations, which depends on i, j, k alone (a table). Along the axis P is one number (the
-//      prefix sums of t), so each of the 969 splits of 16 texels (153 for three colours) costs
-//      an add and two multiplies.
+//      prefix sums of t), so each of the 969 splits of 16 texels (153 for three colours) is
+//      ranked by |√(n / 9 det) · (P_i + P_j + P_k)|: an add and a multiply.
 //   2. Rounding endpoints to 565 moves the error by as much as good splits differ, so that score
 //      only makes a shortlist: the best two splits of each k (of each j for three colours), of
 //      those the kShortlist4 (kShortlist3) best, and for four colours the split a range fit
@@ -29,7 +29,8 @@
 //      lands nearest each channel's mean (tables of every 5- and 6-bit pair, built once): exact
 //      for blocks of one colour.
 // Opaque blocks use four colours (c0 > c1); BC1's also try three (c0 ≤ c1: c0, c1, their half and
-// transparent black at index 3, never used by an opaque texel) and keep the lower error. BC1
+// transparent black at index 3, never used by an opaque texel) where their best split, before
+// rounding, leaves less error than the four-colour result, and keep the lower error. BC1
 // blocks with cut-out texels (alpha < 0.5) use the three-colour mode, those texels sorted last,
 // out of every sum, and given index 3. BC3's colour block always decodes four colours; its alpha
 // is a BC4 block (bc4_bc5.cpp).
@@ -67,7 +68,8 @@ constexpr int kLanes = 16;
 // Splits quantized exactly per mode (step 2). On the grey bricks texture of bench/bc1_bc3.cpp, 6
 // and 3 give 31.2087 dB, as quantizing the 16 highest-scoring splits of all does; 4 and 2,
 // 31.2075 dB; keeping one split per k rather than two, 31.2069 dB at any shortlist size up to 8.
-// Three colours need 3 to give back every block they can hold exactly (the unit tests).
+// Four colours with 4 put 8 rather than 5 grey-noise blocks of the unit tests 10% above the range
+// fit; three colours need 3 to give back every block they can hold exactly.
 constexpr int kShortlist4 = 6, kShortlist3 = 3;
 // Blocks whose texels spread by at most this (Σ|x − mean|², code units) also try the single-
 // colour tables (step 4): an RMS of 2 codes over 16 texels.
