@@ -43,6 +43,21 @@ assert j["range"][2][1] > 0.9, j["range"]  # blue: the bottom-left corner
 PY
 done
 [[ "$(json "$out/c_astc.ktx2" "j.get('supercompression')")" == "zstd" ]] || fail "astc --zstd: $(json "$out/c_astc.ktx2" j)"
+# A colour map whose texels happen to be unit vectors looks like a normal map: --content texture
+# stores it as texels all the same, as it stores a grey map as bc4.
+oiiotool --pattern checker:width=8:height=8:color1=0.1,0.5,0.8:color2=0.5,0.5,1 32x32 3 -d uint8 \
+    -o "$out/unit.png" >/dev/null 2>&1 || fail "oiiotool checker"
+run "$meso" convert "$out/unit.png" -o "$out/u_auto.ktx2" --format astc4x4
+run "$meso" convert "$out/unit.png" -o "$out/u_tex.ktx2" --format astc4x4 --content texture
+[[ "$(json "$out/u_auto.ktx2" "j['metadata'].get('map'), j['channels']")" == "normal 3" ]] ||
+    fail "astc of a unit-vector map under auto: $(json "$out/u_auto.ktx2" j)"
+[[ "$(json "$out/u_tex.ktx2" "j['metadata'].get('map'), j['channels']")" == "texture 4" ]] ||
+    fail "astc --content texture: $(json "$out/u_tex.ktx2" j)"
+oiiotool --pattern fill:top=0.2:bottom=0.9 32x32 1 -d uint8 -o "$out/grey.png" >/dev/null 2>&1 ||
+    fail "oiiotool grey"
+run "$meso" convert "$out/grey.png" -o "$out/g.dds" --format bc4 --content texture
+[[ "$(json "$out/g.dds" "j['block_format'], j['channels']")" == "bc4 1" ]] ||
+    fail "bc4 of a grey map: $(json "$out/g.dds" j)"
 # BC1's cut-out alpha reaches 0 and 1 only (0.2 and 0.7 corners either side of the cut); BC3
 # keeps the gradient's ends near 0.2 and 1. HDR values come back near the source's 0.01 .. 200.
 "$meso" info "$out/c_bc1.dds" | grep -qF "A range     0.0000 .. 1.0000" || fail "bc1 alpha range: $("$meso" info "$out/c_bc1.dds")"
@@ -91,6 +106,9 @@ run "$meso" render --mesh "$sphere" --albedo "$out/h.dds" -t phong --size 64x64 
 "$meso" convert "$out/hdr.exr" -o "$out/x.png" --format bc6h 2>"$out/err" >/dev/null
 [[ $? -eq 2 ]] && grep -qF "needs a .dds or .ktx2 output" "$out/err" && [[ ! -e "$out/x.png" ]] &&
     [[ $(wc -l <"$out/err") -eq 1 ]] || fail "bc6h to .png: $(cat "$out/err")"
+"$meso" convert "$out/rgba.png" -o "$out/z.dds" --format bc5 --content texture 2>"$out/err" >/dev/null
+[[ $? -eq 2 ]] && grep -qF "needs a bc4, bc7 or astc*" "$out/err" && [[ ! -e "$out/z.dds" ]] &&
+    [[ $(wc -l <"$out/err") -eq 1 ]] || fail "bc5 --content texture: $(cat "$out/err")"
 "$meso" convert "$out/rgba.png" -o "$out/y.dds" --format bc1 --y dx 2>"$out/err" >/dev/null
 [[ $? -eq 2 ]] && grep -qF "apply to normal maps" "$out/err" && [[ ! -e "$out/y.dds" ]] ||
     fail "bc1 with --y: $(cat "$out/err")"

@@ -46,7 +46,7 @@ const JobField<ConvertJob> kFields[] = {
     {"format", &ConvertJob::format,
      "block format of a .dds / .ktx2 output (auto: bc5 for tangent space, bc7 for object space; "
      "bc1, bc3, bc6h and bc6h_sf store any texture's texels as they are: colour, alpha, HDR; "
-     "bc7 and astc* do so for a map that is not a normal map, unless --force)",
+     "bc7 and astc* do so for a map that is not a normal map: --content)",
      withFirstChoice("auto", blockFormatNames())},
     {"bc7-quality",
      &ConvertJob::bc7Quality,
@@ -58,6 +58,11 @@ const JobField<ConvertJob> kFields[] = {
      "rg (x in R, y in G)",
      {"xxxy", "rg"}},
     {"zstd", &ConvertJob::zstd, "zstd supercompression level of a .ktx2 output (1-22; 0: none)"},
+    {"content",
+     &ConvertJob::content,
+     "what the map is, for bc7 and astc* outputs: auto (a normal map where it looks like one), "
+     "normal, or texture (its texels stored as they are; also for bc4)",
+     {"auto", "normal", "texture"}},
     {"force", &ConvertJob::force, "convert maps that do not look like the expected space"},
 };
 
@@ -203,7 +208,15 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
     if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
     if (job.space.empty() != job.mesh.empty()) return usageError("--space and --mesh go together");
     const bool blockOutput = isBlockTextureExtension(job.output);
-    if (isTextureFormat(job.format)) {
+    // bc7 and ASTC hold textures as well as normal maps: --content texture (also for bc4, which
+    // holds no normal map), or under auto a map that does not look like a normal map and no
+    // normal-map option, goes the texture path, its texels stored as they are (ASTC's normal
+    // layouts would keep x and y only).
+    const bool either = job.format == "bc4" || job.format == "bc7" || isAstcFormatName(job.format);
+    if (job.content == "texture" && !(either || isTextureFormat(job.format)))
+        return usageError("--content texture needs a bc4, bc7 or astc* .dds / .ktx2 output",
+                          job.output);
+    if (isTextureFormat(job.format) || job.content == "texture") {
         if (!blockOutput)
             return usageError("--format " + job.format + " needs a .dds or .ktx2 output",
                               job.output);
@@ -215,12 +228,9 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
         blockOutput && job.space.empty() ? NormalMapDecode::kCodesWhereEnough
                                          : NormalMapDecode::kVectors);
     if (!file) return file.error();
-    // bc7 and ASTC hold colour and data textures as well as normal maps: one that is not a normal
-    // map (by its content) goes the texture path, its texels stored as they are, unless a normal-
-    // map option asks otherwise (ASTC's normal layouts would keep x and y only).
-    if (blockOutput && (job.format == "bc7" || isAstcFormatName(job.format)) && job.space.empty() &&
-        job.y == "same" && job.encoding == "same" && !job.force &&
-        file->guess.kind == NormalMapKind::kNotNormalMap)
+    const bool normalOptions = !job.space.empty() || job.y != "same" || job.encoding != "same";
+    if (blockOutput && either && job.format != "bc4" && job.content == "auto" && !normalOptions &&
+        !job.force && file->guess.kind == NormalMapKind::kNotNormalMap)
         return convertTexture(job);
     const Encoding encoding =
         job.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(job.encoding);

@@ -23,7 +23,10 @@ struct ConvertJob {
     std::string bc7Quality = "default"; // bc7 search effort: fast, default, slow
     std::string astcNormal = "xxxy";    // ASTC normal-map layout: xxxy (x in RGB, y in A) or rg
     int zstd = 0;                       // .ktx2 output: zstd supercompression level, 0 none
-    bool force = false;                 // convert maps that do not look like the expected space
+    // What the map is, for outputs that hold both kinds (bc4, bc7, ASTC): "auto" (a normal map
+    // where its content looks like one), "normal", or "texture" (its texels stored as they are).
+    std::string content = "auto";
+    bool force = false; // convert maps that do not look like the expected space
 };
 
 JobFields<ConvertJob> convertJobFields();
