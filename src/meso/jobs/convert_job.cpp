@@ -45,7 +45,8 @@ const JobField<ConvertJob> kFields[] = {
     {"mesh", &ConvertJob::mesh, "mesh whose MikkTSpace frames define tangent space", {}, true},
     {"format", &ConvertJob::format,
      "block format of a .dds / .ktx2 output (auto: bc5 for tangent space, bc7 for object space; "
-     "bc1, bc3, bc6h and bc6h_sf store any texture's texels as they are: colour, alpha, HDR)",
+     "bc1, bc3, bc6h and bc6h_sf store any texture's texels as they are: colour, alpha, HDR; "
+     "bc7 and astc* do so for a map that is not a normal map: --content)",
      withFirstChoice("auto", blockFormatNames())},
     {"bc7-quality",
      &ConvertJob::bc7Quality,
@@ -57,6 +58,11 @@ const JobField<ConvertJob> kFields[] = {
      "rg (x in R, y in G)",
      {"xxxy", "rg"}},
     {"zstd", &ConvertJob::zstd, "zstd supercompression level of a .ktx2 output (1-22; 0: none)"},
+    {"content",
+     &ConvertJob::content,
+     "what the map is, for bc7 and astc* outputs: auto (a normal map where it looks like one), "
+     "normal, or texture (its texels stored as they are; also for bc4)",
+     {"auto", "normal", "texture"}},
     {"force", &ConvertJob::force, "convert maps that do not look like the expected space"},
 };
 
@@ -85,8 +91,14 @@ bool isTextureFormat(const std::string& format) {
     return format == "bc1" || format == "bc3" || format == "bc6h" || format == "bc6h_sf";
 }
 
-// A colour (bc1, bc3) or HDR (bc6h, bc6h_sf) texture to blocks. 8-bit PNGs are encoded from
-// their codes as stored; other files from their values (floats as they are for bc6h).
+bool isAstcFormatName(const std::string& format) {
+    const std::optional<BlockFormat> f = parseBlockFormat(format);
+    return f && isAstc(*f);
+}
+
+// A colour (bc1, bc3; bc7 and ASTC of a map that is no normal map) or HDR (bc6h, bc6h_sf)
+// texture to blocks. 8-bit PNGs are encoded from their codes as stored; other files from their
+// values (floats as they are for bc6h). The KTX2 options (--zstd) apply.
 Result<JobResult> convertTexture(const ConvertJob& job) {
     if (!job.space.empty() || job.y != "same" || job.encoding != "same")
         return usageError(job.output,
@@ -94,6 +106,8 @@ Result<JobResult> convertTexture(const ConvertJob& job) {
                               " stores a texture's texels as they are; --space, --y and "
                               "--encoding apply to normal maps");
     const BlockFormat format = *parseBlockFormat(job.format);
+    Result<BlockFileOptions> block = blockFileOptions(job);
+    if (!block) return block.error();
     Progress progress("convert", 2, "steps");
     Result<LoadedImage> loaded =
         isHdrFormat(format) ? readImage(job.input) : readImageCodes8(job.input);
@@ -101,9 +115,10 @@ Result<JobResult> convertTexture(const ConvertJob& job) {
     progress.advance(1);
     const std::map<std::string, std::string> metadata = {{"map", "texture"}};
     if (!loaded->codes8.empty()) {
-        Result<BlockTexture> texture =
-            encodeBlockTexture(loaded->codes8, format, false, metadata, job.output);
+        Result<BlockTexture> texture = encodeBlockTexture(loaded->codes8, format, false, metadata,
+                                                          job.output, block->bc7Quality);
         if (!texture) return texture.error();
+        texture->zstdLevel = block->zstdLevel;
         AtomicFile file(job.output);
         MESO_TRY(writeBlockTexture(file.temporaryPath().string(), job.output, *texture));
         MESO_TRY(file.commit());
@@ -111,6 +126,8 @@ Result<JobResult> convertTexture(const ConvertJob& job) {
         ImageWriteOptions options;
         options.blockFormat = format;
         options.metadata = metadata;
+        options.bc7Quality = block->bc7Quality;
+        options.zstdLevel = block->zstdLevel;
         MESO_TRY(writeImage(job.output, loaded->image, options));
     }
     progress.advance(1);
@@ -191,7 +208,15 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
     if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
     if (job.space.empty() != job.mesh.empty()) return usageError("--space and --mesh go together");
     const bool blockOutput = isBlockTextureExtension(job.output);
-    if (isTextureFormat(job.format)) {
+    // bc7 and ASTC hold textures as well as normal maps: --content texture (also for bc4, which
+    // holds no normal map), or under auto a map that does not look like a normal map and no
+    // normal-map option, goes the texture path, its texels stored as they are (ASTC's normal
+    // layouts would keep x and y only).
+    const bool either = job.format == "bc4" || job.format == "bc7" || isAstcFormatName(job.format);
+    if (job.content == "texture" && !(either || isTextureFormat(job.format)))
+        return usageError("--content texture needs a bc4, bc7 or astc* .dds / .ktx2 output",
+                          job.output);
+    if (isTextureFormat(job.format) || job.content == "texture") {
         if (!blockOutput)
             return usageError(job.output,
                               "--format " + job.format + " needs a .dds or .ktx2 output");
@@ -203,6 +228,10 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
         blockOutput && job.space.empty() ? NormalMapDecode::kCodesWhereEnough
                                          : NormalMapDecode::kVectors);
     if (!file) return file.error();
+    const bool normalOptions = !job.space.empty() || job.y != "same" || job.encoding != "same";
+    if (blockOutput && either && job.format != "bc4" && job.content == "auto" && !normalOptions &&
+        !job.force && file->guess.kind == NormalMapKind::kNotNormalMap)
+        return convertTexture(job);
     const Encoding encoding =
         job.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(job.encoding);
     if (job.format != "auto" && !blockOutput)
