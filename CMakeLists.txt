@@ -59,6 +59,8 @@ pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 # ASTC blocks (maps/astc.cpp) through the reference encoder; KTX2 zstd supercompression.
 find_package(astcenc REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# PNGs from other tools: one zlib stream, inflated whole at about twice zlib's speed.
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 

@@ -9,7 +9,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config clang-format ccache
   libglm-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libpng-dev zlib1g-dev libopenimageio-dev openimageio-tools libassimp-dev libtinyobjloader-dev libtinygltf-dev
-  libembree-dev libfftw3-dev libastcenc-dev libzstd-dev zstd
+  libembree-dev libfftw3-dev libastcenc-dev libzstd-dev zstd libdeflate-dev
   libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev
   glslang-tools xvfb xauth
   libnvtt-bin python3

@@ -148,10 +148,10 @@ int main(int argc, char** argv) {
 
     std::printf("Block compression, %d² maps, whole runs median of %d, %d threads\n\n", size,
                 repeats, activeThreadCount());
-    std::printf("%-40s %7s %7s %8s %9s %8s %8s %8s\n", "case", "wall_s", "cpu_s", "speedup",
+    std::printf("%-43s %7s %7s %8s %9s %8s %8s %8s\n", "case", "wall_s", "cpu_s", "speedup",
                 "mean_deg", "p99_deg", "max_deg", "psnr_db");
     const auto row = [](const char* name, const RunTime& t, double speedup, const char* rest) {
-        std::printf("%-40s %7.3f %7.3f %8s %s\n", name, t.wall, t.cpu,
+        std::printf("%-43s %7.3f %7.3f %8s %s\n", name, t.wall, t.cpu,
                     speedup > 0 ? fmtRatio(speedup).c_str() : "-", rest);
     };
     const std::string nvBc5 =
@@ -160,17 +160,26 @@ int main(int argc, char** argv) {
                                 at("meso_bc5.dds") + "' --format bc5 --quiet";
     const std::string mesoBc5Tga = "'" + meso + "' convert '" + at("normal.tga") + "' -o '" +
                                    at("meso_bc5_tga.dds") + "' --format bc5 --quiet";
-    // The same file without meso's strip chunk: read as a PNG from another tool is (libpng,
-    // one zlib stream on one core).
+    // The same file without meso's strip chunk: read as a PNG from another tool is (one zlib
+    // stream, inflated whole); and the file as OpenImageIO's oiiotool writes it (libpng's own
+    // filter choices and deflate), where oiiotool is installed.
     writeWithoutStripChunk(at("normal.png"), at("normal_plain.png"));
     const std::string mesoBc5Plain = "'" + meso + "' convert '" + at("normal_plain.png") +
                                      "' -o '" + at("meso_bc5_plain.dds") + "' --format bc5 --quiet";
+    const bool haveOiiotool =
+        haveCommand("oiiotool") &&
+        std::system(
+            ("oiiotool '" + at("normal.png") + "' -o '" + at("normal_oiio.png") + "'").c_str()) ==
+            0;
+    const std::string mesoBc5Oiio = "'" + meso + "' convert '" + at("normal_oiio.png") + "' -o '" +
+                                    at("meso_bc5_oiio.dds") + "' --format bc5 --quiet";
     const std::string nvBc4 =
         "nvcompress -bc4 -nomips '" + at("height.tga") + "' '" + at("nv_bc4.dds") + "'";
     const RunTime tNvBc5 = haveNvtt ? medianRun(nvBc5, repeats) : RunTime{};
     const RunTime tMesoBc5 = medianRun(mesoBc5, repeats);
     const RunTime tMesoBc5Tga = medianRun(mesoBc5Tga, repeats);
     const RunTime tMesoBc5Plain = medianRun(mesoBc5Plain, repeats);
+    const RunTime tMesoBc5Oiio = haveOiiotool ? medianRun(mesoBc5Oiio, repeats) : RunTime{};
     const RunTime tNvBc4 = haveNvtt ? medianRun(nvBc4, repeats) : RunTime{};
     const auto t0 = std::chrono::steady_clock::now();
     const BlockImage bc4 = encodeBlocks(heightSource, BlockFormat::kBc4);
@@ -200,9 +209,13 @@ int main(int argc, char** argv) {
     }
     row("meso convert --format bc5 (.png)", tMesoBc5, haveNvtt ? tNvBc5.wall / tMesoBc5.wall : 0,
         angles(mesoError).c_str());
-    row("meso convert --format bc5 (.png, libpng)", tMesoBc5Plain,
+    row("meso convert --format bc5 (.png, 1 stream)", tMesoBc5Plain,
         haveNvtt ? tNvBc5.wall / tMesoBc5Plain.wall : 0,
         angles(angularError(normalSource, readImageOrExit(at("meso_bc5_plain.dds")))).c_str());
+    if (haveOiiotool)
+        row("meso convert --format bc5 (oiiotool .png)", tMesoBc5Oiio,
+            haveNvtt ? tNvBc5.wall / tMesoBc5Oiio.wall : 0,
+            angles(angularError(normalSource, readImageOrExit(at("meso_bc5_oiio.dds")))).c_str());
     row("meso convert --format bc5 (.tga)", tMesoBc5Tga,
         haveNvtt ? tNvBc5.wall / tMesoBc5Tga.wall : 0, angles(mesoTgaError).c_str());
     row("meso encodeBlocks bc5 (in memory, wall)", {tMesoBc5Encode, 0}, 0,

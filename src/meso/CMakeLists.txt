@@ -37,7 +37,7 @@ meso_module(maps DEPS tangent mesh core PRIVATE_LIBS PkgConfig::FFTW3F astcenc::
 meso_module(filter DEPS core)
 meso_module(displace DEPS mesh core)
 meso_module(io DEPS maps filter mesh core
-  PRIVATE_LIBS PNG::PNG ZLIB::ZLIB PkgConfig::ZSTD ${CMAKE_DL_LIBS})
+  PRIVATE_LIBS PNG::PNG ZLIB::ZLIB PkgConfig::ZSTD PkgConfig::DEFLATE ${CMAKE_DL_LIBS})
 meso_module(bake DEPS maps tangent mesh core PRIVATE_LIBS embree)
 meso_module(jobs DEPS bake io maps filter tangent mesh core)
 meso_module(render DEPS io maps filter displace tangent mesh core

@@ -38,6 +38,7 @@ find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 find_package(astcenc REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 # The readers and what they stand on (and the parsers of job and scene files).
 add_library(meso_readers STATIC
@@ -51,7 +52,7 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/io/mapped_file.cpp ${MESO_ROOT}/src/meso/io/mesh_stream.cpp
   ${MESO_ROOT}/src/meso/io/mtl_reader.cpp ${MESO_ROOT}/src/meso/io/obj_reader.cpp
   ${MESO_ROOT}/src/meso/io/ply_reader.cpp ${MESO_ROOT}/src/meso/io/png_file.cpp
-  ${MESO_ROOT}/src/meso/io/png_strips.cpp ${MESO_ROOT}/src/meso/io/png_pipelined.cpp
+  ${MESO_ROOT}/src/meso/io/png_strips.cpp ${MESO_ROOT}/src/meso/io/png_single_stream.cpp
   ${MESO_ROOT}/src/meso/io/stl_reader.cpp
   ${MESO_ROOT}/src/meso/io/module_loader.cpp ${MESO_ROOT}/src/meso_assimp/assimp_mesh.cpp
   ${MESO_ROOT}/src/meso/io/dds_file.cpp ${MESO_ROOT}/src/meso/io/ktx2_file.cpp
@@ -71,7 +72,7 @@ target_include_directories(meso_readers SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_compile_definitions(meso_readers PUBLIC GLM_FORCE_XYZW_ONLY MESO_VERSION="fuzz")
 target_compile_options(meso_readers PRIVATE ${MESO_FUZZ_FLAGS})
 target_link_libraries(meso_readers PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
-  Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB assimp::assimp astcenc::astcenc PkgConfig::ZSTD)
+  Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB assimp::assimp astcenc::astcenc PkgConfig::ZSTD PkgConfig::DEFLATE)
 
 # readImage and the OpenImageIO module's source, for fuzz_images only: the other targets would
 # otherwise load OpenImageIO's ~260 shared libraries at every start.

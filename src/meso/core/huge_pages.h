@@ -14,6 +14,12 @@ namespace meso {
 // memory; only worth it before the memory is first touched. No-op for ranges under 4 MiB.
 void adviseHugePages(void* data, size_t bytes);
 
+// Faults in the whole pages of [data, data + bytes) as writable without changing a byte, so
+// another thread may be writing them meanwhile (MADV_POPULATE_WRITE); a no-op where the kernel
+// lacks it. For a thread that is idle while another fills a fresh buffer: a first touch's page
+// zeroing then costs the idle thread.
+void prefaultPages(void* data, size_t bytes);
+
 // Reserves room for `count` elements and advises huge pages on it, before anything is written,
 // so a following resize/assign/push_back fills huge pages. The vector must be empty.
 template <class T>

@@ -1,7 +1,7 @@
 #include <meso/io/png_file.h>
 
 #include <meso/io/mapped_file.h>
-#include <meso/io/png_pipelined.h>
+#include <meso/io/png_single_stream.h>
 #include <meso/io/png_strips.h>
 
 #include <meso/core/huge_pages.h>
@@ -287,15 +287,15 @@ Result<LoadedImage> readPngFile(const std::string& path, bool codes8) {
     bool strips = false;
     if (const std::string bad = checkChunkLengths(file.get(), strips); !bad.empty())
         return inputError(path, "cannot read image: " + bad);
-    // Written by meso: decoded on all cores; from another tool: inflated on one core while
-    // another unfilters; else (damaged, or a form those readers decline) by libpng below.
+    // Written by meso: decoded on all cores; from another tool: inflated whole by libdeflate;
+    // else (damaged, or a form those readers decline) by libpng below.
     // Mapped, not read: fresh pages to read into cost more than the copy on a VM.
     if (Result<MappedFile> mapped = MappedFile::open(path)) {
         const std::span<const char> bytes = mapped->bytes();
         const std::span<const unsigned char> data(
             reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
         if (std::optional<LoadedImage> loaded =
-                strips ? decodePngStrips(data, codes8) : decodePngPipelined(data, codes8))
+                strips ? decodePngStrips(data, codes8) : decodePngSingleStream(data, codes8))
             return std::move(*loaded);
     }
     PngDecode d;

@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
+#include <vector>
 
 namespace meso {
 
@@ -137,6 +140,46 @@ TEST(PngStrips, WriterLaysOutIndependentStrips) {
               Z_OK);
     for (uint32_t y = rowsPerStrip; y < 400; y += rowsPerStrip)
         EXPECT_LE(uint8_t(filtered[y * (512 * 3 + 1)]), 1) << "row " << y;
+}
+
+// Every filter type at every pixel size from 1 to 8 bytes, with and without a row above, against
+// the PNG specification's definitions written out byte by byte: the vector paths (3 to 8 bytes
+// a pixel) must give the same bytes.
+TEST(PngStrips, UnfilterMatchesTheSpecificationAtEveryPixelSize) {
+    const auto paethSpec = [](int a, int b, int c) {
+        const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+        if (pa <= pb && pa <= pc) return a;
+        return pb <= pc ? b : c;
+    };
+    uint32_t state = 12345;
+    const auto next = [&state] { return uint8_t((state = state * 1664525u + 1013904223u) >> 24); };
+    for (size_t bpp = 1; bpp <= 8; ++bpp)
+        for (int filter = 0; filter <= 4; ++filter)
+            for (const bool hasAbove : {false, true}) {
+                const size_t rowBytes = bpp * 37;
+                std::vector<unsigned char> above(rowBytes), line(rowBytes + 1);
+                for (unsigned char& v : above) v = next();
+                line[0] = uint8_t(filter);
+                for (size_t i = 1; i <= rowBytes; ++i) line[i] = next();
+                std::vector<unsigned char> expected(line.begin() + 1, line.end());
+                for (size_t i = 0; i < rowBytes; ++i) {
+                    const int a = i >= bpp ? expected[i - bpp] : 0;
+                    const int b = hasAbove ? above[i] : 0;
+                    const int c = hasAbove && i >= bpp ? above[i - bpp] : 0;
+                    const int predicted = filter == 1   ? a
+                                          : filter == 2 ? b
+                                          : filter == 3 ? (a + b) >> 1
+                                          : filter == 4 ? paethSpec(a, b, c)
+                                                        : 0;
+                    expected[i] = uint8_t(expected[i] + predicted);
+                }
+                ASSERT_TRUE(
+                    unfilterPngLine(line.data(), hasAbove ? above.data() : nullptr, rowBytes, bpp));
+                EXPECT_TRUE(std::equal(expected.begin(), expected.end(), line.begin() + 1))
+                    << "filter " << filter << ", " << bpp << " bytes a pixel, above " << hasAbove;
+            }
+    unsigned char unknown[4] = {5, 1, 2, 3};
+    EXPECT_FALSE(unfilterPngLine(unknown, nullptr, 3, 3));
 }
 
 } // namespace meso

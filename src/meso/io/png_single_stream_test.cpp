@@ -1,4 +1,4 @@
-#include <meso/io/png_pipelined.h>
+#include <meso/io/png_single_stream.h>
 
 #include <meso/io/png_file.h>
 #include <meso/io/png_strips.h>
@@ -84,13 +84,13 @@ std::string written(const ScratchDir& dir, const Image& image, int bits) {
 
 // Every channel count at both depths, in IDATs of odd sizes (a row's bytes straddle chunks):
 // the exact samples, and what the file states.
-TEST(PngPipelined, DecodesEveryChannelCountAtBothDepthsExactly) {
-    ScratchDir dir("png-pipelined");
+TEST(PngSingleStream, DecodesEveryChannelCountAtBothDepthsExactly) {
+    ScratchDir dir("png-single-stream");
     for (int bits : {8, 16})
         for (int channels : {1, 2, 3, 4}) {
             const Image image = pattern(301, 203, channels);
             const std::string file = asForeign(written(dir, image, bits), 4093);
-            const std::optional<LoadedImage> back = decodePngPipelined(span(file));
+            const std::optional<LoadedImage> back = decodePngSingleStream(span(file));
             ASSERT_TRUE(back.has_value()) << bits << " bits, " << channels << " channels";
             for (size_t i = 0; i < image.values().size(); ++i) {
                 const float v = image.values()[i];
@@ -103,7 +103,7 @@ TEST(PngPipelined, DecodesEveryChannelCountAtBothDepthsExactly) {
             EXPECT_EQ(back->info.bitsPerChannel, bits);
             EXPECT_EQ(back->info.metadata.at("map"), "normal");
             if (bits == 8) {
-                const std::optional<LoadedImage> codes = decodePngPipelined(span(file), true);
+                const std::optional<LoadedImage> codes = decodePngSingleStream(span(file), true);
                 ASSERT_TRUE(codes.has_value() && codes->image.empty());
                 EXPECT_EQ(codes->codes8.toImage(), back->image);
             }
@@ -111,26 +111,26 @@ TEST(PngPipelined, DecodesEveryChannelCountAtBothDepthsExactly) {
 }
 
 // Damage of every kind is declined, and readPngFile (libpng) still says what is wrong.
-TEST(PngPipelined, DamagedFilesAreDeclined) {
-    ScratchDir dir("png-pipelined-bad");
+TEST(PngSingleStream, DamagedFilesAreDeclined) {
+    ScratchDir dir("png-single-stream-bad");
     const std::string good = asForeign(written(dir, pattern(64, 64, 3), 8), 1000);
-    ASSERT_TRUE(decodePngPipelined(span(good)).has_value());
+    ASSERT_TRUE(decodePngSingleStream(span(good)).has_value());
     const size_t firstIdat = good.find("IDAT");
     // A flipped byte in the stream (CRC no longer matches).
     std::string bad = good;
     bad[firstIdat + 40] ^= 0x5A;
-    EXPECT_EQ(decodePngPipelined(span(bad)), std::nullopt);
+    EXPECT_EQ(decodePngSingleStream(span(bad)), std::nullopt);
     // The same with the CRC fixed: zlib finds the damage, or the Adler-32 does.
     std::string recrc = bad;
     const uLong crc = crc32(0, reinterpret_cast<const Bytef*>(recrc.data() + firstIdat), 4 + 1000);
     for (int s = 0; s < 4; ++s) recrc[firstIdat + 4 + 1000 + size_t(s)] = char(crc >> (24 - 8 * s));
-    EXPECT_EQ(decodePngPipelined(span(recrc)), std::nullopt);
+    EXPECT_EQ(decodePngSingleStream(span(recrc)), std::nullopt);
     // Cut before the end: no IEND.
-    EXPECT_EQ(decodePngPipelined(span(good.substr(0, good.size() - 300))), std::nullopt);
+    EXPECT_EQ(decodePngSingleStream(span(good.substr(0, good.size() - 300))), std::nullopt);
     // Interlaced (Adam7) is libpng's.
     std::string interlaced = good;
     interlaced[8 + 8 + 12] = 1;
-    EXPECT_EQ(decodePngPipelined(span(interlaced)), std::nullopt);
+    EXPECT_EQ(decodePngSingleStream(span(interlaced)), std::nullopt);
 
     const std::string path = dir / "bad.png";
     std::ofstream(path, std::ios::binary) << recrc;
@@ -140,13 +140,13 @@ TEST(PngPipelined, DamagedFilesAreDeclined) {
 }
 
 // readPngFile takes this path for a file without meso's strip chunk.
-TEST(PngPipelined, ReadPngFileGivesTheSameImage) {
-    ScratchDir dir("png-pipelined-read");
+TEST(PngSingleStream, ReadPngFileGivesTheSameImage) {
+    ScratchDir dir("png-single-stream-read");
     const std::string path = dir / "foreign.png";
     std::ofstream(path, std::ios::binary) << asForeign(written(dir, pattern(90, 70, 4), 16), 777);
     const Result<LoadedImage> back = readPngFile(path);
     ASSERT_TRUE(back.ok()) << back.error().message();
-    EXPECT_EQ(back->image, decodePngPipelined(span(test::readBytes(path)))->image);
+    EXPECT_EQ(back->image, decodePngSingleStream(span(test::readBytes(path)))->image);
 }
 
 } // namespace meso
