@@ -95,6 +95,20 @@ void bindMeshes(py::module_& m) {
         "arrays: positions, normals, uvs (a list, one per set), tangents, indices (t, 3).");
 
     m.def(
+        "read_mesh_bytes",
+        [](const py::bytes& data, const std::string& format, const std::string& name) {
+            const std::string bytes = data; // a copy the reader may use without the GIL
+            Result<Mesh> mesh = [&] {
+                py::gil_scoped_release release;
+                return readMeshBytes(bytes, format, name);
+            }();
+            return toDict(unwrap(std::move(mesh)));
+        },
+        py::arg("data"), py::arg("format"), py::arg("name") = "<bytes>",
+        "read_mesh of a file's bytes held in memory, its format named by extension ('ply', "
+        "'.glb', 'fbx', ...); `name` names it in errors.");
+
+    m.def(
         "write_mesh",
         [](const std::string& path, const py::dict& dict) {
             const Mesh mesh = fromDict(dict);

@@ -103,6 +103,21 @@ PYBIND11_MODULE(_meso, m) {
         "integer codes scaled to [0, 1].");
 
     m.def(
+        "read_image_bytes",
+        [](const py::bytes& data, const std::string& name) {
+            const std::string bytes = data;
+            meso::Result<meso::LoadedImage> loaded = [&] {
+                py::gil_scoped_release release;
+                return meso::readImageBytes(
+                    {reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()}, name);
+            }();
+            return toArray(unwrap(std::move(loaded)).image);
+        },
+        py::arg("data"), py::arg("name") = "<bytes>",
+        "read_image of an image file's bytes held in memory (PNG, JPEG, EXR, TIFF, DDS, KTX2, "
+        "told by their signature); `name` names it in errors. Nothing is written to disk.");
+
+    m.def(
         "height_to_normal",
         [](const Array& height, const std::string& filter, const std::string& wrap,
            const std::string& y, double heightScale) {

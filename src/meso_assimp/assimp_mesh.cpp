@@ -68,12 +68,31 @@ MeshMaterial materialOf(const aiMaterial* m, const std::string& path) {
     return out;
 }
 
+// Keep the file's triangulation and vertex order: no joining, no optimisation, only the node
+// transforms baked in so that a scene becomes one mesh.
+constexpr unsigned kImportSteps =
+    aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType;
+
+Result<Mesh> meshOfScene(const Assimp::Importer& importer, const aiScene* scene,
+                         const std::string& path);
+
 Result<Mesh> readMesh(const std::string& path) {
     Assimp::Importer importer;
-    // Keep the file's triangulation and vertex order: no joining, no optimisation, only the
-    // node transforms baked in so that a scene becomes one mesh.
-    const aiScene* scene = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
+    return meshOfScene(importer, importer.ReadFile(path, kImportSteps), path);
+}
+
+Result<Mesh> readMeshFromMemory(std::span<const char> bytes, const std::string& extension,
+                                const std::string& name) {
+    Assimp::Importer importer;
+    const std::string hint =
+        extension.empty() || extension[0] != '.' ? extension : extension.substr(1);
+    return meshOfScene(
+        importer,
+        importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportSteps, hint.c_str()), name);
+}
+
+Result<Mesh> meshOfScene(const Assimp::Importer& importer, const aiScene* scene,
+                         const std::string& path) {
     if (!scene || !scene->mRootNode) {
         std::string why = importer.GetErrorString();
         std::replace(why.begin(), why.end(), '\n', ' ');
@@ -165,6 +184,6 @@ bool readsExtension(const std::string& extension) {
 
 extern "C" __attribute__((visibility("default"))) const meso::AssimpBackend* meso_assimp_backend() {
     static const meso::AssimpBackend backend{meso::kAssimpBackendVersion, meso::readMesh,
-                                             meso::readsExtension};
+                                             meso::readsExtension, meso::readMeshFromMemory};
     return &backend;
 }

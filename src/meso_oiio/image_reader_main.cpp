@@ -3,33 +3,57 @@
 // length and an encoded request (io/image_stream.h); each reply is a length and a header on
 // the same socket. It starts by sending kImageReaderHello. The reply's images stay here, for
 // meso to copy, until it releases them; on kCopyPixels they are written from offset 0 of the
-// shared memory file on descriptor 3. It ends when meso closes the socket.
+// shared memory file on descriptor 3. A kReadDescriptor request brings the file's descriptor
+// with it (an image meso holds in memory), read through /proc/self/fd. It ends when meso closes
+// the socket.
 #include <meso/io/descriptor_io.h>
 #include <meso/io/image_stream.h>
 #include <meso/io/oiio_backend.h>
 
 #include <csignal>
 #include <cstdint>
+#include <string>
 #include <unistd.h>
 
 extern "C" const meso::OiioBackend* meso_oiio_backend();
 
 namespace {
 
-meso::ImageReply answer(meso::ImageReaderOp op, const std::string& path) {
+// A received descriptor, closed once its request is answered.
+struct Descriptor {
+    int fd;
+    explicit Descriptor(int f) : fd(f) {}
+    Descriptor(const Descriptor&) = delete;
+    Descriptor& operator=(const Descriptor&) = delete;
+    ~Descriptor() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+// `path` names the file in errors where `opened` (the path the file is read from) differs.
+void nameAs(meso::Error& error, const std::string& opened, const std::string& path) {
+    if (opened == path) return;
+    for (std::string* text : {&error.file, &error.problem, &error.place})
+        for (size_t at = 0; (at = text->find(opened, at)) != std::string::npos; at += path.size())
+            text->replace(at, opened.size(), path);
+}
+
+meso::ImageReply answer(meso::ImageReaderOp op, const std::string& path,
+                        const std::string& opened) {
     const meso::OiioBackend* backend = meso_oiio_backend();
     meso::ImageReply reply;
-    if (op == meso::ImageReaderOp::kReadImage) {
-        meso::Result<meso::LoadedImage> loaded = backend->readImage(path);
+    if (op == meso::ImageReaderOp::kReadImage || op == meso::ImageReaderOp::kReadDescriptor) {
+        meso::Result<meso::LoadedImage> loaded = backend->readImage(opened);
         if (!loaded) {
             reply.error = loaded.error();
+            nameAs(*reply.error, opened, path);
             return reply;
         }
         reply.info = std::move(loaded->info);
         reply.images.push_back(std::move(loaded->image));
         return reply;
     }
-    meso::Result<std::vector<meso::Image>> levels = backend->readLevels(path);
+    meso::Result<std::vector<meso::Image>> levels = backend->readLevels(opened);
     if (!levels)
         reply.error = levels.error();
     else
@@ -47,10 +71,12 @@ int main() {
     if (!meso::sendAll(kSocket, reinterpret_cast<const char*>(&hello), sizeof hello)) return 0;
     for (;;) {
         uint64_t size = 0;
-        if (meso::receiveAll(kSocket, reinterpret_cast<char*>(&size), sizeof size) !=
-                meso::Receive::kDone ||
+        int received = -1; // a kReadDescriptor request's file
+        if (meso::receiveAllWithDescriptor(kSocket, reinterpret_cast<char*>(&size), sizeof size,
+                                           received) != meso::Receive::kDone ||
             size > (1u << 20))
             return 0;
+        const Descriptor file(received);
         std::vector<char> request(size);
         meso::ImageReaderOp op{};
         std::string path;
@@ -74,7 +100,11 @@ int main() {
         if (op == meso::ImageReaderOp::kHangForTest)
             for (;;) ::pause();
         crashOnRelease = op == meso::ImageReaderOp::kCrashOnReleaseForTest;
-        held = answer(crashOnRelease ? meso::ImageReaderOp::kReadImage : op, path);
+        if (op == meso::ImageReaderOp::kReadDescriptor && file.fd < 0) return 1;
+        const std::string opened = op == meso::ImageReaderOp::kReadDescriptor
+                                       ? "/proc/self/fd/" + std::to_string(file.fd)
+                                       : path;
+        held = answer(crashOnRelease ? meso::ImageReaderOp::kReadImage : op, path, opened);
         const std::vector<char> header = meso::encodeImageReplyHeader(held);
         const uint64_t headerSize = header.size();
         if (!meso::sendAll(kSocket, reinterpret_cast<const char*>(&headerSize),

@@ -109,6 +109,31 @@ assert m["alphaMode"] == "BLEND", m.get("alphaMode")
 assert len(g["images"]) == 4, "one image per file"
 PY
 
+# A GLB's textures are read from memory: baking the base colour of a GLB the first bake wrote
+# (its base-colour texture embedded, two colours from the high's materials) gives that texture
+# back with TMPDIR a folder that does not exist (no scratch file can be written).
+mkdir -p "$out/embed" "$out/rebake"
+run "$meso" bake --high "$out/high.obj" --low "$low" -o "$out/embed/crate.png" --size 128 \
+    --map base-color --map normal --gltf "$out/embed/crate.glb"
+TMPDIR="$out/no-such-folder" run "$meso" bake --high "$out/embed/crate.glb" --low "$low" \
+    -o "$out/rebake/crate.png" --size 128 --map base-color
+grep -q "cannot read" "$out/err" && fail "a GLB texture was not read: $(cat "$out/err")"
+python3 - "$out" <<'PY' || fail "the base colour baked from the GLB differs from its texture"
+import re, subprocess, sys
+o = sys.argv[1]
+def rgb(path):
+    text = subprocess.run(["oiiotool", "--dumpdata:empty=0", path], capture_output=True,
+                          text=True, check=True).stdout
+    return [[float(v) for v in m.group(1).split()[:3]]
+            for m in re.finditer(r"Pixel \(\d+, \d+\): [\d ]+ \(([^)]*)\)", text)]
+a, b = rgb(f"{o}/embed/crate_base-color.png"), rgb(f"{o}/rebake/crate.png")
+assert len(a) == len(b) == 128 * 128, (len(a), len(b))
+colours = {tuple(round(v, 1) for v in t) for t in a}
+assert len(colours) >= 2, colours  # the texture is not one flat colour
+mean = sum(abs(x - y) for s, t in zip(a, b) for x, y in zip(s, t)) / (3 * len(a))
+assert mean < 0.02, mean
+PY
+
 # The preset replays from a saved job, byte for byte.
 run "$meso" bake --high "$out/high.obj" --low "$low" -o "$out/unreal/crate.png" --size 128 \
     --preset unreal --save-job "$out/job.json"

@@ -14,6 +14,19 @@ def test_read_image_gives_float_arrays(assets):
     assert 0.0 <= height.min() < height.max() <= 1.0
 
 
+def test_bytes_in_memory_read_as_their_files(assets):
+    png = (assets / "height.png").read_bytes()
+    np.testing.assert_array_equal(meso.read_image_bytes(png, "pack#height.png"),
+                                  meso.read_image(str(assets / "height.png")))
+    obj = (assets / "sphere.obj").read_bytes()
+    from_file = meso.read_mesh(str(assets / "sphere.obj"))
+    from_bytes = meso.read_mesh_bytes(obj, "obj")
+    np.testing.assert_array_equal(from_bytes["positions"], from_file["positions"])
+    np.testing.assert_array_equal(from_bytes["indices"], from_file["indices"])
+    with pytest.raises(meso.InputError, match="pack#cut.png"):
+        meso.read_image_bytes(png[:len(png) // 2], "pack#cut.png")
+
+
 def test_height_to_normal_matches_the_command(assets, meso_cli):
     meso_cli("height2normal", assets / "height.png", "-o", assets / "n16.png",
              "--encoding", "rgb16", "--filter", "sobel", "--height-scale", "3")
@@ -62,9 +75,9 @@ def test_errors_carry_the_line_and_the_class(assets):
 
 
 def test_docstrings():
-    for name in ("read_image", "write_image", "height_to_normal", "normal_to_height",
-                 "encode_normal_map", "decode_normal_map", "flip_green", "mips", "read_mesh",
-                 "write_mesh", "tangents", "convert_space", "bake", "run_job", "read_manifest"):
+    for name in ("read_image", "read_image_bytes", "write_image", "height_to_normal",
+                 "normal_to_height", "encode_normal_map", "decode_normal_map", "flip_green",
+                 "mips", "read_mesh", "read_mesh_bytes", "write_mesh", "tangents", "convert_space", "bake", "run_job", "read_manifest"):
         assert len(getattr(meso, name).__doc__ or "") > 40, name
 
 

@@ -7,6 +7,7 @@
 #include <meso/core/result.h>
 #include <meso/mesh/mesh.h>
 
+#include <span>
 #include <string>
 
 namespace meso {
@@ -18,9 +19,13 @@ struct AssimpBackend {
     Result<Mesh> (*readMesh)(const std::string& path);
     // True for the extensions Assimp reads (".fbx", ".dae", ...), lower case with the dot.
     bool (*readsExtension)(const std::string& extension);
+    // A file's bytes in memory, its importer chosen by `extension` (".fbx" or "fbx"); errors
+    // name `name`.
+    Result<Mesh> (*readMeshFromMemory)(std::span<const char> bytes, const std::string& extension,
+                                       const std::string& name);
 };
 
-inline constexpr int kAssimpBackendVersion = 1;
+inline constexpr int kAssimpBackendVersion = 2;
 
 // The loaded module's table: $MESO_ASSIMP_MODULE where set, else lib/meso/meso_assimp.so
 // beside bin/, else the build tree's. A missing-feature error naming `pathForErrors` if none

@@ -53,4 +53,20 @@ Result<Mesh> readMeshAssimpIsolated(const std::string& path, double timeoutSecon
     return readMeshInChild(path, readMeshAssimp, "the Assimp importer", timeoutSeconds);
 }
 
+Result<Mesh> readMeshBytesAssimpIsolated(std::span<const char> bytes, const std::string& extension,
+                                         const std::string& name) {
+    const Result<const AssimpBackend*> backend = assimpBackend(name);
+    if (!backend) return backend.error();
+    const AssimpBackend* assimp = *backend;
+    // The child's copy of this process holds the bytes: nothing is written for it to read.
+    return runMeshReaderInChild(
+        name,
+        [&]() -> Result<Mesh> {
+            Result<Mesh> mesh = assimp->readMeshFromMemory(bytes, extension, name);
+            if (mesh) MESO_TRY(validateMesh(*mesh, name));
+            return mesh;
+        },
+        "the Assimp importer", 60.0 + 2.0 * double(bytes.size()) / 1e6);
+}
+
 } // namespace meso

@@ -8,6 +8,7 @@
 #include <meso/core/result.h>
 #include <meso/mesh/mesh.h>
 
+#include <span>
 #include <string>
 
 namespace meso {
@@ -20,6 +21,11 @@ Result<Mesh> readMeshAssimp(const std::string& path);
 // readMeshAssimp in a forked child. The child is killed after `timeoutSeconds` (0: a limit that
 // grows with the file's size, a minute for a small file).
 Result<Mesh> readMeshAssimpIsolated(const std::string& path, double timeoutSeconds = 0);
+
+// A file's bytes held in memory through Assimp in a forked child, the importer chosen by
+// `extension`; `name` names it in errors.
+Result<Mesh> readMeshBytesAssimpIsolated(std::span<const char> bytes, const std::string& extension,
+                                         const std::string& name);
 
 // True for the extensions Assimp reads (".fbx", ".dae", ...), meso's own included.
 bool isAssimpExtension(const std::string& extension);

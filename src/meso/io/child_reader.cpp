@@ -29,8 +29,8 @@ bool writeAll(int fd, const char* data, size_t size) {
     return true;
 }
 
-[[noreturn]] void runChild(int fd, const std::string& path, const MeshFileReader& reader) {
-    Result<Mesh> mesh = reader(path);
+[[noreturn]] void runChild(int fd, const std::function<Result<Mesh>()>& reader) {
+    Result<Mesh> mesh = reader();
     std::vector<char> out;
     if (mesh) {
         out.push_back('M');
@@ -69,6 +69,13 @@ Result<Mesh> readMeshInChild(const std::string& path, const MeshFileReader& read
                              const std::string& importer, double timeoutSeconds) {
     MESO_TRY(checkReadableFile(path));
     if (timeoutSeconds <= 0) timeoutSeconds = defaultChildTimeout(path);
+    return runMeshReaderInChild(
+        path, [&] { return reader(path); }, importer, timeoutSeconds);
+}
+
+Result<Mesh> runMeshReaderInChild(const std::string& path,
+                                  const std::function<Result<Mesh>()>& reader,
+                                  const std::string& importer, double timeoutSeconds) {
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) return inputError(path, "cannot start " + importer);
     std::fflush(nullptr); // the child must not write the parent's buffered output again
@@ -87,7 +94,7 @@ Result<Mesh> readMeshInChild(const std::string& path, const MeshFileReader& read
         // sanitizer's or a fuzzer's) would otherwise report it as the parent's own.
         for (const int signal : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL})
             std::signal(signal, SIG_DFL);
-        runChild(fds[1], path, reader);
+        runChild(fds[1], reader);
     }
     ::close(fds[1]);
     std::vector<char> reply;

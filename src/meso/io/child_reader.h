@@ -19,6 +19,12 @@ using MeshFileReader = std::function<Result<Mesh>(const std::string& path)>;
 Result<Mesh> readMeshInChild(const std::string& path, const MeshFileReader& reader,
                              const std::string& importer, double timeoutSeconds = 0);
 
+// reader() in a child process, `path` naming what it reads in errors (a file, or bytes held in
+// memory), killed after timeoutSeconds.
+Result<Mesh> runMeshReaderInChild(const std::string& path,
+                                  const std::function<Result<Mesh>()>& reader,
+                                  const std::string& importer, double timeoutSeconds);
+
 // What every reader child is allowed: a minute plus two seconds per MB of the file.
 double defaultChildTimeout(const std::string& path);
 // The errors for a child that ended by a signal (a waitpid status) or did not finish in time.

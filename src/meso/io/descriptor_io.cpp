@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <poll.h>
+#include <cstring>
 #include <sys/socket.h>
+#include <unistd.h>
 
 namespace meso {
 
@@ -33,6 +35,53 @@ Receive receiveAll(int socket, char* data, size_t size,
         const ssize_t n = ::recv(socket, data, size, 0);
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) return Receive::kFailed;
+        data += n, size -= size_t(n);
+    }
+    return Receive::kDone;
+}
+
+bool sendAllWithDescriptor(int socket, const char* data, size_t size, int fd) {
+    if (size == 0) return false;
+    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(int))] = {};
+    iovec first{const_cast<char*>(data), 1};
+    msghdr message{};
+    message.msg_iov = &first;
+    message.msg_iovlen = 1;
+    message.msg_control = control;
+    message.msg_controllen = sizeof control;
+    cmsghdr* header = CMSG_FIRSTHDR(&message);
+    header->cmsg_level = SOL_SOCKET;
+    header->cmsg_type = SCM_RIGHTS;
+    header->cmsg_len = CMSG_LEN(sizeof(int));
+    std::memcpy(CMSG_DATA(header), &fd, sizeof fd);
+    ssize_t n = 0;
+    while ((n = ::sendmsg(socket, &message, MSG_NOSIGNAL)) < 0 && errno == EINTR) {
+    }
+    return n == 1 && sendAll(socket, data + 1, size - 1);
+}
+
+Receive receiveAllWithDescriptor(int socket, char* data, size_t size, int& fd) {
+    fd = -1;
+    while (size > 0) {
+        alignas(cmsghdr) char control[CMSG_SPACE(sizeof(int))] = {};
+        iovec part{data, size};
+        msghdr message{};
+        message.msg_iov = &part;
+        message.msg_iovlen = 1;
+        message.msg_control = control;
+        message.msg_controllen = sizeof control;
+        const ssize_t n = ::recvmsg(socket, &message, MSG_CMSG_CLOEXEC);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return Receive::kFailed;
+        for (cmsghdr* h = CMSG_FIRSTHDR(&message); h; h = CMSG_NXTHDR(&message, h)) {
+            if (h->cmsg_level != SOL_SOCKET || h->cmsg_type != SCM_RIGHTS) continue;
+            int received = -1;
+            std::memcpy(&received, CMSG_DATA(h), sizeof received);
+            if (fd < 0)
+                fd = received;
+            else
+                ::close(received);
+        }
         data += n, size -= size_t(n);
     }
     return Receive::kDone;

@@ -8,10 +8,13 @@
 #include <meso/io/png_file.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sys/mman.h>
+#include <unistd.h>
 
 namespace meso {
 
@@ -84,7 +87,9 @@ bool isWritableImageExtension(const std::string& path) {
 
 namespace {
 
-Result<LoadedImage> readImageAs(const std::string& path, ColorSpace space, bool codes8) {
+// `descriptor`: the memory file whose /proc/self/fd path `path` is (readImageBytes), or -1.
+Result<LoadedImage> readImageAs(const std::string& path, ColorSpace space, bool codes8,
+                                int descriptor = -1) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return inputError(path, "file not found");
     if (std::filesystem::is_directory(path, error)) return inputError(path, "is a directory");
@@ -94,7 +99,7 @@ Result<LoadedImage> readImageAs(const std::string& path, ColorSpace space, bool 
             return readPngFile(path, codes8);
         }
         if (hasBlockTextureSignature(path)) return readBlockTextureImage(path);
-        return readImageThroughOiio(path);
+        return readImageThroughOiio(path, descriptor);
     }();
     if (!loaded) return loaded;
     if (loaded->info.isFloat)
@@ -113,6 +118,37 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space) {
 
 Result<LoadedImage> readImageCodes8(const std::string& path) {
     return readImageAs(path, ColorSpace::kLinear, true);
+}
+
+Result<LoadedImage> readImageBytes(std::span<const unsigned char> bytes, const std::string& name,
+                                   ColorSpace space) {
+    if (bytes.empty()) return inputError(name, "the image is empty");
+    // A memory file: every reader takes it by its /proc/self/fd path (the image reader process
+    // by a copy of the descriptor), and nothing touches the disk.
+    const int fd = ::memfd_create("meso-image", MFD_CLOEXEC);
+    if (fd < 0)
+        return inputError(name,
+                          "cannot hold the image in memory: " + std::string(std::strerror(errno)));
+    const std::string path = "/proc/self/fd/" + std::to_string(fd);
+    size_t written = 0;
+    while (written < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            ::close(fd);
+            return inputError(name, "cannot hold the image in memory: " +
+                                        std::string(std::strerror(errno)));
+        }
+        written += size_t(n);
+    }
+    Result<LoadedImage> loaded = readImageAs(path, space, false, fd);
+    ::close(fd);
+    if (loaded) return loaded;
+    Error error = loaded.error();
+    for (std::string* text : {&error.file, &error.problem, &error.place})
+        for (size_t at = 0; (at = text->find(path, at)) != std::string::npos; at += name.size())
+            text->replace(at, path.size(), name);
+    return error;
 }
 
 Status writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options) {

@@ -54,6 +54,13 @@ Result<LoadedImage> readImage(const std::string& path, ColorSpace space = ColorS
 // stored: linear, no curve undone). For paths that work on codes, such as block compression.
 Result<LoadedImage> readImageCodes8(const std::string& path);
 
+// readImage of an image held in memory (a texture embedded in a GLB), `name` naming it in
+// errors. The bytes go into a memory file that the readers (and meso's image reader process)
+// take as they take a file: nothing is written to disk. Formats are told by their signature
+// (PNG, JPEG, TIFF, OpenEXR, HDR, DDS, KTX2).
+Result<LoadedImage> readImageBytes(std::span<const unsigned char> bytes, const std::string& name,
+                                   ColorSpace space = ColorSpace::kLinear);
+
 struct ImageWriteOptions {
     int bits = 8; // 8 or 16 (integer formats), 16 (half) or 32 (float)
     ColorSpace space = ColorSpace::kLinear;

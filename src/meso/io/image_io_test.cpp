@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <span>
 
 namespace meso {
 
@@ -83,6 +84,47 @@ TEST(ImageIo, ReadsJpeg) {
     ASSERT_TRUE(back.ok()) << back.error().message();
     EXPECT_EQ(back->info.format, "jpeg");
     EXPECT_LE(maxDifference(image, back->image), 0.05f); // lossy
+}
+
+// Images held in memory (GLB textures) read as their files do: a PNG by meso's own reader, a
+// JPEG through the image reader process (which gets the memory file's descriptor), both in
+// sRGB; a damaged one is an error that names the texture, not the memory file.
+TEST(ImageIo, ReadsImagesFromMemoryAsFromFiles) {
+    Image image(64, 48, 3);
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < 3; ++c) image.at(x, y, c) = 0.1f + 0.01f * float(x + y + 7 * c);
+    const std::string png = (scratch() / "embedded.png").string();
+    ASSERT_TRUE(writeImage(png, image, {}).ok());
+    const std::string jpeg = (scratch() / "embedded.jpg").string();
+    ASSERT_EQ(std::system(("oiiotool '" + png + "' -o '" + jpeg + "' 2>/dev/null").c_str()), 0);
+    for (const std::string& path : {png, jpeg}) {
+        const std::string text = test::readBytes(path);
+        const std::span<const unsigned char> bytes(
+            reinterpret_cast<const unsigned char*>(text.data()), text.size());
+        Result<LoadedImage> fromFile = readImage(path, ColorSpace::kSrgb);
+        Result<LoadedImage> fromMemory =
+            readImageBytes(bytes, "scene.glb#image0", ColorSpace::kSrgb);
+        ASSERT_TRUE(fromFile.ok() && fromMemory.ok()) << path;
+        EXPECT_EQ(fromMemory->info.format, fromFile->info.format) << path;
+        EXPECT_EQ(fromMemory->image, fromFile->image) << path;
+    }
+    const std::string text = test::readBytes(png);
+    const std::span<const unsigned char> cut(reinterpret_cast<const unsigned char*>(text.data()),
+                                             text.size() / 2);
+    Result<LoadedImage> damaged = readImageBytes(cut, "scene.glb#image1");
+    ASSERT_FALSE(damaged.ok());
+    EXPECT_EQ(damaged.error().file, "scene.glb#image1");
+    EXPECT_EQ(damaged.error().message().find("/proc/self/fd"), std::string::npos)
+        << damaged.error().message();
+    const std::string jpegText = test::readBytes(jpeg);
+    const std::span<const unsigned char> cutJpeg(
+        reinterpret_cast<const unsigned char*>(jpegText.data()), 40);
+    Result<LoadedImage> damagedJpeg = readImageBytes(cutJpeg, "scene.glb#image2");
+    ASSERT_FALSE(damagedJpeg.ok());
+    EXPECT_EQ(damagedJpeg.error().file, "scene.glb#image2") << damagedJpeg.error().message();
+    EXPECT_EQ(damagedJpeg.error().message().find("/proc/self/fd"), std::string::npos)
+        << damagedJpeg.error().message();
 }
 
 TEST(ImageIo, SrgbColourRoundTripsAndIsStoredEncoded) {

@@ -117,10 +117,13 @@ ReaderSlot& acquireReader() {
     return slot;
 }
 
-bool sendRequest(int fd, ImageReaderOp op, const std::string& path) {
+// `descriptor` (where not -1) travels with the request's first byte.
+bool sendRequest(int fd, ImageReaderOp op, const std::string& path, int descriptor = -1) {
     const std::vector<char> request = encodeImageRequest(op, path);
     const uint64_t size = request.size();
-    return sendAll(fd, reinterpret_cast<const char*>(&size), sizeof size) &&
+    const char* sizeBytes = reinterpret_cast<const char*>(&size);
+    return (descriptor >= 0 ? sendAllWithDescriptor(fd, sizeBytes, sizeof size, descriptor)
+                            : sendAll(fd, sizeBytes, sizeof size)) &&
            sendAll(fd, request.data(), request.size());
 }
 
@@ -267,6 +270,7 @@ struct Exchange {
     const std::string absolute; // as the reader gets it
     double timeoutSeconds;
     PixelCopy copy;
+    int descriptor; // the file's, sent with a kReadDescriptor request; else -1
 };
 
 // The reader's words about `absolute` name the file as the caller did.
@@ -304,7 +308,8 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
             if (!started) return started.error();
             reader = std::move(*started);
         }
-        if (sendRequest(reader.socket.fd, exchange.op, exchange.absolute)) break;
+        if (sendRequest(reader.socket.fd, exchange.op, exchange.absolute, exchange.descriptor))
+            break;
         if (attempt > 0) return lost();
         stopReader(reader);
     }
@@ -367,7 +372,7 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
 } // namespace
 
 Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, double timeoutSeconds,
-                                  PixelCopy copy) {
+                                  PixelCopy copy, int descriptor) {
     ReaderSlot& slot = acquireReader();
     const std::lock_guard<std::mutex> lock(slot.mutex, std::adopt_lock);
     ReaderProcess& reader = slot.reader;
@@ -376,7 +381,12 @@ Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, dou
     // the file as the caller did.
     std::error_code error;
     const std::filesystem::path full = std::filesystem::absolute(path, error);
-    const Exchange exchange{op, path, error ? path : full.string(), timeoutSeconds, copy};
+    const Exchange exchange{op,
+                            path,
+                            error ? path : full.string(),
+                            timeoutSeconds,
+                            copy,
+                            op == ImageReaderOp::kReadDescriptor ? descriptor : -1};
     // A crash in a reader that had served other files may be their damage showing late: the
     // file is tried once more in a fresh reader before it is blamed.
     const bool servedBefore = reader.pid > 0 && reader.served > 0;

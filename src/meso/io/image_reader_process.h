@@ -27,7 +27,10 @@ namespace meso {
 // kSharedMemory: through the file only.
 enum class PixelCopy { kDirect, kSharedMemory };
 
+// For kReadDescriptor, `descriptor` is the file's (a memory file), sent to the reader with the
+// request, and `path` names it in errors.
 Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path,
-                                  double timeoutSeconds = 0, PixelCopy copy = PixelCopy::kDirect);
+                                  double timeoutSeconds = 0, PixelCopy copy = PixelCopy::kDirect,
+                                  int descriptor = -1);
 
 } // namespace meso

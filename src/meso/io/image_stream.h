@@ -20,7 +20,7 @@ namespace meso {
 
 // The reader's first 8 bytes once it runs: this value, which changes with the protocol, so a
 // reader of another meso build is told apart from a file it cannot read.
-inline constexpr uint64_t kImageReaderHello = 0x3268696f73656dull; // "mesoih2"
+inline constexpr uint64_t kImageReaderHello = 0x3368696f73656dull; // "mesoih3"
 
 // Most images one reply holds (a mip chain's levels).
 inline constexpr size_t kMaxReplyImages = 64;
@@ -28,6 +28,10 @@ inline constexpr size_t kMaxReplyImages = 64;
 enum class ImageReaderOp : char {
     kReadImage = 'I',  // the first image (OiioBackend::readImage)
     kReadLevels = 'L', // every mip level (OiioBackend::readLevels)
+    // The first image of the file whose descriptor comes with the request (SCM_RIGHTS): an
+    // image held in memory (image_io.h's readImageBytes), never written to disk. The request's
+    // path names it in the reply's errors.
+    kReadDescriptor = 'D',
     kCopyPixels = 'P', // the last reply's pixels into the shared memory file, then one byte
     kRelease = 'R',    // the last reply's images are freed, then one byte
     // For the tests of containment: the reader ends by SIGSEGV, never answers, or reads the

@@ -34,4 +34,19 @@ Result<Mesh> readMesh(const std::string& path) {
                             ".dae, .3ds or another format Assimp reads)");
 }
 
+Result<Mesh> readMeshBytes(std::span<const char> bytes, const std::string& extension,
+                           const std::string& name) {
+    // "ply", ".PLY" and "scan.ply" all name PLY.
+    // (A name of its own in front: a lone ".ply" would be a stem without an extension.)
+    const std::string ext =
+        lowerExtension((extension.find('.') == std::string::npos ? "mesh." : "mesh") + extension);
+    if (ext == ".obj") return parseObj(bytes, name);
+    if (ext == ".ply") return parsePly(bytes, name);
+    if (ext == ".stl") return parseStl(bytes, name);
+    if (ext == ".gltf" || ext == ".glb") return parseGltf(bytes, name);
+    if (isAssimpExtension(ext)) return readMeshBytesAssimpIsolated(bytes, ext, name);
+    if (Result<const AssimpBackend*> assimp = assimpBackend(name); !assimp) return assimp.error();
+    return inputError(name, "unknown mesh format '" + extension + "'");
+}
+
 } // namespace meso

@@ -8,11 +8,19 @@
 #include <meso/core/result.h>
 #include <meso/mesh/mesh.h>
 
+#include <span>
 #include <string>
 
 namespace meso {
 
 Result<Mesh> readMesh(const std::string& path);
+
+// readMesh of a file's bytes held in memory (an archive member, a download), its format named by
+// `extension` (".ply" or "ply"); `name` names it in errors and anchors the files it refers to
+// (an OBJ's mtllib, a .gltf's buffers). meso's own formats parse the bytes where they are;
+// Assimp's formats go to Assimp in the child process, which has its own copy of them.
+Result<Mesh> readMeshBytes(std::span<const char> bytes, const std::string& extension,
+                           const std::string& name);
 
 bool isReadableMeshExtension(const std::string& path);
 

@@ -1,5 +1,6 @@
 #include <meso/io/mesh_io.h>
 
+#include <meso/core/text.h>
 #include <meso/io/gltf_writer.h>
 
 #include <assimp/Exporter.hpp>
@@ -38,6 +39,40 @@ Mesh quad() {
     Result<Mesh> mesh = readMesh(write("quad.obj", kQuadObj));
     EXPECT_TRUE(mesh.ok());
     return *mesh;
+}
+
+// The quad exported through Assimp's writer `id` (a file ending in `ext`).
+std::string exportedQuad(const char* id, const char* ext) {
+    const Mesh source = quad();
+    aiScene scene;
+    scene.mRootNode = new aiNode();
+    scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
+    scene.mNumMaterials = 1;
+    scene.mMeshes = new aiMesh* [1] { new aiMesh() };
+    scene.mNumMeshes = 1;
+    scene.mRootNode->mMeshes = new unsigned[1]{0};
+    scene.mRootNode->mNumMeshes = 1;
+    aiMesh* m = scene.mMeshes[0];
+    m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+    m->mNumVertices = 4;
+    m->mVertices = new aiVector3D[4];
+    m->mNormals = new aiVector3D[4];
+    for (unsigned i = 0; i < 4; ++i) {
+        const glm::vec3 p = source.positions[i];
+        m->mVertices[i] = aiVector3D(p.x, p.y, p.z);
+        m->mNormals[i] = aiVector3D(0, 0, 1);
+    }
+    m->mNumFaces = 2;
+    m->mFaces = new aiFace[2];
+    for (unsigned f = 0; f < 2; ++f) {
+        m->mFaces[f].mNumIndices = 3;
+        m->mFaces[f].mIndices = new unsigned[3];
+        for (unsigned k = 0; k < 3; ++k) m->mFaces[f].mIndices[k] = source.indices[3 * f + k];
+    }
+    Assimp::Exporter exporter;
+    const std::string path = (scratch() / (std::string("exported") + ext)).string();
+    EXPECT_EQ(exporter.Export(&scene, id, path), AI_SUCCESS) << exporter.GetErrorString();
+    return path;
 }
 
 } // namespace
@@ -93,38 +128,11 @@ TEST(MeshIo, GltfRoundTripKeepsGeometryAndFlipsUvsBack) {
 TEST(MeshIo, AssimpFormatsReadTheSameTriangles) {
     // Export the quad through Assimp's writers, then read each back through meso.
     const Mesh source = quad();
-    aiScene scene;
-    scene.mRootNode = new aiNode();
-    scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
-    scene.mNumMaterials = 1;
-    scene.mMeshes = new aiMesh* [1] { new aiMesh() };
-    scene.mNumMeshes = 1;
-    scene.mRootNode->mMeshes = new unsigned[1]{0};
-    scene.mRootNode->mNumMeshes = 1;
-    aiMesh* m = scene.mMeshes[0];
-    m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
-    m->mNumVertices = 4;
-    m->mVertices = new aiVector3D[4];
-    m->mNormals = new aiVector3D[4];
-    for (unsigned i = 0; i < 4; ++i) {
-        const glm::vec3 p = source.positions[i];
-        m->mVertices[i] = aiVector3D(p.x, p.y, p.z);
-        m->mNormals[i] = aiVector3D(0, 0, 1);
-    }
-    m->mNumFaces = 2;
-    m->mFaces = new aiFace[2];
-    for (unsigned f = 0; f < 2; ++f) {
-        m->mFaces[f].mNumIndices = 3;
-        m->mFaces[f].mIndices = new unsigned[3];
-        for (unsigned k = 0; k < 3; ++k) m->mFaces[f].mIndices[k] = source.indices[3 * f + k];
-    }
-    Assimp::Exporter exporter;
     const std::pair<const char*, const char*> formats[] = {
         {"ply", ".ply"}, {"stl", ".stl"}, {"fbxa", ".fbx"}, {"glb2", ".glb"}};
     for (const auto& [id, ext] : formats) {
         SCOPED_TRACE(id);
-        const std::string path = (scratch() / (std::string("exported") + ext)).string();
-        ASSERT_EQ(exporter.Export(&scene, id, path), AI_SUCCESS) << exporter.GetErrorString();
+        const std::string path = exportedQuad(id, ext);
         Result<Mesh> back = readMesh(path);
         ASSERT_TRUE(back.ok()) << back.error().message();
         ASSERT_EQ(back->triangleCount(), 2u);
@@ -136,6 +144,34 @@ TEST(MeshIo, AssimpFormatsReadTheSameTriangles) {
             EXPECT_NEAR(glm::distance(p, source.cornerPosition(c)), 0.0f, 1e-5f) << "corner " << c;
         }
     }
+}
+
+// A file's bytes held in memory read as the file does, in meso's own readers and in Assimp's
+// child (FBX: the child's copy of the bytes, no file); damage is named by the name given.
+TEST(MeshIo, BytesInMemoryReadAsTheirFiles) {
+    const Mesh source = quad();
+    const std::string glb = (scratch() / "bytes.glb").string();
+    ASSERT_TRUE(writeGltf(glb, source).ok());
+    const std::string files[] = {(scratch() / "quad.obj").string(), exportedQuad("ply", ".ply"),
+                                 exportedQuad("stl", ".stl"), exportedQuad("fbxa", ".fbx"), glb};
+    for (const std::string& path : files) {
+        SCOPED_TRACE(path);
+        const std::string bytes = test::readBytes(path);
+        Result<Mesh> fromFile = readMesh(path);
+        Result<Mesh> fromMemory = readMeshBytes(bytes, lowerExtension(path), path);
+        ASSERT_TRUE(fromFile.ok() && fromMemory.ok());
+        EXPECT_EQ(fromMemory->positions, fromFile->positions);
+        EXPECT_EQ(fromMemory->indices, fromFile->indices);
+        EXPECT_EQ(fromMemory->normals, fromFile->normals);
+    }
+    const std::string fbx = test::readBytes((scratch() / "exported.fbx").string());
+    Result<Mesh> cut = readMeshBytes(std::span<const char>(fbx).first(fbx.size() / 3), "fbx",
+                                     "scene.zip#part.fbx");
+    ASSERT_FALSE(cut.ok());
+    EXPECT_EQ(cut.error().file, "scene.zip#part.fbx") << cut.error().message();
+    Result<Mesh> unknown = readMeshBytes(fbx, "xyz", "scene.zip#part.xyz");
+    ASSERT_FALSE(unknown.ok());
+    EXPECT_EQ(unknown.error().file, "scene.zip#part.xyz");
 }
 
 TEST(MeshIo, BadInputIsNamedPrecisely) {

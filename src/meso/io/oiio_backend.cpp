@@ -45,15 +45,15 @@ bool readInProcess() {
 namespace {
 
 // The reader's reply, the file's error as its own.
-Result<ImageReply> readerReply(ImageReaderOp op, const std::string& path) {
-    Result<ImageReply> reply = askImageReader(op, path);
+Result<ImageReply> readerReply(ImageReaderOp op, const std::string& path, int descriptor = -1) {
+    Result<ImageReply> reply = askImageReader(op, path, 0, PixelCopy::kDirect, descriptor);
     if (reply && reply->error) return *reply->error;
     return reply;
 }
 
 } // namespace
 
-Result<LoadedImage> readImageThroughOiio(const std::string& path) {
+Result<LoadedImage> readImageThroughOiio(const std::string& path, int descriptor) {
     MESO_TRY(checkExrHeaderFile(path));
     if (readInProcess()) {
         const Result<const OiioBackend*> backend = oiioBackend(path);
@@ -61,7 +61,9 @@ Result<LoadedImage> readImageThroughOiio(const std::string& path) {
         return (*backend)->readImage(path);
     }
     // askImageReader hands back exactly one image for kReadImage.
-    Result<ImageReply> reply = readerReply(ImageReaderOp::kReadImage, path);
+    Result<ImageReply> reply = descriptor >= 0
+                                   ? readerReply(ImageReaderOp::kReadDescriptor, path, descriptor)
+                                   : readerReply(ImageReaderOp::kReadImage, path);
     if (!reply) return reply.error();
     return LoadedImage{std::move(reply->images[0]), std::move(reply->info), {}};
 }

@@ -52,7 +52,9 @@ Result<const OiioBackend*> oiioBackend(const std::string& pathForErrors);
 // meso's image reader process (image_reader_process.h). In meso's own process instead where the
 // program links the module's source (the fuzz targets; unless $MESO_IMAGE_READER names a
 // reader) or where $MESO_IMAGE_READER is "in-process".
-Result<LoadedImage> readImageThroughOiio(const std::string& path);
+// With a `descriptor` (a memory file whose /proc/self/fd path is `path`), the reader process
+// reads the file through its own copy of the descriptor.
+Result<LoadedImage> readImageThroughOiio(const std::string& path, int descriptor = -1);
 Result<std::vector<Image>> readLevelsThroughOiio(const std::string& path);
 
 } // namespace meso

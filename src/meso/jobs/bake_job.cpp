@@ -27,8 +27,6 @@
 #include <memory>
 #include <optional>
 
-#include <unistd.h>
-
 namespace meso {
 
 namespace {
@@ -172,23 +170,8 @@ bool hasNormalTexture(const Mesh& high) {
 // A material's texture: colour ones linear, data ones as stored. An embedded one (GLB) is
 // decoded through a temporary file named by its signature, which is removed afterwards.
 Result<LoadedImage> readMaterialTexture(const MaterialTexture& texture, ColorSpace space) {
-    const std::vector<uint8_t>& bytes = texture.bytes;
-    if (bytes.empty()) return readImage(texture.path, space);
-    const bool png = bytes.size() > 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N';
-    const bool jpeg = bytes.size() > 3 && bytes[0] == 0xFF && bytes[1] == 0xD8;
-    if (!png && !jpeg)
-        return inputError(texture.path, "the embedded image is neither PNG nor JPEG");
-    const std::filesystem::path scratch =
-        std::filesystem::temp_directory_path() / fmt::format("meso-texture-{}-{}{}", ::getpid(),
-                                                             static_cast<const void*>(&bytes),
-                                                             png ? ".png" : ".jpg");
-    const std::span<const char> data(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    if (Status s = writeFileAtomically(scratch, data); !s) return s.error();
-    Result<LoadedImage> image = readImage(scratch.string(), space);
-    std::error_code ignored;
-    std::filesystem::remove(scratch, ignored);
-    if (!image) return inputError(texture.path, image.error().message());
-    return image;
+    if (texture.bytes.empty()) return readImage(texture.path, space);
+    return readImageBytes(texture.bytes, texture.path, space);
 }
 
 // The textures a material channel reads, with what they are called in messages and how they
