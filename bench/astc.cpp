@@ -15,9 +15,9 @@
 //
 //   build/bin/bench_astc [--size N] [--repeats R]
 #include <meso/core/parallel.h>
-#include <meso/io/block_texture.h>
-#include <meso/io/ktx2_file.h>
-#include <meso/io/image_io.h>
+#include <meso/io/texture/block_texture.h>
+#include <meso/io/texture/ktx2_file.h>
+#include <meso/io/image/image_io.h>
 #include <meso/maps/astc.h>
 #include <meso/maps/block_compression.h>
 #include <meso/maps/height_to_normal.h>

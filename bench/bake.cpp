@@ -28,8 +28,8 @@
 #include <meso/bake/secondary_rays.h>
 #include <meso/bake/texel_sampler.h>
 #include <meso/core/parallel.h>
-#include <meso/io/image_io.h>
-#include <meso/io/mesh_io.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/mesh/mesh_io.h>
 #include <meso/tangent/tangent_space.h>
 
 #include <embree3/rtcore.h>

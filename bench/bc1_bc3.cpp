@@ -12,7 +12,7 @@
 //
 //   build/bin/bench_bc1_bc3 [--repeats R]
 #include <meso/core/parallel.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/maps/block_compression.h>
 #include <meso_support/core/command_timing.h>
 #include <meso_support/maps/texture_bench.h>

@@ -9,9 +9,9 @@
 //
 //   build/bin/bench_bc6h_reference [--blocks N] [--seed S]
 //   build/bin/bench_bc6h_reference --encode
-#include <meso/io/block_texture.h>
-#include <meso/io/image_io.h>
-#include <meso/io/oiio_backend.h>
+#include <meso/io/texture/block_texture.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/image/oiio_backend.h>
 #include <meso/maps/bc6h_layout.h>
 #include <meso/maps/block_compression.h>
 

@@ -9,7 +9,7 @@
 //
 //   build/bin/bench_bc7 [--repeats R] IMAGE...
 //   bench/bc7_images.sh (bakes meso's own base-colour maps, then runs this on them and others)
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/maps/block_compression.h>
 
 #include <algorithm>

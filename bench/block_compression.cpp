@@ -9,9 +9,9 @@
 //
 //   build/bin/bench_block_compression [--size N] [--repeats R] [--docs DIR]
 #include <meso/core/parallel.h>
-#include <meso/io/block_texture.h>
-#include <meso/io/image_io.h>
-#include <meso/io/png_strips.h>
+#include <meso/io/texture/block_texture.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/image/png_strips.h>
 #include <meso/maps/block_compression.h>
 #include <meso/maps/encoding.h>
 #include <meso/maps/height_to_normal.h>
@@ -37,7 +37,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Copies a PNG without its "meST" chunk (io/png_strips.h).
+// Copies a PNG without its "meST" chunk (io/image/png_strips.h).
 void writeWithoutStripChunk(const std::string& from, const std::string& to) {
     std::ifstream in(from, std::ios::binary);
     const std::string png{std::istreambuf_iterator<char>(in), {}};

@@ -6,8 +6,8 @@
 // file with the ratio reader / in-process.
 //
 //   ./build/bin/bench_image_read [repeats=5]
-#include <meso/io/image_io.h>
-#include <meso/io/oiio_backend.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/image/oiio_backend.h>
 
 #include <fmt/format.h>
 

@@ -17,7 +17,7 @@
 #include <meso_support/displace/inverse_displacement_eval.h>
 #include <meso_support/displace/inverse_displacement_table.h>
 #include <meso_support/displace/test_height_maps.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 
 #include <fmt/format.h>
 

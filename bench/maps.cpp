@@ -5,7 +5,7 @@
 //
 //   build/bin/bench_maps [--quick]     --quick: smaller sizes, for a smoke run
 #include <meso/core/parallel.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/maps/encoding.h>
 #include <meso/maps/height_to_normal.h>
 #include <meso/maps/normal_to_height.h>

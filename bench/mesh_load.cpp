@@ -7,12 +7,12 @@
 // aligned line per case with its ratio to the tinyobjloader read of the OBJ.
 //
 //   ./build/bin/bench_mesh_load [triangles=1000000] [repeats=3]
-#include <meso/io/assimp_reader.h>
-#include <meso/io/gltf_reader.h>
-#include <meso/io/gltf_writer.h>
-#include <meso/io/mesh_io.h>
-#include <meso/io/obj_reader.h>
-#include <meso/io/ply_reader.h>
+#include <meso/io/mesh/assimp_reader.h>
+#include <meso/io/mesh/gltf_reader.h>
+#include <meso/io/mesh/gltf_writer.h>
+#include <meso/io/mesh/mesh_io.h>
+#include <meso/io/mesh/obj_reader.h>
+#include <meso/io/mesh/ply_reader.h>
 #include <meso_support/io/tinyobj_reader.h>
 
 #include <fmt/format.h>

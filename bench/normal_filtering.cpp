@@ -21,7 +21,7 @@
 
 #include <meso/core/image.h>
 #include <meso/core/parallel.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 
 #include <algorithm>
 #include <chrono>

@@ -5,7 +5,7 @@
 // the figure is the median wall time from draw to glFinish (timer queries are printed too, but
 // llvmpipe rasterizes outside them).
 #include <meso/core/image.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/technique_registry.h>
 

@@ -12,14 +12,14 @@
 //       100-million-triangle high takes a few megabytes of memory, not the mesh's gigabytes.
 //
 //   bench_sculpt read FILE [REPEATS=3]
-//       reads FILE into meso's Mesh (io/mesh_io.h) REPEATS times in this process and prints one
-//       line per read: the file's MB, triangles, wall and CPU seconds from open to the finished
+//       reads FILE into meso's Mesh (io/mesh/mesh_io.h) REPEATS times in this process and prints
+//       one line per read: the file's MB, triangles, wall and CPU seconds from open to the finished
 //       Mesh, and MB of file per wall second. The page cache is warm after the first read.
 //
 // Positions are one grid per cube face (the seams repeat their vertices with the same
 // coordinates, so the watertight ray test sees closed edges), about half a vertex per triangle
 // as in a subdivided sculpt.
-#include <meso/io/mesh_io.h>
+#include <meso/io/mesh/mesh_io.h>
 
 #include <fmt/format.h>
 

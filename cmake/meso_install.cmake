@@ -62,7 +62,7 @@ install(FILES ${PROJECT_BINARY_DIR}/mesoConfig.cmake ${PROJECT_BINARY_DIR}/mesoC
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meso)
 
 # The command line, and the programs and modules it starts or loads on demand, which it looks
-# for in ../lib/meso/ beside its own folder (io/module_loader.h).
+# for in ../lib/meso/ beside its own folder (io/isolation/module_loader.h).
 install(TARGETS meso_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS meso-image-reader RUNTIME DESTINATION lib/meso)
 install(TARGETS meso_oiio meso_assimp LIBRARY DESTINATION lib/meso)

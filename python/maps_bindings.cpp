@@ -4,7 +4,7 @@
 
 #include <meso/filter/color_mips.h>
 #include <meso/filter/normal_mips.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/maps/block_compression.h>
 #include <meso/maps/dither.h>
 #include <meso/maps/encoding.h>

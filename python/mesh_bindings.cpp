@@ -3,8 +3,8 @@
 // handedness, 'indices': (t, 3) uint32 counter-clockwise}; keys a mesh lacks are absent.
 #include "bindings.h"
 
-#include <meso/io/gltf_writer.h>
-#include <meso/io/mesh_io.h>
+#include <meso/io/mesh/gltf_writer.h>
+#include <meso/io/mesh/mesh_io.h>
 #include <meso/maps/space_conversion.h>
 #include <meso/tangent/tangent_space.h>
 

@@ -6,7 +6,7 @@
 #include <meso/jobs/bake_job.h>
 #include <meso/core/job_fields.h>
 #include <meso/core/result.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/jobs/batch_manifest.h>
 #include <meso/maps/height_to_normal.h>
 

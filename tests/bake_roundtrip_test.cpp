@@ -4,7 +4,7 @@
 #include "support/test_support.h"
 
 #include "support/bake_test_meshes.h"
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <meso/jobs/bake_job.h>
 #include "support/bake_test_meshes.h"
 #include <meso/bake/high_attributes.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>

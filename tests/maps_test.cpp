@@ -2,8 +2,8 @@
 // bad-input cases (message, exit code, nothing written).
 #include "support/test_support.h"
 
-#include <meso/io/image_io.h>
-#include <meso/io/mesh_io.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/mesh/mesh_io.h>
 #include <meso/maps/encoding.h>
 #include <meso/maps/space_conversion.h>
 #include <meso/tangent/tangent_space.h>

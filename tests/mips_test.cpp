@@ -1,8 +1,8 @@
 // End-to-end tests of `meso mips`: outputs, layouts and the bad-input cases.
 #include "support/test_support.h"
 
-#include <meso/io/image_io.h>
-#include <meso/io/mip_chain_io.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/texture/mip_chain_io.h>
 
 #include <gtest/gtest.h>
 

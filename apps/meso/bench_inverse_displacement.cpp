@@ -7,7 +7,7 @@
 #include <meso_support/core/markdown_section.h>
 #include <meso/core/text.h>
 #include <meso_support/displace/test_height_maps.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/render/techniques/techniques.h>
 #include <meso_support/render/inverse_displacement_bench.h>
 

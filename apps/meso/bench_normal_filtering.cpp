@@ -9,7 +9,7 @@
 
 #include <meso/core/atomic_file.h>
 #include <meso_support/core/markdown_section.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso_support/render/normal_filtering_comparison.h>
 
 #include <fmt/format.h>

@@ -4,10 +4,10 @@
 #include <meso/jobs/bake_memory.h>
 #include <meso/core/system_memory.h>
 #include <meso/core/text.h>
-#include <meso/io/image_io.h>
-#include <meso/io/mesh_io.h>
-#include <meso/io/mesh_size.h>
-#include <meso/io/normal_map_file.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/mesh/mesh_io.h>
+#include <meso/io/mesh/mesh_size.h>
+#include <meso/io/image/normal_map_file.h>
 #include <meso/maps/normal_map_detect.h>
 #include <meso/mesh/uv_stats.h>
 #include <meso/tangent/tangent_agreement.h>

@@ -6,7 +6,7 @@
 
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/technique_registry.h>
 

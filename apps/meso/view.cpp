@@ -11,7 +11,7 @@
 #include "render_options.h"
 
 #include <meso/core/atomic_file.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/render/framebuffer.h>
 #include <meso/render/gl_context.h>
 #include <meso/render/gl_program.h>

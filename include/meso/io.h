@@ -4,9 +4,9 @@
 // other headers are private to meso.
 #pragma once
 
-#include <meso/io/mesh_io.h>
-#include <meso/io/image_io.h>
-#include <meso/io/normal_map_file.h>
-#include <meso/io/block_texture.h>
-#include <meso/io/mip_chain_io.h>
-#include <meso/io/gltf_writer.h>
+#include <meso/io/mesh/mesh_io.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/image/normal_map_file.h>
+#include <meso/io/texture/block_texture.h>
+#include <meso/io/texture/mip_chain_io.h>
+#include <meso/io/mesh/gltf_writer.h>

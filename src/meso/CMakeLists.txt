@@ -44,13 +44,13 @@ meso_module(render DEPS io maps filter displace tangent mesh core
   PRIVATE_LIBS PkgConfig::EPOXY glfw meso_shaders)
 
 target_include_directories(meso_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
-# Where the build tree keeps the OpenImageIO module (io/oiio_backend.h), for test and bench
+# Where the build tree keeps the OpenImageIO module (io/image/oiio_backend.h), for test and bench
 # programs that do not sit in bin/.
 target_compile_definitions(meso_io PRIVATE
   MESO_OIIO_MODULE_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso_oiio.so"
   MESO_IMAGE_READER_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso-image-reader"
   MESO_ASSIMP_MODULE_BUILD_PATH="${PROJECT_BINARY_DIR}/lib/meso/meso_assimp.so")
-# Every program that links the io module may load them (io/module_loader.h).
+# Every program that links the io module may load them (io/isolation/module_loader.h).
 add_dependencies(meso_io meso_oiio meso_assimp)
 # The baker's lane-parallel ray and shading loops call sqrt; without errno the compiler turns
 # them into SIMD square roots (results are the same correctly rounded values). They are built

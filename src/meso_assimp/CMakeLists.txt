@@ -1,5 +1,5 @@
 # meso_assimp.so: the mesh formats meso reads through Assimp, loaded on first use
-# (src/meso/io/assimp_backend.h), so that runs which touch only OBJ, PLY, STL and glTF files
+# (src/meso/io/mesh/assimp_backend.h), so that runs which touch only OBJ, PLY, STL and glTF files
 # never load Assimp and the libraries it pulls in. It carries its own copy of the core files
 # it uses.
 add_library(meso_assimp MODULE

@@ -1,6 +1,6 @@
 // meso_assimp.so: every mesh format meso does not read itself, through Assimp, loaded on
-// first use (io/assimp_backend.h).
-#include <meso/io/assimp_backend.h>
+// first use (io/mesh/assimp_backend.h).
+#include <meso/io/mesh/assimp_backend.h>
 
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>

@@ -1,5 +1,5 @@
 # meso_oiio.so: the image formats meso reaches through OpenImageIO, loaded on first use
-# (src/meso/io/oiio_backend.h), so that runs which touch only PNG files and meshes never load
+# (src/meso/io/image/oiio_backend.h), so that runs which touch only PNG files and meshes never load
 # OpenImageIO's ~260 shared libraries. It carries its own copy of the few core files it uses.
 add_library(meso_oiio MODULE
   oiio_image_io.cpp
@@ -16,7 +16,7 @@ target_link_libraries(meso_oiio PRIVATE OpenImageIO::OpenImageIO nlohmann_json::
   fmt::fmt glm::glm)
 
 # meso-image-reader: the same code in a process of its own, where meso decodes these formats
-# (src/meso/io/image_reader_process.h), beside the module in lib/meso/.
+# (src/meso/io/isolation/image_reader_process.h), beside the module in lib/meso/.
 add_executable(meso-image-reader image_reader_main.cpp oiio_image_io.cpp)
 set_target_properties(meso-image-reader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/meso)
 target_compile_options(meso-image-reader PRIVATE ${MESO_WARNINGS})

@@ -1,14 +1,14 @@
 // meso-image-reader: decodes the images meso reads through OpenImageIO, in a process of its own
-// (io/image_reader_process.h). Requests arrive on descriptor 0 (a socket), each as a 64-bit
-// length and an encoded request (io/image_stream.h); each reply is a length and a header on
-// the same socket. It starts by sending kImageReaderHello. The reply's images stay here, for
-// meso to copy, until it releases them; on kCopyPixels they are written from offset 0 of the
+// (io/isolation/image_reader_process.h). Requests arrive on descriptor 0 (a socket), each as a
+// 64-bit length and an encoded request (io/isolation/image_stream.h); each reply is a length and a
+// header on the same socket. It starts by sending kImageReaderHello. The reply's images stay here,
+// for meso to copy, until it releases them; on kCopyPixels they are written from offset 0 of the
 // shared memory file on descriptor 3. A kReadDescriptor request brings the file's descriptor
 // with it (an image meso holds in memory), read through /proc/self/fd. It ends when meso closes
 // the socket.
-#include <meso/io/descriptor_io.h>
-#include <meso/io/image_stream.h>
-#include <meso/io/oiio_backend.h>
+#include <meso/io/isolation/descriptor_io.h>
+#include <meso/io/isolation/image_stream.h>
+#include <meso/io/image/oiio_backend.h>
 
 #include <csignal>
 #include <cstdint>

@@ -1,5 +1,5 @@
-// meso_oiio.so: meso's image files through OpenImageIO, loaded on demand (io/oiio_backend.h).
-#include <meso/io/oiio_backend.h>
+// meso_oiio.so: meso's image files through OpenImageIO, loaded on demand (io/image/oiio_backend.h).
+#include <meso/io/image/oiio_backend.h>
 
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>

@@ -47,22 +47,22 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/core/parallel.cpp ${MESO_ROOT}/src/meso/core/result.cpp
   ${MESO_ROOT}/src/meso/core/text.cpp ${MESO_ROOT}/src/meso/mesh/mesh.cpp
   ${MESO_ROOT}/src/meso/core/system_memory.cpp
-  ${MESO_ROOT}/src/meso/io/assimp_reader.cpp ${MESO_ROOT}/src/meso/io/child_reader.cpp
-  ${MESO_ROOT}/src/meso/io/gltf_reader.cpp ${MESO_ROOT}/src/meso/io/gltf_writer.cpp
-  ${MESO_ROOT}/src/meso/io/mapped_file.cpp ${MESO_ROOT}/src/meso/io/mesh_stream.cpp
-  ${MESO_ROOT}/src/meso/io/mtl_reader.cpp ${MESO_ROOT}/src/meso/io/obj_reader.cpp
-  ${MESO_ROOT}/src/meso/io/ply_reader.cpp ${MESO_ROOT}/src/meso/io/png_file.cpp
-  ${MESO_ROOT}/src/meso/io/png_strips.cpp ${MESO_ROOT}/src/meso/io/png_single_stream.cpp
-  ${MESO_ROOT}/src/meso/io/stl_reader.cpp
-  ${MESO_ROOT}/src/meso/io/module_loader.cpp ${MESO_ROOT}/src/meso_assimp/assimp_mesh.cpp
-  ${MESO_ROOT}/src/meso/io/dds_file.cpp ${MESO_ROOT}/src/meso/io/ktx2_file.cpp
+  ${MESO_ROOT}/src/meso/io/mesh/assimp_reader.cpp ${MESO_ROOT}/src/meso/io/isolation/child_reader.cpp
+  ${MESO_ROOT}/src/meso/io/mesh/gltf_reader.cpp ${MESO_ROOT}/src/meso/io/mesh/gltf_writer.cpp
+  ${MESO_ROOT}/src/meso/io/mapped_file.cpp ${MESO_ROOT}/src/meso/io/mesh/mesh_stream.cpp
+  ${MESO_ROOT}/src/meso/io/mesh/mtl_reader.cpp ${MESO_ROOT}/src/meso/io/mesh/obj_reader.cpp
+  ${MESO_ROOT}/src/meso/io/mesh/ply_reader.cpp ${MESO_ROOT}/src/meso/io/image/png_file.cpp
+  ${MESO_ROOT}/src/meso/io/image/png_strips.cpp ${MESO_ROOT}/src/meso/io/image/png_single_stream.cpp
+  ${MESO_ROOT}/src/meso/io/mesh/stl_reader.cpp
+  ${MESO_ROOT}/src/meso/io/isolation/module_loader.cpp ${MESO_ROOT}/src/meso_assimp/assimp_mesh.cpp
+  ${MESO_ROOT}/src/meso/io/texture/dds_file.cpp ${MESO_ROOT}/src/meso/io/texture/ktx2_file.cpp
   ${MESO_ROOT}/src/meso/maps/block_compression.cpp ${MESO_ROOT}/src/meso/maps/bc4_bc5.cpp
   ${MESO_ROOT}/src/meso/maps/bc7_decode.cpp ${MESO_ROOT}/src/meso/maps/bc7_encode.cpp
   ${MESO_ROOT}/src/meso/maps/bc7_mode6_encode.cpp ${MESO_ROOT}/src/meso/maps/bc7_partitions.cpp
   ${MESO_ROOT}/src/meso/maps/bc1_bc3.cpp ${MESO_ROOT}/src/meso/maps/bc1_bc3_encode.cpp
   ${MESO_ROOT}/src/meso/maps/bc6h.cpp ${MESO_ROOT}/src/meso/maps/bc6h_encode.cpp
   ${MESO_ROOT}/src/meso/maps/astc.cpp
-  ${MESO_ROOT}/src/meso/io/block_texture.cpp
+  ${MESO_ROOT}/src/meso/io/texture/block_texture.cpp
   ${MESO_ROOT}/src/meso/maps/normal_map_detect.cpp
   ${MESO_ROOT}/src/meso/core/job_fields.cpp ${MESO_ROOT}/src/meso/jobs/bake_job_fields.cpp
   ${MESO_ROOT}/src/meso/bake/bake_maps.cpp ${MESO_ROOT}/src/meso/bake/bake_outputs.cpp
@@ -77,9 +77,9 @@ target_link_libraries(meso_readers PUBLIC glm::glm fmt::fmt nlohmann_json::nlohm
 # readImage and the OpenImageIO module's source, for fuzz_images only: the other targets would
 # otherwise load OpenImageIO's ~260 shared libraries at every start.
 add_library(meso_images STATIC
-  ${MESO_ROOT}/src/meso/io/image_io.cpp ${MESO_ROOT}/src/meso/io/exr_header.cpp
-  ${MESO_ROOT}/src/meso/io/oiio_backend.cpp ${MESO_ROOT}/src/meso/io/image_reader_process.cpp
-  ${MESO_ROOT}/src/meso/io/image_stream.cpp ${MESO_ROOT}/src/meso/io/descriptor_io.cpp
+  ${MESO_ROOT}/src/meso/io/image/image_io.cpp ${MESO_ROOT}/src/meso/io/image/exr_header.cpp
+  ${MESO_ROOT}/src/meso/io/image/oiio_backend.cpp ${MESO_ROOT}/src/meso/io/isolation/image_reader_process.cpp
+  ${MESO_ROOT}/src/meso/io/isolation/image_stream.cpp ${MESO_ROOT}/src/meso/io/isolation/descriptor_io.cpp
   ${MESO_ROOT}/src/meso_oiio/oiio_image_io.cpp)
 target_compile_options(meso_images PRIVATE ${MESO_FUZZ_FLAGS})
 target_link_libraries(meso_images PUBLIC meso_readers PRIVATE OpenImageIO::OpenImageIO)

@@ -6,9 +6,9 @@
 // conversion of its scene run in this process, with no fork: thousands of runs a second, under
 // libFuzzer's -fork=1, which starts a new fuzzing process after each crash or hang. Those are
 // then Assimp's crashes (or meso's, which run.sh tells apart by the crash's stack).
-#include <meso/io/assimp_backend.h>
-#include <meso/io/assimp_reader.h>
-#include <meso/io/child_reader.h>
+#include <meso/io/mesh/assimp_backend.h>
+#include <meso/io/mesh/assimp_reader.h>
+#include <meso/io/isolation/child_reader.h>
 
 #include <sanitizer/common_interface_defs.h>
 

@@ -1,5 +1,5 @@
 // glTF JSON and GLB (told apart by the "glTF" magic), no external files.
-#include <meso/io/gltf_reader.h>
+#include <meso/io/mesh/gltf_reader.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -2,8 +2,8 @@
 // readImage as `meso info` and `meso convert` call it, so that meso's own checks (sizes, depth,
 // NaN) are fuzzed with OpenImageIO's readers. The first byte picks the extension, and with it
 // the reader OpenImageIO tries first; the rest is the file.
-#include <meso/io/image_io.h>
-#include <meso/io/oiio_backend.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/image/oiio_backend.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 // OBJ material libraries.
-#include <meso/io/mtl_reader.h>
+#include <meso/io/mesh/mtl_reader.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 // OBJ text (with its statements for parts, materials and vertex colours) into a Mesh.
-#include <meso/io/obj_reader.h>
+#include <meso/io/mesh/obj_reader.h>
 
 #include <cstddef>
 #include <cstdint>

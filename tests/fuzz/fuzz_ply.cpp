@@ -1,5 +1,5 @@
 // PLY, ascii and binary in both byte orders.
-#include <meso/io/ply_reader.h>
+#include <meso/io/mesh/ply_reader.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 // PNG through libpng, meso's checks and meso's parallel strip decoder (png_strips.h: the
 // seed meso_strips_rgb8.png has two strips), as floats and as 8-bit codes. The reader takes a
 // path, so each input is written to one scratch file in the fuzzer's working folder first.
-#include <meso/io/png_file.h>
+#include <meso/io/image/png_file.h>
 
 #include <cstddef>
 #include <cstdint>

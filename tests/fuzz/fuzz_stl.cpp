@@ -1,5 +1,5 @@
 // STL, ascii and binary.
-#include <meso/io/stl_reader.h>
+#include <meso/io/mesh/stl_reader.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -4,8 +4,8 @@
 // normal layouts rebuilt) and flipped as the renderer's upload does. meso writes these files and
 // reads those of other tools (texconv, nvcompress, toktx); what this target checks is that a
 // damaged one is an Error.
-#include <meso/io/dds_file.h>
-#include <meso/io/ktx2_file.h>
+#include <meso/io/texture/dds_file.h>
+#include <meso/io/texture/ktx2_file.h>
 #include <meso/maps/block_compression.h>
 
 #include <cstddef>

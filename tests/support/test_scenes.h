@@ -5,7 +5,7 @@
 #pragma once
 
 #include <meso/core/image.h>
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/mesh/mesh.h>
 #include <meso_support/mesh/procedural.h>
 #include <meso/render/bindings.h>

@@ -1,17 +1,17 @@
 // Every input the fuzzers ever broke a reader with (tests/fuzz/regressions/<target>/), and every
 // seed, read again through the reader it broke: each must give a Mesh (or image) or an Error,
 // never a crash (the sanitized suite also catches memory errors and undefined behaviour here).
-#include <meso/io/assimp_reader.h>
-#include <meso/io/gltf_reader.h>
-#include <meso/io/image_io.h>
+#include <meso/io/mesh/assimp_reader.h>
+#include <meso/io/mesh/gltf_reader.h>
+#include <meso/io/image/image_io.h>
 #include <meso/io/mapped_file.h>
-#include <meso/io/mtl_reader.h>
-#include <meso/io/obj_reader.h>
-#include <meso/io/ply_reader.h>
-#include <meso/io/dds_file.h>
-#include <meso/io/ktx2_file.h>
-#include <meso/io/png_file.h>
-#include <meso/io/stl_reader.h>
+#include <meso/io/mesh/mtl_reader.h>
+#include <meso/io/mesh/obj_reader.h>
+#include <meso/io/mesh/ply_reader.h>
+#include <meso/io/texture/dds_file.h>
+#include <meso/io/texture/ktx2_file.h>
+#include <meso/io/image/png_file.h>
+#include <meso/io/mesh/stl_reader.h>
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>

@@ -8,11 +8,11 @@
 #include <meso/bake/ray_scene.h>
 #include <meso/core/atomic_file.h>
 #include <meso/core/text.h>
-#include <meso/io/block_texture.h>
-#include <meso/io/gltf_writer.h>
-#include <meso/io/image_io.h>
-#include <meso/io/mesh_io.h>
-#include <meso/io/mesh_size.h>
+#include <meso/io/texture/block_texture.h>
+#include <meso/io/mesh/gltf_writer.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/mesh/mesh_io.h>
+#include <meso/io/mesh/mesh_size.h>
 #include <meso/maps/dither.h>
 #include <meso/mesh/uv_stats.h>
 #include <meso/tangent/tangent_space.h>

@@ -5,8 +5,8 @@
 
 #include <meso/core/system_memory.h>
 #include <meso/core/text.h>
-#include <meso/io/block_texture.h>
-#include <meso/io/image_io.h>
+#include <meso/io/texture/block_texture.h>
+#include <meso/io/image/image_io.h>
 
 #include <fmt/format.h>
 

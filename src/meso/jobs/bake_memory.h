@@ -1,4 +1,4 @@
-// A bake's memory, stated before it is needed: from the meshes' sizes (io/mesh_size.h) and the
+// A bake's memory, stated before it is needed: from the meshes' sizes (io/mesh/mesh_size.h) and the
 // job's maps and target size, the peak resident memory of each stage of runBakeJob, so that a
 // bake that cannot fit stops with one line before it reads a mesh, instead of an out-of-memory
 // kill part way through.
@@ -17,7 +17,7 @@
 #pragma once
 
 #include <meso/bake/baker.h>
-#include <meso/io/mesh_size.h>
+#include <meso/io/mesh/mesh_size.h>
 
 #include <cstdint>
 #include <string>

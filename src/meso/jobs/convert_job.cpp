@@ -3,11 +3,11 @@
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
 #include <meso/core/text.h>
-#include <meso/io/block_normal_file.h>
-#include <meso/io/block_texture.h>
-#include <meso/io/image_io.h>
-#include <meso/io/mesh_io.h>
-#include <meso/io/normal_map_file.h>
+#include <meso/io/texture/block_normal_file.h>
+#include <meso/io/texture/block_texture.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/mesh/mesh_io.h>
+#include <meso/io/image/normal_map_file.h>
 #include <meso/maps/green_flip.h>
 #include <meso/maps/space_conversion.h>
 #include <meso/tangent/tangent_space.h>

@@ -2,10 +2,10 @@
 
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
-#include <meso/io/block_normal_file.h>
-#include <meso/io/block_texture.h>
-#include <meso/io/image_io.h>
-#include <meso/io/normal_map_file.h>
+#include <meso/io/texture/block_normal_file.h>
+#include <meso/io/texture/block_texture.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/image/normal_map_file.h>
 #include <meso/maps/height_to_normal.h>
 
 #include <fmt/format.h>

@@ -5,9 +5,9 @@
 #include <meso/filter/color_mips.h>
 #include <meso/filter/mip_pyramid.h>
 #include <meso/filter/normal_mips.h>
-#include <meso/io/block_texture.h>
-#include <meso/io/image_io.h>
-#include <meso/io/mip_chain_io.h>
+#include <meso/io/texture/block_texture.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/texture/mip_chain_io.h>
 
 #include <fmt/format.h>
 #include <glm/glm.hpp>

@@ -3,8 +3,8 @@
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
 #include <meso/core/text.h>
-#include <meso/io/image_io.h>
-#include <meso/io/normal_map_file.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/image/normal_map_file.h>
 #include <meso/maps/normal_to_height.h>
 
 #include <fmt/format.h>

@@ -2,8 +2,8 @@
 
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
-#include <meso/io/gltf_writer.h>
-#include <meso/io/mesh_io.h>
+#include <meso/io/mesh/gltf_writer.h>
+#include <meso/io/mesh/mesh_io.h>
 #include <meso/tangent/tangent_space.h>
 
 #include <fmt/format.h>

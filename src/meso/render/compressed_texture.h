@@ -11,7 +11,7 @@
 #pragma once
 
 #include <meso/core/result.h>
-#include <meso/io/block_texture.h>
+#include <meso/io/texture/block_texture.h>
 
 #include <string>
 

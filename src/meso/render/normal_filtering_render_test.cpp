@@ -2,7 +2,7 @@
 // normal mapping (an unfiltered texel gives the material's own lobe), and on a V-groove map seen
 // from far (about 64 texels per pixel) they must come much closer to the supersampled truth than
 // conventional mip-mapping, which flattens the groove into a mirror.
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/technique_registry.h>
 #include "support/test_scenes.h"

@@ -3,7 +3,7 @@
 // MikkTSpace TBN (normal) and the ARB programs (arb-legacy); bump mapping equals normal mapping
 // with the normal map made from the same heights; a plane lit through a known normal map equals the
 // CPU evaluation of the analytic perturbed normals.
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso/maps/height_to_normal.h>
 #include <meso_support/render/cpu_shading.h>
 #include <meso/render/offscreen.h>

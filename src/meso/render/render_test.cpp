@@ -1,7 +1,7 @@
 // Rendering on the headless context (llvmpipe in CI) against analytic answers: each technique
 // compared with a CPU evaluation of the same lighting per pixel, or with the technique the
 // theory says it must equal.
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 #include <meso_support/render/cpu_shading.h>
 #include <meso/render/offscreen.h>
 #include <meso/render/scene_renderer.h>

@@ -1,8 +1,8 @@
 #include <meso/render/scene.h>
 
-#include <meso/io/image_io.h>
-#include <meso/io/mesh_io.h>
-#include <meso/io/normal_map_file.h>
+#include <meso/io/image/image_io.h>
+#include <meso/io/mesh/mesh_io.h>
+#include <meso/io/image/normal_map_file.h>
 #include <meso/maps/normal_map_detect.h>
 #include <meso/render/compressed_texture.h>
 #include <meso/tangent/tangent_space.h>

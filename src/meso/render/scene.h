@@ -6,7 +6,7 @@
 
 #include <meso/core/image.h>
 #include <meso/core/result.h>
-#include <meso/io/block_texture.h>
+#include <meso/io/texture/block_texture.h>
 #include <meso/mesh/mesh.h>
 #include <meso/render/camera.h>
 

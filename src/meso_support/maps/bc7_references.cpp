@@ -1,8 +1,8 @@
 #include <meso_support/maps/bc7_references.h>
 
-#include <meso/io/block_texture.h>
-#include <meso/io/dds_file.h>
-#include <meso/io/oiio_backend.h>
+#include <meso/io/texture/block_texture.h>
+#include <meso/io/texture/dds_file.h>
+#include <meso/io/image/oiio_backend.h>
 
 #include <meso/maps/bc7_block.h>
 

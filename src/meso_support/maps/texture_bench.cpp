@@ -1,6 +1,6 @@
 #include <meso_support/maps/texture_bench.h>
 
-#include <meso/io/image_io.h>
+#include <meso/io/image/image_io.h>
 
 #include <algorithm>
 #include <cmath>
