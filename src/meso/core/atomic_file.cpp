@@ -41,6 +41,27 @@ Status AtomicFile::commit() {
     return {};
 }
 
+const AtomicFile& AtomicFileSet::stage(fs::path target) {
+    mFiles.push_back(std::make_unique<AtomicFile>(std::move(target)));
+    return *mFiles.back();
+}
+
+fs::path AtomicFileSet::stagedPath(const fs::path& target) const {
+    for (const auto& file : mFiles)
+        if (file->target() == target) return file->temporaryPath();
+    return {};
+}
+
+Status AtomicFileSet::commit() {
+    for (const auto& file : mFiles) {
+        std::error_code error;
+        if (fs::is_directory(file->target(), error))
+            return outputError(file->target().string(), "is a directory");
+    }
+    for (const auto& file : mFiles) MESO_TRY(file->commit());
+    return {};
+}
+
 Status writeFileAtomically(const fs::path& target, std::span<const char> bytes) {
     AtomicFile file(target);
     {

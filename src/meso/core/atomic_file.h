@@ -6,8 +6,10 @@
 #include <meso/core/result.h>
 
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace meso {
 
@@ -30,6 +32,21 @@ private:
     std::filesystem::path mTarget;
     std::filesystem::path mTemporary;
     bool mCommitted = false;
+};
+
+// Several outputs of one command, all or none: each is written under its temporary name, and
+// commit() renames them into place only once every one is written, after checking that no
+// target is a folder. Whatever is not committed is removed.
+class AtomicFileSet {
+public:
+    // A new output; write to its temporaryPath().
+    const AtomicFile& stage(std::filesystem::path target);
+    // Where `target` waits until commit() (empty: not staged).
+    std::filesystem::path stagedPath(const std::filesystem::path& target) const;
+    Status commit();
+
+private:
+    std::vector<std::unique_ptr<AtomicFile>> mFiles; // unique_ptr: an AtomicFile never moves
 };
 
 // Writes bytes to `target` atomically.

@@ -48,6 +48,34 @@ TEST(AtomicFile, UncommittedLeavesTargetUntouched) {
     EXPECT_EQ(fileCount(dir), 1u);
 }
 
+// A set commits all its files or none: a target that is a folder stops the commit before any
+// file is renamed, and the staged files are removed with the set.
+TEST(AtomicFileSet, CommitsAllOrNone) {
+    const test::ScratchDir scratchDir("atomic-set");
+    const fs::path& dir = scratchDir.path();
+    {
+        AtomicFileSet set;
+        std::ofstream(set.stage(dir / "a.png").temporaryPath()) << "a";
+        std::ofstream(set.stage(dir / "b.png").temporaryPath()) << "b";
+        EXPECT_EQ(set.stagedPath(dir / "b.png").extension(), ".png");
+        EXPECT_TRUE(set.stagedPath(dir / "c.png").empty());
+        ASSERT_TRUE(set.commit().ok());
+    }
+    EXPECT_EQ(slurp(dir / "a.png"), "a");
+    EXPECT_EQ(slurp(dir / "b.png"), "b");
+    fs::create_directory(dir / "folder.png");
+    {
+        AtomicFileSet set;
+        std::ofstream(set.stage(dir / "a.png").temporaryPath()) << "new a";
+        std::ofstream(set.stage(dir / "folder.png").temporaryPath()) << "x";
+        const Status s = set.commit();
+        ASSERT_FALSE(s.ok());
+        EXPECT_EQ(s.error().file, (dir / "folder.png").string());
+    }
+    EXPECT_EQ(slurp(dir / "a.png"), "a"); // not renamed: the folder was found first
+    EXPECT_EQ(fileCount(dir), 3u);        // a.png, b.png, folder.png: no temporary left
+}
+
 TEST(AtomicFile, RefusesToOverwriteAnInput) {
     const test::ScratchDir scratchDir("atomic-inputs");
     const fs::path& dir = scratchDir.path();

@@ -334,46 +334,30 @@ public:
     Status stageImage(const std::string& path, Image& image, const ImageWriteOptions& write,
                       bool dither) {
         if (write.bits == 8 && dither) image = ditheredTo8Bit(std::move(image), Dither::kOrdered);
-        mFiles.push_back(std::make_unique<AtomicFile>(path));
-        return writeImage(mFiles.back()->temporaryPath().string(), image, write);
+        return writeImage(mFiles.stage(path).temporaryPath().string(), image, write);
     }
 
     // Where a written map lies until commit() (empty: not written).
     std::string stagedPath(const std::string& path) const {
-        for (const auto& file : mFiles)
-            if (file->target() == path) return file->temporaryPath().string();
-        return {};
+        return mFiles.stagedPath(path).string();
     }
 
     // Stages one more file of the bake (the glTF), committed with the maps.
-    const AtomicFile& stage(const std::string& path) {
-        mFiles.push_back(std::make_unique<AtomicFile>(path));
-        return *mFiles.back();
-    }
+    const AtomicFile& stage(const std::string& path) { return mFiles.stage(path); }
 
     // Metadata per kind of map (the scales of curvature, thickness and position maps).
     void setMapMetadata(std::map<BakeMap, std::map<std::string, std::string>> metadata) {
         mMapMetadata = std::move(metadata);
     }
 
-    // Renames every staged file into place. A target that is a folder is found before any
-    // file is renamed.
-    Status commit() {
-        for (const auto& file : mFiles) {
-            std::error_code error;
-            if (std::filesystem::is_directory(file->target(), error))
-                return outputError(file->target().string(), "is a directory");
-        }
-        for (const auto& file : mFiles)
-            if (Status s = file->commit(); !s) return s;
-        return {};
-    }
+    // Renames every staged file into place (AtomicFileSet::commit).
+    Status commit() { return mFiles.commit(); }
 
 private:
     const BakeJob& mJob;
     const RunBakeOptions& mRun;
     BakeJobResult& mResult;
-    std::vector<std::unique_ptr<AtomicFile>> mFiles; // removed unless committed
+    AtomicFileSet mFiles; // removed unless committed
     std::map<BakeMap, std::map<std::string, std::string>> mMapMetadata;
 };
 

@@ -38,7 +38,7 @@ std::vector<std::string> mipChainFiles(const std::string& path, int levelCount) 
 }
 
 Status writeMipChains(std::span<const MipChainOutput> chains) {
-    std::vector<std::unique_ptr<AtomicFile>> files;
+    AtomicFileSet files;
     for (const MipChainOutput& chain : chains) {
         if (!isWritableImageExtension(chain.path))
             return outputError(chain.path,
@@ -63,8 +63,7 @@ Status writeMipChains(std::span<const MipChainOutput> chains) {
         const int levelCount = int(chain.levels.size());
         const std::vector<std::string> names = mipChainFiles(chain.path, levelCount);
         for (size_t f = 0; f < names.size(); ++f) {
-            files.push_back(std::make_unique<AtomicFile>(names[f]));
-            const std::string temporary = files.back()->temporaryPath().string();
+            const std::string temporary = files.stage(names[f]).temporaryPath().string();
             const std::span<const Image> levels =
                 names.size() == 1 ? std::span<const Image>(chain.levels)
                                   : std::span<const Image>(chain.levels).subspan(f, 1);
@@ -72,8 +71,7 @@ Status writeMipChains(std::span<const MipChainOutput> chains) {
                                     names.size() == 1 ? 0 : int(f), levelCount));
         }
     }
-    for (auto& file : files) MESO_TRY(file->commit());
-    return {};
+    return files.commit();
 }
 
 Result<std::vector<Image>> readMipLevels(const std::string& path) {
