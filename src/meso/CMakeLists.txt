@@ -93,5 +93,8 @@ if(MESO_BUILD_TESTS)
   # ktx2_file_test call astcenc and zstd as the references they compare against.
   target_link_libraries(meso_unit_tests PRIVATE meso meso_support meso_test_support GTest::gtest_main
     PkgConfig::EPOXY ZLIB::ZLIB assimp::assimp astcenc::astcenc PkgConfig::ZSTD)
+  target_compile_definitions(meso_unit_tests PRIVATE
+    MESO_TEST_IMAGE_READER="${PROJECT_BINARY_DIR}/tests/bin/meso-image-reader-test")
+  add_dependencies(meso_unit_tests meso-image-reader-test)
   gtest_discover_tests(meso_unit_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -25,3 +25,15 @@ target_link_libraries(meso-image-reader PRIVATE meso_io OpenImageIO::OpenImageIO
   nlohmann_json::nlohmann_json fmt::fmt glm::glm)
 # Every program that reads images may start it.
 add_dependencies(meso meso-image-reader)
+# The same reader answering the tests' crash, hang and crash-on-release requests, for the unit
+# tests only (never installed; the installed reader refuses those requests).
+if(MESO_BUILD_TESTS)
+  add_executable(meso-image-reader-test image_reader_main.cpp oiio_image_io.cpp)
+  set_target_properties(meso-image-reader-test PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
+  target_compile_options(meso-image-reader-test PRIVATE ${MESO_WARNINGS})
+  target_compile_definitions(meso-image-reader-test PRIVATE GLM_FORCE_XYZW_ONLY
+    MESO_VERSION="${PROJECT_VERSION}" MESO_READER_TEST_REQUESTS)
+  target_link_libraries(meso-image-reader-test PRIVATE meso_io OpenImageIO::OpenImageIO
+    nlohmann_json::nlohmann_json fmt::fmt glm::glm)
+endif()

@@ -19,6 +19,14 @@ extern "C" const meso::OiioBackend* meso_oiio_backend();
 
 namespace {
 
+// The test requests (crash, hang, crash on release) are answered only by the build the tests
+// use, meso-image-reader-test.
+#ifdef MESO_READER_TEST_REQUESTS
+constexpr bool kTestRequests = true;
+#else
+constexpr bool kTestRequests = false;
+#endif
+
 // A received descriptor, closed once its request is answered.
 struct Descriptor {
     int fd;
@@ -96,15 +104,23 @@ int main() {
             if (!meso::sendAll(kSocket, &done, 1)) return 0;
             continue;
         }
-        if (op == meso::ImageReaderOp::kCrashForTest) std::raise(SIGSEGV);
-        if (op == meso::ImageReaderOp::kHangForTest)
-            for (;;) ::pause();
-        crashOnRelease = op == meso::ImageReaderOp::kCrashOnReleaseForTest;
-        if (op == meso::ImageReaderOp::kReadDescriptor && file.fd < 0) return 1;
-        const std::string opened = op == meso::ImageReaderOp::kReadDescriptor
-                                       ? "/proc/self/fd/" + std::to_string(file.fd)
-                                       : path;
-        held = answer(crashOnRelease ? meso::ImageReaderOp::kReadImage : op, path, opened);
+        const bool testRequest = op == meso::ImageReaderOp::kCrashForTest ||
+                                 op == meso::ImageReaderOp::kHangForTest ||
+                                 op == meso::ImageReaderOp::kCrashOnReleaseForTest;
+        if (testRequest && !kTestRequests) {
+            // The installed reader takes none: its tests use a build of their own.
+            held.error = meso::usageError(path, "meso-image-reader takes no test requests");
+        } else {
+            if (op == meso::ImageReaderOp::kCrashForTest) std::raise(SIGSEGV);
+            if (op == meso::ImageReaderOp::kHangForTest)
+                for (;;) ::pause();
+            crashOnRelease = op == meso::ImageReaderOp::kCrashOnReleaseForTest;
+            if (op == meso::ImageReaderOp::kReadDescriptor && file.fd < 0) return 1;
+            const std::string opened = op == meso::ImageReaderOp::kReadDescriptor
+                                           ? "/proc/self/fd/" + std::to_string(file.fd)
+                                           : path;
+            held = answer(crashOnRelease ? meso::ImageReaderOp::kReadImage : op, path, opened);
+        }
         const std::vector<char> header = meso::encodeImageReplyHeader(held);
         const uint64_t headerSize = header.size();
         if (!meso::sendAll(kSocket, reinterpret_cast<const char*>(&headerSize),

@@ -136,7 +136,25 @@ TEST(ImageReaderProcess, RelativePathsFollowTheCallersDirectory) {
     ASSERT_FALSE(missing.ok());
 }
 
+namespace {
+
+// The reader build that answers the test requests, for the rest of this test's process (each
+// test runs in a process of its own).
+void useTestReader() { ::setenv("MESO_IMAGE_READER", MESO_TEST_IMAGE_READER, 1); }
+
+} // namespace
+
+TEST(ImageReaderProcess, TheInstalledReaderRefusesTestRequests) {
+    Result<ImageReply> reply = askImageReader(ImageReaderOp::kCrashForTest, metadataExr());
+    ASSERT_TRUE(reply.ok()) << reply.error().message();
+    ASSERT_TRUE(reply->error.has_value());
+    EXPECT_EQ(reply->error->problem, "meso-image-reader takes no test requests");
+    Result<LoadedImage> next = readImageThroughOiio(metadataExr());
+    ASSERT_TRUE(next.ok()) << next.error().message();
+}
+
 TEST(ImageReaderProcess, ACrashBecomesTheFilesErrorAndTheNextFileReads) {
+    useTestReader();
     Result<ImageReply> crashed = askImageReader(ImageReaderOp::kCrashForTest, metadataExr());
     ASSERT_FALSE(crashed.ok());
     EXPECT_EQ(crashed.error().kind, ErrorKind::kInput);
@@ -150,6 +168,7 @@ TEST(ImageReaderProcess, ACrashBecomesTheFilesErrorAndTheNextFileReads) {
 }
 
 TEST(ImageReaderProcess, ACrashWhileFreeingTheImageIsThatFilesError) {
+    useTestReader();
     // Where a codec damaged the heap, the reader often dies freeing that file's images: the
     // file is blamed (tried twice, in two readers), not the next one.
     ASSERT_TRUE(readImageThroughOiio(metadataExr()).ok());
@@ -173,6 +192,8 @@ TEST(ImageReaderProcess, AReaderThatCannotStartIsAMissingFeature) {
         const char* why;
     } cases[] = {{"/bin/false", "could not start (exit status 1)"},
                  {nullptr, "belongs to another meso build"}};
+    useTestReader();
+    ASSERT_TRUE(readImageThroughOiio(metadataExr()).ok()); // a test reader runs
     for (const auto& c : cases) {
         ::setenv("MESO_IMAGE_READER", c.program ? c.program : other.c_str(), 1);
         // The running reader ends (a crash), and the file is tried in a fresh one.
@@ -188,6 +209,7 @@ TEST(ImageReaderProcess, AReaderThatCannotStartIsAMissingFeature) {
 }
 
 TEST(ImageReaderProcess, AHangIsKilledAndTheNextFileReads) {
+    useTestReader();
     Result<ImageReply> hung = askImageReader(ImageReaderOp::kHangForTest, metadataExr(), 0.5);
     ASSERT_FALSE(hung.ok());
     EXPECT_EQ(hung.error().problem, "the image reader did not finish in 0.5 s on this file");

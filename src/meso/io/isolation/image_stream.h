@@ -34,8 +34,9 @@ enum class ImageReaderOp : char {
     kReadDescriptor = 'D',
     kCopyPixels = 'P', // the last reply's pixels into the shared memory file, then one byte
     kRelease = 'R',    // the last reply's images are freed, then one byte
-    // For the tests of containment: the reader ends by SIGSEGV, never answers, or reads the
-    // image and ends by SIGSEGV when it is released.
+    // For the tests of containment, answered only by the tests' build of the reader
+    // (meso-image-reader-test; the installed one answers with an error): the reader ends by
+    // SIGSEGV, never answers, or reads the image and ends by SIGSEGV when it is released.
     kCrashForTest = 'C',
     kHangForTest = 'H',
     kCrashOnReleaseForTest = 'X',
