@@ -146,7 +146,6 @@ std::optional<LoadedImage> decodePngSingleStream(std::span<const unsigned char> 
     for (size_t y = 0; y < height; ++y)
         if (y == 0 || filtered[y * lineBytes] <= 1) runStarts.push_back(y);
     runStarts.push_back(height);
-    const size_t samples = size_t(width) * size_t(channels);
     std::atomic<bool> damaged = false;
     parallelFor(runStarts.size() - 1, 1, [&](size_t firstRun, size_t lastRun) {
         for (size_t y = runStarts[firstRun]; y < runStarts[lastRun] && !damaged; ++y) {
@@ -155,17 +154,7 @@ std::optional<LoadedImage> decodePngSingleStream(std::span<const unsigned char> 
                 damaged = true;
                 return;
             }
-            const unsigned char* in = line + 1;
-            if (codes8) {
-                std::memcpy(loaded.codes8.row(int(y)), in, samples);
-                continue;
-            }
-            float* pixels = loaded.image.row(int(y)).data();
-            if (bits == 8)
-                for (size_t i = 0; i < samples; ++i) pixels[i] = dequantizeUnorm8(in[i]);
-            else
-                for (size_t i = 0; i < samples; ++i)
-                    pixels[i] = dequantizeUnorm16(uint16_t(in[2 * i] << 8 | in[2 * i + 1]));
+            storePngRow(line + 1, y, bits, codes8, loaded);
         }
     });
     if (damaged) return std::nullopt;

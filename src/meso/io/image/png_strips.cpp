@@ -244,6 +244,21 @@ bool unfilterPngLine(unsigned char* line, const unsigned char* above, size_t row
     return true;
 }
 
+void storePngRow(const unsigned char* in, size_t y, int bits, bool codes8, LoadedImage& loaded) {
+    if (codes8) {
+        const CodeImage8& codes = loaded.codes8;
+        std::memcpy(loaded.codes8.row(int(y)), in,
+                    size_t(codes.width()) * size_t(codes.channels()));
+        return;
+    }
+    const std::span<float> pixels = loaded.image.row(int(y));
+    if (bits == 8)
+        for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = dequantizeUnorm8(in[i]);
+    else
+        for (size_t i = 0; i < pixels.size(); ++i)
+            pixels[i] = dequantizeUnorm16(uint16_t(in[2 * i] << 8 | in[2 * i + 1]));
+}
+
 std::vector<unsigned char> pngStripChunkData(uint32_t rowsPerStrip) {
     return {1, uint8_t(rowsPerStrip >> 24), uint8_t(rowsPerStrip >> 16), uint8_t(rowsPerStrip >> 8),
             uint8_t(rowsPerStrip)};
@@ -356,18 +371,7 @@ std::optional<LoadedImage> decodePngStrips(std::span<const unsigned char> file, 
                 const unsigned char* above = y == begin ? nullptr : line - lineBytes + 1;
                 ok = (y != begin || s == 0 || line[0] <= 1) &&
                      unfilterPngLine(line, above, rowBytes, bpp);
-                const unsigned char* in = line + 1;
-                const size_t samples = size_t(width) * size_t(channels);
-                if (codes8) {
-                    std::memcpy(loaded.codes8.row(int(y)), in, samples);
-                    continue;
-                }
-                float* pixels = loaded.image.row(int(y)).data();
-                if (bits == 8)
-                    for (size_t i = 0; i < samples; ++i) pixels[i] = dequantizeUnorm8(in[i]);
-                else
-                    for (size_t i = 0; i < samples; ++i)
-                        pixels[i] = dequantizeUnorm16(uint16_t(in[2 * i] << 8 | in[2 * i + 1]));
+                storePngRow(line + 1, y, bits, codes8, loaded);
             }
             good[s] = ok;
         }

@@ -54,6 +54,10 @@ std::optional<PngHeader> parsePngHeader(const unsigned char* ihdr);
 // an unknown filter type.
 bool unfilterPngLine(unsigned char* line, const unsigned char* above, size_t rowBytes, size_t bpp);
 
+// One unfiltered row's samples (`in`, big-endian at 16 bits) into row y of `loaded`: its codes8
+// as they are where `codes8`, else its image as floats in [0, 1].
+void storePngRow(const unsigned char* in, size_t y, int bits, bool codes8, LoadedImage& loaded);
+
 // The colour tag readPngFile reports for an sRGB chunk (`srgb`) or a gAMA value (0: none).
 std::string pngColorTag(bool srgb, double gamma);
 
