@@ -610,9 +610,11 @@ template <int Size>
         } else {
             MESO_LANES for (int l = 0; l < kLanes; ++l) {
                 const int32_t packed = key[s].v[l];
-                const int r = 2047 - (packed & 2047);
-                valid.v[l] = (packed & ~2047) != 0 ? 1.0f : 0.0f;
-                split.v[l] = four ? tables.split4[r] : tables.pair3[0][count.v[l] * 153 + r];
+                const bool ranked = (packed & ~2047) != 0;
+                // An empty shortlist place holds no rank: it reads split 0, and counts for none.
+                const int r = ranked ? 2047 - (packed & 2047) : 0;
+                valid.v[l] = ranked ? 1.0f : 0.0f;
+                split.v[l] = four ? tables.split4[r] : tables.pair3[count.v[l]][r];
             }
         }
         Sums f;
