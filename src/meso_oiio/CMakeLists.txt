@@ -15,25 +15,28 @@ target_compile_definitions(meso_oiio PRIVATE GLM_FORCE_XYZW_ONLY MESO_VERSION="$
 target_link_libraries(meso_oiio PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
   fmt::fmt glm::glm)
 
-# meso-image-reader: the same code in a process of its own, where meso decodes these formats
-# (src/meso/io/isolation/image_reader_process.h), beside the module in lib/meso/.
-add_executable(meso-image-reader image_reader_main.cpp oiio_image_io.cpp)
+# meso-image-reader: meso's reader process (src/meso/io/isolation/image_reader_process.h), where
+# the modules' parsers run: it loads meso_oiio.so at its first image and meso_assimp.so at its
+# first mesh, from lib/meso/ beside it.
+add_executable(meso-image-reader image_reader_main.cpp)
 set_target_properties(meso-image-reader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/meso)
 target_compile_options(meso-image-reader PRIVATE ${MESO_WARNINGS})
 target_compile_definitions(meso-image-reader PRIVATE GLM_FORCE_XYZW_ONLY MESO_VERSION="${PROJECT_VERSION}")
-target_link_libraries(meso-image-reader PRIVATE meso_io OpenImageIO::OpenImageIO
-  nlohmann_json::nlohmann_json fmt::fmt glm::glm)
+target_link_libraries(meso-image-reader PRIVATE meso_io nlohmann_json::nlohmann_json fmt::fmt
+  glm::glm)
+add_dependencies(meso-image-reader meso_oiio meso_assimp)
 # Every program that reads images may start it.
 add_dependencies(meso meso-image-reader)
 # The same reader answering the tests' crash, hang and crash-on-release requests, for the unit
 # tests only (never installed; the installed reader refuses those requests).
 if(MESO_BUILD_TESTS)
-  add_executable(meso-image-reader-test image_reader_main.cpp oiio_image_io.cpp)
+  add_executable(meso-image-reader-test image_reader_main.cpp)
   set_target_properties(meso-image-reader-test PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
   target_compile_options(meso-image-reader-test PRIVATE ${MESO_WARNINGS})
   target_compile_definitions(meso-image-reader-test PRIVATE GLM_FORCE_XYZW_ONLY
     MESO_VERSION="${PROJECT_VERSION}" MESO_READER_TEST_REQUESTS)
-  target_link_libraries(meso-image-reader-test PRIVATE meso_io OpenImageIO::OpenImageIO
-    nlohmann_json::nlohmann_json fmt::fmt glm::glm)
+  target_link_libraries(meso-image-reader-test PRIVATE meso_io nlohmann_json::nlohmann_json
+    fmt::fmt glm::glm)
+  add_dependencies(meso-image-reader-test meso_oiio meso_assimp)
 endif()

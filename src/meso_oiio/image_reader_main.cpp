@@ -7,15 +7,17 @@
 // with it (an image meso holds in memory), read through /proc/self/fd. It ends when meso closes
 // the socket.
 #include <meso/io/isolation/descriptor_io.h>
+#include <meso/io/mesh/assimp_backend.h>
+#include <meso/io/mesh/mesh_stream.h>
 #include <meso/io/isolation/image_stream.h>
 #include <meso/io/image/oiio_backend.h>
 
 #include <csignal>
+#include <cerrno>
 #include <cstdint>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
-
-extern "C" const meso::OiioBackend* meso_oiio_backend();
 
 namespace {
 
@@ -48,8 +50,15 @@ void nameAs(meso::Error& error, const std::string& opened, const std::string& pa
 
 meso::ImageReply answer(meso::ImageReaderOp op, const std::string& path,
                         const std::string& opened) {
-    const meso::OiioBackend* backend = meso_oiio_backend();
     meso::ImageReply reply;
+    // OpenImageIO's ~260 libraries load at the first image, not at the start: a reader that
+    // serves meshes only never loads them.
+    const meso::Result<const meso::OiioBackend*> loadedBackend = meso::oiioBackend(path);
+    if (!loadedBackend) {
+        reply.error = loadedBackend.error();
+        return reply;
+    }
+    const meso::OiioBackend* backend = *loadedBackend;
     if (op == meso::ImageReaderOp::kReadImage || op == meso::ImageReaderOp::kReadDescriptor) {
         meso::Result<meso::LoadedImage> loaded = backend->readImage(opened);
         if (!loaded) {
@@ -66,6 +75,37 @@ meso::ImageReply answer(meso::ImageReaderOp op, const std::string& path,
         reply.error = levels.error();
     else
         reply.images = std::move(*levels);
+    return reply;
+}
+
+// A mesh through Assimp, loaded here on the first mesh request: the file at `path`, or the
+// file open on `fd` (its bytes read whole; `path` names it), its importer chosen by `format`.
+meso::ImageReply answerMesh(const std::string& path, const std::string& format, int fd) {
+    meso::ImageReply reply;
+    const meso::Result<const meso::AssimpBackend*> backend = meso::assimpBackend(path);
+    if (!backend) {
+        reply.error = backend.error();
+        return reply;
+    }
+    meso::Result<meso::Mesh> mesh = [&]() -> meso::Result<meso::Mesh> {
+        if (fd < 0) return (*backend)->readMesh(path);
+        struct stat about {};
+        if (::fstat(fd, &about) != 0) return meso::inputError(path, "cannot read the mesh");
+        std::vector<char> bytes(size_t(about.st_size));
+        for (size_t at = 0; at < bytes.size();) {
+            const ssize_t n = ::pread(fd, bytes.data() + at, bytes.size() - at, off_t(at));
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) return meso::inputError(path, "cannot read the mesh");
+            at += size_t(n);
+        }
+        return (*backend)->readMeshFromMemory(bytes, format, path);
+    }();
+    if (mesh)
+        if (meso::Status valid = meso::validateMesh(*mesh, path); !valid) mesh = valid.error();
+    if (!mesh)
+        reply.error = mesh.error();
+    else
+        reply.mesh = meso::encodeMesh(*mesh);
     return reply;
 }
 
@@ -87,12 +127,12 @@ int main() {
         const Descriptor file(received);
         std::vector<char> request(size);
         meso::ImageReaderOp op{};
-        std::string path;
+        std::string path, format;
         if (meso::receiveAll(kSocket, request.data(), request.size()) != meso::Receive::kDone ||
-            !meso::decodeImageRequest(request, op, path))
+            !meso::decodeImageRequest(request, op, path, format))
             return 1;
         if (op == meso::ImageReaderOp::kCopyPixels) {
-            const char done = meso::writeImagePixels(kPixels, held.images) ? 1 : 0;
+            const char done = meso::writeReplyPayload(kPixels, held) ? 1 : 0;
             if (!meso::sendAll(kSocket, &done, 1)) return 0;
             continue;
         }
@@ -115,11 +155,17 @@ int main() {
             if (op == meso::ImageReaderOp::kHangForTest)
                 for (;;) ::pause();
             crashOnRelease = op == meso::ImageReaderOp::kCrashOnReleaseForTest;
-            if (op == meso::ImageReaderOp::kReadDescriptor && file.fd < 0) return 1;
+            const bool withDescriptor = op == meso::ImageReaderOp::kReadDescriptor ||
+                                        op == meso::ImageReaderOp::kReadMeshDescriptor;
+            if (withDescriptor && file.fd < 0) return 1;
             const std::string opened = op == meso::ImageReaderOp::kReadDescriptor
                                            ? "/proc/self/fd/" + std::to_string(file.fd)
                                            : path;
-            held = answer(crashOnRelease ? meso::ImageReaderOp::kReadImage : op, path, opened);
+            if (op == meso::ImageReaderOp::kReadMesh ||
+                op == meso::ImageReaderOp::kReadMeshDescriptor)
+                held = answerMesh(path, format, withDescriptor ? file.fd : -1);
+            else
+                held = answer(crashOnRelease ? meso::ImageReaderOp::kReadImage : op, path, opened);
         }
         const std::vector<char> header = meso::encodeImageReplyHeader(held);
         const uint64_t headerSize = header.size();

@@ -47,7 +47,9 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/core/parallel.cpp ${MESO_ROOT}/src/meso/core/result.cpp
   ${MESO_ROOT}/src/meso/core/text.cpp ${MESO_ROOT}/src/meso/mesh/mesh.cpp
   ${MESO_ROOT}/src/meso/core/system_memory.cpp
-  ${MESO_ROOT}/src/meso/io/mesh/assimp_reader.cpp ${MESO_ROOT}/src/meso/io/isolation/child_reader.cpp
+  ${MESO_ROOT}/src/meso/io/mesh/assimp_reader.cpp ${MESO_ROOT}/src/meso/io/isolation/reader_errors.cpp ${MESO_ROOT}/src/meso/io/isolation/memory_file.cpp
+  ${MESO_ROOT}/src/meso/io/isolation/image_reader_process.cpp
+  ${MESO_ROOT}/src/meso/io/isolation/image_stream.cpp ${MESO_ROOT}/src/meso/io/isolation/descriptor_io.cpp
   ${MESO_ROOT}/src/meso/io/mesh/gltf_reader.cpp ${MESO_ROOT}/src/meso/io/mesh/gltf_writer.cpp
   ${MESO_ROOT}/src/meso/io/mapped_file.cpp ${MESO_ROOT}/src/meso/io/mesh/mesh_stream.cpp
   ${MESO_ROOT}/src/meso/io/mesh/mtl_reader.cpp ${MESO_ROOT}/src/meso/io/mesh/obj_reader.cpp
@@ -78,9 +80,7 @@ target_link_libraries(meso_readers PUBLIC glm::glm fmt::fmt nlohmann_json::nlohm
 # otherwise load OpenImageIO's ~260 shared libraries at every start.
 add_library(meso_images STATIC
   ${MESO_ROOT}/src/meso/io/image/image_io.cpp ${MESO_ROOT}/src/meso/io/image/exr_header.cpp
-  ${MESO_ROOT}/src/meso/io/image/oiio_backend.cpp ${MESO_ROOT}/src/meso/io/isolation/image_reader_process.cpp
-  ${MESO_ROOT}/src/meso/io/isolation/image_stream.cpp ${MESO_ROOT}/src/meso/io/isolation/descriptor_io.cpp
-  ${MESO_ROOT}/src/meso_oiio/oiio_image_io.cpp)
+  ${MESO_ROOT}/src/meso/io/image/oiio_backend.cpp ${MESO_ROOT}/src/meso_oiio/oiio_image_io.cpp)
 target_compile_options(meso_images PRIVATE ${MESO_FUZZ_FLAGS})
 target_link_libraries(meso_images PUBLIC meso_readers PRIVATE OpenImageIO::OpenImageIO)
 
@@ -94,3 +94,5 @@ foreach(source ${MESO_FUZZ_SOURCES})
   target_link_libraries(${name} PRIVATE meso_readers)
 endforeach()
 target_link_libraries(fuzz_images PRIVATE meso_images)
+# fuzz_assimp forks a copy of itself for each run (Assimp's crashes cost one run).
+target_sources(fuzz_assimp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/forked_reader.cpp)

@@ -8,7 +8,7 @@
 // then Assimp's crashes (or meso's, which run.sh tells apart by the crash's stack).
 #include <meso/io/mesh/assimp_backend.h>
 #include <meso/io/mesh/assimp_reader.h>
-#include <meso/io/isolation/child_reader.h>
+#include "forked_reader.h"
 
 #include <sanitizer/common_interface_defs.h>
 

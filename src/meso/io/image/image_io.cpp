@@ -6,15 +6,13 @@
 #include <meso/io/texture/block_texture.h>
 #include <meso/io/image/oiio_backend.h>
 #include <meso/io/image/png_file.h>
+#include <meso/io/isolation/memory_file.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sys/mman.h>
-#include <unistd.h>
 
 namespace meso {
 
@@ -123,32 +121,12 @@ Result<LoadedImage> readImageCodes8(const std::string& path) {
 Result<LoadedImage> readImageBytes(std::span<const unsigned char> bytes, const std::string& name,
                                    ColorSpace space) {
     if (bytes.empty()) return inputError(name, "the image is empty");
-    // A memory file: every reader takes it by its /proc/self/fd path (the image reader process
-    // by a copy of the descriptor), and nothing touches the disk.
-    const int fd = ::memfd_create("meso-image", MFD_CLOEXEC);
-    if (fd < 0)
-        return inputError(name,
-                          "cannot hold the image in memory: " + std::string(std::strerror(errno)));
-    const std::string path = "/proc/self/fd/" + std::to_string(fd);
-    size_t written = 0;
-    while (written < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            ::close(fd);
-            return inputError(name, "cannot hold the image in memory: " +
-                                        std::string(std::strerror(errno)));
-        }
-        written += size_t(n);
-    }
-    Result<LoadedImage> loaded = readImageAs(path, space, false, fd);
-    ::close(fd);
-    if (loaded) return loaded;
-    Error error = loaded.error();
-    for (std::string* text : {&error.file, &error.problem, &error.place})
-        for (size_t at = 0; (at = text->find(path, at)) != std::string::npos; at += name.size())
-            text->replace(at, path.size(), name);
-    return error;
+    Result<MemoryFile> file =
+        MemoryFile::holding({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, name);
+    if (!file) return file.error();
+    Result<LoadedImage> loaded = readImageAs(file->path(), space, false, file->descriptor());
+    if (!loaded) return file->named(loaded.error(), name);
+    return loaded;
 }
 
 Status writeImage(const std::string& path, const Image& image, const ImageWriteOptions& options) {

@@ -1,7 +1,7 @@
 #include <meso/io/isolation/image_reader_process.h>
 
 #include <meso/core/parallel.h>
-#include <meso/io/isolation/child_reader.h>
+#include <meso/io/isolation/reader_errors.h>
 #include <meso/io/isolation/descriptor_io.h>
 #include <meso/io/isolation/module_loader.h>
 
@@ -30,6 +30,11 @@ namespace meso {
 namespace {
 
 constexpr const char* kReaderName = "the image reader";
+constexpr const char* kImporterName = "the Assimp importer"; // the reader, as a mesh's errors say
+
+bool isMeshRequest(ImageReaderOp op) {
+    return op == ImageReaderOp::kReadMesh || op == ImageReaderOp::kReadMeshDescriptor;
+}
 
 // A descriptor closed when it goes out of scope.
 struct Descriptor {
@@ -58,8 +63,9 @@ struct ReaderProcess {
 };
 
 // The readers of this process, one per request in flight up to the core count, each with the
-// lock its requests take turns on. A fork waits for the requests in flight; the child starts
-// with none (its parent's descriptors closed, so the parent's readers still end when the parent
+// lock its requests take turns on. meso itself never forks; a program that embeds it may (Python's
+// multiprocessing): such a fork waits for the requests in flight, and the child starts with no
+// readers (its parent's descriptors closed, so the parent's readers still end when the parent
 // closes its ends).
 struct ReaderSlot {
     std::mutex mutex;
@@ -118,8 +124,9 @@ ReaderSlot& acquireReader() {
 }
 
 // `descriptor` (where not -1) travels with the request's first byte.
-bool sendRequest(int fd, ImageReaderOp op, const std::string& path, int descriptor = -1) {
-    const std::vector<char> request = encodeImageRequest(op, path);
+bool sendRequest(int fd, ImageReaderOp op, const std::string& path, int descriptor = -1,
+                 const std::string& format = {}) {
+    const std::vector<char> request = encodeImageRequest(op, path, format);
     const uint64_t size = request.size();
     const char* sizeBytes = reinterpret_cast<const char*>(&size);
     return (descriptor >= 0 ? sendAllWithDescriptor(fd, sizeBytes, sizeof size, descriptor)
@@ -132,10 +139,14 @@ bool sendRequest(int fd, ImageReaderOp op, const std::string& path, int descript
 // costs more than the copy.
 bool copyFromReader(pid_t pid, ImageReply& reply) {
     constexpr size_t kBlockBytes = size_t(8) << 20;
-    for (size_t i = 0; i < reply.images.size(); ++i) {
-        char* const out = reinterpret_cast<char*>(reply.images[i].data());
-        const uint64_t from = reply.pixelAddresses[i];
-        const size_t bytes = reply.images[i].values().size() * sizeof(float);
+    // Every image's pixels, then the mesh's bytes.
+    for (size_t i = 0; i <= reply.images.size(); ++i) {
+        const bool mesh = i == reply.images.size();
+        char* const out =
+            mesh ? reply.mesh.data() : reinterpret_cast<char*>(reply.images[i].data());
+        const uint64_t from = mesh ? reply.meshAddress : reply.pixelAddresses[i];
+        const size_t bytes =
+            mesh ? reply.mesh.size() : reply.images[i].values().size() * sizeof(float);
         std::atomic<bool> failed = false;
         parallelFor((bytes + kBlockBytes - 1) / kBlockBytes, 1, [&](size_t first, size_t last) {
             for (size_t block = first; block < last && !failed; ++block) {
@@ -252,7 +263,7 @@ void stopReader(ReaderProcess& reader) {
 
 // Why the reader stopped answering: the signal it died of, or an exit. Killed first, in case
 // it still runs: a reader already dead keeps the status it died with.
-Error readerLost(ReaderProcess& reader, const std::string& path, int& status) {
+Error readerLost(ReaderProcess& reader, const std::string& path, int& status, const char* name) {
     ::kill(reader.pid, SIGKILL);
     status = 0;
     pid_t waited = 0;
@@ -260,8 +271,8 @@ Error readerLost(ReaderProcess& reader, const std::string& path, int& status) {
     }
     reader.pid = -1;
     stopReader(reader);
-    if (waited > 0 && WIFSIGNALED(status)) return childCrashError(path, kReaderName, status);
-    return inputError(path, std::string(kReaderName) + " failed on this file");
+    if (waited > 0 && WIFSIGNALED(status)) return readerCrashError(path, name, status);
+    return inputError(path, std::string(name) + " failed on this file");
 }
 
 struct Exchange {
@@ -270,7 +281,9 @@ struct Exchange {
     const std::string absolute; // as the reader gets it
     double timeoutSeconds;
     PixelCopy copy;
-    int descriptor; // the file's, sent with a kReadDescriptor request; else -1
+    int descriptor;     // the file's, sent with a kReadDescriptor request; else -1
+    std::string format; // a mesh request's extension
+    const char* name;   // the reader, in errors: "the image reader", "the Assimp importer"
 };
 
 // The reader's words about `absolute` name the file as the caller did.
@@ -291,13 +304,13 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
     crashed = false;
     const auto lost = [&]() -> Error {
         int status = 0;
-        Error why = readerLost(reader, path, status);
+        Error why = readerLost(reader, path, status, exchange.name);
         crashed = WIFSIGNALED(status);
         return why;
     };
     const auto timedOut = [&]() -> Error {
         stopReader(reader);
-        return childTimeoutError(path, kReaderName, exchange.timeoutSeconds);
+        return readerTimeoutError(path, exchange.name, exchange.timeoutSeconds);
     };
     // A reader left from an earlier file may have been ended from outside: one fresh start.
     for (int attempt = 0;; ++attempt) {
@@ -308,7 +321,8 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
             if (!started) return started.error();
             reader = std::move(*started);
         }
-        if (sendRequest(reader.socket.fd, exchange.op, exchange.absolute, exchange.descriptor))
+        if (sendRequest(reader.socket.fd, exchange.op, exchange.absolute, exchange.descriptor,
+                        exchange.format))
             break;
         if (attempt > 0) return lost();
         stopReader(reader);
@@ -336,9 +350,13 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
     }
     if (reply->error) nameAsCaller(*reply->error, exchange);
     const size_t expected = exchange.op == ImageReaderOp::kReadLevels ? kMaxReplyImages : 1;
-    if (!reply->error && (reply->images.empty() || reply->images.size() > expected)) {
+    const bool shaped =
+        isMeshRequest(exchange.op)
+            ? reply->images.empty() && !reply->mesh.empty()
+            : reply->mesh.empty() && !reply->images.empty() && reply->images.size() <= expected;
+    if (!reply->error && !shaped) {
         stopReader(reader);
-        return inputError(path, std::string(kReaderName) + " handed back a damaged reply");
+        return inputError(path, std::string(exchange.name) + " handed back a damaged reply");
     }
     const bool direct =
         exchange.copy == PixelCopy::kDirect && !reply->error && copyFromReader(reader.pid, *reply);
@@ -350,11 +368,11 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
                        : Receive::kFailed;
         if (received == Receive::kTimedOut) return timedOut();
         if (received == Receive::kFailed) return lost();
-        const bool pixelsRead = done == 1 && readImagePixels(reader.pixels.fd, reply->images);
+        const bool pixelsRead = done == 1 && readReplyPayload(reader.pixels.fd, *reply);
         // The pages go back at once; the reader grows the file again for the next image.
         if (::ftruncate(reader.pixels.fd, 0) != 0 || !pixelsRead) {
             stopReader(reader);
-            return inputError(path, std::string(kReaderName) + " handed back a damaged reply");
+            return inputError(path, std::string(exchange.name) + " handed back a damaged reply");
         }
     }
     // The reader frees the file's images and answers: a heap that its codec damaged shows
@@ -372,21 +390,25 @@ Result<ImageReply> exchangeWithReader(ReaderProcess& reader, const Exchange& exc
 } // namespace
 
 Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path, double timeoutSeconds,
-                                  PixelCopy copy, int descriptor) {
+                                  PixelCopy copy, int descriptor, const std::string& format) {
     ReaderSlot& slot = acquireReader();
     const std::lock_guard<std::mutex> lock(slot.mutex, std::adopt_lock);
     ReaderProcess& reader = slot.reader;
-    if (timeoutSeconds <= 0) timeoutSeconds = defaultChildTimeout(path);
+    if (timeoutSeconds <= 0) timeoutSeconds = defaultReaderTimeout(path);
     // The reader keeps the directory it started in: it gets the full path, and its errors name
     // the file as the caller did.
     std::error_code error;
     const std::filesystem::path full = std::filesystem::absolute(path, error);
+    const bool withDescriptor =
+        op == ImageReaderOp::kReadDescriptor || op == ImageReaderOp::kReadMeshDescriptor;
     const Exchange exchange{op,
                             path,
                             error ? path : full.string(),
                             timeoutSeconds,
                             copy,
-                            op == ImageReaderOp::kReadDescriptor ? descriptor : -1};
+                            withDescriptor ? descriptor : -1,
+                            format,
+                            isMeshRequest(op) ? kImporterName : kReaderName};
     // A crash in a reader that had served other files may be their damage showing late: the
     // file is tried once more in a fresh reader before it is blamed.
     const bool servedBefore = reader.pid > 0 && reader.served > 0;

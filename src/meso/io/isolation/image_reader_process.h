@@ -1,13 +1,16 @@
-// The image formats meso reaches through OpenImageIO (TIFF, OpenEXR, TGA, HDR, JPEG) are
-// decoded by libraries that a damaged file can drive to write out of bounds (Debian 12 ships
-// OpenEXR 3.1.5 and libtiff 4.5.0, both with heap overflows fixed in later releases). meso
-// decodes them in a reader process of its own, meso-image-reader: a crash, an abort or a hang
-// there becomes one input Error naming the file, and meso goes on.
+// The parsers meso cannot vouch for run in a reader process of its own, meso-image-reader: the
+// image formats meso reaches through OpenImageIO (TIFF, OpenEXR, TGA, HDR, JPEG), whose codecs a
+// damaged file can drive to write out of bounds (Debian 12 ships OpenEXR 3.1.5 and libtiff
+// 4.5.0, both with heap overflows fixed in later releases), and every mesh format Assimp reads
+// (mesh requests: Assimp has crashed, aborted and hung on damaged files). A crash, an abort or a
+// hang there becomes one input Error naming the file, and meso goes on. This is meso's one
+// isolation mechanism: meso never forks itself to run a parser.
 //
 // The reader is started (posix_spawn, so that no state of this process's threads is inherited)
-// at the first such file and serves every later one; OpenImageIO's ~260 libraries load in the
-// reader instead of in meso. A reader that crashed or hung is killed and the next file starts a
-// fresh one. Threads that read at once get a reader each, up to the core count, then take turns.
+// at the first such file and serves every later one; OpenImageIO's ~260 libraries and Assimp's
+// parsers load in the reader instead of in meso. A reader that crashed or hung is killed and the
+// next file starts a fresh one. Threads that read at once get a reader each, up to the core count,
+// then take turns.
 #pragma once
 
 #include <meso/io/isolation/image_stream.h>
@@ -29,8 +32,10 @@ enum class PixelCopy { kDirect, kSharedMemory };
 
 // For kReadDescriptor, `descriptor` is the file's (a memory file), sent to the reader with the
 // request, and `path` names it in errors.
+// Mesh requests (kReadMesh, kReadMeshDescriptor) name their `format` (".fbx"); their errors
+// call the reader "the Assimp importer".
 Result<ImageReply> askImageReader(ImageReaderOp op, const std::string& path,
                                   double timeoutSeconds = 0, PixelCopy copy = PixelCopy::kDirect,
-                                  int descriptor = -1);
+                                  int descriptor = -1, const std::string& format = {});
 
 } // namespace meso

@@ -3,6 +3,7 @@
 #include <meso/io/byte_stream.h>
 
 #include <cerrno>
+#include <type_traits>
 #include <unistd.h>
 
 namespace meso {
@@ -12,40 +13,48 @@ namespace {
 constexpr uint64_t kRequestMagic = 0x3171696f73656dull; // "mesoiq1"
 constexpr uint64_t kReplyMagic = 0x3172696f73656dull;   // "mesoir1"
 
-// Hands each image's values, in order, to step(image, at, left, offset), which moves what it can
-// of bytes [at, at + left) of the image at file offset `offset` and says how many (pread, pwrite).
-template <class Images, class Step>
-bool forEachPixelRange(Images& images, Step step) {
+// Hands each image's values, then the mesh's bytes, in order, to step(bytes, at, left, offset),
+// which moves what it can of bytes [at, at + left) of that range at file offset `offset` and
+// says how many (pread, pwrite).
+template <class Reply, class Step>
+bool forEachPayloadRange(Reply& reply, Step step) {
+    using Bytes = std::conditional_t<std::is_const_v<Reply>, const char*, char*>;
     off_t offset = 0;
-    for (auto& image : images) {
-        const size_t size = image.values().size() * sizeof(float);
+    const auto move = [&](Bytes bytes, size_t size) {
         for (size_t at = 0; at < size;) {
-            const ssize_t n = step(image, at, size - at, offset + off_t(at));
+            const ssize_t n = step(bytes, at, size - at, offset + off_t(at));
             if (n < 0 && errno == EINTR) continue;
             if (n <= 0) return false;
             at += size_t(n);
         }
         offset += off_t(size);
-    }
-    return true;
+        return true;
+    };
+    for (auto& image : reply.images)
+        if (!move(reinterpret_cast<Bytes>(image.data()), image.values().size() * sizeof(float)))
+            return false;
+    return move(reply.mesh.data(), reply.mesh.size());
 }
 
 } // namespace
 
-std::vector<char> encodeImageRequest(ImageReaderOp op, const std::string& path) {
+std::vector<char> encodeImageRequest(ImageReaderOp op, const std::string& path,
+                                     const std::string& format) {
     std::vector<char> out;
     ByteWriter w(out);
     w.count(kRequestMagic);
     w.raw(&op, sizeof op);
     w.string(path);
+    w.string(format);
     return out;
 }
 
-bool decodeImageRequest(std::span<const char> bytes, ImageReaderOp& op, std::string& path) {
+bool decodeImageRequest(std::span<const char> bytes, ImageReaderOp& op, std::string& path,
+                        std::string& format) {
     ByteReader r(bytes);
     uint64_t magic = 0;
     return r.count(magic) && magic == kRequestMagic && r.raw(&op, sizeof op) && r.string(path) &&
-           r.done();
+           r.string(format) && r.done();
 }
 
 std::vector<char> encodeImageReplyHeader(const ImageReply& reply) {
@@ -76,6 +85,8 @@ std::vector<char> encodeImageReplyHeader(const ImageReply& reply) {
         w.count(uint64_t(image.channels()));
         w.count(uint64_t(reinterpret_cast<uintptr_t>(image.data())));
     }
+    w.count(reply.mesh.size());
+    w.count(uint64_t(reinterpret_cast<uintptr_t>(reply.mesh.data())));
     return out;
 }
 
@@ -117,22 +128,25 @@ Result<ImageReply> decodeImageReplyHeader(std::span<const char> bytes, const std
         if (ok) reply.images.emplace_back(int(width), int(height), int(channels));
         reply.pixelAddresses.push_back(address);
     }
+    uint64_t meshBytes = 0;
+    ok = ok && r.count(meshBytes) && r.count(reply.meshAddress) && meshBytes <= kMaxMeshReplyBytes;
     if (!ok || !r.done()) return damaged;
+    reply.mesh.resize(size_t(meshBytes));
     info.bitsPerChannel = int(bits);
     info.isFloat = isFloat != 0;
     info.mipLevels = int(levels);
     return reply;
 }
 
-bool writeImagePixels(int fd, const std::vector<Image>& images) {
-    return forEachPixelRange(images, [&](const Image& image, size_t at, size_t left, off_t offset) {
-        return ::pwrite(fd, reinterpret_cast<const char*>(image.data()) + at, left, offset);
+bool writeReplyPayload(int fd, const ImageReply& reply) {
+    return forEachPayloadRange(reply, [&](const char* bytes, size_t at, size_t left, off_t offset) {
+        return ::pwrite(fd, bytes + at, left, offset);
     });
 }
 
-bool readImagePixels(int fd, std::vector<Image>& images) {
-    return forEachPixelRange(images, [&](Image& image, size_t at, size_t left, off_t offset) {
-        return ::pread(fd, reinterpret_cast<char*>(image.data()) + at, left, offset);
+bool readReplyPayload(int fd, ImageReply& reply) {
+    return forEachPayloadRange(reply, [&](char* bytes, size_t at, size_t left, off_t offset) {
+        return ::pread(fd, bytes + at, left, offset);
     });
 }
 

@@ -20,7 +20,7 @@ namespace meso {
 
 // The reader's first 8 bytes once it runs: this value, which changes with the protocol, so a
 // reader of another meso build is told apart from a file it cannot read.
-inline constexpr uint64_t kImageReaderHello = 0x3368696f73656dull; // "mesoih3"
+inline constexpr uint64_t kImageReaderHello = 0x3468696f73656dull; // "mesoih4"
 
 // Most images one reply holds (a mip chain's levels).
 inline constexpr size_t kMaxReplyImages = 64;
@@ -32,6 +32,11 @@ enum class ImageReaderOp : char {
     // image held in memory (image_io.h's readImageBytes), never written to disk. The request's
     // path names it in the reply's errors.
     kReadDescriptor = 'D',
+    // A mesh through Assimp (AssimpBackend, loaded in the reader): the file at the path, or
+    // the file whose descriptor comes with the request, its importer chosen by the request's
+    // format. The reply carries the Mesh's bytes and no image.
+    kReadMesh = 'M',
+    kReadMeshDescriptor = 'N',
     kCopyPixels = 'P', // the last reply's pixels into the shared memory file, then one byte
     kRelease = 'R',    // the last reply's images are freed, then one byte
     // For the tests of containment, answered only by the tests' build of the reader
@@ -42,9 +47,13 @@ enum class ImageReaderOp : char {
     kCrashOnReleaseForTest = 'X',
 };
 
-std::vector<char> encodeImageRequest(ImageReaderOp op, const std::string& path);
+// `format`: a mesh request's format (its extension, ".fbx"), which Assimp picks its importer
+// by; empty for images.
+std::vector<char> encodeImageRequest(ImageReaderOp op, const std::string& path,
+                                     const std::string& format = {});
 // False on a malformed request.
-bool decodeImageRequest(std::span<const char> bytes, ImageReaderOp& op, std::string& path);
+bool decodeImageRequest(std::span<const char> bytes, ImageReaderOp& op, std::string& path,
+                        std::string& format);
 
 // A reply: an error, or the file's info and its images (one, or every level).
 struct ImageReply {
@@ -52,7 +61,13 @@ struct ImageReply {
     ImageFileInfo info;
     std::vector<Image> images;
     std::vector<uint64_t> pixelAddresses; // in the reader, one per image (header only)
+    std::vector<char> mesh;               // a mesh request's Mesh (mesh_stream.h's bytes)
+    uint64_t meshAddress = 0;             // in the reader (header only)
 };
+
+// Most bytes a mesh reply's Mesh may take: far past any mesh meso can bake (about 64 bytes a
+// triangle, 16 G triangles), short of a damaged size.
+inline constexpr uint64_t kMaxMeshReplyBytes = uint64_t(1) << 40;
 
 // The header: everything but the pixels, with their addresses; in the shared memory file they
 // follow in the images' order, each image's values as Image::values() holds them.
@@ -61,8 +76,9 @@ std::vector<char> encodeImageReplyHeader(const ImageReply& reply);
 // naming `path` if the header is damaged (a reader that died while writing it).
 Result<ImageReply> decodeImageReplyHeader(std::span<const char> bytes, const std::string& path);
 
-// The images' pixels into, or out of, the shared memory file `fd` from offset 0, in order.
-bool writeImagePixels(int fd, const std::vector<Image>& images);
-bool readImagePixels(int fd, std::vector<Image>& images);
+// The reply's images' pixels, then its mesh bytes, into or out of the shared memory file `fd`
+// from offset 0, in order.
+bool writeReplyPayload(int fd, const ImageReply& reply);
+bool readReplyPayload(int fd, ImageReply& reply);
 
 } // namespace meso

@@ -27,8 +27,11 @@ std::filesystem::path findModuleFile(const ModuleSpec& spec, std::string& tried)
     if (const char* path = std::getenv(spec.environment); path && *path) {
         candidates.push_back(path); // an explicit choice: nothing else is tried
     } else {
-        if (const auto dir = executableDirectory(); !dir.empty())
+        if (const auto dir = executableDirectory(); !dir.empty()) {
             candidates.push_back(dir / ".." / "lib" / "meso" / spec.file);
+            // meso's reader process lives in lib/meso/ itself, beside the modules it loads.
+            candidates.push_back(dir / spec.file);
+        }
         if (spec.buildPath) candidates.push_back(spec.buildPath);
     }
     tried.clear();

@@ -23,7 +23,8 @@ struct LoadedModule {
 };
 
 // Where the module's file is: $environment alone where it is set; otherwise ../lib/meso/<file>
-// beside the running executable, then buildPath. Empty, with `tried` listing the places looked
+// beside the running executable, then <file> in the executable's own folder (for programs that
+// live in lib/meso/), then buildPath. Empty, with `tried` listing the places looked
 // in, if none exists. (Also finds meso's helper programs, which sit beside the modules.)
 std::filesystem::path findModuleFile(const ModuleSpec& spec, std::string& tried);
 

@@ -1,7 +1,10 @@
 #include <meso/io/mesh/assimp_reader.h>
 
 #include <meso/io/mesh/assimp_backend.h>
-#include <meso/io/isolation/child_reader.h>
+#include <meso/core/text.h>
+#include <meso/io/isolation/image_reader_process.h>
+#include <meso/io/isolation/memory_file.h>
+#include <meso/io/mesh/mesh_stream.h>
 #include <meso/io/mapped_file.h>
 #include <meso/io/isolation/module_loader.h>
 
@@ -45,28 +48,37 @@ Result<Mesh> readMeshAssimp(const std::string& path) {
     return mesh;
 }
 
+namespace {
+
+// The Mesh of the reader's reply, checked again here (a reader that went wrong gives an error,
+// never a damaged mesh).
+Result<Mesh> meshOfReply(Result<ImageReply> reply, const std::string& path) {
+    if (!reply) return reply.error();
+    if (reply->error) return *reply->error;
+    Result<Mesh> mesh = decodeMesh(reply->mesh, path);
+    if (mesh) MESO_TRY(validateMesh(*mesh, path));
+    return mesh;
+}
+
+} // namespace
+
 Result<Mesh> readMeshAssimpIsolated(const std::string& path, double timeoutSeconds) {
-    // Loaded here, in meso, so that a missing module is one clear error and the child's copy
-    // of this process has it already.
-    if (const Result<const AssimpBackend*> backend = assimpBackend(path); !backend)
-        return backend.error();
-    return readMeshInChild(path, readMeshAssimp, "the Assimp importer", timeoutSeconds);
+    MESO_TRY(checkReadableFile(path));
+    return meshOfReply(askImageReader(ImageReaderOp::kReadMesh, path, timeoutSeconds,
+                                      PixelCopy::kDirect, -1, lowerExtension(path)),
+                       path);
 }
 
 Result<Mesh> readMeshBytesAssimpIsolated(std::span<const char> bytes, const std::string& extension,
                                          const std::string& name) {
-    const Result<const AssimpBackend*> backend = assimpBackend(name);
-    if (!backend) return backend.error();
-    const AssimpBackend* assimp = *backend;
-    // The child's copy of this process holds the bytes: nothing is written for it to read.
-    return runMeshReaderInChild(
-        name,
-        [&]() -> Result<Mesh> {
-            Result<Mesh> mesh = assimp->readMeshFromMemory(bytes, extension, name);
-            if (mesh) MESO_TRY(validateMesh(*mesh, name));
-            return mesh;
-        },
-        "the Assimp importer", 60.0 + 2.0 * double(bytes.size()) / 1e6);
+    Result<MemoryFile> file = MemoryFile::holding(bytes, name);
+    if (!file) return file.error();
+    Result<Mesh> mesh =
+        meshOfReply(askImageReader(ImageReaderOp::kReadMeshDescriptor, file->path(), 0,
+                                   PixelCopy::kDirect, file->descriptor(), extension),
+                    file->path());
+    if (!mesh) return file->named(mesh.error(), name);
+    return mesh;
 }
 
 } // namespace meso

@@ -1,5 +1,6 @@
-#include <meso/io/isolation/child_reader.h>
+#include "forked_reader.h"
 
+#include <meso/io/isolation/reader_errors.h>
 #include <meso/io/mapped_file.h>
 #include <meso/io/mesh/mesh_stream.h>
 
@@ -9,9 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
-#include <filesystem>
 #include <poll.h>
-#include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -48,27 +47,10 @@ bool writeAll(int fd, const char* data, size_t size) {
 
 } // namespace
 
-double defaultChildTimeout(const std::string& path) {
-    std::error_code error;
-    const double megabytes = double(std::filesystem::file_size(path, error)) / 1e6;
-    return 60.0 + 2.0 * (error ? 0.0 : megabytes);
-}
-
-Error childCrashError(const std::string& path, const std::string& importer, int status) {
-    return inputError(path,
-                      importer + " crashed on this file (" + strsignal(WTERMSIG(status)) + ")");
-}
-
-Error childTimeoutError(const std::string& path, const std::string& importer, double seconds) {
-    std::ostringstream text;
-    text << importer << " did not finish in " << seconds << " s on this file";
-    return inputError(path, text.str());
-}
-
 Result<Mesh> readMeshInChild(const std::string& path, const MeshFileReader& reader,
                              const std::string& importer, double timeoutSeconds) {
     MESO_TRY(checkReadableFile(path));
-    if (timeoutSeconds <= 0) timeoutSeconds = defaultChildTimeout(path);
+    if (timeoutSeconds <= 0) timeoutSeconds = meso::defaultReaderTimeout(path);
     return runMeshReaderInChild(
         path, [&] { return reader(path); }, importer, timeoutSeconds);
 }
@@ -124,8 +106,8 @@ Result<Mesh> runMeshReaderInChild(const std::string& path,
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
-    if (timedOut) return childTimeoutError(path, importer, timeoutSeconds);
-    if (WIFSIGNALED(status)) return childCrashError(path, importer, status);
+    if (timedOut) return meso::readerTimeoutError(path, importer, timeoutSeconds);
+    if (WIFSIGNALED(status)) return meso::readerCrashError(path, importer, status);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || reply.empty())
         return inputError(path, importer + " failed on this file");
     if (reply[0] == 'E') {
