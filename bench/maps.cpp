@@ -9,6 +9,7 @@
 #include <meso/maps/encoding.h>
 #include <meso/maps/height_to_normal.h>
 #include <meso/maps/normal_to_height.h>
+#include <meso_support/core/command_timing.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,8 +21,6 @@
 #include <numbers>
 #include <random>
 #include <string>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
@@ -204,25 +203,6 @@ void normalToHeightSpeed(bool quick) {
 }
 
 // --- whole run against nvcompress -----------------------------------------------------------
-
-struct RunTime {
-    double wall = 0, cpu = 0;
-};
-
-RunTime timeCommand(const std::string& command) {
-    rusage before{}, after{};
-    getrusage(RUSAGE_CHILDREN, &before);
-    const auto a = std::chrono::steady_clock::now();
-    const int status = std::system((command + " >/dev/null 2>&1").c_str());
-    const auto b = std::chrono::steady_clock::now();
-    getrusage(RUSAGE_CHILDREN, &after);
-    if (status != 0) std::fprintf(stderr, "command failed (%d): %s\n", status, command.c_str());
-    const auto cpu = [](const rusage& r) {
-        return double(r.ru_utime.tv_sec + r.ru_stime.tv_sec) +
-               1e-6 * double(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
-    };
-    return {seconds(a, b), cpu(after) - cpu(before)};
-}
 
 void wholeRunAgainstNvcompress(bool quick) {
     char self[4096] = {};
