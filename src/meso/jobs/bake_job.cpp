@@ -168,7 +168,7 @@ bool hasNormalTexture(const Mesh& high) {
 }
 
 // A material's texture: colour ones linear, data ones as stored. An embedded one (GLB) is
-// decoded through a temporary file named by its signature, which is removed afterwards.
+// read from its bytes in memory (readImageBytes), never through a file.
 Result<LoadedImage> readMaterialTexture(const MaterialTexture& texture, ColorSpace space) {
     if (texture.bytes.empty()) return readImage(texture.path, space);
     return readImageBytes(texture.bytes, texture.path, space);

@@ -45,7 +45,8 @@ double loadBytes(const MeshSize& m, const std::string& ext) {
     }
     double bytes = double(m.fileBytes) + meshBytes(m);
     if (ext != ".ply" && ext != ".glb" && ext != ".gltf" && ext != ".stl")
-        bytes += meshBytes(m); // Assimp's child process hands the mesh over a pipe: twice
+        bytes += meshBytes(m); // Assimp's mesh comes back from the reader process as bytes,
+                               // then becomes a Mesh: twice
     return bytes;
 }
 

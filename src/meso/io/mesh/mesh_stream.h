@@ -1,5 +1,6 @@
-// A Mesh as a flat byte stream, so that a child process can hand one back through a pipe.
-// Only the isolated importer (assimp_reader.h) uses it; both ends are the same build of meso.
+// A Mesh as a flat byte stream, so that meso's reader process (isolation/image_reader_process.h)
+// can hand one back. Only the isolated importer (assimp_reader.h) uses it; both ends are the
+// same build of meso.
 #pragma once
 
 #include <meso/core/result.h>
