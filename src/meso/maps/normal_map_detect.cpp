@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <type_traits>
 #include <vector>
 
 namespace meso {
@@ -51,6 +53,27 @@ inline Slope slopeAt(const Codes& codes, int x, int y) {
     return {std::clamp(-n.x / z, -16.0f, 16.0f), std::clamp(n.y / z, -16.0f, 16.0f)};
 }
 
+// For 8-bit codes with a stored z, every quotient slopeAt() divides out, by (z code, x or y
+// code): the same float operations, so the same bits, for a load in place of a division.
+class SlopeTable {
+public:
+    SlopeTable() : mRatio(256 * 256) {
+        for (int b = 0; b < 256; ++b)
+            for (int c = 0; c < 256; ++c) {
+                const float v = 2 * sampleValue(uint8_t(c)) - 1;
+                const float z = std::max(2 * sampleValue(uint8_t(b)) - 1, 1e-6f);
+                mRatio[size_t(b) * 256 + size_t(c)] = v / z;
+            }
+    }
+    Slope at(const uint8_t* p) const {
+        const float* row = mRatio.data() + size_t(p[2]) * 256;
+        return {std::clamp(-row[p[0]], -16.0f, 16.0f), std::clamp(row[p[1]], -16.0f, 16.0f)};
+    }
+
+private:
+    std::vector<float> mRatio;
+};
+
 // The green channel's convention from the curl of the implied gradient field. Read with the
 // right convention, a tangent-space normal map is the gradient of a height field, whose curl
 // ∂g_y/∂x − ∂g_x/∂y vanishes; read with the wrong one, g_y changes sign and the curl becomes
@@ -70,6 +93,9 @@ void guessGreenConvention(const Codes& codes, NormalMapGuess& guess) {
         double slope2 = 0, texels = 0, curlGl2 = 0, curlDx2 = 0, inside = 0;
     };
     std::vector<Sums> partial(chunkCount(size_t(h), grain));
+    std::optional<SlopeTable> table;
+    if constexpr (std::is_same_v<Codes, CodeImage8>)
+        if (codes.channels() >= 3 && codes.pixelCount() >= (size_t(1) << 16)) table.emplace();
     parallelFor(size_t(h), grain, [&](size_t begin, size_t end) {
         if (!sampled(codes, begin / grain)) return;
         Sums& s = partial[begin / grain];
@@ -79,6 +105,12 @@ void guessGreenConvention(const Codes& codes, NormalMapGuess& guess) {
         const auto fill = [&](int y) {
             if (y < 0 || y >= h) return;
             Slope* row = rows.data() + size_t(y % 3) * size_t(w);
+            if constexpr (std::is_same_v<Codes, CodeImage8>) {
+                if (table) {
+                    for (int x = 0; x < w; ++x) row[x] = table->at(codes.pixel(x, y));
+                    return;
+                }
+            }
             for (int x = 0; x < w; ++x) row[x] = slopeAt(codes, x, y);
         };
         fill(int(begin) - 1);
