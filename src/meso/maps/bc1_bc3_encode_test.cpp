@@ -1,6 +1,7 @@
 #include <meso/maps/block_compression.h>
 
 #include <meso/core/parallel.h>
+#include <meso_support/maps/texture_bench.h>
 
 #include <gtest/gtest.h>
 
@@ -13,17 +14,6 @@
 namespace meso {
 
 namespace {
-
-double psnr(const Image& a, const Image& b, int first, int count) {
-    double sum = 0;
-    for (size_t i = 0; i < a.pixelCount(); ++i)
-        for (int c = first; c < first + count; ++c) {
-            const double d = double(a.data()[i * size_t(a.channels()) + size_t(c)]) -
-                             b.data()[i * size_t(b.channels()) + size_t(c)];
-            sum += d * d;
-        }
-    return 10 * std::log10(1.0 / std::max(sum / double(a.pixelCount() * size_t(count)), 1e-20));
-}
 
 // Smooth colour with edges: three channels varying apart, and a hard diagonal step; alpha
 // varies smoothly (opaque unless `alpha`).
