@@ -23,6 +23,8 @@ function(meso_header_closure out)
     else()
       message(FATAL_ERROR "meso header <${header}> is included but does not exist")
     endif()
+    # An edit to a header's includes changes the list: configure again then.
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
     file(STRINGS ${path} includes REGEX "^#include <meso/[^>]+>")
     foreach(line ${includes})
       string(REGEX REPLACE "^#include <(meso/[^>]+)>.*" "\\1" included "${line}")

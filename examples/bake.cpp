@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
     job.high = argv[1];
     job.low = argv[2];
     job.output = argv[3]; // with two maps: OUT_normal.png and OUT_ao.png
-    job.map = {"normal", "ao"};
+    job.maps = {meso::BakeMap::kNormal, meso::BakeMap::kAmbientOcclusion};
     job.size = 512;
 
     meso::RunBakeOptions options;

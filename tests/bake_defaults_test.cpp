@@ -6,6 +6,7 @@
 #include "support/test_support.h"
 
 #include <meso/jobs/bake_job.h>
+#include <meso/jobs/option_names.h>
 #include "support/bake_test_meshes.h"
 #include <meso/io/image/image_io.h>
 
@@ -111,7 +112,7 @@ TEST(BakeDefaults, APlaneWithABumpOfKnownDepthIsCaughtWithoutDistances) {
     BakeJob job;
     job.low = dir / "low.obj", job.high = dir / "high.obj", job.output = dir / "n.exr";
     job.size = 64;
-    job.map = {"normal", "displacement"};
+    job.maps = {BakeMap::kNormal, BakeMap::kDisplacement};
     const Baked baked = bakeInMemory(job);
     EXPECT_EQ(baked.result.stats.misses, 0u);
     ASSERT_EQ(baked.result.reach.size(), 1u);
@@ -181,7 +182,7 @@ TEST(BakeDefaults, ABevelledBoxBakesWithoutMissesStraightInsideAndSharedAtTheEdg
     BakeJob job;
     job.low = dir / "low.obj", job.high = dir / "high.obj", job.output = dir / "n.exr";
     job.size = 192;
-    job.map = {"normal", "object-normal"};
+    job.maps = {BakeMap::kNormal, BakeMap::kObjectNormal};
     const Baked baked = bakeInMemory(job);
     EXPECT_EQ(baked.result.stats.misses, 0u) << (baked.warnings.empty() ? "" : baked.warnings[0]);
     const Image& tangent = baked.map(BakeMap::kNormal);
@@ -239,8 +240,8 @@ glm::vec2 floaterCentre(const std::string& rays) {
     BakeJob job;
     job.low = dir / "low.obj", job.high = dir / "high.obj", job.output = dir / "h.exr";
     job.size = 192;
-    job.map = {"displacement"};
-    job.rays = rays;
+    job.maps = {BakeMap::kDisplacement};
+    job.rays = *valueNamed(rayModeNames(), rays);
     const Baked baked = bakeInMemory(job);
     // Straight rays leave the wedge at each hard edge unreached: some miss there.
     if (rays != "straight") {
@@ -303,7 +304,7 @@ TEST(BakeDefaults, TheTwoSidesOfAThinSlabBakeTheirOwnSide) {
     BakeJob job;
     job.low = dir / "low.obj", job.high = dir / "high.obj", job.output = dir / "n.exr";
     job.size = 192;
-    job.map = {"object-normal"};
+    job.maps = {BakeMap::kObjectNormal};
     const Baked baked = bakeInMemory(job);
     EXPECT_EQ(baked.result.stats.misses, 0u);
     // The reach stays below the slab's thickness.
@@ -364,9 +365,9 @@ TEST(BakeDefaults, InterpenetratingPartsMatchedByNameKeepToTheirOwnHighParts) {
     BakeJob job;
     job.low = dir / "low.obj", job.high = dir / "high.obj", job.output = dir / "n.exr";
     job.size = 128;
-    job.map = {"part-id", "normal"};
-    job.match = "name";
-    job.padding = "0";
+    job.maps = {BakeMap::kPartId, BakeMap::kNormal};
+    job.match = BakeMatch::kName;
+    job.padding = 0;
     const Baked baked = bakeInMemory(job);
     EXPECT_EQ(baked.result.stats.misses, 0u);
     ASSERT_EQ(baked.result.reach.size(), 2u);
@@ -407,11 +408,11 @@ TEST(BakeDefaults, ASkewMaskOfZeroIsTheAveragedBakeAndOfOneTheStraightBake) {
     BakeJob job;
     job.low = dir / "low.obj", job.high = dir / "high.obj", job.output = dir / "n.exr";
     job.size = 64;
-    job.map = {"normal", "displacement"};
+    job.maps = {BakeMap::kNormal, BakeMap::kDisplacement};
     job.maxFront = 0.05f, job.maxBack = 0.1f;
     const auto normalOf = [&](const std::string& rays, const std::string& mask) {
         BakeJob j = job;
-        j.rays = rays, j.skewMask = mask;
+        j.rays = *valueNamed(rayModeNames(), rays), j.skewMask = mask;
         const Baked b = bakeInMemory(j);
         return std::vector<float>(b.map(BakeMap::kNormal).values().begin(),
                                   b.map(BakeMap::kNormal).values().end());

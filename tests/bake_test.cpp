@@ -736,7 +736,7 @@ TEST(BakeJobApi, AnInMemoryBakeGivesTheFloatsOfA32BitFile) {
               0);
     BakeJob job;
     job.high = pair.high, job.low = pair.low, job.output = pair.dir / "unused.exr";
-    job.map = {"normal", "height"};
+    job.maps = {BakeMap::kNormal, BakeMap::kHeight};
     job.extrude = 0.1f, job.size = 64, job.samples = 4, job.bits = 32;
     RunBakeOptions run;
     run.writeFiles = false;
@@ -765,11 +765,12 @@ TEST(BakeJobApi, BadValuesAreUsageErrorsBeforeAnyFileIsRead) {
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
     job.samples = 4;
-    job.y = "directx";
+    job.padding = -5;
     r = runBakeJob(job);
     ASSERT_FALSE(r.ok());
-    EXPECT_NE(r.error().problem.find("'directx' is not one of gl|dx"), std::string::npos);
-    job.y = "gl";
+    EXPECT_NE(r.error().problem.find("--padding takes a texel count or 'full'"), std::string::npos)
+        << r.error().problem;
+    job.padding = 16;
     job.output.clear();
     r = runBakeJob(job);
     ASSERT_FALSE(r.ok());
@@ -780,12 +781,12 @@ TEST(BakeJobApi, OutputNamesFollowTheMapsAndTiles) {
     BakeJob job;
     job.output = "out/low.png";
     EXPECT_EQ(bakeOutputPath(job, BakeMap::kNormal), "out/low.png");
-    job.map = {"normal", "displacement"};
+    job.maps = {BakeMap::kNormal, BakeMap::kDisplacement};
     EXPECT_EQ(bakeOutputPath(job, BakeMap::kNormal), "out/low_normal.png");
     EXPECT_EQ(bakeOutputPath(job, BakeMap::kDisplacement), "out/low_displacement.exr");
     EXPECT_EQ(bakeOutputPath(job, BakeMap::kNormal, 1002), "out/low_normal.1002.png");
     job.output = "out/<UDIM>_low.png";
-    job.map = {"normal"};
+    job.maps = {BakeMap::kNormal};
     EXPECT_EQ(bakeOutputPath(job, BakeMap::kNormal, 1011), "out/1011_low.png");
 }
 

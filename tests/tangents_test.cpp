@@ -197,16 +197,14 @@ TEST(TangentsCommand, NeverOverwritesItsInput) {
     EXPECT_EQ(std::filesystem::file_size(file), before);
 }
 
-TEST(TangentsCommand, OldLectureNameIsAcceptedWithANotice) {
+TEST(TangentsCommand, TheRetiredLectureNameIsRefusedWithTheMethodsListed) {
     ScratchDir dir("tangents-lecture-name");
-    const std::string old = dir / "old.glb", renamed = dir / "new.glb";
+    const std::string out = dir / "old.glb";
     const std::string sphere = sourcePath("data/sample/sphere.obj");
-    const CommandResult r = runMeso("tangents '" + sphere + "' -o '" + old + "' --method lecture");
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.err.find("now called lengyel"), std::string::npos) << r.err;
-    ASSERT_EQ(runMeso("tangents '" + sphere + "' -o '" + renamed + "' --method lengyel").exitCode,
-              0);
-    EXPECT_EQ(readBytes(old), readBytes(renamed));
+    const CommandResult r = runMeso("tangents '" + sphere + "' -o '" + out + "' --method lecture");
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("mikktspace|lengyel"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 } // namespace

@@ -27,27 +27,22 @@ public:
             std::string name = f.positional ? std::string(f.key) : "--" + std::string(f.key);
             if (f.shortFlag) name = std::string(f.shortFlag) + "," + name;
             CLI::Option* option = std::visit(
-                [&](auto member) -> CLI::Option* {
-                    using T = std::remove_cvref_t<decltype(mFlags.*member)>;
-                    if constexpr (std::is_same_v<T, bool>)
-                        return sub.add_flag(name, mFlags.*member, f.help);
-                    else if constexpr (std::is_same_v<T, std::string>) {
-                        if (!f.choices.empty())
-                            return addChoice(sub, name, mFlags.*member, f.choices, f.help);
-                        return sub.add_option(name, mFlags.*member, f.help);
-                    } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
-                        CLI::Option* o = sub.add_option(name, mFlags.*member, f.help);
-                        if (!f.choices.empty()) o->check(CLI::IsMember(f.choices));
-                        return o;
-                    } else if constexpr (std::is_same_v<T, nlohmann::json>)
-                        return sub.add_option(name, mJsonTexts[f.key], f.help);
-                    else
-                        return sub.add_option(name, mFlags.*member, f.help);
+                [&](const auto& member) -> CLI::Option* {
+                    using M = std::remove_cvref_t<decltype(member)>;
+                    if constexpr (std::is_same_v<M, TextMember<Job>>)
+                        return addText(sub, name, f, member);
+                    else {
+                        using T = std::remove_cvref_t<decltype(mFlags.*member)>;
+                        if constexpr (std::is_same_v<T, bool>)
+                            return sub.add_flag(name, mFlags.*member, f.help);
+                        else if constexpr (std::is_same_v<T, nlohmann::json>)
+                            return sub.add_option(name, mJsonTexts[f.key], f.help);
+                        else
+                            return sub.add_option(name, mFlags.*member, f.help)
+                                ->capture_default_str();
+                    }
                 },
                 f.member);
-            if (!std::holds_alternative<bool Job::*>(f.member) &&
-                !std::holds_alternative<nlohmann::json Job::*>(f.member))
-                option->capture_default_str();
             mOptions[f.key] = option;
         }
         sub.add_option("--job", mJobFile,
@@ -65,6 +60,15 @@ public:
             if (Status s = readJobFile(job, mJobFile, mFields); !s) return s.error();
         for (const JobField<Job>& f : mFields) {
             if (mOptions.at(f.key)->count() == 0) continue;
+            if (const auto* text = std::get_if<TextMember<Job>>(&f.member)) {
+                // Parsed and checked as a job file's value is (its message names the flag).
+                const std::vector<std::string>& given = mTexts.at(f.key);
+                const nlohmann::json value =
+                    text->list ? nlohmann::json(given) : nlohmann::json(given.front());
+                nlohmann::json object = {{f.key, value}};
+                if (Status s = applyJobJson(job, object, mFields, {}, {}); !s) return s.error();
+                continue;
+            }
             if (auto* json = std::get_if<nlohmann::json Job::*>(&f.member)) {
                 // A JSON file, or the JSON itself.
                 Result<nlohmann::json> value = parseJsonArgument(mJsonTexts.at(f.key), f.key);
@@ -76,9 +80,13 @@ public:
                 continue;
             }
             std::visit(
-                [&](auto member) {
-                    using T = std::remove_cvref_t<decltype(job.*member)>;
-                    if constexpr (!std::is_same_v<T, nlohmann::json>) job.*member = mFlags.*member;
+                [&](const auto& member) {
+                    using M = std::remove_cvref_t<decltype(member)>;
+                    if constexpr (!std::is_same_v<M, TextMember<Job>>) {
+                        using T = std::remove_cvref_t<decltype(job.*member)>;
+                        if constexpr (!std::is_same_v<T, nlohmann::json>)
+                            job.*member = mFlags.*member;
+                    }
                 },
                 f.member);
         }
@@ -94,7 +102,28 @@ private:
     JobFields<Job> mFields;
     Job mFlags; // the values the flags parse into
     std::map<std::string, CLI::Option*> mOptions;
-    std::map<std::string, std::string> mJsonTexts; // structured options as given
+    std::map<std::string, std::string> mJsonTexts;          // structured options as given
+    std::map<std::string, std::vector<std::string>> mTexts; // typed options as given
+
+    // A typed option's flag: its text, checked against its names where it has them, with the
+    // default job's value as the default --help shows.
+    CLI::Option* addText(CLI::App& sub, const std::string& name, const JobField<Job>& f,
+                         const TextMember<Job>& text) {
+        std::vector<std::string>& given = mTexts[f.key];
+        std::string shown;
+        for (const std::string& s : text.format(Job{})) shown += (shown.empty() ? "" : " ") + s;
+        CLI::Option* option = nullptr;
+        if (text.list) {
+            option = sub.add_option(name, given, f.help);
+            if (!text.choices.empty()) option->check(CLI::IsMember(text.choices));
+        } else {
+            given.resize(1);
+            option = text.choices.empty()
+                         ? sub.add_option(name, given.front(), f.help)
+                         : addChoice(sub, name, given.front(), text.choices, f.help);
+        }
+        return option->default_str(shown);
+    }
     std::string mJobFile, mSaveFile;
 
     static Result<nlohmann::json> parseJsonArgument(const std::string& text,

@@ -10,5 +10,6 @@
 #include <meso/jobs/normal_to_height_job.h>
 #include <meso/jobs/convert_job.h>
 #include <meso/jobs/mips_job.h>
+#include <meso/jobs/option_names.h>
 #include <meso/jobs/batch_manifest.h>
 #include <meso/jobs/batch.h>

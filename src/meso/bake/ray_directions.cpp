@@ -35,14 +35,6 @@ const char* toString(RayMode mode) {
     return "auto";
 }
 
-std::vector<std::string> rayModeNames() { return {"auto", "averaged", "straight"}; }
-
-RayMode parseRayMode(const std::string& name) {
-    if (name == "averaged") return RayMode::kAveraged;
-    if (name == "straight") return RayMode::kStraight;
-    return RayMode::kAuto;
-}
-
 RayDirections::RayDirections(const Mesh& low, const RayDirectionOptions& options)
     : mMask(options.skewMask), mBlend(options.blendMeshUnits) {
     const size_t triangles = low.triangleCount();

@@ -46,8 +46,6 @@ enum class RayMode { kAuto, kAveraged, kStraight };
 
 // "auto", "averaged", "straight".
 const char* toString(RayMode mode);
-std::vector<std::string> rayModeNames();
-RayMode parseRayMode(const std::string& name); // kAuto for an unknown name
 
 struct RayDirectionOptions {
     RayMode mode = RayMode::kAuto;

@@ -1,5 +1,6 @@
 #include <meso/jobs/bake_job.h>
 
+#include <meso/jobs/option_names.h>
 #include <meso/bake/bake_groups.h>
 #include <meso/bake/cage.h>
 #include <meso/bake/cage_distances.h>
@@ -59,10 +60,6 @@ public:
 private:
     std::chrono::steady_clock::time_point mLast = std::chrono::steady_clock::now();
 };
-
-int paddingTexels(const BakeJob& job) {
-    return job.padding == "full" ? kPadFull : std::stoi(job.padding);
-}
 
 // Every output of the job for `tiles` (-1: the atlas), the glTF last.
 std::vector<std::string> outputsOf(const BakeJob& job, const std::vector<int>& tiles) {
@@ -273,9 +270,9 @@ public:
         : mJob(job), mRun(run), mResult(result) {}
 
     Status write(const std::string& path, BakeMap map, int tile, Image& image, float lo, float hi) {
-        const bool tangentSpace =
-            map == BakeMap::kNormal || (map == BakeMap::kBentNormal && mJob.space == "tangent");
-        const bool directX = bakeJobGreen(mJob) == "dx";
+        const bool tangentSpace = map == BakeMap::kNormal ||
+                                  (map == BakeMap::kBentNormal && mJob.space == MapSpace::kTangent);
+        const bool directX = bakeJobGreen(mJob) == GreenConvention::kDirectX;
         if (tangentSpace && directX)
             for (size_t i = 0; i < image.pixelCount(); ++i)
                 image.data()[3 * i + 1] = 1.0f - image.data()[3 * i + 1];
@@ -289,9 +286,10 @@ public:
         write.metadata["map"] = toString(map);
         if (tangentSpace) {
             write.metadata["green"] = directX ? "-y (DirectX)" : "+y (OpenGL)";
-            write.metadata["tangent_space"] = "mikktspace, bitangent " + mJob.bitangent;
+            write.metadata["tangent_space"] =
+                "mikktspace, bitangent " + nameOf(bitangentNames(), mJob.bitangent);
         }
-        if (map == BakeMap::kBentNormal) write.metadata["space"] = mJob.space;
+        if (map == BakeMap::kBentNormal) write.metadata["space"] = optionName(mJob.space);
         if (const auto it = mMapMetadata.find(map); it != mMapMetadata.end())
             for (const auto& [key, value] : it->second) write.metadata[key] = value;
         if (map == BakeMap::kHeight || map == BakeMap::kDisplacement) {
@@ -324,8 +322,8 @@ public:
     ImageWriteOptions writeOptions(const std::string& path, int bits) const {
         ImageWriteOptions write;
         write.bits = bits;
-        if (mJob.format != "auto") write.blockFormat = parseBlockFormat(mJob.format);
-        write.bc7Quality = parseBc7Quality(mJob.bc7Quality).value_or(Bc7Quality::kDefault);
+        write.blockFormat = mJob.format;
+        write.bc7Quality = mJob.bc7Quality;
         write.zstdLevel = lowerExtension(path) == ".ktx2" ? mJob.zstd : 0;
         return write;
     }
@@ -458,12 +456,11 @@ Result<BakeJobMemory> estimateBakeJobMemory(const BakeJob& job) {
     in.height = job.height > 0 ? job.height : job.size;
     in.maps = bakeJobMaps(job);
     in.keepsWholeHigh =
-        job.match == "name" || !job.groups.empty() || wantsAny(in.maps, readsAttributes);
+        job.match == BakeMatch::kName || !job.groups.empty() || wantsAny(in.maps, readsAttributes);
     memory.estimate = estimateBakeMemory(in);
-    if (!job.memoryLimit.empty()) {
-        if (const std::optional<uint64_t> bytes = parseByteSize(job.memoryLimit))
-            memory.limit = MemoryLimit{*bytes, "--memory-limit"};
-    } else
+    if (job.memoryLimit)
+        memory.limit = MemoryLimit{*job.memoryLimit, "--memory-limit"};
+    else
         memory.limit = availableMemory();
     return memory;
 }
@@ -477,7 +474,7 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     double seconds[5] = {}; // load, bvh, rays, pad, write
     const int width = job.width > 0 ? job.width : job.size;
     const int height = job.height > 0 ? job.height : job.size;
-    const int padding = paddingTexels(job);
+    const int padding = job.padding;
     const std::vector<BakeMap> maps = bakeJobMaps(job);
     const std::vector<BakeFile> files = bakeJobFiles(job);
 
@@ -532,7 +529,7 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
     std::optional<RayScene> scene;
     std::vector<BakeGroup> groups;
     std::vector<RayScene> groupScenes;
-    if (job.match == "name" || !job.groups.empty()) {
+    if (job.match == BakeMatch::kName || !job.groups.empty()) {
         Result<std::vector<BakeGroup>> matched =
             job.groups.empty() ? matchPartsByName(low->tangent, *high, job.low, job.high, warn)
                                : explicitGroups(low->tangent, *high, *bakeGroupSpecs(job), job.low,
@@ -613,14 +610,12 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
         options.maxBackMeshUnits = job.maxBack;
     }
     // A cage mesh sets the directions itself unless asked otherwise.
-    options.rays =
-        !job.cage.empty() && job.rays == "auto" ? RayMode::kAveraged : parseRayMode(job.rays);
+    options.rays = !job.cage.empty() && job.rays == RayMode::kAuto ? RayMode::kAveraged : job.rays;
     options.skewMask = skewMask ? &skewMask->image : nullptr;
     options.width = width, options.height = height;
     options.samplesPerTexel = job.samples;
     options.maps = maps;
-    options.bitangent =
-        job.bitangent == "per-vertex" ? BitangentMode::kPerVertex : BitangentMode::kPerPixel;
+    options.bitangent = job.bitangent;
     options.aoRays = job.aoRays;
     const float highDiagonal = glm::length(highBounds.extent());
     options.aoDistanceMeshUnits = job.aoDistance > 0 ? job.aoDistance : 0.1f * highDiagonal;
@@ -628,7 +623,7 @@ Result<BakeJobResult> runBakeJob(const BakeJob& job, const RunBakeOptions& run) 
         job.curvatureScale > 0 ? job.curvatureScale : 0.01f * highDiagonal;
     options.thicknessDistanceMeshUnits =
         job.thicknessDistance > 0 ? job.thicknessDistance : 0.1f * highDiagonal;
-    options.bentNormalObjectSpace = job.space == "object";
+    options.bentNormalObjectSpace = job.space == MapSpace::kObject;
     options.attributes = attributes ? &*attributes : nullptr;
     std::map<BakeMap, std::map<std::string, std::string>> mapMetadata;
     const auto wants = [&](BakeMap m) {

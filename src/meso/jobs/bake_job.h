@@ -12,11 +12,15 @@
 #include <meso/bake/bake_outputs.h>
 #include <meso/jobs/bake_memory.h>
 #include <meso/bake/baker.h>
+#include <meso/bake/ray_directions.h>
 #include <meso/core/image.h>
 #include <meso/core/job_fields.h>
 #include <meso/core/result.h>
 #include <meso/core/system_memory.h>
+#include <meso/jobs/option_kinds.h>
 #include <meso/maps/block_compression.h>
+#include <meso/maps/normal_map_detect.h>
+#include <meso/tangent/frame.h>
 
 #include <nlohmann/json.hpp>
 
@@ -29,12 +33,13 @@ namespace meso {
 
 struct BakeJob {
     std::string high, low, output, cage, gltf;
-    std::vector<std::string> map{"normal"};
-    // Packed files, "NAME=R,G,B[,A]" each (bake_outputs.h): their maps are baked too.
-    std::vector<std::string> pack;
-    // An engine's files and conventions (bake_outputs.h), or "none". With a preset, --map and
+    std::vector<BakeMap> maps{BakeMap::kNormal}; // --map
+    // Packed files (bake_outputs.h; "NAME=R,G,B[,A]" on the command line): their maps are
+    // baked too.
+    std::vector<PackSpec> packs; // --pack
+    // An engine's files and conventions (bake_outputs.h), or null. With a preset, --map and
     // --pack add files beside the preset's; a listed map the preset writes is written once.
-    std::string preset = "none";
+    const EnginePreset* preset = nullptr;
     int size = 1024, width = 0, height = 0; // width / height 0: size
     int samples = 1;                        // a perfect square
     // Reach of the rays, depths along the low surface's normal (ray_directions.h): front
@@ -43,29 +48,30 @@ struct BakeJob {
     // mesh: the cage's depth.
     float extrude = -1;
     float maxFront = -1, maxBack = -1;
-    std::string rays = "auto";   // ray directions: auto, averaged or straight (ray_directions.h)
-    std::string skewMask;        // greyscale image in the low's UVs (0 averaged, 1 straight)
-    std::string padding = "16";  // texels, or "full"
-    std::string y = "gl";        // green convention of normal maps: gl or dx
-    int bits = 8;                // 8 (dithered), 16, 32 (float: .exr / .tif)
-    std::string format = "auto"; // block format of .dds / .ktx2 outputs; auto: by map kind
-    std::string bc7Quality = "default"; // bc7 search effort: fast, default, slow
-    int zstd = 0;                       // .ktx2 outputs: zstd supercompression level, 0 none
-    std::string bitangent = "per-pixel";
+    RayMode rays = RayMode::kAuto; // ray directions (ray_directions.h)
+    std::string skewMask;          // greyscale image in the low's UVs (0 averaged, 1 straight)
+    int padding = 16;              // texels, or kPadFull (bake/padding.h; "full")
+    GreenConvention y = GreenConvention::kOpenGl; // of normal maps (a preset's wins)
+    int bits = 8;                                 // 8 (dithered), 16, 32 (float: .exr / .tif)
+    std::optional<BlockFormat> format;            // of .dds / .ktx2 outputs; none: by map kind
+    Bc7Quality bc7Quality = Bc7Quality::kDefault;
+    int zstd = 0; // .ktx2 outputs: zstd supercompression level, 0 none
+    BitangentMode bitangent = BitangentMode::kPerPixel;
     int aoRays = 16;
-    float aoDistance = -1;         // < 0: 10% of the high mesh's diagonal
-    float curvatureScale = -1;     // < 0: 1% of the high mesh's diagonal
-    float thicknessDistance = -1;  // < 0: 10% of the high mesh's diagonal
-    std::string space = "tangent"; // of bent-normal maps: tangent or object
+    float aoDistance = -1;               // < 0: 10% of the high mesh's diagonal
+    float curvatureScale = -1;           // < 0: 1% of the high mesh's diagonal
+    float thicknessDistance = -1;        // < 0: 10% of the high mesh's diagonal
+    MapSpace space = MapSpace::kTangent; // of bent-normal maps
     bool allowMisses = false;
     bool udim = false;
     bool ignoreBackfaces = false; // primary rays pass through high triangles seen from behind
     // Normal, object-normal and bent-normal maps leave out the high materials' normal textures.
     bool ignoreHighNormalTextures = false;
-    // The most memory the bake may take ("12G", "800M", bytes); empty: what the machine has
-    // available (bake_memory.h). A bake whose estimate exceeds it stops before reading a mesh.
-    std::string memoryLimit;
-    std::string match = "none"; // none: every low part hits every high part; name: bake groups
+    // The most memory the bake may take, in bytes ("12G", "800M" on the command line); none:
+    // what the machine has available (bake_memory.h). A bake whose estimate exceeds it stops
+    // before reading a mesh.
+    std::optional<uint64_t> memoryLimit;
+    BakeMatch match = BakeMatch::kNone; // none: every low part hits every high part
     // Explicit bake groups (Marmoset's): a list of {"name", "low": [parts], "high": [parts]}
     // with optional "extrude", "max-front", "max-back" of the group's own; empty: none.
     nlohmann::json groups = nlohmann::json::array();
@@ -73,8 +79,6 @@ struct BakeJob {
 
 // The table behind the JSON form and the command line's flags.
 JobFields<BakeJob> bakeJobFields();
-// The names --map takes (baker.h's toString of every BakeMap).
-std::vector<std::string> bakeMapNames();
 
 struct BakedImage {
     BakeMap map;
@@ -127,8 +131,8 @@ struct BakeFile {
 std::vector<BakeFile> bakeJobFiles(const BakeJob& job);
 // `path` of UDIM tile `tile`: "<UDIM>" in the name replaced, or ".<tile>" before the extension.
 std::string bakeTilePath(const std::string& path, int tile);
-// The green convention normal maps are written in: the preset's, else --y ("gl" or "dx").
-std::string bakeJobGreen(const BakeJob& job);
+// The green convention normal maps are written in: the preset's, else --y.
+GreenConvention bakeJobGreen(const BakeJob& job);
 // The glTF file the job writes: --gltf, else OUT's stem + ".gltf" for a preset that writes one,
 // else empty.
 std::string bakeJobGltfPath(const BakeJob& job);
@@ -139,7 +143,7 @@ Result<std::vector<BakeGroupSpec>> bakeGroupSpecs(const BakeJob& job,
                                                   const std::string& source = {});
 // True if a .dds / .ktx2 file of `format` can hold `map` (of bent-normal maps in `space`):
 // bc5 holds tangent-space normal maps only, the other formats any map.
-bool blockFormatHoldsMap(BlockFormat format, BakeMap map, const std::string& space);
+bool blockFormatHoldsMap(BlockFormat format, BakeMap map, MapSpace space);
 // .exr, .tif and .tiff hold floats.
 bool isFloatImageExtension(const std::string& path);
 

@@ -3,6 +3,8 @@
 // jobs (the fuzz target for job files) need none of the ray tracing.
 #include <meso/jobs/bake_job.h>
 
+#include <meso/bake/padding.h>
+#include <meso/jobs/option_names.h>
 #include <meso/core/system_memory.h>
 #include <meso/core/text.h>
 #include <meso/io/texture/block_texture.h>
@@ -11,6 +13,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 
@@ -18,28 +21,63 @@ namespace meso {
 
 namespace {
 
+// --padding: a texel count, or "full" (kPadFull).
+Result<int> parsePadding(const std::string& text) {
+    if (text == "full") return kPadFull;
+    int texels = -1;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), texels);
+    if (ec != std::errc() || end != text.data() + text.size() || texels < 0)
+        return usageError("--padding takes a texel count or 'full', not '" + text + "'");
+    return texels;
+}
+
+std::string formatPadding(int texels) {
+    return texels == kPadFull ? "full" : std::to_string(texels);
+}
+
+// --memory-limit: a size such as 8G, 800M or a byte count; "" for none.
+Result<std::optional<uint64_t>> parseMemoryLimit(const std::string& text) {
+    if (text.empty()) return std::optional<uint64_t>();
+    if (const std::optional<uint64_t> bytes = parseByteSize(text)) return bytes;
+    return usageError("--memory-limit takes a size such as 8G, 800M or a byte count, not '" + text +
+                      "'");
+}
+
+// In the largest binary unit that divides it, as parseByteSize reads it back.
+std::string formatMemoryLimit(const std::optional<uint64_t>& bytes) {
+    if (!bytes) return {};
+    for (const auto& [unit, size] : {std::pair{"T", 1ull << 40}, std::pair{"G", 1ull << 30},
+                                     std::pair{"M", 1ull << 20}, std::pair{"K", 1ull << 10}})
+        if (*bytes % size == 0) return std::to_string(*bytes / size) + unit;
+    return std::to_string(*bytes);
+}
+
+Result<PackSpec> parsePack(const std::string& text) { return parsePackSpec(text); }
+
+// NAME=C1,C2,... as parsePackSpec reads it.
+std::string formatPack(const PackSpec& pack) {
+    std::string text = pack.name + "=";
+    for (size_t i = 0; i < pack.channels.size(); ++i)
+        text += (i ? "," : "") + toString(pack.channels[i]);
+    return text;
+}
+
 const JobField<BakeJob> kBakeJobFields[] = {
-    {"high", &BakeJob::high, "the fine mesh whose detail is baked", {}, true},
-    {"low", &BakeJob::low, "the coarse mesh with UVs the maps belong to", {}, true},
-    {"output",
-     &BakeJob::output,
-     "output image (several maps: OUT's name + _<map> per map)",
-     {},
-     true,
-     false,
-     "-o"},
-    {"map", &BakeJob::map, "maps to bake, several allowed", bakeMapNames()},
-    {"pack", &BakeJob::pack,
+    {"high", &BakeJob::high, "the fine mesh whose detail is baked", true},
+    {"low", &BakeJob::low, "the coarse mesh with UVs the maps belong to", true},
+    {"output", &BakeJob::output, "output image (several maps: OUT's name + _<map> per map)", true,
+     false, "-o"},
+    {"map", choiceListField(&BakeJob::maps, bakeMapChoices()), "maps to bake, several allowed"},
+    {"pack", textListField(&BakeJob::packs, parsePack, formatPack),
      "a packed file NAME=R,G,B[,A] of map channels, '1-MAP' and constants (e.g. "
      "orm=ao,roughness,metallic), written as OUT's name + _NAME; several allowed"},
-    {"preset", &BakeJob::preset,
-     "the files, names, packing, green and colour spaces an engine imports as they are",
-     enginePresetNames()},
+    {"preset", choiceField(&BakeJob::preset, presetChoices()),
+     "the files, names, packing, green and colour spaces an engine imports as they are"},
     {"size", &BakeJob::size, "square target size in texels"},
     {"width", &BakeJob::width, "target width (overrides --size)"},
     {"height", &BakeJob::height, "target height (overrides --size)"},
     {"samples", &BakeJob::samples, "stratified samples per texel (a square: 1, 4, 16, 64)"},
-    {"cage", &BakeJob::cage, "cage mesh with the low mesh's topology", {}, true},
+    {"cage", &BakeJob::cage, "cage mesh with the low mesh's topology", true},
     {"extrude", &BakeJob::extrude,
      "reach of the rays outside and inside the low surface, mesh units along its normal (default: "
      "measured from the meshes)"},
@@ -49,32 +87,25 @@ const JobField<BakeJob> kBakeJobFields[] = {
     {"max-back", &BakeJob::maxBack,
      "farthest hit inside the low surface, mesh units along its normal at every texel (default: "
      "--extrude, else measured; with --cage: the cage's distance)"},
-    {"rays",
-     &BakeJob::rays,
+    {"rays", choiceField(&BakeJob::rays, rayModeNames()),
      "ray directions: auto (straight, averaged at hard edges; --cage: averaged), averaged "
-     "(position-averaged normals, gap-free at hard edges), straight (the low's normals, no skew)",
-     {"auto", "averaged", "straight"}},
-    {"skew-mask",
-     &BakeJob::skewMask,
+     "(position-averaged normals, gap-free at hard edges), straight (the low's normals, no "
+     "skew)"},
+    {"skew-mask", &BakeJob::skewMask,
      "greyscale image in the low's UVs that sets the rays texel by texel: 0 averaged, 1 straight",
-     {},
      true},
-    {"padding", &BakeJob::padding, "texels of padding around islands, or 'full'"},
-    {"y", &BakeJob::y, "green channel: +Y (OpenGL) or -Y (DirectX)", {"gl", "dx"}},
+    {"padding", textField(&BakeJob::padding, parsePadding, formatPadding),
+     "texels of padding around islands, or 'full'"},
+    {"y", choiceField(&BakeJob::y, greenNames()), "green channel: +Y (OpenGL) or -Y (DirectX)"},
     {"bits", &BakeJob::bits, "8 (dithered), 16, or 32 (float, .exr/.tif)"},
-    {"format", &BakeJob::format,
+    {"format", choiceField(&BakeJob::format, withNone("auto", blockFormatChoices())),
      "block format of .dds / .ktx2 outputs (auto: bc5 for tangent normals, bc4 for one "
-     "channel, bc7 for colour)",
-     withFirstChoice("auto", blockFormatNames())},
-    {"bc7-quality",
-     &BakeJob::bc7Quality,
-     "bc7 encoder effort: fast, default (about 4 dB over mode 6 alone on colour), slow",
-     {"default", "fast", "slow"}},
+     "channel, bc7 for colour)"},
+    {"bc7-quality", choiceField(&BakeJob::bc7Quality, bc7QualityNames()),
+     "bc7 encoder effort: fast, default (about 4 dB over mode 6 alone on colour), slow"},
     {"zstd", &BakeJob::zstd, "zstd supercompression level of .ktx2 outputs (1-22; 0: none)"},
-    {"bitangent",
-     &BakeJob::bitangent,
-     "how the renderer rebuilds the bitangent",
-     {"per-pixel", "per-vertex"}},
+    {"bitangent", choiceField(&BakeJob::bitangent, bitangentNames()),
+     "how the renderer rebuilds the bitangent"},
     {"ao-rays", &BakeJob::aoRays, "secondary rays per sample (ao, bent-normal, thickness)"},
     {"ao-distance", &BakeJob::aoDistance,
      "occluders within this distance count, mesh units (default 10% of the high mesh's "
@@ -85,25 +116,19 @@ const JobField<BakeJob> kBakeJobFields[] = {
     {"thickness-distance", &BakeJob::thicknessDistance,
      "thickness maps: the depth that is white, mesh units (default 10% of the high mesh's "
      "diagonal)"},
-    {"space",
-     &BakeJob::space,
-     "space of bent-normal maps: tangent (encoded as normal maps) or object",
-     {"tangent", "object"}},
-    {"gltf",
-     &BakeJob::gltf,
+    {"space", choiceField(&BakeJob::space, mapSpaceNames()),
+     "space of bent-normal maps: tangent (encoded as normal maps) or object"},
+    {"gltf", &BakeJob::gltf,
      "also write the low mesh (.gltf/.glb) with its tangents and a material of the baked maps "
      "(normal, ao as occlusion, base-color)",
-     {},
      true},
     {"allow-misses", &BakeJob::allowMisses, "exit 0 even when every ray misses"},
     {"udim", &BakeJob::udim,
      "bake every UDIM tile the UVs use (1001 + u + 10·v) into its own files: OUT's name + "
      ".<tile>, or <UDIM> in OUT replaced"},
-    {"match",
-     &BakeJob::match,
+    {"match", choiceField(&BakeJob::match, bakeMatchNames()),
      "bake groups: 'name' lets a low part's rays hit only the high parts of its base name "
-     "(suffix _low/_high/_lo/_hi removed, any case)",
-     {"none", "name"}},
+     "(suffix _low/_high/_lo/_hi removed, any case)"},
     {"groups", &BakeJob::groups,
      "explicit bake groups, a JSON file or text: [{\"name\": N, \"low\": [parts], "
      "\"high\": [parts], \"extrude\" / \"max-front\" / \"max-back\": D}, ...]"},
@@ -112,20 +137,16 @@ const JobField<BakeJob> kBakeJobFields[] = {
     {"ignore-high-normal-textures", &BakeJob::ignoreHighNormalTextures,
      "normal, object-normal and bent-normal maps leave out the normal textures of the high "
      "mesh's materials (which they include by default)"},
-    {"memory-limit", &BakeJob::memoryLimit,
+    {"memory-limit", textField(&BakeJob::memoryLimit, parseMemoryLimit, formatMemoryLimit),
      "most memory the bake may take, e.g. 8G or 800M (default: what the machine has "
      "available); a bake estimated above it stops before reading the meshes (exit 5)"},
 };
 
-BakeMap parseMap(const std::string& name) { return parseBakeMap(name).value_or(BakeMap::kNormal); }
-
 // The listed maps, each once.
 std::vector<BakeMap> listedMaps(const BakeJob& job) {
     std::vector<BakeMap> maps;
-    for (const std::string& m : job.map) {
-        const BakeMap map = parseMap(m);
+    for (BakeMap map : job.maps)
         if (std::find(maps.begin(), maps.end(), map) == maps.end()) maps.push_back(map);
-    }
     return maps;
 }
 
@@ -185,10 +206,10 @@ Result<std::vector<BakeGroupSpec>> groupSpecsOfJson(const nlohmann::json& groups
 
 } // namespace
 
-bool blockFormatHoldsMap(BlockFormat format, BakeMap map, const std::string& space) {
+bool blockFormatHoldsMap(BlockFormat format, BakeMap map, MapSpace space) {
     // bc5 keeps x and y and rebuilds z (block_texture.h): only unit tangent-space normals.
     if (format != BlockFormat::kBc5) return true;
-    return map == BakeMap::kNormal || (map == BakeMap::kBentNormal && space == "tangent");
+    return map == BakeMap::kNormal || (map == BakeMap::kBentNormal && space == MapSpace::kTangent);
 }
 
 bool isFloatImageExtension(const std::string& path) {
@@ -221,14 +242,13 @@ std::string bakeTilePath(const std::string& path, int tile) {
     return (p.parent_path() / (stem + p.extension().string())).string();
 }
 
-std::string bakeJobGreen(const BakeJob& job) {
-    const EnginePreset* preset = findEnginePreset(job.preset);
-    return preset ? preset->green : job.y;
+GreenConvention bakeJobGreen(const BakeJob& job) {
+    return job.preset ? *valueNamed(greenNames(), job.preset->green) : job.y;
 }
 
 std::string bakeJobGltfPath(const BakeJob& job) {
     if (!job.gltf.empty()) return job.gltf;
-    const EnginePreset* preset = findEnginePreset(job.preset);
+    const EnginePreset* preset = job.preset;
     if (!preset || !preset->gltf || job.output.empty()) return {};
     const std::filesystem::path p(job.output);
     return (p.parent_path() / (p.stem().string() + ".gltf")).string();
@@ -241,7 +261,7 @@ std::vector<BakeFile> bakeJobFiles(const BakeJob& job) {
         return (p.parent_path() / (name + extension)).string();
     };
     std::vector<BakeFile> files;
-    const EnginePreset* preset = findEnginePreset(job.preset);
+    const EnginePreset* preset = job.preset;
     if (preset)
         for (const EngineFile& f : preset->files) {
             BakeFile file = presetFile(f);
@@ -253,9 +273,7 @@ std::vector<BakeFile> bakeJobFiles(const BakeJob& job) {
     for (BakeMap m : listed)
         if (std::none_of(files.begin(), files.end(), [&](const BakeFile& f) { return f.map == m; }))
             own.push_back(m);
-    std::vector<PackSpec> packs;
-    for (const std::string& text : job.pack)
-        if (Result<PackSpec> pack = parsePackSpec(text)) packs.push_back(std::move(*pack));
+    std::vector<PackSpec> packs = job.packs;
     const bool single = !preset && packs.empty() && own.size() == 1;
     for (BakeMap m : own) {
         BakeFile file;
@@ -281,12 +299,6 @@ Result<std::vector<BakeGroupSpec>> bakeGroupSpecs(const BakeJob& job, const std:
 
 JobFields<BakeJob> bakeJobFields() { return kBakeJobFields; }
 
-std::vector<std::string> bakeMapNames() {
-    std::vector<std::string> names;
-    for (const BakeMapRow& row : bakeMapTable()) names.push_back(row.name);
-    return names;
-}
-
 std::string bakeOutputPath(const BakeJob& job, BakeMap map, int udimTile) {
     for (const BakeFile& f : bakeJobFiles(job))
         if (f.map == map) return bakeTilePath(f.path, udimTile);
@@ -299,7 +311,6 @@ std::string bakeOutputPath(const BakeJob& job, BakeMap map, int udimTile) {
 }
 
 Status validateBakeJob(const BakeJob& job, const std::string& source) {
-    if (Status s = checkJobChoices(job, bakeJobFields(), source); !s) return s;
     const std::pair<const char*, const std::string*> required[] = {
         {"high", &job.high}, {"low", &job.low}, {"output", &job.output}};
     for (const auto& [key, value] : required)
@@ -318,39 +329,24 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
                           fmt::format("--samples {} is not a square number (use 1, 4, 9, 16, 25, "
                                       "36, 49 or 64)",
                                       job.samples));
-    if (!job.memoryLimit.empty() && !parseByteSize(job.memoryLimit))
-        return usageError(source,
-                          "--memory-limit takes a size such as 8G, 800M or a byte count, not '" +
-                              job.memoryLimit + "'");
-    if (job.padding != "full") {
-        size_t used = 0;
-        int texels = -1;
-        try {
-            texels = std::stoi(job.padding, &used);
-        } catch (const std::exception&) {
-        }
-        if (texels < 0 || used != job.padding.size())
-            return usageError(source,
-                              "--padding takes a texel count or 'full', not '" + job.padding + "'");
-    }
+    if (job.padding < 0 && job.padding != kPadFull)
+        return usageError(source, "--padding takes a texel count or 'full'");
     if (job.bits != 8 && job.bits != 16 && job.bits != 32)
         return usageError(source, fmt::format("--bits {} is not 8, 16 or 32", job.bits));
     if (!job.groups.is_array()) return usageError(source, "--groups takes a list of groups");
-    if (!job.groups.empty() && job.match == "name")
+    if (!job.groups.empty() && job.match == BakeMatch::kName)
         return usageError(source, "--groups lists the bake groups itself: leave out --match name");
     if (Result<std::vector<BakeGroupSpec>> specs = bakeGroupSpecs(job, source); !specs)
         return specs.error();
     if (job.aoRays < 0) return usageError(source, "--ao-rays must not be negative");
-    for (const std::string& text : job.pack)
-        if (Result<PackSpec> pack = parsePackSpec(text, source); !pack) return pack.error();
-    const EnginePreset* preset = findEnginePreset(job.preset);
-    if (job.map.empty() && job.pack.empty() && !preset)
+    const EnginePreset* preset = job.preset;
+    if (job.maps.empty() && job.packs.empty() && !preset)
         return usageError(source, "the bake needs at least one --map, --pack or --preset");
-    if (preset && job.y == "dx" && std::string(preset->green) == "gl")
+    if (preset && job.y == GreenConvention::kDirectX && std::string(preset->green) == "gl")
         return usageError(source,
                           fmt::format("--y dx conflicts with --preset {}, whose engine imports "
                                       "OpenGL (+Y) normal maps: leave out --y",
-                                      job.preset));
+                                      preset->name));
     const std::vector<BakeFile> files = bakeJobFiles(job);
     for (size_t i = 0; i < files.size(); ++i)
         for (size_t j = 0; j < i; ++j)
@@ -360,8 +356,9 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
                                               "packs other names",
                                               files[i].path));
     const std::vector<BakeMap> maps = bakeJobMaps(job);
-    if (job.format != "auto" && !isBlockTextureExtension(job.output))
-        return usageError(source, "--format " + job.format + " needs a .dds or .ktx2 output");
+    if (job.format && !isBlockTextureExtension(job.output))
+        return usageError(source,
+                          "--format " + optionName(*job.format) + " needs a .dds or .ktx2 output");
     if (job.zstd < 0 || job.zstd > 22)
         return usageError(source, "--zstd takes a level from 1 to 22 (0: none)");
     if (job.zstd > 0 && lowerExtension(job.output) != ".ktx2")
@@ -376,20 +373,20 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
                               fmt::format("Radiance HDR holds three channels and {} has {}: name "
                                           "another output format (.exr holds any)",
                                           what, channels));
-        if (!f.map && job.format == "bc5")
+        if (!f.map && job.format == BlockFormat::kBc5)
             return usageError(source,
                               fmt::format("--format bc5 cannot hold {} (bc5 holds tangent-space "
                                           "normal maps only): use --format bc7 or auto",
                                           what));
     }
-    if (job.format != "auto")
+    if (job.format)
         for (BakeMap m : listedMaps(job))
-            if (!blockFormatHoldsMap(*parseBlockFormat(job.format), m, job.space))
+            if (!blockFormatHoldsMap(*job.format, m, job.space))
                 return usageError(source,
-                                  fmt::format("--format {} cannot hold the {} map ({} holds "
+                                  fmt::format("--format {0} cannot hold the {1} map ({0} holds "
                                               "tangent-space normal maps only): bake it in "
                                               "another run, or use --format bc7 or auto",
-                                              job.format, toString(m), job.format));
+                                              optionName(*job.format), toString(m)));
     if (job.bits == 32 && !isFloatImageExtension(job.output))
         return usageError(source, "--bits 32 writes floats: name an .exr or .tif output");
     if (files.size() == 1 && files[0].map == BakeMap::kDisplacement &&

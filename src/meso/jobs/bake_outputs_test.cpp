@@ -65,12 +65,12 @@ TEST(BakePack, ComposesClampedChannels) {
 TEST(BakePreset, NamesTheEnginesFilesAndConventions) {
     BakeJob job;
     job.high = "high.glb", job.low = "low.obj", job.output = "out/crate.png";
-    job.preset = "unreal";
+    job.preset = findEnginePreset("unreal");
     std::vector<std::string> paths;
     for (const BakeFile& f : bakeJobFiles(job)) paths.push_back(f.path);
     EXPECT_EQ(paths, (std::vector<std::string>{"out/T_crate_BC.png", "out/T_crate_N.png",
                                                "out/T_crate_ORM.png", "out/T_crate_E.png"}));
-    EXPECT_EQ(bakeJobGreen(job), "dx");
+    EXPECT_EQ(bakeJobGreen(job), GreenConvention::kDirectX);
     EXPECT_TRUE(bakeJobGltfPath(job).empty());
     // The default --map normal is the preset's own normal map, written once; the packs' maps
     // are baked.
@@ -81,24 +81,23 @@ TEST(BakePreset, NamesTheEnginesFilesAndConventions) {
     EXPECT_EQ(std::count(maps.begin(), maps.end(), BakeMap::kNormal), 1);
     EXPECT_TRUE(validateBakeJob(job).ok());
 
-    job.preset = "gltf";
-    EXPECT_EQ(bakeJobGreen(job), "gl");
+    job.preset = findEnginePreset("gltf");
+    EXPECT_EQ(bakeJobGreen(job), GreenConvention::kOpenGl);
     EXPECT_EQ(bakeJobGltfPath(job), "out/crate.gltf");
-    job.y = "dx"; // glTF's normal maps are OpenGL's
+    job.y = GreenConvention::kDirectX; // glTF's normal maps are OpenGL's
     EXPECT_FALSE(validateBakeJob(job).ok());
-    job.y = "gl";
-    job.preset = "frostbite";
-    EXPECT_FALSE(validateBakeJob(job).ok());
+    job.y = GreenConvention::kOpenGl;
+    EXPECT_TRUE(validateBakeJob(job).ok());
 
     // Without a preset: one map is the output itself; a pack adds suffixed names.
     BakeJob plain;
     plain.high = "h.obj", plain.low = "l.obj", plain.output = "n.png";
     EXPECT_EQ(bakeOutputPath(plain, BakeMap::kNormal), "n.png");
-    plain.pack = {"orm=ao,roughness,metallic"};
+    plain.packs = {*parsePackSpec("orm=ao,roughness,metallic")};
     EXPECT_EQ(bakeOutputPath(plain, BakeMap::kNormal), "n_normal.png");
     EXPECT_EQ(bakeJobFiles(plain).back().path, "n_orm.png");
     EXPECT_EQ(bakeTilePath("n_orm.png", 1002), "n_orm.1002.png");
-    plain.pack = {"normal=ao"}; // the same name as the normal map's file
+    plain.packs = {*parsePackSpec("normal=ao")}; // the same name as the normal map's file
     EXPECT_FALSE(validateBakeJob(plain).ok());
 }
 

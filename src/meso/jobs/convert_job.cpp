@@ -1,5 +1,6 @@
 #include <meso/jobs/convert_job.h>
 
+#include <meso/jobs/option_names.h>
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
 #include <meso/core/text.h>
@@ -19,50 +20,33 @@ namespace meso {
 namespace {
 
 const JobField<ConvertJob> kFields[] = {
-    {"input", &ConvertJob::input, "normal map", {}, true, true},
-    {"output", &ConvertJob::output, "output normal map", {}, true, false, "-o"},
-    {"encoding", &ConvertJob::encoding, "output encoding (same: the input's)",
-     withFirstChoice("same", encodingNames())},
-    {"input-encoding", &ConvertJob::inputEncoding,
-     "input encoding (auto: meso:encoding metadata, else by channels and depth)",
-     withFirstChoice("auto", encodingNames())},
-    {"y",
-     &ConvertJob::y,
-     "output green convention; differs from the input's: green is flipped",
-     {"same", "gl", "dx"}},
-    {"input-y",
-     &ConvertJob::inputY,
-     "input green convention (auto: meso:green metadata, else guessed)",
-     {"auto", "gl", "dx"}},
-    {"dither",
-     &ConvertJob::dither,
-     "dithering of 8-bit encodings",
-     {"none", "ordered", "blue-noise"}},
-    {"space",
-     &ConvertJob::space,
-     "output space (needs --mesh): tangent (from an object-space map) or object",
-     {"", "object", "tangent"}},
-    {"mesh", &ConvertJob::mesh, "mesh whose MikkTSpace frames define tangent space", {}, true},
-    {"format", &ConvertJob::format,
+    {"input", &ConvertJob::input, "normal map", true, true},
+    {"output", &ConvertJob::output, "output normal map", true, false, "-o"},
+    {"encoding", choiceField(&ConvertJob::encoding, withNone("same", encodingChoices())),
+     "output encoding (same: the input's)"},
+    {"input-encoding", choiceField(&ConvertJob::inputEncoding, withNone("auto", encodingChoices())),
+     "input encoding (auto: meso:encoding metadata, else by channels and depth)"},
+    {"y", choiceField(&ConvertJob::y, withNone("same", greenNames())),
+     "output green convention; differs from the input's: green is flipped"},
+    {"input-y", choiceField(&ConvertJob::inputY, withNone("auto", greenNames())),
+     "input green convention (auto: meso:green metadata, else guessed)"},
+    {"dither", choiceField(&ConvertJob::dither, ditherNames()), "dithering of 8-bit encodings"},
+    {"space", choiceField(&ConvertJob::space, withNone("", mapSpaceNames())),
+     "output space (needs --mesh): tangent (from an object-space map) or object"},
+    {"mesh", &ConvertJob::mesh, "mesh whose MikkTSpace frames define tangent space", true},
+    {"format", choiceField(&ConvertJob::format, withNone("auto", blockFormatChoices())),
      "block format of a .dds / .ktx2 output (auto: bc5 for tangent space, bc7 for object space; "
      "bc1, bc3, bc6h and bc6h_sf store any texture's texels as they are: colour, alpha, HDR; "
-     "bc7 and astc* do so for a map that is not a normal map: --content)",
-     withFirstChoice("auto", blockFormatNames())},
-    {"bc7-quality",
-     &ConvertJob::bc7Quality,
-     "bc7 encoder effort: fast, default (about 4 dB over mode 6 alone on colour), slow",
-     {"default", "fast", "slow"}},
-    {"astc-normal",
-     &ConvertJob::astcNormal,
+     "bc7 and astc* do so for a map that is not a normal map: --content)"},
+    {"bc7-quality", choiceField(&ConvertJob::bc7Quality, bc7QualityNames()),
+     "bc7 encoder effort: fast, default (about 4 dB over mode 6 alone on colour), slow"},
+    {"astc-normal", choiceField(&ConvertJob::astcNormal, astcNormalNames()),
      "ASTC layout of a tangent-space map: xxxy (x in RGB, y in A, as Unreal and Unity ship) or "
-     "rg (x in R, y in G)",
-     {"xxxy", "rg"}},
+     "rg (x in R, y in G)"},
     {"zstd", &ConvertJob::zstd, "zstd supercompression level of a .ktx2 output (1-22; 0: none)"},
-    {"content",
-     &ConvertJob::content,
+    {"content", choiceField(&ConvertJob::content, convertContentNames()),
      "what the map is, for bc7 and astc* outputs: auto (a normal map where it looks like one), "
-     "normal, or texture (its texels stored as they are; also for bc4)",
-     {"auto", "normal", "texture"}},
+     "normal, or texture (its texels stored as they are; also for bc4)"},
     {"force", &ConvertJob::force, "convert maps that do not look like the expected space"},
 };
 
@@ -75,37 +59,34 @@ Result<BlockFileOptions> blockFileOptions(const ConvertJob& job) {
         return usageError(job.output, "--zstd needs a .ktx2 output");
     BlockFileOptions options;
     options.zstdLevel = job.zstd;
-    options.astcRg = job.astcNormal == "rg";
-    options.bc7Quality = parseBc7Quality(job.bc7Quality).value_or(Bc7Quality::kDefault);
+    options.astcRg = job.astcNormal == AstcNormalLayout::kRg;
+    options.bc7Quality = job.bc7Quality;
     return options;
 }
 
-// --format for .dds / .ktx2 outputs (auto: by the map's space).
-std::optional<BlockFormat> blockFormatOption(const ConvertJob& job) {
-    return job.format == "auto" ? std::nullopt : parseBlockFormat(job.format);
+// --format's name ("auto" when unset), for messages.
+const std::string& formatName(const ConvertJob& job) {
+    static const std::string automatic = "auto";
+    return job.format ? optionName(*job.format) : automatic;
 }
 
 // Formats for textures of any kind: their texels are stored as read, with none of the
 // normal-map handling (green, encoding, space).
-bool isTextureFormat(const std::string& format) {
-    return format == "bc1" || format == "bc3" || format == "bc6h" || format == "bc6h_sf";
-}
-
-bool isAstcFormatName(const std::string& format) {
-    const std::optional<BlockFormat> f = parseBlockFormat(format);
-    return f && isAstc(*f);
+bool isTextureFormat(std::optional<BlockFormat> format) {
+    return format == BlockFormat::kBc1 || format == BlockFormat::kBc3 ||
+           format == BlockFormat::kBc6h || format == BlockFormat::kBc6hSigned;
 }
 
 // A colour (bc1, bc3; bc7 and ASTC of a map that is no normal map) or HDR (bc6h, bc6h_sf)
 // texture to blocks. 8-bit PNGs are encoded from their codes as stored; other files from their
 // values (floats as they are for bc6h). The KTX2 options (--zstd) apply.
 Result<JobResult> convertTexture(const ConvertJob& job) {
-    if (!job.space.empty() || job.y != "same" || job.encoding != "same")
+    if (job.space || job.y || job.encoding)
         return usageError(job.output,
-                          "--format " + job.format +
+                          "--format " + formatName(job) +
                               " stores a texture's texels as they are; --space, --y and "
                               "--encoding apply to normal maps");
-    const BlockFormat format = *parseBlockFormat(job.format);
+    const BlockFormat format = *job.format;
     Result<BlockFileOptions> block = blockFileOptions(job);
     if (!block) return block.error();
     Progress progress("convert", 2, "steps");
@@ -137,12 +118,12 @@ Result<JobResult> convertTexture(const ConvertJob& job) {
 // space: object-space map → tangent-space map for the mesh's MikkTSpace frames, or back.
 Result<JobResult> convertSpace(const ConvertJob& job, NormalMapFile& file, Encoding encoding,
                                const JobHooks& hooks) {
-    const bool toTangent = job.space == "tangent";
+    const bool toTangent = job.space == MapSpace::kTangent;
     const NormalMapKind expected =
         toTangent ? NormalMapKind::kObjectSpace : NormalMapKind::kTangentSpace;
     if (file.guess.kind != expected && !job.force)
         return inputError(job.input, std::string("looks like ") + toString(file.guess.kind) +
-                                         "; --space " + job.space + " converts " +
+                                         "; --space " + optionName(*job.space) + " converts " +
                                          (toTangent ? "an object-space" : "a tangent-space") +
                                          " map (--force to convert anyway)");
     Result<Mesh> mesh = readMesh(job.mesh);
@@ -159,11 +140,12 @@ Result<JobResult> convertSpace(const ConvertJob& job, NormalMapFile& file, Encod
     GreenConvention green = GreenConvention::kUnknown;
     Image out;
     if (toTangent) {
-        green = job.y == "dx" ? GreenConvention::kDirectX : GreenConvention::kOpenGl;
+        green = job.y == GreenConvention::kDirectX ? GreenConvention::kDirectX
+                                                   : GreenConvention::kOpenGl;
         out = objectToTangentSpace(in, *framed, coverage);
         if (green == GreenConvention::kDirectX) flipGreen(out);
     } else {
-        GreenConvention from = job.inputY != "auto" ? *parseGreen(job.inputY) : file.green;
+        GreenConvention from = job.inputY.value_or(file.green);
         if (from == GreenConvention::kUnknown) {
             hooks.warn("'" + job.input +
                        "': green convention unknown, assuming gl (set --input-y)");
@@ -179,12 +161,11 @@ Result<JobResult> convertSpace(const ConvertJob& job, NormalMapFile& file, Encod
         {"space", toTangent ? "tangent" : "object"}, {"uv_coverage", fmt::format("{:.4f}", share)}};
     Result<BlockFileOptions> blockOptions = blockFileOptions(job);
     if (!blockOptions) return blockOptions.error();
-    if (Status s = isBlockTextureExtension(job.output)
-                       ? writeBlockNormalMap(job.output, out, blockFormatOption(job), green,
-                                             metadata, *blockOptions)
-                       : writeNormalMapFile(
-                             job.output, encodeNormalMap(out, encoding, *parseDither(job.dither)),
-                             encoding, green, metadata);
+    if (Status s =
+            isBlockTextureExtension(job.output)
+                ? writeBlockNormalMap(job.output, out, job.format, green, metadata, *blockOptions)
+                : writeNormalMapFile(job.output, encodeNormalMap(out, encoding, job.dither),
+                                     encoding, green, metadata);
         !s)
         return s.error();
     progress.advance(1);
@@ -199,48 +180,49 @@ Result<JobResult> convertSpace(const ConvertJob& job, NormalMapFile& file, Encod
 JobFields<ConvertJob> convertJobFields() { return kFields; }
 
 Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
-    if (Status s = checkJobChoices(job, convertJobFields()); !s) return s.error();
     if (job.input.empty() || job.output.empty())
         return usageError("convert needs an input and --output");
     std::vector<std::string> inputs = {job.input};
     if (!job.mesh.empty()) inputs.push_back(job.mesh);
     const std::string outputs[] = {job.output};
     if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
-    if (job.space.empty() != job.mesh.empty()) return usageError("--space and --mesh go together");
+    if (!job.space != job.mesh.empty()) return usageError("--space and --mesh go together");
     const bool blockOutput = isBlockTextureExtension(job.output);
     // bc7 and ASTC hold textures as well as normal maps: --content texture (also for bc4, which
     // holds no normal map), or under auto a map that does not look like a normal map and no
     // normal-map option, goes the texture path, its texels stored as they are (ASTC's normal
     // layouts would keep x and y only).
-    const bool either = job.format == "bc4" || job.format == "bc7" || isAstcFormatName(job.format);
-    if (job.content == "texture" && !(either || isTextureFormat(job.format)))
+    const bool either = job.format == BlockFormat::kBc4 || job.format == BlockFormat::kBc7 ||
+                        (job.format && isAstc(*job.format));
+    const bool texture = job.content == ConvertContent::kTexture;
+    if (texture && !(either || isTextureFormat(job.format)))
         return usageError("--content texture needs a bc4, bc7 or astc* .dds / .ktx2 output",
                           job.output);
-    if (isTextureFormat(job.format) || job.content == "texture") {
+    if (isTextureFormat(job.format) || texture) {
         if (!blockOutput)
             return usageError(job.output,
-                              "--format " + job.format + " needs a .dds or .ktx2 output");
+                              "--format " + formatName(job) + " needs a .dds or .ktx2 output");
         return convertTexture(job);
     }
     // Block files from rgb codes need no unit vectors: the encoder reads the codes as stored.
     Result<NormalMapFile> file = readNormalMapFile(
-        job.input, job.inputEncoding == "auto" ? std::nullopt : parseEncoding(job.inputEncoding),
-        blockOutput && job.space.empty() ? NormalMapDecode::kCodesWhereEnough
-                                         : NormalMapDecode::kVectors);
+        job.input, job.inputEncoding,
+        blockOutput && !job.space ? NormalMapDecode::kCodesWhereEnough : NormalMapDecode::kVectors);
     if (!file) return file.error();
-    const bool normalOptions = !job.space.empty() || job.y != "same" || job.encoding != "same";
-    if (blockOutput && either && job.format != "bc4" && job.content == "auto" && !normalOptions &&
-        !job.force && file->guess.kind == NormalMapKind::kNotNormalMap)
+    const bool normalOptions = job.space || job.y || job.encoding;
+    if (blockOutput && either && job.format != BlockFormat::kBc4 &&
+        job.content == ConvertContent::kAuto && !normalOptions && !job.force &&
+        file->guess.kind == NormalMapKind::kNotNormalMap)
         return convertTexture(job);
-    const Encoding encoding =
-        job.encoding == "same" ? decodingEncoding(file->encoding) : *parseEncoding(job.encoding);
-    if (job.format != "auto" && !blockOutput)
-        return usageError(job.output, "--format " + job.format + " needs a .dds or .ktx2 output");
+    const Encoding encoding = job.encoding.value_or(decodingEncoding(file->encoding));
+    if (job.format && !blockOutput)
+        return usageError(job.output,
+                          "--format " + formatName(job) + " needs a .dds or .ktx2 output");
     if (!blockOutput)
         if (Status s = checkEncodingFile(job.output, encoding); !s) return s.error();
-    const bool tangentOut = job.space.empty() ? file->guess.kind == NormalMapKind::kTangentSpace
-                                              : job.space == "tangent";
-    if (blockOutput && (job.format == "bc5" || (job.format == "auto" && job.space.empty())) &&
+    const bool tangentOut = !job.space ? file->guess.kind == NormalMapKind::kTangentSpace
+                                       : job.space == MapSpace::kTangent;
+    if (blockOutput && (job.format == BlockFormat::kBc5 || (!job.format && !job.space)) &&
         !tangentOut && !job.force)
         return usageError(job.input,
                           std::string("bc5 holds tangent-space normal maps, and this map is not "
@@ -250,21 +232,21 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
 
     Result<BlockFileOptions> blockOptions = blockFileOptions(job);
     if (!blockOptions) return blockOptions.error();
-    if (!job.space.empty()) return convertSpace(job, *file, encoding, hooks);
+    if (job.space) return convertSpace(job, *file, encoding, hooks);
     GreenConvention from = GreenConvention::kUnknown;
-    if (job.inputY != "auto") {
-        from = *parseGreen(job.inputY);
+    if (job.inputY) {
+        from = *job.inputY;
     } else if (file->green != GreenConvention::kUnknown) {
         from = file->green;
-        if (!file->greenStated && job.y != "same")
+        if (!file->greenStated && job.y)
             hooks.warn(fmt::format("'{}': green convention guessed as {} (confidence {:.2f}); set "
                                    "--input-y to override",
                                    job.input, toString(from), file->guess.greenConfidence));
-    } else if (job.y != "same") {
+    } else if (job.y) {
         return inputError(job.input, "green convention unknown (no meso:green metadata, no "
                                      "confident guess): set --input-y");
     }
-    const GreenConvention to = job.y == "same" ? from : *parseGreen(job.y);
+    const GreenConvention to = job.y.value_or(from);
 
     Progress progress("convert", 2, "steps");
     const bool flip = from != GreenConvention::kUnknown && to != from;
@@ -280,7 +262,7 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
                 flipGreen(file->normals);
         }
         progress.advance(1);
-        const std::optional<BlockFormat> format = blockFormatOption(job);
+        const std::optional<BlockFormat> format = job.format;
         const BlockFileOptions& b = *blockOptions;
         if (Status s = from8 ? writeBlockNormalCodes(job.output, file->codes8, format, to, {}, b)
                        : fromCodes
@@ -298,7 +280,7 @@ Result<JobResult> runConvertJob(const ConvertJob& job, const JobHooks& hooks) {
         if (flip) flipGreenCodes(codes, encoding);
     } else {
         if (flip) flipGreen(file->normals);
-        codes = encodeNormalMap(file->normals, encoding, *parseDither(job.dither));
+        codes = encodeNormalMap(file->normals, encoding, job.dither);
     }
     progress.advance(1);
     if (Status s = writeNormalMapFile(job.output, codes, encoding, to); !s) return s.error();

@@ -1,5 +1,6 @@
 #include <meso/jobs/height_to_normal_job.h>
 
+#include <meso/jobs/option_names.h>
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
 #include <meso/io/texture/block_normal_file.h>
@@ -15,23 +16,20 @@ namespace meso {
 namespace {
 
 const JobField<HeightToNormalJob> kFields[] = {
-    {"input",
-     &HeightToNormalJob::input,
-     "height map (grey; colour is read as luminance)",
-     {},
-     true,
+    {"input", &HeightToNormalJob::input, "height map (grey; colour is read as luminance)", true,
      true},
-    {"output", &HeightToNormalJob::output, "output image", {}, true, false, "-o"},
-    {"filter", &HeightToNormalJob::filter, "derivative filter", {"central", "sobel", "scharr"}},
-    {"wrap", &HeightToNormalJob::wrap, "edges: repeat (tileable) or clamp", {"repeat", "clamp"}},
-    {"y", &HeightToNormalJob::y, "green convention: gl (+Y up) or dx (+Y down)", {"gl", "dx"}},
-    {"encoding", &HeightToNormalJob::encoding, "output encoding", encodingNames()},
-    {"dither",
-     &HeightToNormalJob::dither,
-     "dithering of 8-bit encodings",
-     {"none", "ordered", "blue-noise"}},
-    {"format", &HeightToNormalJob::format, "block format of a .dds / .ktx2 output (auto: bc5)",
-     withFirstChoice("auto", blockFormatNames())},
+    {"output", &HeightToNormalJob::output, "output image", true, false, "-o"},
+    {"filter", choiceField(&HeightToNormalJob::filter, derivativeFilterNames()),
+     "derivative filter"},
+    {"wrap", choiceField(&HeightToNormalJob::wrap, edgeWrapNames()),
+     "edges: repeat (tileable) or clamp"},
+    {"y", choiceField(&HeightToNormalJob::y, greenNames()),
+     "green convention: gl (+Y up) or dx (+Y down)"},
+    {"encoding", choiceField(&HeightToNormalJob::encoding, encodingChoices()), "output encoding"},
+    {"dither", choiceField(&HeightToNormalJob::dither, ditherNames()),
+     "dithering of 8-bit encodings"},
+    {"format", choiceField(&HeightToNormalJob::format, withNone("auto", blockFormatChoices())),
+     "block format of a .dds / .ktx2 output (auto: bc5)"},
     {"height-scale", &HeightToNormalJob::heightScale, "height of a texel value 1, in texels"},
     {"height-mesh", &HeightToNormalJob::heightMesh,
      "height of a texel value 1, in mesh units (with --texel-size; replaces --height-scale)"},
@@ -46,7 +44,6 @@ const JobField<HeightToNormalJob> kFields[] = {
 JobFields<HeightToNormalJob> heightToNormalJobFields() { return kFields; }
 
 Result<JobResult> runHeightToNormalJob(const HeightToNormalJob& job, const JobHooks& hooks) {
-    if (Status s = checkJobChoices(job, heightToNormalJobFields()); !s) return s.error();
     if (job.input.empty() || job.output.empty())
         return usageError("height2normal needs an input and --output");
     if (job.heightScale <= 0 || job.heightMesh < 0 || job.texelSize < 0)
@@ -56,10 +53,11 @@ Result<JobResult> runHeightToNormalJob(const HeightToNormalJob& job, const JobHo
     const std::string inputs[] = {job.input};
     const std::string outputs[] = {job.output};
     if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
-    const Encoding encoding = job.derivative ? Encoding::kFloat32 : *parseEncoding(job.encoding);
+    const Encoding encoding = job.derivative ? Encoding::kFloat32 : job.encoding;
     const bool blockOutput = isBlockTextureExtension(job.output);
-    if (job.format != "auto" && !blockOutput)
-        return usageError(job.output, "--format " + job.format + " needs a .dds or .ktx2 output");
+    if (job.format && !blockOutput)
+        return usageError(job.output,
+                          "--format " + optionName(*job.format) + " needs a .dds or .ktx2 output");
     if (blockOutput && job.derivative)
         return usageError(job.output, "a derivative map holds signed values: write .exr or .tif");
     if (!blockOutput)
@@ -74,9 +72,9 @@ Result<JobResult> runHeightToNormalJob(const HeightToNormalJob& job, const JobHo
         hooks.warn("'" + job.input + "' is a colour image; using its luminance as height");
     }
     HeightToNormalSettings settings;
-    settings.filter = *parseDerivativeFilter(job.filter);
-    settings.wrap = job.wrap == "clamp" ? EdgeWrap::kClamp : EdgeWrap::kRepeat;
-    settings.green = *parseGreen(job.y);
+    settings.filter = job.filter;
+    settings.wrap = job.wrap;
+    settings.green = job.y;
     settings.heightScaleTexels =
         job.heightMesh > 0 ? job.heightMesh / job.texelSize : job.heightScale;
 
@@ -85,7 +83,7 @@ Result<JobResult> runHeightToNormalJob(const HeightToNormalJob& job, const JobHo
     std::map<std::string, std::string> metadata = {
         {"height_scale_texels", fmt::format("{}", settings.heightScaleTexels)},
         {"filter", toString(settings.filter)},
-        {"wrap", job.wrap}};
+        {"wrap", optionName(job.wrap)}};
     Status written;
     if (job.derivative) {
         const Image derivatives = heightToDerivatives(height, settings);
@@ -98,12 +96,9 @@ Result<JobResult> runHeightToNormalJob(const HeightToNormalJob& job, const JobHo
     } else if (blockOutput) {
         const Image normals = heightToNormals(height, settings);
         progress.advance(1);
-        written = writeBlockNormalMap(
-            job.output, normals, job.format == "auto" ? std::nullopt : parseBlockFormat(job.format),
-            settings.green, metadata);
+        written = writeBlockNormalMap(job.output, normals, job.format, settings.green, metadata);
     } else {
-        const Image codes =
-            heightToEncodedNormals(height, settings, encoding, *parseDither(job.dither));
+        const Image codes = heightToEncodedNormals(height, settings, encoding, job.dither);
         progress.advance(1);
         written = writeNormalMapFile(job.output, codes, encoding, settings.green, metadata);
     }

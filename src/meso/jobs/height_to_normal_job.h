@@ -5,6 +5,13 @@
 #include <meso/core/job_fields.h>
 #include <meso/core/result.h>
 #include <meso/jobs/job.h>
+#include <meso/maps/block_compression.h>
+#include <meso/maps/dither.h>
+#include <meso/maps/encoding.h>
+#include <meso/maps/height_to_normal.h>
+#include <meso/maps/normal_map_detect.h>
+
+#include <optional>
 
 #include <string>
 
@@ -12,12 +19,12 @@ namespace meso {
 
 struct HeightToNormalJob {
     std::string input, output;
-    std::string filter = "central"; // central, sobel, scharr
-    std::string wrap = "repeat";    // repeat, clamp
-    std::string y = "gl";           // green convention written
-    std::string encoding = "rgb8";
-    std::string dither = "none";
-    std::string format = "auto";          // block format of a .dds / .ktx2 output
+    DerivativeFilter filter = DerivativeFilter::kCentral;
+    EdgeWrap wrap = EdgeWrap::kRepeat;
+    GreenConvention y = GreenConvention::kOpenGl; // written
+    Encoding encoding = Encoding::kRgb8;
+    Dither dither = Dither::kNone;
+    std::optional<BlockFormat> format;    // of a .dds / .ktx2 output; none: bc5
     double heightScale = 4.0;             // texels of height per value 1
     double heightMesh = 0, texelSize = 0; // mesh units; both > 0 replace heightScale
     bool derivative = false;              // a float derivative map instead

@@ -24,21 +24,16 @@ std::vector<std::string> jobInputs(const Job& job, JobFields<Job> fields) {
     std::vector<std::string> inputs;
     for (const JobField<Job>& f : fields) {
         if (!f.isPath || isOutputKey(f.key)) continue;
-        std::visit(
-            [&](auto member) {
-                using T = std::remove_cvref_t<decltype(job.*member)>;
-                if constexpr (std::is_same_v<T, std::string>) {
-                    if (!(job.*member).empty()) inputs.push_back(job.*member);
-                } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
-                    for (const std::string& s : job.*member) inputs.push_back(s);
-                }
-            },
-            f.member);
+        if (const auto* one = std::get_if<std::string Job::*>(&f.member)) {
+            if (!(job.**one).empty()) inputs.push_back(job.**one);
+        } else if (const auto* list = std::get_if<std::vector<std::string> Job::*>(&f.member)) {
+            for (const std::string& s : job.**list) inputs.push_back(s);
+        }
     }
     return inputs;
 }
 
-// A job with nothing to check beyond its field table's choices.
+// A job with nothing to check beyond what its typed fields hold.
 template <class Job>
 Status noChecks(const Job&, const std::string&) {
     return {};

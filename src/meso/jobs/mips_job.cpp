@@ -1,5 +1,6 @@
 #include <meso/jobs/mips_job.h>
 
+#include <meso/jobs/option_names.h>
 #include <meso/core/atomic_file.h>
 #include <meso/core/text.h>
 #include <meso/filter/color_mips.h>
@@ -19,56 +20,36 @@ namespace meso {
 namespace {
 
 const JobField<MipsJob> kFields[] = {
-    {"input",
-     &MipsJob::input,
+    {"input", &MipsJob::input,
      "the texture: a tangent-space normal map (n = 2c - 1), or a colour or data map with "
      "--content",
-     {},
-     true,
-     true},
-    {"output",
-     &MipsJob::output,
-     "output: .exr/.tif hold every level, other formats one file per level (<stem>_mip<L>)",
-     {},
-     true,
-     false,
-     "-o"},
-    {"method",
-     &MipsJob::method,
+     true, true},
+    {"output", &MipsJob::output,
+     "output: .exr/.tif hold every level, other formats one file per level (<stem>_mip<L>)", true,
+     false, "-o"},
+    {"method", choiceField(&MipsJob::method, mipMethodNames()),
      "box: average and renormalize; toksvig: keep the average's length; lean: slope moments "
-     "(two textures); vmf: von Mises-Fisher lobes",
-     {"box", "toksvig", "lean", "vmf"}},
+     "(two textures); vmf: von Mises-Fisher lobes"},
     {"lobes", &MipsJob::lobes, "vmf lobes per texel (1 to 4), fitted by EM when > 1"},
     {"iterations", &MipsJob::iterations, "EM steps per texel (vmf with --lobes > 1; 1 to 200)"},
-    {"roughness",
-     &MipsJob::roughness,
-     "also write a chain of perceptual roughness with the normals' variance folded in",
-     {},
-     true},
+    {"roughness", &MipsJob::roughness,
+     "also write a chain of perceptual roughness with the normals' variance folded in", true},
     {"base-roughness", &MipsJob::baseRoughness,
      "the material's perceptual roughness at level 0 (for --roughness; 0 to 1)"},
     {"bits", &MipsJob::bits, "8, 16 or 32 bits per channel (default 0: by format)"},
-    {"format", &MipsJob::format,
+    {"format", choiceField(&MipsJob::format, withNone("auto", blockFormatChoices())),
      "block format of a .dds / .ktx2 chain (auto: bc5 for box, bc7 for toksvig and vmf; bc5 "
-     "keeps the direction only); a .dds / .ktx2 roughness chain is bc4",
-     withFirstChoice("auto", blockFormatNames())},
-    {"bc7-quality",
-     &MipsJob::bc7Quality,
-     "bc7 encoder effort: fast, default (about 4 dB over mode 6 alone on colour), slow",
-     {"default", "fast", "slow"}},
-    {"content",
-     &MipsJob::content,
+     "keeps the direction only); a .dds / .ktx2 roughness chain is bc4"},
+    {"bc7-quality", choiceField(&MipsJob::bc7Quality, bc7QualityNames()),
+     "bc7 encoder effort: fast, default (about 4 dB over mode 6 alone on colour), slow"},
+    {"content", choiceField(&MipsJob::content, mipContentNames()),
      "normal: a tangent-space normal map (--method); color: sRGB colour, filtered in linear "
-     "light; data: values filtered as stored (roughness, AO, masks)",
-     {"normal", "color", "data"}},
-    {"filter",
-     &MipsJob::filter,
-     "the filter of color and data chains: box (area), kaiser (windowed sinc) or lanczos (3 lobes)",
-     {"box", "kaiser", "lanczos"}},
-    {"wrap",
-     &MipsJob::wrap,
-     "edges of color and data chains: clamp, or repeat for tiling textures",
-     {"clamp", "repeat"}},
+     "light; data: values filtered as stored (roughness, AO, masks)"},
+    {"filter", choiceField(&MipsJob::filter, mipFilterNames()),
+     "the filter of color and data chains: box (area), kaiser (windowed sinc) or lanczos (3 "
+     "lobes)"},
+    {"wrap", choiceField(&MipsJob::wrap, edgeModeNames()),
+     "edges of color and data chains: clamp, or repeat for tiling textures"},
     {"alpha-cutoff", &MipsJob::alphaCutoff,
      "color and data: keep the share of texels with alpha >= this cut-off (0 to 1) on every "
      "level, as alpha-tested cut-outs are drawn (default -1: off)"},
@@ -78,7 +59,7 @@ const JobField<MipsJob> kFields[] = {
 // The block format of a .dds / .ktx2 normal chain: format, else bc5 for box (unit normals)
 // and bc7 for toksvig and vmf (their lengths and weights need all four channels).
 BlockFormat chainBlockFormat(const MipsJob& job, MipMethod method) {
-    if (job.format != "auto") return *parseBlockFormat(job.format);
+    if (job.format) return *job.format;
     return method == MipMethod::kBox ? BlockFormat::kBc5 : BlockFormat::kBc7;
 }
 
@@ -138,15 +119,15 @@ Status checkFormatHolds(const std::string& path, const std::string& what, int ch
 // in linear light and encoded again on writing; data as stored.
 Result<JobResult> runValueMipsJob(const MipsJob& o) {
     if (o.input.empty() || o.output.empty()) return usageError("mips needs an input and --output");
-    if (o.method != "box" || o.lobes != 1 || !o.roughness.empty() || o.baseRoughness != 0)
+    if (o.method != MipMethod::kBox || o.lobes != 1 || !o.roughness.empty() || o.baseRoughness != 0)
         return usageError("--method, --lobes, --roughness and --base-roughness apply to "
                           "--content normal; a " +
-                          o.content + " chain's filter is --filter");
+                          optionName(o.content) + " chain's filter is --filter");
     if (o.alphaCutoff >= 0 && (o.alphaCutoff <= 0 || o.alphaCutoff >= 1))
         return usageError("--alpha-cutoff takes a value between 0 and 1 (both excluded)");
     if (o.bits != 0 && o.bits != 8 && o.bits != 16 && o.bits != 32)
         return usageError("--bits takes 8, 16 or 32");
-    const bool color = o.content == "color";
+    const bool color = o.content == MipContent::kColor;
     Result<LoadedImage> loaded =
         readImage(o.input, color ? ColorSpace::kSrgb : ColorSpace::kLinear);
     if (!loaded) return loaded.error();
@@ -165,22 +146,24 @@ Result<JobResult> runValueMipsJob(const MipsJob& o) {
     const int bits = o.bits                           ? o.bits
                      : ext == ".exr" || ext == ".hdr" ? 32
                                                       : std::min(sourceBits, 16);
-    if (Status s = checkFormatHolds(o.output, "the " + o.content + " chain", image.channels(),
-                                    false, bits);
+    if (Status s = checkFormatHolds(o.output, "the " + optionName(o.content) + " chain",
+                                    image.channels(), false, bits);
         !s)
         return s.error();
     const bool blockOutput = isBlockTextureExtension(o.output);
-    if (o.format != "auto" && !blockOutput)
-        return usageError(o.output, "--format " + o.format + " needs a .dds or .ktx2 output");
+    if (o.format && !blockOutput)
+        return usageError(o.output,
+                          "--format " + optionName(*o.format) + " needs a .dds or .ktx2 output");
     std::optional<BlockFormat> blockFormat;
-    if (o.format != "auto")
-        blockFormat = *parseBlockFormat(o.format);
+    if (o.format)
+        blockFormat = o.format;
     else if (blockOutput && image.channels() == 1)
         blockFormat = BlockFormat::kBc4;
     else if (blockOutput)
         blockFormat = BlockFormat::kBc7;
     if (blockFormat == BlockFormat::kBc5)
-        return usageError(o.output, "bc5 holds tangent-space normal maps; a " + o.content +
+        return usageError(o.output, "bc5 holds tangent-space normal maps; a " +
+                                        optionName(o.content) +
                                         " chain needs bc4 (one channel) or bc7");
     const int levelCount = mipLevelCount(image.width(), image.height());
     const std::vector<std::string> outputs = mipChainFiles(o.output, levelCount);
@@ -188,8 +171,8 @@ Result<JobResult> runValueMipsJob(const MipsJob& o) {
     if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
 
     ValueMipOptions options;
-    options.filter = *parseMipFilter(o.filter);
-    options.edges = o.wrap == "repeat" ? EdgeMode::kRepeat : EdgeMode::kClamp;
+    options.filter = o.filter;
+    options.edges = o.wrap;
     options.alphaCutoff = cutoff;
     MipChainOutput out;
     out.path = o.output;
@@ -197,10 +180,10 @@ Result<JobResult> runValueMipsJob(const MipsJob& o) {
     out.options.bits = bits;
     out.options.space = color ? ColorSpace::kSrgb : ColorSpace::kLinear;
     out.options.blockFormat = blockFormat;
-    out.options.bc7Quality = parseBc7Quality(o.bc7Quality).value_or(Bc7Quality::kDefault);
+    out.options.bc7Quality = o.bc7Quality;
     out.options.zstdLevel = o.zstd;
-    out.options.metadata = {{"mip_method", o.filter},
-                            {"content", o.content},
+    out.options.metadata = {{"mip_method", optionName(o.filter)},
+                            {"content", optionName(o.content)},
                             {"source", std::filesystem::path(o.input).filename().string()}};
     if (cutoff) out.options.metadata["alpha_cutoff"] = fmt::format("{}", *cutoff);
     if (Status s = writeMipChains({&out, 1}); !s) return s.error();
@@ -209,7 +192,7 @@ Result<JobResult> runValueMipsJob(const MipsJob& o) {
     std::string report =
         fmt::format("{}: {} levels ({}x{} .. {}x{}), {} filtered with {}{}, {} file{}:", o.input,
                     levelCount, image.width(), image.height(), last.width, last.height,
-                    color ? "colour in linear light" : "data", o.filter,
+                    color ? "colour in linear light" : "data", optionName(o.filter),
                     cutoff ? fmt::format(", alpha coverage {:.1f}% kept at cut-off {}",
                                          100 * alphaCoverage(image, *cutoff), *cutoff)
                            : std::string(),
@@ -223,14 +206,13 @@ Result<JobResult> runValueMipsJob(const MipsJob& o) {
 JobFields<MipsJob> mipsJobFields() { return kFields; }
 
 Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
-    if (Status s = checkJobChoices(o, mipsJobFields()); !s) return s.error();
     if (o.zstd < 0 || o.zstd > 22)
         return usageError("--zstd takes a level from 1 to 22 (0: none), not " +
                           std::to_string(o.zstd));
     if (o.zstd > 0 && lowerExtension(o.output) != ".ktx2")
         return usageError(o.output, "--zstd needs a .ktx2 output");
-    if (o.content != "normal") return runValueMipsJob(o);
-    if (o.filter != "box" || o.wrap != "clamp" || o.alphaCutoff >= 0)
+    if (o.content != MipContent::kNormal) return runValueMipsJob(o);
+    if (o.filter != MipFilter::kBox || o.wrap != EdgeMode::kClamp || o.alphaCutoff >= 0)
         return usageError("--filter, --wrap and --alpha-cutoff apply to --content color and "
                           "data; a normal map's filter is --method");
     if (o.input.empty() || o.output.empty()) return usageError("mips needs an input and --output");
@@ -240,7 +222,7 @@ Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
         return usageError("--base-roughness takes 0 to 1");
     if (o.bits != 0 && o.bits != 8 && o.bits != 16 && o.bits != 32)
         return usageError("--bits takes 8, 16 or 32");
-    const MipMethod method = *parseMipMethod(o.method);
+    const MipMethod method = o.method;
     if (o.lobes > 1 && method != MipMethod::kVmf)
         return usageError("--lobes applies to --method vmf only");
 
@@ -261,12 +243,13 @@ Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
     const int bits = o.bits ? o.bits : defaultBits(lowerExtension(o.output), signedValues);
     const std::string what = method == MipMethod::kLean  ? "lean (slope moments)"
                              : method == MipMethod::kVmf ? "vmf (lobe RGB + weight)"
-                                                         : o.method;
+                                                         : optionName(o.method);
     if (Status s = checkFormatHolds(o.output, what, channels, signedValues, bits); !s)
         return s.error();
     const bool blockOutput = isBlockTextureExtension(o.output);
-    if (o.format != "auto" && !blockOutput)
-        return usageError(o.output, "--format " + o.format + " needs a .dds or .ktx2 output");
+    if (o.format && !blockOutput)
+        return usageError(o.output,
+                          "--format " + optionName(*o.format) + " needs a .dds or .ktx2 output");
     const BlockFormat blockFormat = chainBlockFormat(o, method);
     if (blockOutput && blockFormat == BlockFormat::kBc4)
         return usageError(o.output, "bc4 holds one channel; a normal chain needs bc5 or bc7");
@@ -315,13 +298,13 @@ Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
         out.path = withStemSuffix(o.output, texture.suffix);
         out.levels = texture.levels;
         out.options.bits = bits;
-        out.options.metadata = {{"mip_method", o.method},
+        out.options.metadata = {{"mip_method", optionName(o.method)},
                                 {"layout", texture.layout},
                                 {"source", std::filesystem::path(o.input).filename().string()}};
         if (method == MipMethod::kVmf) out.options.metadata["lobes"] = std::to_string(o.lobes);
         if (blockOutput) {
             out.options.blockFormat = blockFormat;
-            out.options.bc7Quality = parseBc7Quality(o.bc7Quality).value_or(Bc7Quality::kDefault);
+            out.options.bc7Quality = o.bc7Quality;
             out.options.zstdLevel = o.zstd;
             // ASTC holds box chains as x, y (the normal layout), the others' four channels.
             if (isAstc(blockFormat) && method == MipMethod::kBox)
@@ -345,7 +328,7 @@ Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
         out.options.bits = roughnessBits;
         out.options.zstdLevel = lowerExtension(o.roughness) == ".ktx2" ? o.zstd : 0;
         out.options.metadata = {
-            {"mip_method", o.method},
+            {"mip_method", optionName(o.method)},
             {"layout", "R = perceptual roughness (glTF), alpha = R^2, alpha^2 = alpha0^2 + 2 "
                        "sigma^2 of the texel's normals"},
             {"base_roughness", fmt::format("{}", o.baseRoughness)}};
@@ -355,7 +338,7 @@ Result<JobResult> runMipsJob(const MipsJob& o, const JobHooks& hooks) {
     const LevelSize last = mipLevelSize(normals->width, normals->height, levelCount - 1);
     std::string report = fmt::format(
         "{}: {} levels ({}x{} .. {}x{}), method {}{}, {} file{}:", o.input, levelCount,
-        normals->width, normals->height, last.width, last.height, o.method,
+        normals->width, normals->height, last.width, last.height, optionName(o.method),
         method == MipMethod::kVmf ? fmt::format(" ({} lobe{})", o.lobes, o.lobes > 1 ? "s" : "")
                                   : "",
         outputs.size(), outputs.size() == 1 ? "" : "s");

@@ -7,7 +7,13 @@
 
 #include <meso/core/job_fields.h>
 #include <meso/core/result.h>
+#include <meso/filter/color_mips.h>
+#include <meso/filter/normal_mips.h>
 #include <meso/jobs/job.h>
+#include <meso/jobs/option_kinds.h>
+#include <meso/maps/block_compression.h>
+
+#include <optional>
 
 #include <string>
 
@@ -15,19 +21,19 @@ namespace meso {
 
 struct MipsJob {
     std::string input, output;
-    std::string method = "box";         // box, toksvig, lean, vmf
-    int lobes = 1;                      // vmf lobes per texel (1..4), fitted by EM when > 1
-    int iterations = 12;                // EM steps per texel (1..200)
-    std::string roughness;              // also write a perceptual-roughness chain here
-    double baseRoughness = 0;           // the material's perceptual roughness at level 0
-    int bits = 0;                       // 8, 16, 32; 0: by format
-    std::string format = "auto";        // block format of a .dds / .ktx2 chain
-    std::string bc7Quality = "default"; // bc7 search effort: fast, default, slow
-    std::string content = "normal";     // normal, color (sRGB, filtered in linear light), data
-    std::string filter = "box";         // color and data: box, kaiser, lanczos
-    std::string wrap = "clamp";         // color and data: clamp, or repeat for tiling textures
-    float alphaCutoff = -1;             // color and data: keep alpha coverage at it; < 0: off
-    int zstd = 0;                       // .ktx2 chains: zstd supercompression level, 0 none
+    MipMethod method = MipMethod::kBox;
+    int lobes = 1;                     // vmf lobes per texel (1..4), fitted by EM when > 1
+    int iterations = 12;               // EM steps per texel (1..200)
+    std::string roughness;             // also write a perceptual-roughness chain here
+    double baseRoughness = 0;          // the material's perceptual roughness at level 0
+    int bits = 0;                      // 8, 16, 32; 0: by format
+    std::optional<BlockFormat> format; // of a .dds / .ktx2 chain; none: by method and content
+    Bc7Quality bc7Quality = Bc7Quality::kDefault;
+    MipContent content = MipContent::kNormal; // color: sRGB, filtered in linear light
+    MipFilter filter = MipFilter::kBox;       // of color and data chains
+    EdgeMode wrap = EdgeMode::kClamp;         // of color and data chains; repeat: tiling
+    float alphaCutoff = -1;                   // color and data: keep alpha coverage at it; < 0: off
+    int zstd = 0;                             // .ktx2 chains: zstd supercompression level, 0 none
 };
 
 JobFields<MipsJob> mipsJobFields();

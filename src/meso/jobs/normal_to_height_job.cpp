@@ -1,5 +1,6 @@
 #include <meso/jobs/normal_to_height_job.h>
 
+#include <meso/jobs/option_names.h>
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
 #include <meso/core/text.h>
@@ -16,24 +17,15 @@ namespace meso {
 namespace {
 
 const JobField<NormalToHeightJob> kFields[] = {
-    {"input", &NormalToHeightJob::input, "tangent-space normal map", {}, true, true},
-    {"output",
-     &NormalToHeightJob::output,
-     "height map (16-bit, or float for .exr)",
-     {},
-     true,
-     false,
+    {"input", &NormalToHeightJob::input, "tangent-space normal map", true, true},
+    {"output", &NormalToHeightJob::output, "height map (16-bit, or float for .exr)", true, false,
      "-o"},
-    {"method",
-     &NormalToHeightJob::method,
-     "fourier: tileable maps (periodic); poisson: non-tileable (Neumann edges)",
-     {"fourier", "poisson"}},
-    {"y",
-     &NormalToHeightJob::y,
-     "green convention of the input (auto: metadata, else guessed)",
-     {"auto", "gl", "dx"}},
-    {"encoding", &NormalToHeightJob::encoding, "encoding of the input",
-     withFirstChoice("auto", encodingNames())},
+    {"method", choiceField(&NormalToHeightJob::method, integrationNames()),
+     "fourier: tileable maps (periodic); poisson: non-tileable (Neumann edges)"},
+    {"y", choiceField(&NormalToHeightJob::y, withNone("auto", greenNames())),
+     "green convention of the input (auto: metadata, else guessed)"},
+    {"encoding", choiceField(&NormalToHeightJob::encoding, withNone("auto", encodingChoices())),
+     "encoding of the input"},
     {"height-scale", &NormalToHeightJob::heightScale,
      "texels per output value 1 (default 0: fit the range to [0, 1])"},
     {"force", &NormalToHeightJob::force, "integrate maps that do not look tangent-space"},
@@ -44,7 +36,6 @@ const JobField<NormalToHeightJob> kFields[] = {
 JobFields<NormalToHeightJob> normalToHeightJobFields() { return kFields; }
 
 Result<JobResult> runNormalToHeightJob(const NormalToHeightJob& job, const JobHooks& hooks) {
-    if (Status s = checkJobChoices(job, normalToHeightJobFields()); !s) return s.error();
     if (job.input.empty() || job.output.empty())
         return usageError("normal2height needs an input and --output");
     if (job.heightScale < 0) return usageError("--height-scale must be positive");
@@ -53,17 +44,16 @@ Result<JobResult> runNormalToHeightJob(const NormalToHeightJob& job, const JobHo
     if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
     if (!isWritableImageExtension(job.output))
         return outputError(job.output, "unknown image extension");
-    Result<NormalMapFile> file = readNormalMapFile(
-        job.input, job.encoding == "auto" ? std::nullopt : parseEncoding(job.encoding));
+    Result<NormalMapFile> file = readNormalMapFile(job.input, job.encoding);
     if (!file) return file.error();
     if (file->guess.kind != NormalMapKind::kTangentSpace && !job.force)
         return inputError(job.input, std::string("looks like ") + toString(file->guess.kind) +
                                          ", not a tangent-space normal map (--force to "
                                          "integrate it anyway)");
     NormalToHeightSettings settings;
-    settings.method = *parseIntegration(job.method);
-    if (job.y != "auto") {
-        settings.green = *parseGreen(job.y);
+    settings.method = job.method;
+    if (job.y) {
+        settings.green = *job.y;
     } else if (file->green != GreenConvention::kUnknown) {
         settings.green = file->green;
         if (!file->greenStated)

@@ -5,6 +5,11 @@
 #include <meso/core/job_fields.h>
 #include <meso/core/result.h>
 #include <meso/jobs/job.h>
+#include <meso/maps/encoding.h>
+#include <meso/maps/normal_map_detect.h>
+#include <meso/maps/normal_to_height.h>
+
+#include <optional>
 
 #include <string>
 
@@ -12,11 +17,11 @@ namespace meso {
 
 struct NormalToHeightJob {
     std::string input, output;
-    std::string method = "fourier"; // fourier (tileable) or poisson
-    std::string y = "auto";         // green convention of the input: auto, gl, dx
-    std::string encoding = "auto";  // encoding of the input
-    double heightScale = 0;         // texels per output value 1; 0: fit the range to [0, 1]
-    bool force = false;             // integrate maps that do not look tangent-space
+    Integration method = Integration::kFourier; // fourier (tileable) or poisson
+    std::optional<GreenConvention> y;           // of the input; none: metadata, else guessed
+    std::optional<Encoding> encoding;           // of the input; none: by metadata and depth
+    double heightScale = 0; // texels per output value 1; 0: fit the range to [0, 1]
+    bool force = false;     // integrate maps that do not look tangent-space
 };
 
 JobFields<NormalToHeightJob> normalToHeightJobFields();

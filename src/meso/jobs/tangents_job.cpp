@@ -1,5 +1,6 @@
 #include <meso/jobs/tangents_job.h>
 
+#include <meso/jobs/option_names.h>
 #include <meso/core/atomic_file.h>
 #include <meso/core/progress.h>
 #include <meso/io/mesh/gltf_writer.h>
@@ -13,14 +14,12 @@ namespace meso {
 namespace {
 
 const JobField<TangentsJob> kFields[] = {
-    {"input", &TangentsJob::input, "mesh (.obj .ply .fbx .gltf .glb .stl)", {}, true, true},
-    {"output", &TangentsJob::output, "output .gltf or .glb", {}, true, false, "-o"},
-    {"method",
-     &TangentsJob::method,
+    {"input", &TangentsJob::input, "mesh (.obj .ply .fbx .gltf .glb .stl)", true, true},
+    {"output", &TangentsJob::output, "output .gltf or .glb", true, false, "-o"},
+    {"method", choiceField(&TangentsJob::method, tangentMethodNames()),
      "mikktspace: the industry's contract (glTF, bakers); lengyel: the per-triangle solve "
      "averaged per vertex and Gram-Schmidt orthogonalized, with a fallback frame for meshes "
-     "without UVs (lecture: its old name)",
-     {"mikktspace", "lengyel", "lecture"}},
+     "without UVs"},
     {"uv-set", &TangentsJob::uvSet, "UV set the tangents follow (becomes TEXCOORD_0)"},
 };
 
@@ -29,17 +28,13 @@ const JobField<TangentsJob> kFields[] = {
 JobFields<TangentsJob> tangentsJobFields() { return kFields; }
 
 Result<JobResult> runTangentsJob(const TangentsJob& job, const JobHooks& hooks) {
-    if (Status s = checkJobChoices(job, tangentsJobFields()); !s) return s.error();
     if (job.input.empty() || job.output.empty())
         return usageError("tangents needs an input and --output");
     if (job.uvSet < 0) return usageError("--uv-set must not be negative");
     const std::string inputs[] = {job.input};
     const std::string outputs[] = {job.output};
     if (Status s = checkOutputs(outputs, inputs); !s) return s.error();
-    if (job.method == "lecture")
-        hooks.warn("--method lecture is now called lengyel (the name goes in the next release)");
-    const TangentMethod method =
-        job.method == "mikktspace" ? TangentMethod::kMikkTSpace : TangentMethod::kLengyel;
+    const TangentMethod method = job.method;
 
     Progress progress("tangents", 3, "steps");
     Result<Mesh> mesh = readMesh(job.input);

@@ -5,6 +5,7 @@
 #include <meso/core/job_fields.h>
 #include <meso/core/result.h>
 #include <meso/jobs/job.h>
+#include <meso/tangent/tangent_space.h>
 
 #include <string>
 
@@ -12,7 +13,7 @@ namespace meso {
 
 struct TangentsJob {
     std::string input, output;
-    std::string method = "mikktspace"; // mikktspace, lengyel (lecture: the old name)
+    TangentMethod method = TangentMethod::kMikkTSpace;
     int uvSet = 0;
 };
 
