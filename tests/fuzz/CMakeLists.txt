@@ -67,6 +67,8 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/io/texture/block_texture.cpp
   ${MESO_ROOT}/src/meso/maps/normal_map_detect.cpp
   ${MESO_ROOT}/src/meso/core/job_fields.cpp ${MESO_ROOT}/src/meso/jobs/bake_job_fields.cpp
+  ${MESO_ROOT}/src/meso/jobs/option_names.cpp ${MESO_ROOT}/src/meso/maps/encoding.cpp
+  ${MESO_ROOT}/src/meso/maps/dither.cpp ${MESO_ROOT}/src/meso/maps/octahedral.cpp
   ${MESO_ROOT}/src/meso/bake/bake_maps.cpp ${MESO_ROOT}/src/meso/bake/bake_outputs.cpp
   ${MESO_ROOT}/src/meso/render/scene_file.cpp)
 target_include_directories(meso_readers PUBLIC ${MESO_ROOT}/src)
