@@ -33,8 +33,11 @@ int reportError(const Error& error);
 // Prints "warning: <message>" on one line to stderr (unless --quiet).
 void warn(const std::string& message);
 
-// An option whose value is one of `choices`: --help lists them, and a typo is answered with the
-// nearest choice ("did you mean 'sobel'?"). `alsoAccepted` (old names) pass without being listed.
+// An option whose value is one of `choices` (each value, for a list): --help lists them, and a
+// typo is answered with the nearest choice ("did you mean 'sobel'?"). `alsoAccepted` (old
+// names) pass without being listed.
+CLI::Validator choiceValidator(const std::vector<std::string>& choices,
+                               const std::vector<std::string>& alsoAccepted = {});
 CLI::Option* addChoice(CLI::App& app, const std::string& name, std::string& value,
                        const std::vector<std::string>& choices, const std::string& description,
                        const std::vector<std::string>& alsoAccepted = {});

@@ -115,7 +115,7 @@ private:
         CLI::Option* option = nullptr;
         if (text.list) {
             option = sub.add_option(name, given, f.help);
-            if (!text.choices.empty()) option->check(CLI::IsMember(text.choices));
+            if (!text.choices.empty()) option->check(choiceValidator(text.choices));
         } else {
             given.resize(1);
             option = text.choices.empty()

@@ -47,12 +47,11 @@ void warn(const std::string& message) {
     if (!gQuiet) std::fprintf(stderr, "warning: %s\n", message.c_str());
 }
 
-CLI::Option* addChoice(CLI::App& app, const std::string& name, std::string& value,
-                       const std::vector<std::string>& choices, const std::string& description,
-                       const std::vector<std::string>& alsoAccepted) {
+CLI::Validator choiceValidator(const std::vector<std::string>& choices,
+                               const std::vector<std::string>& alsoAccepted) {
     std::string list;
     for (const std::string& c : choices) list += (list.empty() ? "" : "|") + c;
-    CLI::Validator validator(
+    return CLI::Validator(
         [choices, list, alsoAccepted](std::string& input) -> std::string {
             for (const std::string& c : alsoAccepted)
                 if (c == input) return {};
@@ -68,7 +67,14 @@ CLI::Option* addChoice(CLI::App& app, const std::string& name, std::string& valu
             return message;
         },
         "{" + list + "}");
-    return app.add_option(name, value, description)->check(validator)->capture_default_str();
+}
+
+CLI::Option* addChoice(CLI::App& app, const std::string& name, std::string& value,
+                       const std::vector<std::string>& choices, const std::string& description,
+                       const std::vector<std::string>& alsoAccepted) {
+    return app.add_option(name, value, description)
+        ->check(choiceValidator(choices, alsoAccepted))
+        ->capture_default_str();
 }
 
 } // namespace meso::cli
