@@ -59,10 +59,11 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bake/packet_rays.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/packet_shading.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bake/ray_directions.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
-# The BC1 / BC3 encoder's lane loops, built per vector width as well (selects and divisions
-# vectorized as the texel sampler's are, sqrt as the baker's); the loops GCC leaves scalar by
-# itself are marked `omp simd` (MESO_OPENMP_SIMD: the flag that honours them is set).
+# The BC1 / BC3 and BC5 encoders' lane loops, built per vector width as well (selects and
+# divisions vectorized as the texel sampler's are, sqrt as the baker's); the loops GCC leaves
+# scalar by itself are marked `omp simd` (MESO_OPENMP_SIMD: the flag that honours them is set).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/maps/bc1_bc3_encode.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/maps/bc5_encode.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off;-fopenmp-simd"
   COMPILE_DEFINITIONS MESO_OPENMP_SIMD)
 # The texel sampler's weight loops select and divide without branches; GCC vectorizes them only

@@ -59,6 +59,7 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/io/isolation/module_loader.cpp ${MESO_ROOT}/src/meso_assimp/assimp_mesh.cpp
   ${MESO_ROOT}/src/meso/io/texture/dds_file.cpp ${MESO_ROOT}/src/meso/io/texture/ktx2_file.cpp
   ${MESO_ROOT}/src/meso/maps/block_compression.cpp ${MESO_ROOT}/src/meso/maps/bc4_bc5.cpp
+  ${MESO_ROOT}/src/meso/maps/bc5_encode.cpp
   ${MESO_ROOT}/src/meso/maps/bc7_decode.cpp ${MESO_ROOT}/src/meso/maps/bc7_encode.cpp
   ${MESO_ROOT}/src/meso/maps/bc7_mode6_encode.cpp ${MESO_ROOT}/src/meso/maps/bc7_partitions.cpp
   ${MESO_ROOT}/src/meso/maps/bc1_bc3.cpp ${MESO_ROOT}/src/meso/maps/bc1_bc3_encode.cpp

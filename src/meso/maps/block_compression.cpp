@@ -76,6 +76,22 @@ void gatherColourLanes(const Texels& image, int bx0, int by, int count, ColourLa
             }
 }
 
+// Blocks bx0 .. bx0 + count − 1 of row `by` in the bc5 normal encoder's lanes: x from the first
+// channel, y from the second (grey: the first again); the lanes past `count` repeat the last block.
+template <class Texels>
+void gatherNormalLanes(const Texels& image, int bx0, int by, int count, Bc5Lanes& lanes) {
+    const int second = std::min(1, image.channels() - 1);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x)
+            for (int b = 0; b < kBc5GroupBlocks; ++b) {
+                const int bx = bx0 + std::min(b, count - 1);
+                const auto* p = image.pixel(std::min(bx * 4 + x, image.width() - 1),
+                                            std::min(by * 4 + y, image.height() - 1));
+                lanes.xy[0][y * 4 + x][b] = sampleValue(p[0]);
+                lanes.xy[1][y * 4 + x][b] = sampleValue(p[second]);
+            }
+}
+
 template <class Texels>
 void encodeOne(const Texels& image, BlockFormat format, BlockContent content, Bc7Quality quality,
                int bx, int by, uint8_t* out) {
@@ -165,6 +181,7 @@ BlockImage encodeAll(const Texels& image, BlockFormat format, BlockContent conte
     const size_t blockBytes = size_t(blockFormatInfo(format).bytesPerBlock);
     const int wide = blocks.blocksWide();
     const bool colour = format == BlockFormat::kBc1 || format == BlockFormat::kBc3;
+    const bool normals = format == BlockFormat::kBc5 && content == BlockContent::kTangentNormal;
     parallelFor(size_t(blocks.blocksHigh()), 4, [&](size_t begin, size_t end) {
         for (size_t by = begin; by < end; ++by) {
             uint8_t* row = blocks.bytes.data() + by * size_t(wide) * blockBytes;
@@ -175,6 +192,15 @@ BlockImage encodeAll(const Texels& image, BlockFormat format, BlockContent conte
                     gatherColourLanes(image, bx, int(by), count, lanes);
                     (format == BlockFormat::kBc1 ? encodeBc1Lanes : encodeBc3Lanes)(
                         lanes, count, row + size_t(bx) * blockBytes);
+                }
+                continue;
+            }
+            if (normals) { // so do bc5 normals
+                Bc5Lanes lanes;
+                for (int bx = 0; bx < wide; bx += kBc5GroupBlocks) {
+                    const int count = std::min(kBc5GroupBlocks, wide - bx);
+                    gatherNormalLanes(image, bx, int(by), count, lanes);
+                    encodeBc5NormalLanes(lanes, count, row + size_t(bx) * blockBytes);
                 }
                 continue;
             }

@@ -176,6 +176,14 @@ void encodeBc4Block(const float values[16], const float weights[16], uint8_t out
 void decodeBc4Block(const uint8_t block[8], float out[16]);
 // x and y codes of 16 tangent-space normals (c = n/2 + 1/2).
 void encodeBc5NormalBlock(const float x[16], const float y[16], uint8_t out[16]);
+// The same for `count` blocks at once (1 .. kBc5GroupBlocks, fitted in vector lanes by
+// bc5_encode.cpp), block b's texel t at xy[0][t][b] (x) and xy[1][t][b] (y); lanes past `count`
+// should repeat a block. 16 bytes of each block out, those encodeBc5NormalBlock gives it alone.
+constexpr int kBc5GroupBlocks = 16;
+struct Bc5Lanes {
+    float xy[2][16][kBc5GroupBlocks];
+};
+void encodeBc5NormalLanes(const Bc5Lanes& lanes, int count, uint8_t* out);
 // 16 RGBA texels in [0, 1] (clamped, rounded to 8-bit codes). `imageRows`: the rows of the
 // image the block holds where the image is under 4 texels high (the rest is padding), so that
 // the encoder keeps to partitions that permuteBc7Rows flips exactly at that height.

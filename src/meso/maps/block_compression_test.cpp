@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace meso {
 
@@ -75,6 +77,29 @@ Image colourField(int w, int h) {
 
 Image decoded(const BlockImage& blocks) { return *decodeBlocks(blocks); }
 
+// x and y codes (in [0, 1], 8-bit steps) of 16 normals per block, of five kinds in turn: gentle
+// slopes, steep ones near the rim (codes whose neighbours leave the unit disc), uniform noise,
+// one flat code (fitted exactly) and slopes that reach codes 0 and 255 (the six-value mode).
+std::vector<std::array<float, 32>> normalBlocks(int count) {
+    uint32_t state = 12345;
+    const auto next = [&] { return (state = state * 1664525u + 1013904223u) >> 8; };
+    const auto uniform = [&] { return float(next() % 65536) / 65536.0f; };
+    std::vector<std::array<float, 32>> blocks(static_cast<size_t>(count));
+    for (int b = 0; b < count; ++b) {
+        const int kind = b % 5;
+        const float tilt = kind == 0 ? 0.5f : 0.97f, turn = 6.2831853f * uniform();
+        for (int t = 0; t < 16; ++t) {
+            const float jitter = kind == 3 ? 0.0f : 0.15f * (uniform() - 0.5f);
+            float x = tilt * std::cos(turn + jitter), y = tilt * std::sin(turn + jitter);
+            if (kind == 2) x = 2 * uniform() - 1, y = 2 * uniform() - 1;
+            if (kind == 4) x = t < 4 ? -1.0f : t < 8 ? 1.0f : x, y = t == 9 ? 1.0f : y;
+            blocks[size_t(b)][size_t(t)] = std::round((x * 0.5f + 0.5f) * 255) / 255;
+            blocks[size_t(b)][size_t(16 + t)] = std::round((y * 0.5f + 0.5f) * 255) / 255;
+        }
+    }
+    return blocks;
+}
+
 } // namespace
 
 TEST(BlockCompression, Bc4SmoothHeightsKeepOver42Db) {
@@ -108,6 +133,34 @@ TEST(BlockCompression, Bc5SteepNormalsStayNearOneDegreeAndAngularBeatsPerChannel
     EXPECT_LT(angular.mean, 1.4); // 1.20° measured on tilts up to 60°
     EXPECT_LT(angular.max, 6.0);
     EXPECT_LE(angular.mean, perChannel.mean);
+}
+
+// Sixteen normal blocks share the encoder's lanes: each block's bytes are those it gets alone,
+// in full groups and in a last group of three.
+TEST(BlockCompression, Bc5NormalBlocksInAGroupEncodeAsAlone) {
+    const auto blocks = normalBlocks(40 * kBc5GroupBlocks + 3);
+    int sixValues = 0, eightValues = 0;
+    for (size_t first = 0; first < blocks.size(); first += kBc5GroupBlocks) {
+        const int count = int(std::min(blocks.size() - first, size_t(kBc5GroupBlocks)));
+        Bc5Lanes lanes;
+        for (int b = 0; b < kBc5GroupBlocks; ++b)
+            for (int t = 0; t < 16; ++t)
+                for (int c = 0; c < 2; ++c)
+                    lanes.xy[c][t][b] = blocks[first + size_t(std::min(b, count - 1))][16 * c + t];
+        uint8_t group[16 * kBc5GroupBlocks];
+        encodeBc5NormalLanes(lanes, count, group);
+        for (int b = 0; b < count; ++b) {
+            const float* block = blocks[first + size_t(b)].data();
+            uint8_t alone[16];
+            encodeBc5NormalBlock(block, block + 16, alone);
+            EXPECT_TRUE(std::equal(alone, alone + 16, group + 16 * b)) << "block " << first + b;
+            for (int c = 0; c < 2; ++c)
+                (alone[8 * c] > alone[8 * c + 1] ? eightValues : sixValues)++;
+        }
+    }
+    // Both modes occur, so both the lanes and the one-block path were compared.
+    EXPECT_GT(sixValues, 50);
+    EXPECT_GT(eightValues, 1000);
 }
 
 TEST(BlockCompression, Bc7ColourKeepsOver35Db) {
