@@ -3,7 +3,9 @@
 # byte: bakes (normal, height, AO, several maps, --udim), height2normal, normal2height,
 # convert, mips and render, at fixed thread counts. For restructuring changes that must not
 # change a single output.
-# Usage: tools/compare_builds.sh OLD_MESO NEW_MESO [WORK_DIR]
+# TIMES=N also times a 2048² bake (normal + AO, 4 rays) N times with each build, alternated:
+# a restructuring should leave its wall and CPU seconds within the noise.
+# Usage: [TIMES=N] tools/compare_builds.sh OLD_MESO NEW_MESO [WORK_DIR]
 set -euo pipefail
 old=$1 new=$2
 work=${3:-$(mktemp -d)}
@@ -61,6 +63,7 @@ run h2n height2normal $in/height.png -o n.png --filter sobel --height-scale 4 --
 run h2n_rg height2normal $in/height.png -o n16.png --encoding rg16 --y dx --threads 1
 run n2h normal2height "$work/old/h2n/n.png" -o h.png --threads 2
 run convert convert "$work/old/h2n/n.png" -o c.png --y dx --encoding oct16 --threads 2
+run convert_bc5 convert "$work/old/h2n/n.png" -o c.dds --format bc5 --threads 2
 run mips_box mips "$work/old/h2n/n.png" -o box.exr --method box --threads 2
 run mips_vmf mips "$work/old/h2n/n.png" -o vmf.png --method vmf --lobes 2 --roughness r.png --threads 2
 run render_pom render --mesh $in/low.obj --normal "$work/old/h2n/n.png" --height $in/height.png \
@@ -87,4 +90,13 @@ done < <(find "$work/old" -type f -print0 | sort -z)
 new_count=$(find "$work/new" -type f ! -name stdout.txt ! -name stderr.txt | wc -l)
 [[ $new_count == "$count" ]] || { echo "the builds wrote $count and $new_count files"; status=1; }
 ((status)) || echo "$count outputs byte-identical ($work)"
+
+for ((i = 0; i < ${TIMES:-0}; i++)); do
+    for side in old new; do
+        exe=$old; [[ $side == new ]] && exe=$new
+        TIMEFORMAT="$side: %R s wall, %U + %S s CPU"
+        time "$exe" bake --high "$in/high.obj" --low "$in/low.obj" --size 2048 --extrude 0.05 \
+            --map normal --map ao --ao-rays 4 -o "$work/time_$side.png" -q > /dev/null
+    done
+done
 exit $status
