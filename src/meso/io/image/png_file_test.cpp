@@ -3,6 +3,7 @@
 #include <meso/core/parallel.h>
 #include <meso/io/image/oiio_backend.h>
 
+#include "support/png_bytes.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -15,6 +16,8 @@ namespace meso {
 
 namespace {
 
+using test::appendBigEndian32;
+using test::appendPngChunk;
 using test::ScratchDir;
 
 Image pattern(int w, int h, int channels) {
@@ -31,35 +34,24 @@ std::string fileBytes(const std::string& path) {
     return {std::istreambuf_iterator<char>(in), {}};
 }
 
-void putU32(std::string& out, uint32_t v) {
-    for (int s = 24; s >= 0; s -= 8) out.push_back(char(v >> s));
-}
-
-void putChunk(std::string& out, const std::string& type, const std::string& data) {
-    putU32(out, uint32_t(data.size()));
-    const std::string body = type + data;
-    out += body;
-    putU32(out, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(body.data()), uInt(body.size()))));
-}
-
 // A PNG assembled by hand (unfiltered scanlines, one zlib stream), independent of meso's
 // writer, for the colour types and depths meso never writes.
 void writeHandmadePng(const std::string& path, int w, int h, int bitDepth, int colorType,
                       const std::string& scanlines, const std::string& extraChunks = {}) {
     std::string png = "\x89PNG\r\n\x1a\n";
     std::string ihdr;
-    putU32(ihdr, uint32_t(w));
-    putU32(ihdr, uint32_t(h));
+    appendBigEndian32(ihdr, uint32_t(w));
+    appendBigEndian32(ihdr, uint32_t(h));
     ihdr += {char(bitDepth), char(colorType), 0, 0, 0};
-    putChunk(png, "IHDR", ihdr);
+    appendPngChunk(png, "IHDR", ihdr);
     png += extraChunks;
     uLongf size = compressBound(uLong(scanlines.size()));
     std::string compressed(size, '\0');
     compress(reinterpret_cast<Bytef*>(compressed.data()), &size,
              reinterpret_cast<const Bytef*>(scanlines.data()), uLong(scanlines.size()));
     compressed.resize(size);
-    putChunk(png, "IDAT", compressed);
-    putChunk(png, "IEND", "");
+    appendPngChunk(png, "IDAT", compressed);
+    appendPngChunk(png, "IEND", "");
     std::ofstream(path, std::ios::binary) << png;
 }
 
@@ -140,8 +132,8 @@ TEST(PngFile, ReadsPaletteWithTransparencyAsRgba) {
     ScratchDir dir("png-palette");
     std::string plte = std::string("\xFF\x00\x00", 3) + std::string("\x00\x80\xFF", 3);
     std::string chunks;
-    putChunk(chunks, "PLTE", plte);
-    putChunk(chunks, "tRNS", std::string("\x40", 1)); // entry 0 at alpha 64, entry 1 opaque
+    appendPngChunk(chunks, "PLTE", plte);
+    appendPngChunk(chunks, "tRNS", std::string("\x40", 1)); // entry 0 at alpha 64, entry 1 opaque
     const std::string rows = std::string("\x00\x00\x01", 3) + std::string("\x00\x01\x00", 3);
     writeHandmadePng(dir / "palette.png", 2, 2, 8, 3, rows, chunks);
     const Result<LoadedImage> back = readPngFile(dir / "palette.png");

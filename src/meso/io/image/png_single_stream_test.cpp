@@ -3,6 +3,7 @@
 #include <meso/io/image/png_file.h>
 #include <meso/io/image/png_strips.h>
 
+#include "support/png_bytes.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -14,34 +15,10 @@ namespace meso {
 
 namespace {
 
+using test::appendPngChunk;
+using test::bigEndian32;
+using test::bytesOf;
 using test::ScratchDir;
-
-Image pattern(int w, int h, int channels) {
-    Image image(w, h, channels);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            for (int c = 0; c < channels; ++c)
-                image.at(x, y, c) =
-                    float((x * 5 + y * 3 + c * 41 + (x * y) % 17 + (x / 9) * (y / 7)) % 256) /
-                    255.0f;
-    return image;
-}
-
-uint32_t u32(const std::string& s, size_t at) {
-    return uint32_t(uint8_t(s[at])) << 24 | uint32_t(uint8_t(s[at + 1])) << 16 |
-           uint32_t(uint8_t(s[at + 2])) << 8 | uint32_t(uint8_t(s[at + 3]));
-}
-
-void putU32(std::string& out, uint32_t v) {
-    for (int s = 24; s >= 0; s -= 8) out.push_back(char(v >> s));
-}
-
-void putChunk(std::string& out, const std::string& type, const std::string& data) {
-    putU32(out, uint32_t(data.size()));
-    const std::string body = type + data;
-    out += body;
-    putU32(out, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(body.data()), uInt(body.size()))));
-}
 
 // The file as another tool would write it: meso's strip chunk dropped, every IDAT's data joined
 // into one stream and cut into chunks of `idatBytes`, a pHYs chunk added (skipped by readers).
@@ -49,14 +26,14 @@ std::string asForeign(const std::string& png, size_t idatBytes) {
     std::string out = png.substr(0, 8), stream;
     size_t at = 8;
     for (; at + 12 <= png.size();) {
-        const uint32_t size = u32(png, at);
+        const uint32_t size = bigEndian32(png, at);
         const std::string type = png.substr(at + 4, 4);
         if (type == "IDAT") {
             stream += png.substr(at + 8, size);
         } else if (type == "IEND") {
-            putChunk(out, "pHYs", std::string("\0\0\x0b\x13\0\0\x0b\x13\x01", 9));
+            appendPngChunk(out, "pHYs", std::string("\0\0\x0b\x13\0\0\x0b\x13\x01", 9));
             for (size_t s = 0; s < stream.size(); s += idatBytes)
-                putChunk(out, "IDAT", stream.substr(s, idatBytes));
+                appendPngChunk(out, "IDAT", stream.substr(s, idatBytes));
             out += png.substr(at, 12 + size);
         } else if (type != kPngStripChunk) {
             out += png.substr(at, 12 + size);
@@ -64,10 +41,6 @@ std::string asForeign(const std::string& png, size_t idatBytes) {
         at += 12 + size;
     }
     return out;
-}
-
-std::span<const unsigned char> span(const std::string& s) {
-    return {reinterpret_cast<const unsigned char*>(s.data()), s.size()};
 }
 
 std::string written(const ScratchDir& dir, const Image& image, int bits) {
@@ -88,9 +61,9 @@ TEST(PngSingleStream, DecodesEveryChannelCountAtBothDepthsExactly) {
     ScratchDir dir("png-single-stream");
     for (int bits : {8, 16})
         for (int channels : {1, 2, 3, 4}) {
-            const Image image = pattern(301, 203, channels);
+            const Image image = test::pngPattern(301, 203, channels);
             const std::string file = asForeign(written(dir, image, bits), 4093);
-            const std::optional<LoadedImage> back = decodePngSingleStream(span(file));
+            const std::optional<LoadedImage> back = decodePngSingleStream(bytesOf(file));
             ASSERT_TRUE(back.has_value()) << bits << " bits, " << channels << " channels";
             for (size_t i = 0; i < image.values().size(); ++i) {
                 const float v = image.values()[i];
@@ -103,7 +76,7 @@ TEST(PngSingleStream, DecodesEveryChannelCountAtBothDepthsExactly) {
             EXPECT_EQ(back->info.bitsPerChannel, bits);
             EXPECT_EQ(back->info.metadata.at("map"), "normal");
             if (bits == 8) {
-                const std::optional<LoadedImage> codes = decodePngSingleStream(span(file), true);
+                const std::optional<LoadedImage> codes = decodePngSingleStream(bytesOf(file), true);
                 ASSERT_TRUE(codes.has_value() && codes->image.empty());
                 EXPECT_EQ(codes->codes8.toImage(), back->image);
             }
@@ -113,24 +86,24 @@ TEST(PngSingleStream, DecodesEveryChannelCountAtBothDepthsExactly) {
 // Damage of every kind is declined, and readPngFile (libpng) still says what is wrong.
 TEST(PngSingleStream, DamagedFilesAreDeclined) {
     ScratchDir dir("png-single-stream-bad");
-    const std::string good = asForeign(written(dir, pattern(64, 64, 3), 8), 1000);
-    ASSERT_TRUE(decodePngSingleStream(span(good)).has_value());
+    const std::string good = asForeign(written(dir, test::pngPattern(64, 64, 3), 8), 1000);
+    ASSERT_TRUE(decodePngSingleStream(bytesOf(good)).has_value());
     const size_t firstIdat = good.find("IDAT");
     // A flipped byte in the stream (CRC no longer matches).
     std::string bad = good;
     bad[firstIdat + 40] ^= 0x5A;
-    EXPECT_EQ(decodePngSingleStream(span(bad)), std::nullopt);
+    EXPECT_EQ(decodePngSingleStream(bytesOf(bad)), std::nullopt);
     // The same with the CRC fixed: zlib finds the damage, or the Adler-32 does.
     std::string recrc = bad;
     const uLong crc = crc32(0, reinterpret_cast<const Bytef*>(recrc.data() + firstIdat), 4 + 1000);
     for (int s = 0; s < 4; ++s) recrc[firstIdat + 4 + 1000 + size_t(s)] = char(crc >> (24 - 8 * s));
-    EXPECT_EQ(decodePngSingleStream(span(recrc)), std::nullopt);
+    EXPECT_EQ(decodePngSingleStream(bytesOf(recrc)), std::nullopt);
     // Cut before the end: no IEND.
-    EXPECT_EQ(decodePngSingleStream(span(good.substr(0, good.size() - 300))), std::nullopt);
+    EXPECT_EQ(decodePngSingleStream(bytesOf(good.substr(0, good.size() - 300))), std::nullopt);
     // Interlaced (Adam7) is libpng's.
     std::string interlaced = good;
     interlaced[8 + 8 + 12] = 1;
-    EXPECT_EQ(decodePngSingleStream(span(interlaced)), std::nullopt);
+    EXPECT_EQ(decodePngSingleStream(bytesOf(interlaced)), std::nullopt);
 
     const std::string path = dir / "bad.png";
     std::ofstream(path, std::ios::binary) << recrc;
@@ -143,10 +116,11 @@ TEST(PngSingleStream, DamagedFilesAreDeclined) {
 TEST(PngSingleStream, ReadPngFileGivesTheSameImage) {
     ScratchDir dir("png-single-stream-read");
     const std::string path = dir / "foreign.png";
-    std::ofstream(path, std::ios::binary) << asForeign(written(dir, pattern(90, 70, 4), 16), 777);
+    std::ofstream(path, std::ios::binary)
+        << asForeign(written(dir, test::pngPattern(90, 70, 4), 16), 777);
     const Result<LoadedImage> back = readPngFile(path);
     ASSERT_TRUE(back.ok()) << back.error().message();
-    EXPECT_EQ(back->image, decodePngSingleStream(span(test::readBytes(path)))->image);
+    EXPECT_EQ(back->image, decodePngSingleStream(bytesOf(test::readBytes(path)))->image);
 }
 
 } // namespace meso

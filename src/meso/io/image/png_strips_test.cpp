@@ -2,6 +2,7 @@
 
 #include <meso/io/image/png_file.h>
 
+#include "support/png_bytes.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -16,47 +17,25 @@ namespace meso {
 
 namespace {
 
+using test::appendPngChunk;
+using test::bigEndian32;
+using test::bytesOf;
 using test::ScratchDir;
-
-Image pattern(int w, int h, int channels) {
-    Image image(w, h, channels);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            for (int c = 0; c < channels; ++c)
-                image.at(x, y, c) =
-                    float((x * 5 + y * 3 + c * 41 + (x * y) % 17 + (x / 9) * (y / 7)) % 256) /
-                    255.0f;
-    return image;
-}
-
-uint32_t u32(const std::string& s, size_t at) {
-    return uint32_t(uint8_t(s[at])) << 24 | uint32_t(uint8_t(s[at + 1])) << 16 |
-           uint32_t(uint8_t(s[at + 2])) << 8 | uint32_t(uint8_t(s[at + 3]));
-}
 
 // The file's chunks with `edit` applied to the strip chunk's data (empty result: dropped).
 std::string withStripChunk(const std::string& png, std::string (*edit)(std::string)) {
     std::string out = png.substr(0, 8);
     for (size_t at = 8; at + 12 <= png.size();) {
-        const uint32_t size = u32(png, at);
+        const uint32_t size = bigEndian32(png, at);
         const std::string type = png.substr(at + 4, 4);
         if (type != kPngStripChunk) {
             out += png.substr(at, 12 + size);
         } else if (const std::string data = edit(png.substr(at + 8, size)); !data.empty()) {
-            const std::string body = type + data;
-            for (int s = 24; s >= 0; s -= 8) out.push_back(char(data.size() >> s));
-            out += body;
-            const uLong crc =
-                crc32(0, reinterpret_cast<const Bytef*>(body.data()), uInt(body.size()));
-            for (int s = 24; s >= 0; s -= 8) out.push_back(char(crc >> s));
+            appendPngChunk(out, type, data);
         }
         at += 12 + size;
     }
     return out;
-}
-
-std::span<const unsigned char> span(const std::string& s) {
-    return {reinterpret_cast<const unsigned char*>(s.data()), s.size()};
 }
 
 } // namespace
@@ -71,12 +50,13 @@ TEST(PngStrips, DecodeAsLibpngDoes) {
             PngWriteOptions options;
             options.bits = bits;
             options.metadata = {{"map", "normal"}, {"note", "h\xC3\xB6he"}};
-            ASSERT_TRUE(writePngFile(path, path, pattern(300, 700, channels), options).ok());
+            ASSERT_TRUE(
+                writePngFile(path, path, test::pngPattern(300, 700, channels), options).ok());
             const std::string bytes = test::readBytes(path);
             std::ofstream(plain, std::ios::binary)
                 << withStripChunk(bytes, [](std::string) { return std::string(); });
-            ASSERT_EQ(decodePngStrips(span(test::readBytes(plain))), std::nullopt);
-            const std::optional<LoadedImage> fast = decodePngStrips(span(bytes));
+            ASSERT_EQ(decodePngStrips(bytesOf(test::readBytes(plain))), std::nullopt);
+            const std::optional<LoadedImage> fast = decodePngStrips(bytesOf(bytes));
             ASSERT_TRUE(fast.has_value()) << bits << " bits, " << channels << " channels";
             const Result<LoadedImage> reference = readPngFile(plain);
             ASSERT_TRUE(reference.ok()) << reference.error().message();
@@ -99,7 +79,7 @@ TEST(PngStrips, DecodeAsLibpngDoes) {
 TEST(PngStrips, ChunkThatDoesNotFitIsIgnored) {
     ScratchDir dir("png-strips-wrong");
     const std::string path = dir / "wrong.png";
-    const Image image = pattern(256, 600, 3);
+    const Image image = test::pngPattern(256, 600, 3);
     ASSERT_TRUE(writePngFile(path, path, image, {}).ok());
     const Result<LoadedImage> original = readPngFile(path);
     ASSERT_TRUE(original.ok());
@@ -107,7 +87,7 @@ TEST(PngStrips, ChunkThatDoesNotFitIsIgnored) {
         data[4] = char(uint8_t(data[4]) + 1);
         return data;
     });
-    ASSERT_EQ(decodePngStrips(span(wrong)), std::nullopt);
+    ASSERT_EQ(decodePngStrips(bytesOf(wrong)), std::nullopt);
     std::ofstream(path, std::ios::binary) << wrong;
     const Result<LoadedImage> back = readPngFile(path);
     ASSERT_TRUE(back.ok()) << back.error().message();
@@ -119,14 +99,14 @@ TEST(PngStrips, ChunkThatDoesNotFitIsIgnored) {
 TEST(PngStrips, WriterLaysOutIndependentStrips) {
     ScratchDir dir("png-strips-layout");
     const std::string path = dir / "layout.png";
-    ASSERT_TRUE(writePngFile(path, path, pattern(512, 400, 3), {}).ok());
+    ASSERT_TRUE(writePngFile(path, path, test::pngPattern(512, 400, 3), {}).ok());
     const std::string bytes = test::readBytes(path);
     uint32_t rowsPerStrip = 0, idats = 0;
     std::string deflated;
     for (size_t at = 8; at + 12 <= bytes.size();) {
-        const uint32_t size = u32(bytes, at);
+        const uint32_t size = bigEndian32(bytes, at);
         const std::string type = bytes.substr(at + 4, 4);
-        if (type == kPngStripChunk) rowsPerStrip = u32(bytes, at + 9);
+        if (type == kPngStripChunk) rowsPerStrip = bigEndian32(bytes, at + 9);
         if (type == "IDAT") ++idats, deflated += bytes.substr(at + 8, size);
         at += 12 + size;
     }
