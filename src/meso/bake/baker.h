@@ -17,6 +17,7 @@
 #include <meso/bake/high_attributes.h>
 #include <meso/bake/ray_directions.h>
 #include <meso/bake/ray_scene.h>
+#include <meso/bake/udim_tiles.h>
 #include <meso/core/huge_pages.h>
 #include <meso/core/image.h>
 #include <meso/core/result.h>
@@ -64,21 +65,6 @@ struct BakeOptions {
     std::vector<uint8_t> lowTriangles;
     uint32_t group = 0; // recorded with missed samples (bake groups: the group's index)
 };
-
-// The UDIM tile of a triangle's UV centroid (1001 + u + 10·v), or -1 when the centroid lies
-// outside tiles 1001..2000 (u outside [0, 10) or v outside [0, 100)).
-int udimTileOf(glm::vec2 a, glm::vec2 b, glm::vec2 c);
-// The lower-left UV corner (u, v) of UDIM tile `tile` (1001..2000).
-inline glm::vec2 udimTileOrigin(int tile) {
-    return glm::vec2(float((tile - 1001) % 10), float((tile - 1001) / 10));
-}
-// The UDIM tiles the triangles of UV set `uvSet` fall in (sorted), and how many triangles fall
-// in none.
-struct UdimTiles {
-    std::vector<int> tiles;
-    size_t outsideTriangles = 0;
-};
-UdimTiles findUdimTiles(const Mesh& low, int uvSet);
 
 struct MissedSample {
     TexelSample sample;
