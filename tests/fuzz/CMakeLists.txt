@@ -53,6 +53,7 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/io/mesh/gltf_reader.cpp ${MESO_ROOT}/src/meso/io/mesh/gltf_writer.cpp
   ${MESO_ROOT}/src/meso/io/mapped_file.cpp ${MESO_ROOT}/src/meso/io/mesh/mesh_stream.cpp
   ${MESO_ROOT}/src/meso/io/mesh/mtl_reader.cpp ${MESO_ROOT}/src/meso/io/mesh/obj_reader.cpp
+  ${MESO_ROOT}/src/meso/io/mesh/obj_chunk.cpp
   ${MESO_ROOT}/src/meso/io/mesh/ply_reader.cpp ${MESO_ROOT}/src/meso/io/image/png_file.cpp
   ${MESO_ROOT}/src/meso/io/image/png_strips.cpp ${MESO_ROOT}/src/meso/io/image/png_single_stream.cpp
   ${MESO_ROOT}/src/meso/io/mesh/stl_reader.cpp
