@@ -54,7 +54,8 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/io/mapped_file.cpp ${MESO_ROOT}/src/meso/io/mesh/mesh_stream.cpp
   ${MESO_ROOT}/src/meso/io/mesh/mtl_reader.cpp ${MESO_ROOT}/src/meso/io/mesh/obj_reader.cpp
   ${MESO_ROOT}/src/meso/io/mesh/obj_chunk.cpp
-  ${MESO_ROOT}/src/meso/io/mesh/ply_reader.cpp ${MESO_ROOT}/src/meso/io/image/png_file.cpp
+  ${MESO_ROOT}/src/meso/io/mesh/ply_reader.cpp ${MESO_ROOT}/src/meso/io/mesh/ply_header.cpp
+  ${MESO_ROOT}/src/meso/io/image/png_file.cpp
   ${MESO_ROOT}/src/meso/io/image/png_strips.cpp ${MESO_ROOT}/src/meso/io/image/png_single_stream.cpp
   ${MESO_ROOT}/src/meso/io/mesh/stl_reader.cpp
   ${MESO_ROOT}/src/meso/io/isolation/module_loader.cpp ${MESO_ROOT}/src/meso_assimp/assimp_mesh.cpp

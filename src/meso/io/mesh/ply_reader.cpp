@@ -3,6 +3,7 @@
 #include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 #include <meso/io/mapped_file.h>
+#include <meso/io/mesh/ply_header.h>
 #include <meso/io/text_scan.h>
 
 #include <bit>
@@ -15,43 +16,6 @@ namespace meso {
 
 namespace {
 
-enum class PlyType : uint8_t {
-    kInt8,
-    kUint8,
-    kInt16,
-    kUint16,
-    kInt32,
-    kUint32,
-    kFloat32,
-    kFloat64
-};
-
-std::optional<PlyType> plyType(std::string_view name) {
-    if (name == "char" || name == "int8") return PlyType::kInt8;
-    if (name == "uchar" || name == "uint8") return PlyType::kUint8;
-    if (name == "short" || name == "int16") return PlyType::kInt16;
-    if (name == "ushort" || name == "uint16") return PlyType::kUint16;
-    if (name == "int" || name == "int32") return PlyType::kInt32;
-    if (name == "uint" || name == "uint32") return PlyType::kUint32;
-    if (name == "float" || name == "float32") return PlyType::kFloat32;
-    if (name == "double" || name == "float64") return PlyType::kFloat64;
-    return std::nullopt;
-}
-
-size_t typeSize(PlyType t) {
-    switch (t) {
-    case PlyType::kInt8:
-    case PlyType::kUint8: return 1;
-    case PlyType::kInt16:
-    case PlyType::kUint16: return 2;
-    case PlyType::kInt32:
-    case PlyType::kUint32:
-    case PlyType::kFloat32: return 4;
-    case PlyType::kFloat64: return 8;
-    }
-    return 1;
-}
-
 // Largest value an integer colour channel of this type holds (1 for floats).
 double colorScale(PlyType t) {
     switch (t) {
@@ -63,105 +27,6 @@ double colorScale(PlyType t) {
     case PlyType::kUint32: return 4294967295.0;
     default: return 1.0;
     }
-}
-
-struct PlyProperty {
-    std::string name;
-    PlyType type = PlyType::kFloat32;
-    bool isList = false;
-    PlyType countType = PlyType::kUint8;
-};
-
-struct PlyElement {
-    std::string name;
-    uint64_t count = 0;
-    std::vector<PlyProperty> properties;
-    bool fixedSize() const {
-        for (const PlyProperty& p : properties)
-            if (p.isList) return false;
-        return true;
-    }
-    // Bytes of one binary instance at least (each list at least its count).
-    size_t minimumBytes() const {
-        size_t bytes = 0;
-        for (const PlyProperty& p : properties) bytes += typeSize(p.isList ? p.countType : p.type);
-        return bytes;
-    }
-};
-
-enum class PlyFormat { kAscii, kBinaryLittle, kBinaryBig };
-
-struct PlyHeader {
-    PlyFormat format = PlyFormat::kAscii;
-    std::vector<PlyElement> elements;
-    size_t dataOffset = 0;
-};
-
-Result<PlyHeader> parseHeader(std::span<const char> bytes, const std::string& path) {
-    // The header ends at the first "end_header" line; it is small, so it is read line by line.
-    TextScanner scan(bytes);
-    PlyHeader header;
-    bool sawFormat = false;
-    if (!scan.nextLine() || scan.word() != "ply") return inputError(path, "not a PLY file");
-    while (scan.nextLine()) {
-        const std::string place = "header line " + std::to_string(scan.line());
-        const std::string_view keyword = scan.word();
-        if (keyword == "format") {
-            const std::string_view kind = scan.word();
-            if (kind == "ascii")
-                header.format = PlyFormat::kAscii;
-            else if (kind == "binary_little_endian")
-                header.format = PlyFormat::kBinaryLittle;
-            else if (kind == "binary_big_endian")
-                header.format = PlyFormat::kBinaryBig;
-            else
-                return inputError(path, "unknown PLY format '" + std::string(kind) + "'", place);
-            sawFormat = true;
-        } else if (keyword == "element") {
-            PlyElement element;
-            element.name = std::string(scan.word());
-            double count = -1;
-            if (element.name.empty() || !scan.number(count) || count < 0 ||
-                count != std::floor(count) || count > 1e18)
-                return inputError(path, "bad element line", place);
-            element.count = uint64_t(count);
-            header.elements.push_back(std::move(element));
-        } else if (keyword == "property") {
-            if (header.elements.empty())
-                return inputError(path, "property before any element", place);
-            PlyProperty property;
-            std::string_view type = scan.word();
-            if (type == "list") {
-                property.isList = true;
-                const auto countType = plyType(scan.word());
-                const auto itemType = plyType(scan.word());
-                if (!countType || !itemType || *countType == PlyType::kFloat32 ||
-                    *countType == PlyType::kFloat64)
-                    return inputError(path, "bad list property", place);
-                property.countType = *countType;
-                property.type = *itemType;
-            } else {
-                const auto t = plyType(type);
-                if (!t)
-                    return inputError(path, "unknown property type '" + std::string(type) + "'",
-                                      place);
-                property.type = *t;
-            }
-            property.name = std::string(scan.word());
-            if (property.name.empty()) return inputError(path, "property without a name", place);
-            header.elements.back().properties.push_back(std::move(property));
-        } else if (keyword == "end_header") {
-            if (!sawFormat) return inputError(path, "PLY header without a format line");
-            // The data starts after this line's '\n'.
-            const size_t offset = size_t(scan.nextLineStart() - bytes.data());
-            header.dataOffset = std::min(offset, bytes.size());
-            return header;
-        } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty()) {
-            return inputError(path, "unknown PLY header line '" + std::string(keyword) + "'",
-                              place);
-        }
-    }
-    return inputError(path, "PLY header has no end_header line");
 }
 
 // Reads the values of one element instance after another, from binary or ascii data.
@@ -177,7 +42,7 @@ public:
     // False at the end of the data or on a bad ascii word.
     bool read(PlyType type, double& value) {
         if (mFormat == PlyFormat::kAscii) return readAscii(value);
-        const size_t size = typeSize(type);
+        const size_t size = plyTypeSize(type);
         if (remaining() < size) return false;
         value = decodeBinary(mPos, type, mFormat == PlyFormat::kBinaryBig);
         mPos += size;
@@ -186,7 +51,7 @@ public:
 
     static double decodeBinary(const char* p, PlyType type, bool bigEndian) {
         unsigned char b[8];
-        const size_t size = typeSize(type);
+        const size_t size = plyTypeSize(type);
         std::memcpy(b, p, size);
         if (bigEndian != (std::endian::native == std::endian::big))
             for (size_t i = 0; i < size / 2; ++i) std::swap(b[i], b[size - 1 - i]);
@@ -454,7 +319,7 @@ bool readTriangleRecords(PlyValueReader& reader, size_t faces, bool bigEndian, b
 } // namespace
 
 Result<Mesh> parsePly(std::span<const char> bytes, const std::string& path) {
-    Result<PlyHeader> parsed = parseHeader(bytes, path);
+    Result<PlyHeader> parsed = parsePlyHeader(bytes, path);
     if (!parsed) return parsed.error();
     const PlyHeader& header = *parsed;
     const bool binary = header.format != PlyFormat::kAscii;
@@ -500,7 +365,7 @@ Result<Mesh> parsePly(std::span<const char> bytes, const std::string& path) {
                 std::vector<size_t> offsets;
                 size_t stride = 0;
                 for (const PlyProperty& p : element.properties)
-                    offsets.push_back(stride), stride += typeSize(p.type);
+                    offsets.push_back(stride), stride += plyTypeSize(p.type);
                 const char* base = reader.position();
                 if (!bigEndian && floatRecords(layout, element)) {
                     // Native floats without colours (the common sculpt layout): strided loads
@@ -537,8 +402,8 @@ Result<Mesh> parsePly(std::span<const char> bytes, const std::string& path) {
                 return inputError(path, "face element without a vertex_indices list", place);
             reserveHugePages(indices, 3 * count);
             const PlyProperty& list = element.properties[size_t(indexList)];
-            if (binary && element.properties.size() == 1 && typeSize(list.countType) == 1 &&
-                typeSize(list.type) == 4 && list.type != PlyType::kFloat32) {
+            if (binary && element.properties.size() == 1 && plyTypeSize(list.countType) == 1 &&
+                plyTypeSize(list.type) == 4 && list.type != PlyType::kFloat32) {
                 // The common layout (a byte count, then 32-bit indices) read straight: on all
                 // cores where every face is a triangle (fixed 13-byte records), else in order.
                 if (readTriangleRecords(reader, count, bigEndian, list.type == PlyType::kInt32,
@@ -564,7 +429,7 @@ Result<Mesh> parsePly(std::span<const char> bytes, const std::string& path) {
                 if (!reader.read(p.countType, n) || n < 0 || n != std::floor(n))
                     return inputError(path, "truncated or bad list length", where());
                 // A list cannot hold more items than there are bytes (or, in ascii, words) left.
-                const size_t itemBytes = binary ? typeSize(p.type) : 2;
+                const size_t itemBytes = binary ? plyTypeSize(p.type) : 2;
                 if (n > double(reader.remaining() / itemBytes) + 1)
                     return inputError(path, "list longer than the rest of the file", where());
                 const size_t items = size_t(n);
@@ -604,7 +469,7 @@ Result<Mesh> parsePly(std::span<const char> bytes, const std::string& path) {
 }
 
 Result<PlyCounts> parsePlyCounts(std::span<const char> bytes, const std::string& path) {
-    Result<PlyHeader> header = parseHeader(bytes, path);
+    Result<PlyHeader> header = parsePlyHeader(bytes, path);
     if (!header) return header.error();
     PlyCounts counts;
     counts.binary = header->format != PlyFormat::kAscii;
@@ -614,7 +479,7 @@ Result<PlyCounts> parsePlyCounts(std::span<const char> bytes, const std::string&
         if (element.name == "face" && counts.faces == 0) {
             counts.faces = element.count;
             if (offsetKnown && element.count > 0 && element.properties.size() == 1 &&
-                element.properties[0].isList && typeSize(element.properties[0].countType) == 1)
+                element.properties[0].isList && plyTypeSize(element.properties[0].countType) == 1)
                 counts.firstFaceOffset = offset;
             offsetKnown = false;
         }
