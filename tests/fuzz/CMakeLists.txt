@@ -51,6 +51,7 @@ add_library(meso_readers STATIC
   ${MESO_ROOT}/src/meso/io/isolation/image_reader_process.cpp
   ${MESO_ROOT}/src/meso/io/isolation/image_stream.cpp ${MESO_ROOT}/src/meso/io/isolation/descriptor_io.cpp
   ${MESO_ROOT}/src/meso/io/mesh/gltf_reader.cpp ${MESO_ROOT}/src/meso/io/mesh/gltf_writer.cpp
+  ${MESO_ROOT}/src/meso/io/mesh/glb_in_place.cpp
   ${MESO_ROOT}/src/meso/io/mapped_file.cpp ${MESO_ROOT}/src/meso/io/mesh/mesh_stream.cpp
   ${MESO_ROOT}/src/meso/io/mesh/mtl_reader.cpp ${MESO_ROOT}/src/meso/io/mesh/obj_reader.cpp
   ${MESO_ROOT}/src/meso/io/mesh/obj_chunk.cpp

@@ -3,6 +3,7 @@
 #include <meso/core/huge_pages.h>
 #include <meso/core/parallel.h>
 #include <meso/io/mapped_file.h>
+#include <meso/io/mesh/glb_in_place.h>
 
 #include <nlohmann/json.hpp>
 #define TINYGLTF_NO_STB_IMAGE
@@ -36,7 +37,6 @@ void parallelCopy(void* out, const void* in, size_t bytes) {
     });
 }
 
-// Images are not decoded here: the mesh needs only their names.
 // Images are decoded only when a bake needs them: an embedded one (a buffer view or a data:
 // URI) keeps its encoded bytes in `image` for MaterialTexture::bytes, a file
 // keeps its path.
@@ -524,58 +524,6 @@ private:
     size_t mVertexBudget;
     bool mAnyName = false;
 };
-
-uint32_t u32le(const unsigned char* p) {
-    return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
-}
-
-// A GLB whose BIN chunk stays where it is: tinygltf copies buffer 0 out of the BIN chunk (a
-// fresh vector as big as the mesh, filled twice, whose pages cost more than the parse on a
-// VM), so it gets the same JSON with buffer 0 shrunk to a 4-byte stand-in instead, and meso
-// reads the real bytes in place. Empty when the file is not a plain two-chunk GLB whose first
-// buffer is the BIN chunk, or when an image lies in a buffer; tinygltf then reads the file as
-// it is (and names what is wrong).
-struct InPlaceGlb {
-    std::vector<unsigned char> container; // header, edited JSON chunk, stand-in BIN chunk
-    std::span<const unsigned char> bin;   // buffer 0's bytes in the caller's file
-};
-
-std::optional<InPlaceGlb> inPlaceGlb(std::span<const unsigned char> file) {
-    if (file.size() < 28 || u32le(file.data() + 4) != 2 || u32le(file.data() + 8) != file.size())
-        return std::nullopt;
-    const size_t jsonLength = u32le(file.data() + 12);
-    if (u32le(file.data() + 16) != 0x4E4F534Au || jsonLength > file.size() - 28) // "JSON"
-        return std::nullopt;
-    const size_t binAt = 20 + jsonLength;
-    const size_t binLength = u32le(file.data() + binAt);
-    if (u32le(file.data() + binAt + 4) != 0x004E4942u || binLength > file.size() - binAt - 8)
-        return std::nullopt; // "BIN\0"
-    nlohmann::json json =
-        nlohmann::json::parse(file.data() + 20, file.data() + 20 + jsonLength, nullptr, false);
-    if (json.is_discarded() || !json.is_object() || !json.contains("buffers") ||
-        !json["buffers"].is_array() || json["buffers"].empty() || !json["buffers"][0].is_object() ||
-        json["buffers"][0].contains("uri") || !json["buffers"][0].contains("byteLength") ||
-        !json["buffers"][0]["byteLength"].is_number_unsigned() ||
-        json["buffers"][0]["byteLength"].get<uint64_t>() > binLength)
-        return std::nullopt;
-    // tinygltf hands an embedded image its bytes from the buffer: those files keep the copy.
-    if (json.contains("images") && json["images"].is_array())
-        for (const nlohmann::json& image : json["images"])
-            if (!image.is_object() || image.contains("bufferView")) return std::nullopt;
-    InPlaceGlb glb;
-    glb.bin = file.subspan(binAt + 8, json["buffers"][0]["byteLength"].get<size_t>());
-    json["buffers"][0]["byteLength"] = 4;
-    std::string text = json.dump();
-    text.resize((text.size() + 3) & ~size_t(3), ' ');
-    const auto put = [&](uint32_t v) {
-        for (int s = 0; s < 32; s += 8) glb.container.push_back(uint8_t(v >> s));
-    };
-    put(0x46546C67u), put(2), put(uint32_t(12 + 8 + text.size() + 8 + 4));
-    put(uint32_t(text.size())), put(0x4E4F534Au);
-    glb.container.insert(glb.container.end(), text.begin(), text.end());
-    put(4), put(0x004E4942u), put(0);
-    return glb;
-}
 
 } // namespace
 
