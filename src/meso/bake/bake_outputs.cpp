@@ -123,7 +123,7 @@ std::span<const EnginePreset> enginePresets() {
     static const std::vector<EnginePreset> kPresets = {
         {"unreal",
          "T_",
-         "dx",
+         GreenConvention::kDirectX,
          {{"_BC", "base-color"},
           {"_N", "normal"},
           {"_ORM", "ao,roughness,metallic"},
@@ -133,7 +133,7 @@ std::span<const EnginePreset> enginePresets() {
          "Support and Settings"},
         {"unity-urp",
          "",
-         "gl",
+         GreenConvention::kOpenGl,
          {{"_BaseMap", "base-color.r,base-color.g,base-color.b,opacity"},
           {"_Normal", "normal"},
           {"_MetallicSmoothness", "metallic,metallic,metallic,1-roughness"},
@@ -143,7 +143,7 @@ std::span<const EnginePreset> enginePresets() {
          "Unity manual: URP Lit Shader (Metallic map: metallic in R, smoothness in A)"},
         {"unity-hdrp",
          "",
-         "gl",
+         GreenConvention::kOpenGl,
          {{"_BaseMap", "base-color.r,base-color.g,base-color.b,opacity"},
           {"_Normal", "normal"},
           {"_MaskMap", "metallic,ao,1,1-roughness"},
@@ -153,7 +153,7 @@ std::span<const EnginePreset> enginePresets() {
          "mask, A smoothness)"},
         {"godot",
          "",
-         "gl",
+         GreenConvention::kOpenGl,
          {{"_albedo", "base-color.r,base-color.g,base-color.b,opacity"},
           {"_normal", "normal"},
           {"_orm", "ao,roughness,metallic"},
@@ -162,7 +162,7 @@ std::span<const EnginePreset> enginePresets() {
          "Godot documentation: Standard Material 3D and ORM Material 3D"},
         {"gltf",
          "",
-         "gl",
+         GreenConvention::kOpenGl,
          {{"_baseColor", "base-color.r,base-color.g,base-color.b,opacity"},
           {"_normal", "normal"},
           {"_occlusionRoughnessMetallic", "ao,roughness,metallic"},
@@ -199,7 +199,8 @@ std::string enginePresetsMarkdown() {
                 "| {} | `{}crate{}.png` | {} | {} | {} | {} |\n",
                 first ? fmt::format("`{}`", p.name) : "", p.prefix, f.suffix, f.channels,
                 srgb ? "sRGB" : "linear",
-                normal ? (std::string(p.green) == "dx" ? "−Y (DirectX)" : "+Y (OpenGL)") : "",
+                normal ? (p.green == GreenConvention::kDirectX ? "−Y (DirectX)" : "+Y (OpenGL)")
+                       : "",
                 first ? p.source : "");
             first = false;
         }

@@ -6,6 +6,7 @@
 #include <meso/bake/bake_maps.h>
 #include <meso/core/image.h>
 #include <meso/core/result.h>
+#include <meso/maps/normal_map_detect.h>
 
 #include <functional>
 #include <optional>
@@ -53,9 +54,9 @@ struct EngineFile {
 
 // What an engine imports as it is (docs/USAGE.md, "Engine presets", gives each one's source).
 struct EnginePreset {
-    const char* name;   // as --preset takes it
-    const char* prefix; // before OUT's stem ("T_" for Unreal)
-    const char* green;  // "gl" or "dx"
+    const char* name;      // as --preset takes it
+    const char* prefix;    // before OUT's stem ("T_" for Unreal)
+    GreenConvention green; // of the normal maps the engine imports
     std::vector<EngineFile> files;
     bool gltf;          // also writes OUT's stem + ".gltf" with the material bound
     const char* source; // the engine's documentation the conventions come from

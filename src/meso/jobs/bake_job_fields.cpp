@@ -242,9 +242,7 @@ std::string bakeTilePath(const std::string& path, int tile) {
     return (p.parent_path() / (stem + p.extension().string())).string();
 }
 
-GreenConvention bakeJobGreen(const BakeJob& job) {
-    return job.preset ? *valueNamed(greenNames(), job.preset->green) : job.y;
-}
+GreenConvention bakeJobGreen(const BakeJob& job) { return job.preset ? job.preset->green : job.y; }
 
 std::string bakeJobGltfPath(const BakeJob& job) {
     if (!job.gltf.empty()) return job.gltf;
@@ -342,7 +340,7 @@ Status validateBakeJob(const BakeJob& job, const std::string& source) {
     const EnginePreset* preset = job.preset;
     if (job.maps.empty() && job.packs.empty() && !preset)
         return usageError(source, "the bake needs at least one --map, --pack or --preset");
-    if (preset && job.y == GreenConvention::kDirectX && std::string(preset->green) == "gl")
+    if (preset && job.y == GreenConvention::kDirectX && preset->green == GreenConvention::kOpenGl)
         return usageError(source,
                           fmt::format("--y dx conflicts with --preset {}, whose engine imports "
                                       "OpenGL (+Y) normal maps: leave out --y",
